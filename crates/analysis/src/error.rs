@@ -1,0 +1,72 @@
+//! The analysis crate's error type.
+
+/// Errors raised by the integrators and solvers.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum AnalysisError {
+    /// The step size fell below the resolution of the time variable: the solution is
+    /// (near-)singular here, e.g. swimmers colliding without a collision event.
+    #[error("step size underflow at t = {t}: h = {h:e} (the solution is near-singular)")]
+    StepSizeUnderflow {
+        /// Time reached.
+        t: f64,
+        /// The step size attempted.
+        h: f64,
+    },
+    /// The maximum number of steps was taken before the end time.
+    #[error(
+        "gave up after {steps} steps at t = {t} (raise the step limit or loosen the tolerances)"
+    )]
+    TooManySteps {
+        /// Time reached.
+        t: f64,
+        /// Steps taken.
+        steps: usize,
+    },
+    /// The vector field returned a non-finite value.
+    #[error("the vector field is not finite at t = {t} (component {component})")]
+    NonFinite {
+        /// Time of the evaluation.
+        t: f64,
+        /// First non-finite component.
+        component: usize,
+    },
+    /// An option or argument is out of range.
+    #[error("invalid {name}: {value} ({reason})")]
+    BadOption {
+        /// Which option.
+        name: &'static str,
+        /// Its value.
+        value: f64,
+        /// Why it is rejected.
+        reason: &'static str,
+    },
+    /// A state of the wrong length.
+    #[error("state has length {got}, the vector field has dimension {expected}")]
+    DimensionMismatch {
+        /// Length given.
+        got: usize,
+        /// Dimension expected.
+        expected: usize,
+    },
+}
+
+/// Checks that every component of `v` is finite.
+pub(crate) fn check_finite(t: f64, v: &[f64]) -> Result<(), AnalysisError> {
+    match v.iter().position(|x| !x.is_finite()) {
+        Some(component) => Err(AnalysisError::NonFinite { t, component }),
+        None => Ok(()),
+    }
+}
+
+/// Checks that `value` is positive and finite.
+pub(crate) fn positive(name: &'static str, value: f64) -> Result<f64, AnalysisError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(AnalysisError::BadOption {
+            name,
+            value,
+            reason: "must be positive and finite",
+        })
+    }
+}

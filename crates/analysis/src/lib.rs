@@ -1,0 +1,31 @@
+//! # cohesion-analysis
+//!
+//! Numerical dynamical-systems tools over phase-space vectors (`&[f64]`); they see
+//! vector fields only through the traits of [`cohesion_model::dynamics`] and never
+//! the physical dimension of the swimmers.
+//!
+//! * [`Stepper`]: one-step integrators, [`Rk4`] (fixed step with projection, the
+//!   paper's scheme) and [`Dop853`] (adaptive, order 8, dense output of order 7);
+//! * [`integrate()`]: the one driver loop, with sampled output and event location;
+//! * [`Variational`]: the variational equations for fundamental and monodromy
+//!   matrices;
+//! * [`brent`]: scalar roots (event location);
+//! * [`problems`]: test problems with exact solutions.
+#![warn(missing_docs)]
+
+pub mod brent;
+pub mod dop853;
+mod dop853_tableau;
+mod error;
+pub mod integrate;
+pub mod problems;
+pub mod rk4;
+pub mod stepper;
+pub mod variational;
+
+pub use dop853::{Dop853, Dop853Options};
+pub use error::AnalysisError;
+pub use integrate::{EventRecord, IntegrateOptions, Sampling, Termination, Trajectory, integrate};
+pub use rk4::Rk4;
+pub use stepper::{Stats, Stepper};
+pub use variational::Variational;

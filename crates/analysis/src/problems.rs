@@ -1,0 +1,136 @@
+//! Test problems with known solutions, kept beside the solvers (as diffsol keeps
+//! its test problems with reference solutions). Each gives its exact flow so that
+//! tests can measure errors and convergence orders against it.
+
+use cohesion_model::{Jacobian, VectorField};
+
+/// The harmonic oscillator `x' = v, v' = −ω² x`.
+///
+/// Exact flow: `x(t) = x₀ cos ωt + (v₀/ω) sin ωt`, `v(t) = −x₀ ω sin ωt + v₀ cos ωt`;
+/// its fundamental matrix is the same rotation-like matrix, and the energy
+/// `v² + ω² x²` is conserved.
+#[derive(Clone, Copy, Debug)]
+pub struct HarmonicOscillator {
+    /// Angular frequency ω.
+    pub omega: f64,
+}
+
+impl HarmonicOscillator {
+    /// Exact state at time `t` from `x0` at time 0.
+    pub fn exact(&self, x0: &[f64], t: f64) -> [f64; 2] {
+        let (s, c) = (self.omega * t).sin_cos();
+        [
+            x0[0] * c + x0[1] / self.omega * s,
+            -x0[0] * self.omega * s + x0[1] * c,
+        ]
+    }
+
+    /// Exact fundamental matrix at time `t`, column-major.
+    pub fn exact_fundamental(&self, t: f64) -> [f64; 4] {
+        let (s, c) = (self.omega * t).sin_cos();
+        [c, -self.omega * s, s / self.omega, c]
+    }
+}
+
+impl VectorField for HarmonicOscillator {
+    fn dim(&self) -> usize {
+        2
+    }
+    fn eval(&self, _t: f64, x: &[f64], dxdt: &mut [f64]) {
+        dxdt[0] = x[1];
+        dxdt[1] = -self.omega * self.omega * x[0];
+    }
+}
+
+impl Jacobian for HarmonicOscillator {
+    fn jacobian(&self, _t: f64, _x: &[f64], jac: &mut [f64]) {
+        jac.copy_from_slice(&[0.0, -self.omega * self.omega, 1.0, 0.0]);
+    }
+}
+
+/// The Hopf normal form (supercritical, μ > 0)
+///
+/// ```text
+///   x' = μx − ωy − x(x² + y²),   y' = ωx + μy − y(x² + y²),
+/// ```
+///
+/// i.e. r' = r(μ − r²), φ' = ω. Its limit cycle has radius √μ and period 2π/ω;
+/// the Floquet multipliers are 1 and exp(−2μ · 2π/ω). Exact flow:
+/// r(t)² = μ r₀² / (r₀² + (μ − r₀²) e^{−2μt}), φ(t) = φ₀ + ωt.
+#[derive(Clone, Copy, Debug)]
+pub struct HopfNormalForm {
+    /// Growth parameter μ (cycle radius √μ).
+    pub mu: f64,
+    /// Angular frequency ω.
+    pub omega: f64,
+}
+
+impl HopfNormalForm {
+    /// Exact state at time `t` from `x0` at time 0.
+    pub fn exact(&self, x0: &[f64], t: f64) -> [f64; 2] {
+        let r02 = x0[0] * x0[0] + x0[1] * x0[1];
+        let r2 = self.mu * r02 / (r02 + (self.mu - r02) * (-2.0 * self.mu * t).exp());
+        let phi = x0[1].atan2(x0[0]) + self.omega * t;
+        let r = r2.sqrt();
+        [r * phi.cos(), r * phi.sin()]
+    }
+
+    /// The period of the limit cycle, 2π/ω.
+    pub fn period(&self) -> f64 {
+        std::f64::consts::TAU / self.omega
+    }
+
+    /// The non-trivial Floquet multiplier, exp(−4πμ/ω).
+    pub fn multiplier(&self) -> f64 {
+        (-2.0 * self.mu * self.period()).exp()
+    }
+}
+
+impl VectorField for HopfNormalForm {
+    fn dim(&self) -> usize {
+        2
+    }
+    fn eval(&self, _t: f64, x: &[f64], dxdt: &mut [f64]) {
+        let r2 = x[0] * x[0] + x[1] * x[1];
+        dxdt[0] = self.mu * x[0] - self.omega * x[1] - x[0] * r2;
+        dxdt[1] = self.omega * x[0] + self.mu * x[1] - x[1] * r2;
+    }
+}
+
+impl Jacobian for HopfNormalForm {
+    fn jacobian(&self, _t: f64, x: &[f64], jac: &mut [f64]) {
+        let (a, b) = (x[0], x[1]);
+        let r2 = a * a + b * b;
+        // Column-major: [∂f0/∂x, ∂f1/∂x, ∂f0/∂y, ∂f1/∂y].
+        jac[0] = self.mu - r2 - 2.0 * a * a;
+        jac[1] = self.omega - 2.0 * a * b;
+        jac[2] = -self.omega - 2.0 * a * b;
+        jac[3] = self.mu - r2 - 2.0 * b * b;
+    }
+}
+
+/// Scalar logistic growth `x' = x(1 − x)`, exact `x(t) = x₀ eᵗ / (1 − x₀ + x₀ eᵗ)`;
+/// the level `x = 1/2` is crossed from `x₀ < 1/2` at `t* = ln((1 − x₀)/x₀)`, a
+/// reference for event location.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Logistic;
+
+impl Logistic {
+    /// Exact solution from `x0` at time 0.
+    pub fn exact(x0: f64, t: f64) -> f64 {
+        x0 * t.exp() / (1.0 - x0 + x0 * t.exp())
+    }
+    /// Time at which the solution from `x0 < 1/2` crosses 1/2.
+    pub fn half_time(x0: f64) -> f64 {
+        ((1.0 - x0) / x0).ln()
+    }
+}
+
+impl VectorField for Logistic {
+    fn dim(&self) -> usize {
+        1
+    }
+    fn eval(&self, _t: f64, x: &[f64], dxdt: &mut [f64]) {
+        dxdt[0] = x[0] * (1.0 - x[0]);
+    }
+}

@@ -1,0 +1,89 @@
+//! The model crate's error type.
+
+/// Errors raised when a swimmer configuration or model choice is invalid.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ModelError {
+    /// A number that must be finite is not.
+    #[error("{name} must be finite, got {value}")]
+    NonFinite {
+        /// Which quantity.
+        name: String,
+        /// The offending value.
+        value: f64,
+    },
+    /// An orientation vector has zero (or numerically zero) length.
+    #[error("orientation of swimmer {index} has zero length: {vector:?}")]
+    ZeroOrientation {
+        /// Index of the swimmer (0-based).
+        index: usize,
+        /// The vector given.
+        vector: Vec<f64>,
+    },
+    /// Two swimmers start in contact.
+    #[error(
+        "swimmers {i} and {j} overlap at the start: {what} distance {distance:.6} is below the contact distance {limit}"
+    )]
+    Overlap {
+        /// First swimmer (0-based).
+        i: usize,
+        /// Second swimmer (0-based).
+        j: usize,
+        /// `"charge"` (source/sink to source/sink) or `"body"` (segment to segment).
+        what: &'static str,
+        /// Their distance.
+        distance: f64,
+        /// The contact distance it violates.
+        limit: f64,
+    },
+    /// A configuration needs at least this many swimmers.
+    #[error("need at least {need} swimmers, got {got}")]
+    TooFewSwimmers {
+        /// Required number.
+        need: usize,
+        /// Given number.
+        got: usize,
+    },
+    /// A vector has the wrong number of components.
+    #[error("{name} has {got} components, expected {expected}")]
+    WrongLength {
+        /// Which quantity.
+        name: String,
+        /// Components given.
+        got: usize,
+        /// Components expected.
+        expected: String,
+    },
+    /// A configuration is not planar where a planar one is required.
+    #[error("the {model} model is planar, but {name} has a non-zero z component {value}")]
+    NotPlanar {
+        /// The model name.
+        model: &'static str,
+        /// Which quantity.
+        name: String,
+        /// The z component.
+        value: f64,
+    },
+    /// An unknown model name.
+    #[error("unknown model {0:?} (expected \"3d\" or \"2d\")")]
+    UnknownModel(String),
+    /// A contact or divergence distance that is not positive and finite.
+    #[error("{name} must be positive and finite, got {value}")]
+    BadParameter {
+        /// Which parameter.
+        name: &'static str,
+        /// Its value.
+        value: f64,
+    },
+}
+
+/// Checks that `value` is finite, naming it in the error.
+pub fn finite(name: &str, value: f64) -> Result<f64, ModelError> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(ModelError::NonFinite {
+            name: name.to_string(),
+            value,
+        })
+    }
+}

@@ -1,0 +1,45 @@
+//! # cohesion-model
+//!
+//! The far-field model of hydrodynamically interacting inertial swimmers of
+//! Mabrouk & Floryan ("Group cohesion and passive dynamics of a pair of inertial
+//! swimmers with three-dimensional hydrodynamic interactions", arXiv 2404.13152).
+//!
+//! Each swimmer is a source–sink pair one body length apart. Units: lengths in body
+//! lengths ℓ, velocities in the self-propelled speed U, times in ℓ/U. A source at
+//! displacement **r** induces **r**/|**r**|³ (3D model) or **r**/|**r**|² (2D model), a
+//! sink the negative ([`kernel`]). Each swimmer moves at its self-propelled velocity
+//! plus the mean of the velocities induced by the others at its source and sink, and
+//! turns with their difference ([`group`], paper eqs. 9–10).
+//!
+//! * [`dynamics`]: the capability traits the analysis crate works with;
+//! * [`group`]: the N-swimmer field and the flow field;
+//! * [`planar`]: the symmetry-reduced planar pair field F(Δx, Δy, Δθ) and its Jacobian;
+//! * [`pair`]: pair configurations (planar and non-planar) and the reduction map;
+//! * [`contact`]: collision and divergence events;
+//! * [`symmetry`]: equivariances and reversors.
+//!
+//! The conventions are documented in `docs/model.md`.
+#![warn(missing_docs)]
+
+pub mod contact;
+pub mod dynamics;
+mod error;
+pub mod group;
+pub mod kernel;
+pub mod pair;
+pub mod planar;
+pub mod swimmer;
+pub mod symmetry;
+
+/// The linear-algebra crate of the model's vector types, re-exported so that users
+/// get the matching version.
+pub use nalgebra;
+
+pub use contact::{Collision, Contact, Divergence};
+pub use dynamics::{Direction, EventFunction, Involution, Jacobian, VectorField};
+pub use error::{ModelError, finite};
+pub use group::{FreeSwimmers, flow_velocity};
+pub use kernel::{Kernel, Kernel2d, Kernel3d, ModelKind};
+pub use pair::{nonplanar_pair, planar_pair, reduce_planar};
+pub use planar::{PairKinematics, PlanarPair};
+pub use swimmer::{Swimmer, pack, unpack};
