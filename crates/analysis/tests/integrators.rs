@@ -113,21 +113,17 @@ impl EventFunction for Level {
 
 #[test]
 fn events_are_located_to_1e_10() {
-    let x0 = 0.01;
-    let t_star = Logistic::half_time(x0);
-    for mut stepper in
-        [Box::new(Dop853::with_tolerances(1e-12, 1e-14).unwrap()) as Box<dyn StepperDyn>]
-    {
-        let t = stepper.event_time(t_star);
-        assert!(
-            (t - t_star).abs() < 1e-10,
-            "{} located {t}, exact {t_star}",
-            stepper.label()
-        );
-    }
+    let t_star = Logistic::half_time(0.01);
+    let mut s = Dop853::with_tolerances(1e-12, 1e-14).unwrap();
+    let t = s.event_time(t_star);
+    assert!(
+        (t - t_star).abs() < 1e-10,
+        "{} located {t}, exact {t_star}",
+        s.label()
+    );
 }
 
-/// Object-safe helper for the event test.
+/// Runs the logistic level-crossing problem with any stepper.
 trait StepperDyn {
     fn event_time(&mut self, t_star: f64) -> f64;
     fn label(&self) -> &'static str;

@@ -1,1 +1,49 @@
-fn main() {}
+//! `cohesion`: the command-line tool of the cohesion toolkit.
+//!
+//! Every command validates its input and fails with a one-line message and exit
+//! code 2 on bad input (never a panic); see `docs/cli.md`.
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+mod angle;
+mod demo;
+mod output;
+mod plot;
+mod simulate;
+mod swimmer_file;
+
+/// Dynamics of hydrodynamically interacting inertial swimmers (Mabrouk & Floryan's
+/// far-field source–sink model). Lengths in body lengths ℓ, velocities in the
+/// self-propelled speed U, times in ℓ/U.
+#[derive(Parser, Debug)]
+#[command(name = "cohesion", version, about, long_about = None, propagate_version = true)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Integrate a pair (planar or non-planar) or a group of swimmers.
+    #[command(allow_negative_numbers = true)]
+    Simulate(Box<simulate::SimulateArgs>),
+    /// Run the demonstration: the paper's trajectory figures as SVG plots and CSV data.
+    Demo(demo::DemoArgs),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match &cli.command {
+        Command::Simulate(a) => simulate::run(a),
+        Command::Demo(a) => demo::run(a),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {}", format!("{e:#}").replace('\n', " "));
+            ExitCode::from(2)
+        }
+    }
+}

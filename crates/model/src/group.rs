@@ -15,6 +15,15 @@
 //!   dn/dt   = (v_f − v_b) − [(v_f − v_b)·n] n .
 //! ```
 //!
+//! The exact flow keeps |**n**| = 1, but that invariant manifold is not attracting:
+//! where the body is compressed on average ((v_f − v_b)·**n** < 0) an error in |**n**|
+//! grows exponentially. The field is therefore evaluated with the unit vector
+//! **n̂** = **n**/|**n**| in place of **n** (bead positions, self-propulsion and the
+//! projection), which leaves it unchanged on the manifold and makes |**n**| an exact
+//! first integral everywhere (d|**n**|²/dt = 2**n**·(Δ − (Δ·**n̂**)**n̂**) = 0), so integration
+//! errors off the manifold no longer grow (cf. Hairer, Lubich & Wanner, *Geometric
+//! Numerical Integration*, 2nd ed., §IV.4, on invariants that are not attracting).
+//!
 //! The same code serves the three-dimensional model (`D = 3`, or `D = 2` for planar
 //! motion of three-dimensional swimmers, which is an invariant subspace) and the
 //! two-dimensional model (`Kernel2d`, `D = 2`).
@@ -59,15 +68,16 @@ impl<K: Kernel, const D: usize> FreeSwimmers<K, D> {
         debug_assert_eq!(out.len(), self.dim());
         for i in 0..self.n {
             let o = 2 * D * i;
-            out[o..o + D].copy_from_slice(&x[o + D..o + 2 * D]);
-            out[o + D..o + 2 * D].copy_from_slice(&x[o + D..o + 2 * D]);
+            let n = unit_orientation::<D>(x, i);
+            out[o..o + D].copy_from_slice(n.as_slice());
+            out[o + D..o + 2 * D].copy_from_slice(n.as_slice());
         }
         for i in 0..self.n {
-            let si = swimmer_at::<D>(x, i);
+            let si = unit_swimmer_at::<D>(x, i);
             let (fi, bi) = (si.source(), si.sink());
             let (mut vfi, mut vbi) = (SVector::<f64, D>::zeros(), SVector::<f64, D>::zeros());
             for j in (i + 1)..self.n {
-                let sj = swimmer_at::<D>(x, j);
+                let sj = unit_swimmer_at::<D>(x, j);
                 let (fj, bj) = (sj.source(), sj.sink());
                 let kff = K::velocity(&(fi - fj));
                 let kfb = K::velocity(&(fi - bj));
@@ -87,6 +97,21 @@ impl<K: Kernel, const D: usize> FreeSwimmers<K, D> {
     }
 }
 
+/// Orientation of swimmer `i` normalised to unit length.
+#[inline]
+fn unit_orientation<const D: usize>(x: &[f64], i: usize) -> SVector<f64, D> {
+    let o = 2 * D * i + D;
+    SVector::<f64, D>::from_column_slice(&x[o..o + D]).normalize()
+}
+
+/// Swimmer `i` with its orientation normalised to unit length.
+#[inline]
+fn unit_swimmer_at<const D: usize>(x: &[f64], i: usize) -> Swimmer<D> {
+    let mut s = swimmer_at::<D>(x, i);
+    s.orientation = s.orientation.normalize();
+    s
+}
+
 #[inline]
 fn add<const D: usize>(dst: &mut [f64], v: &SVector<f64, D>) {
     dst.iter_mut().zip(v.iter()).for_each(|(d, s)| *d += s);
@@ -102,7 +127,7 @@ impl<K: Kernel, const D: usize> VectorField for FreeSwimmers<K, D> {
         self.bead_velocities(x, dxdt);
         for i in 0..self.n {
             let o = 2 * D * i;
-            let n = SVector::<f64, D>::from_column_slice(&x[o + D..o + 2 * D]);
+            let n = unit_orientation::<D>(x, i);
             let vf = SVector::<f64, D>::from_column_slice(&dxdt[o..o + D]);
             let vb = SVector::<f64, D>::from_column_slice(&dxdt[o + D..o + 2 * D]);
             let dv = vf - vb;

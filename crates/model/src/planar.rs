@@ -47,7 +47,8 @@ pub fn perp(v: &Vector2<f64>) -> Vector2<f64> {
 #[inline]
 pub fn heading(theta: f64) -> Vector2<f64> {
     let (s, c) = theta.sin_cos();
-    Vector2::new(-s, c)
+    // `+ 0.0` turns −0 into +0 so that output files do not show "-0".
+    Vector2::new(-s + 0.0, c)
 }
 
 /// The reduced planar field of a pair of source–sink swimmers with kernel `K`.

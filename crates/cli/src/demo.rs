@@ -1,0 +1,157 @@
+//! `cohesion demo`: the paper's trajectory examples (Figs. 8a–d, 10a–b, 15a–c, and
+//! the two-dimensional model at the Fig. 8c configuration), each written as CSV data
+//! and an SVG plot, with a summary table (`summary.csv`, `summary.json`).
+
+use std::f64::consts::PI;
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+use anyhow::{Context, Result};
+use cohesion_model::ModelKind;
+use serde_json::json;
+
+use crate::simulate::{Initial, RunArgs, Scheme, simulate};
+
+/// Arguments of `cohesion demo`.
+#[derive(Clone, Debug, clap::Args)]
+pub struct DemoArgs {
+    /// Output directory (created if needed).
+    #[arg(long, default_value = "demo-output")]
+    pub out: PathBuf,
+    /// End time of each run.
+    #[arg(long, default_value_t = 60.0)]
+    pub t_end: f64,
+}
+
+struct Case {
+    name: &'static str,
+    caption: &'static str,
+    initial: Initial,
+}
+
+fn cases() -> Result<Vec<Case>> {
+    use ModelKind::{ThreeD, TwoD};
+    let p = |m, q| Initial::planar(m, q);
+    Ok(vec![
+        Case {
+            name: "fig8a",
+            caption: "Fig. 8a (collision)",
+            initial: p(ThreeD, [0.5, 0.0, 0.0])?,
+        },
+        Case {
+            name: "fig8b",
+            caption: "Fig. 8b (divergence)",
+            initial: p(ThreeD, [5.0, 0.5, 0.0])?,
+        },
+        Case {
+            name: "fig8c",
+            caption: "Fig. 8c (braid)",
+            initial: p(ThreeD, [1.0, 1.0, 0.0])?,
+        },
+        Case {
+            name: "fig8d",
+            caption: "Fig. 8d (complex braid)",
+            initial: p(ThreeD, [0.5, 1.0, 0.0])?,
+        },
+        Case {
+            name: "fig10a",
+            caption: "Fig. 10a (orbit)",
+            initial: p(ThreeD, [-0.5, 1.5, PI / 4.0])?,
+        },
+        Case {
+            name: "fig10b",
+            caption: "Fig. 10b (complex orbit in the caption)",
+            initial: p(ThreeD, [0.5, 1.0, PI / 3.0])?,
+        },
+        Case {
+            name: "fig8c_2d",
+            caption: "Fig. 8c configuration, 2D model",
+            initial: p(TwoD, [1.0, 1.0, 0.0])?,
+        },
+        Case {
+            name: "fig15a",
+            caption: "Fig. 15a (non-planar divergence)",
+            initial: Initial::nonplanar(ThreeD, [2.0, 0.0, 0.0], -30.0, -15.0)?,
+        },
+        Case {
+            name: "fig15b",
+            caption: "Fig. 15b (non-planar braid)",
+            initial: Initial::nonplanar(ThreeD, [1.5, 1.0, 0.0], -15.0, -15.0)?,
+        },
+        Case {
+            name: "fig15c",
+            caption: "Fig. 15c (non-planar complex braid)",
+            initial: Initial::nonplanar(ThreeD, [1.0, 0.5, 0.0], -18.0, -18.0)?,
+        },
+    ])
+}
+
+/// `cohesion demo`.
+pub fn run(args: &DemoArgs) -> Result<()> {
+    std::fs::create_dir_all(&args.out)
+        .with_context(|| format!("cannot create {}", args.out.display()))?;
+    let run = RunArgs {
+        t_end: args.t_end,
+        integrator: Scheme::Dop853,
+        dt: 0.01,
+        rtol: 1e-10,
+        atol: 1e-12,
+        output_dt: None,
+        charge_contact: cohesion_model::Contact::DEFAULT_CHARGE,
+        body_contact: cohesion_model::Contact::DEFAULT_BODY,
+        divergence_radius: cohesion_model::Divergence::<3>::DEFAULT_RADIUS,
+        no_divergence: false,
+        max_steps: 10_000_000,
+    };
+    let mut table = String::from(
+        "case,caption,configuration,outcome,t_end,steps,evaluations,max_unit_norm_error\n",
+    );
+    let mut rows = Vec::new();
+    eprintln!(
+        "{:<9} {:<42} {:<11} {:>9}",
+        "case", "paper", "outcome", "t_end"
+    );
+    for case in cases()? {
+        let out = simulate(case.initial, &run)?;
+        let csv = args.out.join(format!("{}.csv", case.name));
+        let svg = args.out.join(format!("{}.svg", case.name));
+        crate::output::write_csv(&csv, &out)?;
+        crate::plot::trajectory(&svg, &out)?;
+        eprintln!(
+            "{:<9} {:<42} {:<11} {:>9.3}",
+            case.name,
+            case.caption,
+            out.outcome(),
+            out.traj.t_final()
+        );
+        writeln!(
+            table,
+            "{},{},\"{}\",{},{},{},{},{:e}",
+            case.name,
+            case.caption,
+            out.initial.label,
+            out.outcome(),
+            out.traj.t_final(),
+            out.traj.stats.accepted,
+            out.traj.stats.evaluations,
+            out.unit_norm_error
+        )?;
+        rows.push(json!({
+            "case": case.name,
+            "caption": case.caption,
+            "csv": csv.file_name().and_then(|s| s.to_str()),
+            "svg": svg.file_name().and_then(|s| s.to_str()),
+            "summary": crate::output::summary(&out, &run),
+        }));
+    }
+    std::fs::write(args.out.join("summary.csv"), table)?;
+    std::fs::write(
+        args.out.join("summary.json"),
+        serde_json::to_string_pretty(&json!({"cases": rows}))?,
+    )?;
+    eprintln!(
+        "wrote {} (CSV data, SVG plots, summary.csv, summary.json)",
+        args.out.display()
+    );
+    Ok(())
+}

@@ -1,0 +1,325 @@
+//! End-to-end tests of the `cohesion` binary: outputs, physics through the CLI, and
+//! bad input (one-line error, exit code 2, no panic).
+//!
+//! Expected values come from the paper's closed forms (co-linear speed
+//! v = 1 + 2|Δy|/(Δy² − 1)², Mabrouk & Floryan §III.B), from an independent
+//! integrator (RK4 against DOP853) and from the input itself.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+use serde_json::Value;
+
+fn cohesion(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_cohesion"))
+        .args(args)
+        .output()
+        .expect("the cohesion binary runs")
+}
+
+fn json(args: &[&str]) -> Value {
+    let out = cohesion(args);
+    assert!(
+        out.status.success(),
+        "cohesion {args:?} failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("stdout is one JSON object")
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("cohesion-cli-tests-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name)
+}
+
+#[test]
+fn inline_pair_moves_at_the_papers_speed() {
+    // Δy = 2: v = 1 + 2·2/(4 − 1)² = 1 + 4/9.
+    let v = json(&[
+        "simulate", "--dx", "0", "--dy", "2", "--dtheta", "0", "--t-end", "10", "--json",
+    ]);
+    assert_eq!(v["outcome"], "end_time");
+    assert_eq!(v["t_end"], 10.0);
+    let speed = 1.0 + 4.0 / 9.0;
+    for s in 0..2 {
+        let y = v["final_state"][s]["centre"][1].as_f64().unwrap();
+        let y0 = if s == 0 { 0.0 } else { 2.0 };
+        assert!((y - y0 - 10.0 * speed).abs() < 1e-8, "swimmer {s}: y = {y}");
+    }
+    assert!(v["events"].as_array().unwrap().is_empty());
+}
+
+#[test]
+fn collision_is_reported_as_an_event() {
+    // Paper Fig. 8a: (0.5, 0, 0) collides (the rears suck each other in).
+    let v = json(&["simulate", "--dx", "0.5", "--dy", "0", "--json"]);
+    assert_eq!(v["outcome"], "collision");
+    let e = &v["events"][0];
+    assert_eq!(e["kind"], "collision");
+    let t = e["t"].as_f64().unwrap();
+    assert!(t > 0.0 && t < 1.0);
+    assert_eq!(v["t_end"].as_f64().unwrap(), t);
+    assert!(
+        (e["distance"].as_f64().unwrap() - 0.05).abs() < 1e-9,
+        "contact at the charge distance"
+    );
+}
+
+#[test]
+fn rk4_agrees_with_dop853_on_a_braid() {
+    let args = [
+        "simulate", "--dx", "1", "--dy", "1", "--dtheta", "0", "--t-end", "10", "--json",
+    ];
+    let a = json(&args);
+    let mut rk = args.to_vec();
+    rk.extend(["--integrator", "rk4", "--dt", "0.002"]);
+    let b = json(&rk);
+    assert_eq!(b["integrator"], "rk4");
+    for k in 0..3 {
+        let (x, y) = (
+            a["final_reduced"][k].as_f64().unwrap(),
+            b["final_reduced"][k].as_f64().unwrap(),
+        );
+        assert!((x - y).abs() < 1e-8, "component {k}: {x} vs {y}");
+    }
+}
+
+#[test]
+fn writes_csv_and_svg() {
+    let (csv, svg) = (tmp("braid.csv"), tmp("braid.svg"));
+    let out = cohesion(&[
+        "simulate",
+        "--dx",
+        "1",
+        "--dy",
+        "1",
+        "--dtheta",
+        "pi/12",
+        "--t-end",
+        "2",
+        "--output-dt",
+        "0.5",
+        "--out",
+        csv.to_str().unwrap(),
+        "--plot",
+        svg.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines[0], "t,x1,y1,nx1,ny1,x2,y2,nx2,ny2,dx,dy,dtheta");
+    assert_eq!(lines.len(), 1 + 5, "t = 0, 0.5, 1, 1.5, 2");
+    let first: Vec<f64> = lines[1].split(',').map(|v| v.parse().unwrap()).collect();
+    assert_eq!(&first[9..], &[1.0, 1.0, std::f64::consts::PI / 12.0]);
+    let svg_text = std::fs::read_to_string(&svg).unwrap();
+    assert!(svg_text.contains("<svg") && svg_text.contains("swimmer 1"));
+}
+
+#[test]
+fn nonplanar_pair_runs_in_three_dimensions() {
+    let v = json(&[
+        "simulate", "--dx", "1.5", "--dy", "1", "--dz", "0", "--dalpha", "-15", "--dbeta", "-15",
+        "--t-end", "5", "--json",
+    ]);
+    assert_eq!(v["dimension"], 3);
+    // n₂ = R_z(−15°) R_y(−15°) e_x = (cos α cos β, sin α cos β, −sin β).
+    let (a, b) = (-15f64.to_radians(), -15f64.to_radians());
+    let n2 = &v["initial_state"][1]["orientation"];
+    for (k, e) in [a.cos() * b.cos(), a.sin() * b.cos(), -b.sin()]
+        .iter()
+        .enumerate()
+    {
+        assert!((n2[k].as_f64().unwrap() - e).abs() < 1e-15);
+    }
+}
+
+#[test]
+fn swimmer_files_in_toml_and_json() {
+    let toml = tmp("three.toml");
+    std::fs::write(
+        &toml,
+        "model = \"2d\"\n[[swimmer]]\ncentre = [0, 0]\norientation = [0, 2]\n\
+         [[swimmer]]\ncentre = [3, 0]\norientation = [0, 1]\n\
+         [[swimmer]]\ncentre = [0, 4]\norientation = [1, 1]\n",
+    )
+    .unwrap();
+    let v = json(&[
+        "simulate",
+        "--swimmers",
+        toml.to_str().unwrap(),
+        "--t-end",
+        "1",
+        "--json",
+    ]);
+    assert_eq!(v["model"], "2d");
+    assert_eq!(v["swimmers"], 3);
+    // Orientations are normalised on reading.
+    assert_eq!(v["initial_state"][0]["orientation"][1], 1.0);
+    let js = tmp("two.json");
+    std::fs::write(
+        &js,
+        r#"{"swimmers": [{"centre": [0,0,0], "orientation": [0,1,0]}, {"centre": [0,3,1], "orientation": [0,1,0]}]}"#,
+    )
+    .unwrap();
+    let v = json(&[
+        "simulate",
+        "--swimmers",
+        js.to_str().unwrap(),
+        "--t-end",
+        "1",
+        "--json",
+    ]);
+    assert_eq!(v["model"], "3d");
+    assert_eq!(v["dimension"], 3);
+}
+
+/// Runs a command that must fail with one line on stderr naming `needle`.
+fn rejects(args: &[&str], needle: &str) {
+    let out = cohesion(args);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+    assert!(!err.contains("panicked"), "{args:?} panicked: {err}");
+    assert!(
+        err.contains(needle),
+        "{args:?}: expected {needle:?} in {err:?}"
+    );
+    // Our own errors are one line; clap's parse errors name the value on their first line
+    // and add a hint to try --help.
+    if !err.contains("For more information") {
+        assert_eq!(err.trim_end().lines().count(), 1, "one-line error: {err:?}");
+    }
+}
+
+#[test]
+fn bad_input_gets_a_clear_error_and_exit_code_2() {
+    rejects(
+        &["simulate", "--dx", "nan", "--dy", "1"],
+        "dx must be finite",
+    );
+    rejects(
+        &["simulate", "--dx", "1", "--dy", "inf"],
+        "dy must be finite",
+    );
+    rejects(&["simulate", "--dx", "0.005", "--dy", "0"], "overlap");
+    rejects(
+        &["simulate", "--dx", "0", "--dy", "1", "--dtheta", "0"],
+        "overlap",
+    );
+    rejects(
+        &["simulate", "--dx", "1", "--dy", "1", "--t-end", "-5"],
+        "--t-end must be positive",
+    );
+    rejects(
+        &[
+            "simulate",
+            "--dx",
+            "1",
+            "--dy",
+            "1",
+            "--integrator",
+            "rk4",
+            "--dt",
+            "0",
+        ],
+        "--dt must be positive",
+    );
+    rejects(
+        &["simulate", "--dx", "1", "--dy", "1", "--rtol", "-1"],
+        "--rtol",
+    );
+    rejects(
+        &["simulate", "--dx", "1", "--dy", "1", "--dtheta", "pie"],
+        "invalid angle",
+    );
+    rejects(
+        &[
+            "simulate", "--model", "2d", "--dx", "1", "--dy", "1", "--dalpha", "10",
+        ],
+        "2d model is planar",
+    );
+    rejects(
+        &["simulate", "--model", "4d", "--dx", "1", "--dy", "1"],
+        "4d",
+    );
+    rejects(&["simulate"], "give the configuration");
+    rejects(
+        &[
+            "simulate",
+            "--dx",
+            "1",
+            "--dy",
+            "1",
+            "--charge-contact",
+            "0",
+        ],
+        "charge contact distance",
+    );
+    rejects(
+        &["simulate", "--swimmers", "/nonexistent/s.toml"],
+        "cannot read swimmer file",
+    );
+
+    let bad = tmp("bad.toml");
+    std::fs::write(&bad, "[[swimmer]]\ncentre = [0, 0]\norientation = [0, 0]\n[[swimmer]]\ncentre = [3, 0]\norientation = [0, 1]\n").unwrap();
+    rejects(
+        &["simulate", "--swimmers", bad.to_str().unwrap()],
+        "orientation of swimmer 0 has zero length",
+    );
+    std::fs::write(&bad, "[[swimmer]]\ncentre = [0, 0\n").unwrap();
+    rejects(
+        &["simulate", "--swimmers", bad.to_str().unwrap()],
+        "malformed swimmer file",
+    );
+    std::fs::write(&bad, "[[swimmer]]\ncentre = [0, 0]\norientation = [0, 1]\n[[swimmer]]\ncentre = [3, 0, 1]\norientation = [0, 1, 0]\n").unwrap();
+    rejects(
+        &["simulate", "--swimmers", bad.to_str().unwrap()],
+        "same number",
+    );
+    std::fs::write(&bad, "[[swimmer]]\ncentre = [0, 0]\norientation = [0, 1]\ncolour = 3\n[[swimmer]]\ncentre = [3, 0]\norientation = [0, 1]\n").unwrap();
+    rejects(
+        &["simulate", "--swimmers", bad.to_str().unwrap()],
+        "unknown field",
+    );
+    std::fs::write(&bad, "[[swimmer]]\ncentre = [0, 0, 1]\norientation = [0, 1, 0]\n[[swimmer]]\ncentre = [3, 0, 0]\norientation = [0, 1, 0]\n").unwrap();
+    rejects(
+        &[
+            "simulate",
+            "--model",
+            "2d",
+            "--swimmers",
+            bad.to_str().unwrap(),
+        ],
+        "non-zero z component",
+    );
+    let js = tmp("bad.json");
+    std::fs::write(&js, "{\"swimmers\": [}").unwrap();
+    rejects(
+        &["simulate", "--swimmers", js.to_str().unwrap()],
+        "malformed swimmer file",
+    );
+}
+
+#[test]
+fn demo_writes_plots_and_data() {
+    let dir = tmp("demo");
+    let out = cohesion(&["demo", "--out", dir.to_str().unwrap(), "--t-end", "5"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    for case in ["fig8a", "fig8c", "fig10a", "fig15b"] {
+        assert!(dir.join(format!("{case}.csv")).is_file());
+        assert!(dir.join(format!("{case}.svg")).is_file());
+    }
+    let s: Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
+    let fig8a = &s["cases"][0];
+    assert_eq!(fig8a["case"], "fig8a");
+    assert_eq!(fig8a["summary"]["outcome"], "collision");
+}
