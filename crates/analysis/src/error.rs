@@ -40,6 +40,23 @@ pub enum AnalysisError {
         /// Why it is rejected.
         reason: &'static str,
     },
+    /// Newton's method did not converge.
+    #[error(
+        "Newton's method failed ({reason}) after {iterations} iterations, residual {residual:e}, at {x:?}"
+    )]
+    NewtonFailed {
+        /// Why it stopped.
+        reason: String,
+        /// Iterations taken.
+        iterations: usize,
+        /// Last residual norm.
+        residual: f64,
+        /// Last iterate.
+        x: Vec<f64>,
+    },
+    /// An eigen-decomposition did not converge.
+    #[error("eigen-decomposition did not converge")]
+    EigenFailed,
     /// A state of the wrong length.
     #[error("state has length {got}, the vector field has dimension {expected}")]
     DimensionMismatch {

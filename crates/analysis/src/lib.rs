@@ -10,22 +10,40 @@
 //! * [`Variational`]: the variational equations for fundamental and monodromy
 //!   matrices;
 //! * [`brent`]: scalar roots (event location);
+//! * [`solver`]: the iterative-solver interface and its driver loop;
+//! * [`newton()`]: damped Newton for square systems, with a convergence report;
+//! * [`continue_curve`]: pseudo-arclength continuation with folds, branch points and
+//!   branch switching;
+//! * [`stability()`]: eigenvalues, eigenvectors and their classification (faer);
 //! * [`problems`]: test problems with exact solutions.
 #![warn(missing_docs)]
 
 pub mod brent;
+pub mod continuation;
 pub mod dop853;
 mod dop853_tableau;
+pub mod equilibria;
 mod error;
 pub mod integrate;
+pub mod linalg;
+pub mod newton;
 pub mod problems;
 pub mod rk4;
+pub mod solver;
+pub mod stability;
 pub mod stepper;
 pub mod variational;
 
+pub use continuation::{
+    ContinuationOptions, ContinuationStop, Curve, CurvePoint, SpecialKind, SpecialPoint,
+    branch_directions, continue_curve,
+};
 pub use dop853::{Dop853, Dop853Options};
+pub use equilibria::Equilibria;
 pub use error::AnalysisError;
 pub use integrate::{EventRecord, IntegrateOptions, Sampling, Termination, Trajectory, integrate};
+pub use newton::{NewtonOptions, NewtonReport, NewtonStop, newton, newton_report};
 pub use rk4::Rk4;
+pub use stability::{Stability, stability};
 pub use stepper::{Stats, Stepper};
 pub use variational::Variational;

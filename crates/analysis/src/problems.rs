@@ -134,3 +134,68 @@ impl VectorField for Logistic {
         dxdt[0] = x[0] * (1.0 - x[0]);
     }
 }
+
+/// The circle x² + y² = r², as a curve G(x, y) = 0 for continuation. Its folds with
+/// respect to x are at (±r, 0), where the tangent (−y, x) has a vanishing x component.
+#[derive(Clone, Copy, Debug)]
+pub struct Circle {
+    /// Radius r.
+    pub r: f64,
+}
+
+impl cohesion_model::Map for Circle {
+    fn inputs(&self) -> usize {
+        2
+    }
+    fn outputs(&self) -> usize {
+        1
+    }
+    fn eval(&self, x: &[f64], g: &mut [f64]) {
+        g[0] = x[0] * x[0] + x[1] * x[1] - self.r * self.r;
+    }
+    fn jacobian(&self, x: &[f64], jac: &mut [f64]) {
+        jac[0] = 2.0 * x[0];
+        jac[1] = 2.0 * x[1];
+    }
+}
+
+/// The pitchfork G(x, λ) = x (λ − x²): the trivial branch x = 0 and the parabola
+/// λ = x² cross at the simple branch point (0, 0) with tangents (0, 1) and (1, 0).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Pitchfork;
+
+impl cohesion_model::Map for Pitchfork {
+    fn inputs(&self) -> usize {
+        2
+    }
+    fn outputs(&self) -> usize {
+        1
+    }
+    fn eval(&self, x: &[f64], g: &mut [f64]) {
+        g[0] = x[0] * (x[1] - x[0] * x[0]);
+    }
+    fn jacobian(&self, x: &[f64], jac: &mut [f64]) {
+        jac[0] = x[1] - 3.0 * x[0] * x[0];
+        jac[1] = x[0];
+    }
+}
+
+/// A square system with the known root (√2, √2): x² + y² = 4, x = y.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct CircleAndLine;
+
+impl cohesion_model::Map for CircleAndLine {
+    fn inputs(&self) -> usize {
+        2
+    }
+    fn outputs(&self) -> usize {
+        2
+    }
+    fn eval(&self, x: &[f64], g: &mut [f64]) {
+        g[0] = x[0] * x[0] + x[1] * x[1] - 4.0;
+        g[1] = x[0] - x[1];
+    }
+    fn jacobian(&self, x: &[f64], jac: &mut [f64]) {
+        jac.copy_from_slice(&[2.0 * x[0], 1.0, 2.0 * x[1], -1.0]);
+    }
+}

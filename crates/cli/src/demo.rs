@@ -1,6 +1,8 @@
 //! `cohesion demo`: the paper's trajectory examples (Figs. 8a–d, 10a–b, 15a–c, and
 //! the two-dimensional model at the Fig. 8c configuration), each written as CSV data
-//! and an SVG plot, with a summary table (`summary.csv`, `summary.json`).
+//! and an SVG plot, with a summary table (`summary.csv`, `summary.json`); the in-line
+//! speed (Figs. 7 and 12) and the cohesion boundary (the curves of Figs. 9 and 13)
+//! for both models; and the relative equilibria (`equilibria_3d.json`, `_2d`).
 
 use std::f64::consts::PI;
 use std::fmt::Write as _;
@@ -143,6 +145,35 @@ pub fn run(args: &DemoArgs) -> Result<()> {
             "svg": svg.file_name().and_then(|s| s.to_str()),
             "summary": crate::output::summary(&out, &run),
         }));
+    }
+    for model in [ModelKind::ThreeD, ModelKind::TwoD] {
+        let (fig_speed, fig_boundary) = match model {
+            ModelKind::ThreeD => ("fig7_speed_3d", "fig9_boundary_3d"),
+            ModelKind::TwoD => ("fig12_speed_2d", "fig13_boundary_2d"),
+        };
+        crate::speed::run(&crate::speed::SpeedArgs {
+            model,
+            min_separation: 1.001,
+            max_separation: 100.0,
+            points: 200,
+            out: Some(args.out.join(format!("{fig_speed}.csv"))),
+            plot: Some(args.out.join(format!("{fig_speed}.svg"))),
+        })?;
+        let b = crate::boundary::boundary(model, 50.0)?;
+        crate::boundary::write_csv(&args.out.join(format!("{fig_boundary}.csv")), &b)?;
+        crate::boundary::plot(&args.out.join(format!("{fig_boundary}.svg")), &b)?;
+        eprintln!(
+            "{fig_boundary}: branch points (0, ±{:.12}); slope |Δy|/|Δx| at |Δy| = 50: {:.6} (paper {:.6})",
+            b.branch_points[0][1], b.branches[0].end_slope, b.paper_slope
+        );
+        let eq = match model {
+            ModelKind::ThreeD => crate::equilibria::find::<cohesion_model::Kernel3d>(model)?,
+            ModelKind::TwoD => crate::equilibria::find::<cohesion_model::Kernel2d>(model)?,
+        };
+        std::fs::write(
+            args.out.join(format!("equilibria_{}.json", model.name())),
+            serde_json::to_string_pretty(&eq)?,
+        )?;
     }
     std::fs::write(args.out.join("summary.csv"), table)?;
     std::fs::write(

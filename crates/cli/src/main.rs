@@ -7,12 +7,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
-mod angle;
-mod demo;
-mod output;
-mod plot;
-mod simulate;
-mod swimmer_file;
+use cohesion_cli::{boundary, demo, equilibria, simulate, speed};
 
 /// Dynamics of hydrodynamically interacting inertial swimmers (Mabrouk & Floryan's
 /// far-field source–sink model). Lengths in body lengths ℓ, velocities in the
@@ -29,7 +24,13 @@ enum Command {
     /// Integrate a pair (planar or non-planar) or a group of swimmers.
     #[command(allow_negative_numbers = true)]
     Simulate(Box<simulate::SimulateArgs>),
-    /// Run the demonstration: the paper's trajectory figures as SVG plots and CSV data.
+    /// Relative equilibria of the reduced pair field, with eigenvalues and stability.
+    Equilibria(equilibria::EquilibriaArgs),
+    /// The Δθ = 0 locus of relative equilibria (cohesion boundary), by continuation.
+    Boundary(boundary::BoundaryArgs),
+    /// In-line speed of a co-linear pair against separation, with its asymptotes.
+    Speed(speed::SpeedArgs),
+    /// Run the demonstration: the paper's figures as SVG plots and CSV data.
     Demo(demo::DemoArgs),
 }
 
@@ -37,6 +38,9 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match &cli.command {
         Command::Simulate(a) => simulate::run(a),
+        Command::Equilibria(a) => equilibria::run(a),
+        Command::Boundary(a) => boundary::run(a),
+        Command::Speed(a) => speed::run(a),
         Command::Demo(a) => demo::run(a),
     };
     match result {

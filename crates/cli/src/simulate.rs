@@ -94,6 +94,7 @@ pub struct SimulateArgs {
     /// A TOML or JSON file listing N swimmers (see docs/cli.md).
     #[arg(long, conflicts_with_all = ["dx", "dy", "dtheta", "dz", "dalpha", "dbeta"])]
     pub swimmers: Option<PathBuf>,
+    /// Integration options.
     #[command(flatten)]
     pub run: RunArgs,
     /// Write the sampled trajectory as CSV.

@@ -323,3 +323,92 @@ fn demo_writes_plots_and_data() {
     assert_eq!(fig8a["case"], "fig8a");
     assert_eq!(fig8a["summary"]["outcome"], "collision");
 }
+
+#[test]
+fn equilibria_command_lists_states_and_eigenvalues() {
+    let v = json(&["equilibria", "--model", "2d", "--json"]);
+    let list = v.as_array().unwrap();
+    let facing = list.iter().find(|e| e["kind"] == "facing").unwrap();
+    let s = &facing["state"];
+    assert!((s[1].as_f64().unwrap() - 2f64.sqrt()).abs() < 1e-14);
+    assert!((s[2].as_f64().unwrap() - std::f64::consts::PI).abs() < 1e-14);
+    assert_eq!(facing["eigenvalues"].as_array().unwrap().len(), 3);
+    assert_eq!(
+        facing["eigenvalues"][0].as_array().unwrap().len(),
+        2,
+        "[re, im]"
+    );
+    assert!(list.iter().any(|e| e["kind"] == "inline"));
+    assert!(list.iter().any(|e| e["kind"] == "boundary_branch_point"));
+}
+
+#[test]
+fn boundary_command_writes_csv_svg_and_json() {
+    let (csv, svg) = (tmp("boundary.csv"), tmp("boundary.svg"));
+    let v = json(&[
+        "boundary",
+        "--model",
+        "3d",
+        "--max-separation",
+        "20",
+        "--out",
+        csv.to_str().unwrap(),
+        "--plot",
+        svg.to_str().unwrap(),
+        "--json",
+    ]);
+    assert_eq!(v["branches"].as_array().unwrap().len(), 4);
+    assert_eq!(v["paper_slope"], 0.5);
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "branch,dx,dy,dtheta,arclength,eig1_re,eig1_im,eig2_re,eig2_im,eig3_re,eig3_im,stability"
+    );
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    for q in ["I", "II", "III", "IV"] {
+        assert!(rows.iter().any(|r| r[0] == q));
+    }
+    // The paper's eq. (13) holds at every row.
+    for r in &rows {
+        let (dx, dy): (f64, f64) = (r[1].parse().unwrap(), r[2].parse().unwrap());
+        let p = |a: f64| (dx * dx + a * a).powf(1.5);
+        let res = 2.0 * dx / p(dy) - dx / p(dy - 1.0) - dx / p(dy + 1.0);
+        assert!(res.abs() < 1e-10, "{r:?}");
+    }
+    assert!(std::fs::read_to_string(&svg).unwrap().contains("branch I"));
+}
+
+#[test]
+fn speed_command_reproduces_the_inline_formula() {
+    let csv = tmp("speed.csv");
+    let out = cohesion(&[
+        "speed",
+        "--model",
+        "3d",
+        "--points",
+        "20",
+        "--out",
+        csv.to_str().unwrap(),
+    ]);
+    assert!(out.status.success());
+    let text = std::fs::read_to_string(&csv).unwrap();
+    for l in text.lines().skip(1) {
+        let v: Vec<f64> = l.split(',').map(|x| x.parse().unwrap()).collect();
+        let (dy, speed) = (v[0], v[1]);
+        let formula = 1.0 + 2.0 * dy / (dy * dy - 1.0).powi(2);
+        assert!(
+            (speed - formula).abs() < 1e-12 * formula,
+            "Δy = {dy}: {speed} vs {formula}"
+        );
+    }
+}
+
+#[test]
+fn analysis_commands_reject_bad_options() {
+    rejects(&["boundary", "--max-separation", "nan"], "--max-separation");
+    rejects(&["boundary", "--max-separation", "0.5"], "--max-separation");
+    rejects(&["speed", "--min-separation", "0.9"], "--min-separation");
+    rejects(&["speed", "--points", "1"], "--points");
+    rejects(&["equilibria", "--model", "5d"], "5d");
+}

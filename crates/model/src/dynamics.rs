@@ -10,7 +10,9 @@
 //! * [`EventFunction`]: a scalar `g(t, x)` whose zeros are events (collision,
 //!   divergence, crossing a Poincaré section);
 //! * [`Involution`]: a linear or nonlinear map of phase space squaring to the
-//!   identity, used as a symmetry or a reversor.
+//!   identity, used as a symmetry or a reversor;
+//! * [`Map`]: a smooth map G: ℝⁿ → ℝᵐ with its Jacobian, the problem type of root
+//!   finding (m = n) and of continuation (m = n − 1).
 
 /// A vector field `dx/dt = f(t, x)` on ℝⁿ.
 pub trait VectorField {
@@ -96,6 +98,33 @@ pub trait EventFunction {
 pub trait Involution {
     /// Writes `S(x)` into `out`.
     fn apply(&self, x: &[f64], out: &mut [f64]);
+}
+
+/// A smooth map G: ℝⁿ → ℝᵐ with its Jacobian.
+pub trait Map {
+    /// Number of unknowns n.
+    fn inputs(&self) -> usize;
+    /// Number of equations m.
+    fn outputs(&self) -> usize;
+    /// Writes G(x) into `g` (length m).
+    fn eval(&self, x: &[f64], g: &mut [f64]);
+    /// Writes ∂G_i/∂x_j into `jac[i + m j]` (column-major m × n).
+    fn jacobian(&self, x: &[f64], jac: &mut [f64]);
+}
+
+impl<M: Map + ?Sized> Map for &M {
+    fn inputs(&self) -> usize {
+        (**self).inputs()
+    }
+    fn outputs(&self) -> usize {
+        (**self).outputs()
+    }
+    fn eval(&self, x: &[f64], g: &mut [f64]) {
+        (**self).eval(x, g)
+    }
+    fn jacobian(&self, x: &[f64], jac: &mut [f64]) {
+        (**self).jacobian(x, jac)
+    }
 }
 
 #[cfg(test)]

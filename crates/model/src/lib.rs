@@ -15,6 +15,7 @@
 //! * [`group`]: the N-swimmer field and the flow field;
 //! * [`planar`]: the symmetry-reduced planar pair field F(Δx, Δy, Δθ) and its Jacobian;
 //! * [`pair`]: pair configurations (planar and non-planar) and the reduction map;
+//! * [`locus`]: the Δθ = 0 locus of relative equilibria as a continuation problem;
 //! * [`contact`]: collision and divergence events;
 //! * [`symmetry`]: equivariances and reversors.
 //!
@@ -26,6 +27,7 @@ pub mod dynamics;
 mod error;
 pub mod group;
 pub mod kernel;
+pub mod locus;
 pub mod pair;
 pub mod planar;
 pub mod swimmer;
@@ -36,10 +38,11 @@ pub mod symmetry;
 pub use nalgebra;
 
 pub use contact::{Collision, Contact, Divergence};
-pub use dynamics::{Direction, EventFunction, Involution, Jacobian, VectorField};
+pub use dynamics::{Direction, EventFunction, Involution, Jacobian, Map, VectorField};
 pub use error::{ModelError, finite};
 pub use group::{FreeSwimmers, flow_velocity};
 pub use kernel::{Kernel, Kernel2d, Kernel3d, ModelKind};
+pub use locus::AlignedEquilibria;
 pub use pair::{nonplanar_pair, planar_pair, reduce_planar};
 pub use planar::{PairKinematics, PlanarPair};
 pub use swimmer::{Swimmer, pack, unpack};

@@ -1,0 +1,16 @@
+//! The application layer of `cohesion`: the commands of the `cohesion` binary as
+//! library functions (so that tests and other programs can call them), the studies
+//! that compose the model's maps with the analysis crate's algorithms (equilibria,
+//! the cohesion boundary), and all input/output (swimmer files, CSV, JSON, SVG).
+#![warn(missing_docs)]
+
+pub mod angle;
+pub mod boundary;
+pub mod chart;
+pub mod demo;
+pub mod equilibria;
+pub mod output;
+pub mod plot;
+pub mod simulate;
+pub mod speed;
+pub mod swimmer_file;
