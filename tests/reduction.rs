@@ -116,3 +116,55 @@ proptest! {
         }
     }
 }
+
+/// The reconstructed lab-frame motion (reduced field + reconstruction equation) agrees
+/// with the full N = 2 field integrated in the lab frame (Fig. 10a configuration).
+#[test]
+fn reconstruction_matches_the_lab_frame_integration() {
+    use cohesion::analysis::{Dop853, IntegrateOptions, integrate};
+    use cohesion::model::ReconstructedPair;
+    let q = [-0.5, 1.5, std::f64::consts::FRAC_PI_4];
+    let mut s = Dop853::with_tolerances(1e-12, 1e-14).unwrap();
+    let ext = ReconstructedPair::<Kernel3d>::new();
+    let a = integrate(
+        &ext,
+        &mut s,
+        0.0,
+        &[q[0], q[1], q[2], 0.0, 0.0, 0.0],
+        7.0,
+        &[],
+        IntegrateOptions::default(),
+    )
+    .unwrap();
+    let lab = ReconstructedPair::<Kernel3d>::lab(a.final_state());
+    let full = FreeSwimmers::<Kernel3d, 2>::new(2);
+    let x0 = pack(&planar_pair::<2>(q).unwrap());
+    let b = integrate(
+        &full,
+        &mut s,
+        0.0,
+        &x0,
+        7.0,
+        &[],
+        IntegrateOptions::default(),
+    )
+    .unwrap();
+    let x = b.final_state();
+    let heading = |nx: f64, ny: f64| (-nx).atan2(ny);
+    let expect = [
+        x[0],
+        x[1],
+        heading(x[2], x[3]),
+        x[4],
+        x[5],
+        heading(x[6], x[7]),
+    ];
+    for k in 0..6 {
+        let d = if k == 2 || k == 5 {
+            cohesion::model::pair::wrap_angle(lab[k] - expect[k])
+        } else {
+            lab[k] - expect[k]
+        };
+        assert!(d.abs() < 1e-8, "component {k}: {} vs {}", lab[k], expect[k]);
+    }
+}

@@ -7,10 +7,14 @@
 pub mod angle;
 pub mod boundary;
 pub mod chart;
+pub mod classify;
 pub mod demo;
 pub mod equilibria;
+pub mod geometry;
 pub mod output;
+pub mod phase;
 pub mod plot;
 pub mod simulate;
 pub mod speed;
+pub mod sweep;
 pub mod swimmer_file;

@@ -7,7 +7,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
-use cohesion_cli::{boundary, demo, equilibria, simulate, speed};
+use cohesion_cli::{boundary, classify, demo, equilibria, phase, simulate, speed};
 
 /// Dynamics of hydrodynamically interacting inertial swimmers (Mabrouk & Floryan's
 /// far-field source–sink model). Lengths in body lengths ℓ, velocities in the
@@ -24,6 +24,17 @@ enum Command {
     /// Integrate a pair (planar or non-planar) or a group of swimmers.
     #[command(allow_negative_numbers = true)]
     Simulate(Box<simulate::SimulateArgs>),
+    /// Classify the motion from one planar configuration (collision, braid, orbit, ...).
+    #[command(allow_negative_numbers = true)]
+    Classify(Box<classify::ClassifyArgs>),
+    /// Phase diagram: classify a grid (or a list) of planar configurations, in parallel.
+    #[command(allow_negative_numbers = true)]
+    Phase(Box<phase::PhaseArgs>),
+    /// The cohesive volume: a voxel sweep over (Δx, Δy, Δθ).
+    #[command(allow_negative_numbers = true)]
+    Volume(Box<phase::VolumeArgs>),
+    /// Join the outputs of sharded sweeps (--shard K/N) into one file.
+    Merge(phase::MergeArgs),
     /// Relative equilibria of the reduced pair field, with eigenvalues and stability.
     Equilibria(equilibria::EquilibriaArgs),
     /// The Δθ = 0 locus of relative equilibria (cohesion boundary), by continuation.
@@ -38,6 +49,10 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match &cli.command {
         Command::Simulate(a) => simulate::run(a),
+        Command::Classify(a) => classify::run(a),
+        Command::Phase(a) => phase::run_phase(a),
+        Command::Volume(a) => phase::run_volume(a),
+        Command::Merge(a) => phase::run_merge(a),
         Command::Equilibria(a) => equilibria::run(a),
         Command::Boundary(a) => boundary::run(a),
         Command::Speed(a) => speed::run(a),

@@ -14,6 +14,7 @@
 //! * [`dynamics`]: the capability traits the analysis crate works with;
 //! * [`group`]: the N-swimmer field and the flow field;
 //! * [`planar`]: the symmetry-reduced planar pair field F(Δx, Δy, Δθ) and its Jacobian;
+//! * [`reconstruction`]: the lab-frame motion of a planar pair from the reduced field;
 //! * [`pair`]: pair configurations (planar and non-planar) and the reduction map;
 //! * [`locus`]: the Δθ = 0 locus of relative equilibria as a continuation problem;
 //! * [`contact`]: collision and divergence events;
@@ -30,6 +31,7 @@ pub mod kernel;
 pub mod locus;
 pub mod pair;
 pub mod planar;
+pub mod reconstruction;
 pub mod swimmer;
 pub mod symmetry;
 
@@ -45,4 +47,5 @@ pub use kernel::{Kernel, Kernel2d, Kernel3d, ModelKind};
 pub use locus::AlignedEquilibria;
 pub use pair::{nonplanar_pair, planar_pair, reduce_planar};
 pub use planar::{PairKinematics, PlanarPair};
+pub use reconstruction::ReconstructedPair;
 pub use swimmer::{Swimmer, pack, unpack};

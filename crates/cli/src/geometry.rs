@@ -1,0 +1,61 @@
+//! Plane geometry for the classifier: self-intersections of a polyline.
+
+/// Whether the segments [a, b] and [c, d] cross at a point interior to both
+/// (orientation tests; touching and collinear overlaps do not count).
+fn cross(a: (f64, f64), b: (f64, f64), c: (f64, f64), d: (f64, f64)) -> bool {
+    let orient = |p: (f64, f64), q: (f64, f64), r: (f64, f64)| {
+        (q.0 - p.0) * (r.1 - p.1) - (q.1 - p.1) * (r.0 - p.0)
+    };
+    let (d1, d2) = (orient(c, d, a), orient(c, d, b));
+    let (d3, d4) = (orient(a, b, c), orient(a, b, d));
+    ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0))
+        && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))
+}
+
+/// Number of crossings between non-adjacent segments of the polyline `p`
+/// (sort-and-sweep on the segments' x extents).
+pub fn self_intersections(p: &[(f64, f64)]) -> usize {
+    if p.len() < 4 {
+        return 0;
+    }
+    let mut segs: Vec<(usize, f64, f64)> = (0..p.len() - 1)
+        .map(|k| (k, p[k].0.min(p[k + 1].0), p[k].0.max(p[k + 1].0)))
+        .collect();
+    segs.sort_by(|a, b| a.1.total_cmp(&b.1));
+    let mut count = 0;
+    for (u, &(i, _, hi)) in segs.iter().enumerate() {
+        for &(j, lo, _) in &segs[u + 1..] {
+            if lo > hi {
+                break;
+            }
+            if i.abs_diff(j) > 1 && cross(p[i], p[i + 1], p[j], p[j + 1]) {
+                count += 1;
+            }
+        }
+    }
+    count
+}
+
+#[cfg(test)]
+mod tests {
+    use super::self_intersections;
+
+    #[test]
+    fn figure_eight_crosses_once_and_a_circle_never() {
+        let n = 400;
+        let eight: Vec<(f64, f64)> = (0..=n)
+            .map(|k| {
+                let t = std::f64::consts::TAU * k as f64 / n as f64;
+                (t.sin(), (t.sin() * t.cos()))
+            })
+            .collect();
+        assert_eq!(self_intersections(&eight), 1);
+        let arc: Vec<(f64, f64)> = (0..n)
+            .map(|k| {
+                let t = 0.99 * std::f64::consts::TAU * k as f64 / n as f64;
+                (t.cos(), t.sin())
+            })
+            .collect();
+        assert_eq!(self_intersections(&arc), 0);
+    }
+}

@@ -1,0 +1,338 @@
+//! The classifier and the sweeps.
+//!
+//! Expected values: the paper's classifications of its Fig. 8 and Fig. 10a
+//! configurations (Mabrouk & Floryan §III.B); symmetries (the mirror M maps the
+//! Δθ diagram onto the −Δθ one reflected across Δx = 0; at Δθ = 0 the reversor M∘T
+//! reflects across Δy = 0, and orbits from Δθ = 0 are R-symmetric so forward and
+//! backward classes agree); the boundary equation (13), solved by bisection here;
+//! and byte-for-byte identity of interrupted, resumed and sharded sweeps with a
+//! single run.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use cohesion_cli::classify::{ClassifyOptions, classify};
+use cohesion_model::{Kernel3d, ModelKind};
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_cohesion"))
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("cohesion-phase-tests-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name)
+}
+
+fn class(q: [f64; 3]) -> &'static str {
+    classify::<Kernel3d>(q, &ClassifyOptions::default()).class
+}
+
+#[test]
+fn papers_configurations_are_classified_as_in_the_paper() {
+    let pi = std::f64::consts::PI;
+    assert_eq!(class([0.5, 0.0, 0.0]), "collision", "Fig. 8a");
+    assert_eq!(class([5.0, 0.5, 0.0]), "divergence", "Fig. 8b");
+    assert_eq!(class([1.0, 1.0, 0.0]), "braid", "Fig. 8c");
+    assert_eq!(class([0.5, 1.0, 0.0]), "complex-braid", "Fig. 8d");
+    assert_eq!(class([-0.5, 1.5, pi / 4.0]), "orbit", "Fig. 10a");
+    let c = classify::<Kernel3d>([1.0, 1.0, 0.0], &ClassifyOptions::default());
+    assert!(c.period.unwrap() > 0.0 && c.rotation.unwrap().abs() < 1e-6);
+    assert_eq!(c.self_intersections, Some([0, 0]));
+    let d = classify::<Kernel3d>([0.5, 1.0, 0.0], &ClassifyOptions::default());
+    assert!(d.self_intersections.unwrap().iter().all(|&n| n > 0));
+}
+
+#[test]
+fn colinear_configurations_follow() {
+    let pi = std::f64::consts::PI;
+    for q in [
+        [0.0, 2.0, 0.0],
+        [0.0, -3.5, 0.0],
+        [0.0, 1.5, 0.0],
+        [0.0, 3.0, pi],
+        [0.0, 1.3, pi],
+    ] {
+        assert_eq!(class(q), "following", "{q:?}");
+    }
+}
+
+fn paper_boundary_dx(dy: f64) -> f64 {
+    let h = |dx: f64| {
+        let p = |a: f64| (dx * dx + a * a).powf(1.5);
+        2.0 / p(dy) - 1.0 / p(dy - 1.0) - 1.0 / p(dy + 1.0)
+    };
+    let (mut a, mut b) = (1e-3, 10.0 * dy);
+    for _ in 0..200 {
+        let m = 0.5 * (a + b);
+        if h(m) < 0.0 { a = m } else { b = m }
+    }
+    a
+}
+
+#[test]
+fn just_inside_the_boundary_is_cohesive_and_just_outside_diverges() {
+    // Near the boundary the period grows without bound (the orbits pass near the
+    // saddles of the locus): at Δy = 8 it is about 3200, beyond the default t_max,
+    // where the classifier honestly says `undetermined`.
+    let long = ClassifyOptions {
+        t_max: 20_000.0,
+        ..ClassifyOptions::default()
+    };
+    assert_eq!(
+        class([0.9 * paper_boundary_dx(8.0), 8.0, 0.0]),
+        "undetermined"
+    );
+    for dy in [4.0, 8.0] {
+        let dx = paper_boundary_dx(dy);
+        let inside = classify::<Kernel3d>([0.9 * dx, dy, 0.0], &long).class;
+        assert!(
+            inside == "braid" || inside == "complex-braid",
+            "Δy = {dy}: inside {inside}"
+        );
+        assert_eq!(
+            classify::<Kernel3d>([1.1 * dx, dy, 0.0], &long).class,
+            "divergence",
+            "Δy = {dy}"
+        );
+    }
+}
+
+#[test]
+fn diagrams_have_the_mirror_symmetries() {
+    let opts = ClassifyOptions::default();
+    let axis = [-3.7, -2.3, -1.1, 1.3, 2.6, 3.9];
+    for &x in &axis {
+        for &y in &axis {
+            let c = classify::<Kernel3d>([x, y, 0.0], &opts).class;
+            assert_eq!(
+                c,
+                classify::<Kernel3d>([-x, y, 0.0], &opts).class,
+                "Δx mirror at ({x}, {y}, 0)"
+            );
+            assert_eq!(
+                c,
+                classify::<Kernel3d>([x, -y, 0.0], &opts).class,
+                "Δy mirror at ({x}, {y}, 0)"
+            );
+            let t = std::f64::consts::PI / 6.0;
+            assert_eq!(
+                classify::<Kernel3d>([x, y, t], &opts).class,
+                classify::<Kernel3d>([-x, y, -t], &opts).class,
+                "Δθ < 0 is the mirror of Δθ > 0 at ({x}, {y})"
+            );
+        }
+    }
+}
+
+fn phase(args: &[&str], out: &Path) -> std::process::Output {
+    bin()
+        .arg("phase")
+        .args(args)
+        .args(["--out", out.to_str().unwrap()])
+        .output()
+        .unwrap()
+}
+
+const GRID: [&str; 6] = [
+    "--dx=-3:3:15",
+    "--dy=-3:3:15",
+    "--dtheta",
+    "pi/12",
+    "--model",
+    "3d",
+];
+
+#[test]
+fn resume_and_shards_give_the_same_file_as_one_run() {
+    let single = tmp("single.csv");
+    let o = phase(&GRID, &single);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let want = std::fs::read(&single).unwrap();
+    let want_json = std::fs::read(single.with_extension("csv.json")).unwrap();
+    // Interrupted after 100 points (as a kill would leave it), a torn last line added,
+    // then resumed.
+    let cut = tmp("cut.csv");
+    let o = bin()
+        .arg("phase")
+        .args(GRID)
+        .args(["--stop-after", "100", "--out", cut.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    let partial = tmp("cut.csv.partial");
+    assert_eq!(
+        std::fs::read_to_string(&partial).unwrap().lines().count(),
+        100
+    );
+    // Without --resume the partial run is not overwritten.
+    let o = phase(&GRID, &cut);
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--resume"));
+    {
+        use std::io::Write;
+        let mut f = std::fs::OpenOptions::new()
+            .append(true)
+            .open(&partial)
+            .unwrap();
+        write!(f, "7,-3,0.4285714285714286,0.2617993877").unwrap();
+    }
+    let o = bin()
+        .arg("phase")
+        .args(GRID)
+        .args(["--resume", "--out", cut.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(std::fs::read(&cut).unwrap(), want, "resumed CSV differs");
+    assert_eq!(
+        std::fs::read(cut.with_extension("csv.json")).unwrap(),
+        want_json,
+        "resumed sidecar differs"
+    );
+    assert!(!partial.exists());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("100 resumed"));
+    // A real kill at an arbitrary moment, then resume: the same bytes again.
+    let killed = tmp("killed.csv");
+    let big = [
+        "--dx=-3:3:41",
+        "--dy=-3:3:41",
+        "--dtheta",
+        "pi/12",
+        "--model",
+        "3d",
+    ];
+    let mut child = bin()
+        .arg("phase")
+        .args(big)
+        .args(["--threads", "1", "--out", killed.to_str().unwrap()])
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(60));
+    let _ = child.kill();
+    let _ = child.wait();
+    let o = bin()
+        .arg("phase")
+        .args(big)
+        .args(["--resume", "--out", killed.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let whole = tmp("whole.csv");
+    assert!(phase(&big, &whole).status.success());
+    assert_eq!(
+        std::fs::read(&killed).unwrap(),
+        std::fs::read(&whole).unwrap(),
+        "killed and resumed run differs"
+    );
+    // Shards and merge.
+    let parts: Vec<PathBuf> = (1..=3).map(|k| tmp(&format!("part{k}.csv"))).collect();
+    for (k, p) in parts.iter().enumerate() {
+        let o = phase(
+            &[&GRID[..], &["--shard", &format!("{}/3", k + 1)]].concat(),
+            p,
+        );
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    }
+    let merged = tmp("merged.csv");
+    let mut cmd = bin();
+    cmd.arg("merge")
+        .args(&parts)
+        .args(["--out", merged.to_str().unwrap()]);
+    let o = cmd.output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(std::fs::read(&merged).unwrap(), want, "merged CSV differs");
+    assert_eq!(
+        std::fs::read(merged.with_extension("csv.json")).unwrap(),
+        want_json,
+        "merged sidecar differs"
+    );
+    // Merging an incomplete set is an error.
+    let o = bin()
+        .arg("merge")
+        .args(&parts[..2])
+        .args(["--out", tmp("bad.csv").to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("missing"));
+    // A different thread count gives the same bytes.
+    let t1 = tmp("threads1.csv");
+    assert!(
+        phase(&[&GRID[..], &["--threads", "1"]].concat(), &t1)
+            .status
+            .success()
+    );
+    assert_eq!(std::fs::read(&t1).unwrap(), want);
+}
+
+#[test]
+fn bad_grids_are_errors_and_overlaps_a_class() {
+    for (grid, needle) in [
+        ("--dx=5:5:0", "empty"),
+        ("--dx=5:-5:10", "reversed"),
+        ("--dx=nan:1:3", "finite"),
+        ("--dx=1:2:1", "single point"),
+        ("--dx=1:2", "start:stop:count"),
+    ] {
+        let o = phase(&[grid, "--dy=0:1:3"], &tmp("badgrid.csv"));
+        assert_eq!(o.status.code(), Some(2), "{grid}");
+        let e = String::from_utf8_lossy(&o.stderr);
+        assert!(e.contains(needle) && !e.contains("panicked"), "{grid}: {e}");
+    }
+    let pts = tmp("pts.csv");
+    std::fs::write(&pts, "dx,dy,dtheta\n0,0,0\n0.005,0.3,0\n1,1,0\n").unwrap();
+    let out = tmp("pts_out.csv");
+    let o = phase(&["--points", pts.to_str().unwrap()], &out);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = std::fs::read_to_string(&out).unwrap();
+    let classes: Vec<&str> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(4).unwrap())
+        .collect();
+    assert_eq!(classes, ["overlap", "overlap", "braid"]);
+    std::fs::write(&pts, "dx,dy\n1,1\n").unwrap();
+    let o = phase(&["--points", pts.to_str().unwrap()], &out);
+    assert!(String::from_utf8_lossy(&o.stderr).contains("no column \"dtheta\""));
+    std::fs::write(&pts, "dx,dy,dtheta\n1,x,0\n").unwrap();
+    let o = phase(&["--points", pts.to_str().unwrap()], &out);
+    assert!(String::from_utf8_lossy(&o.stderr).contains("not a number"));
+}
+
+#[test]
+fn slices_volume_and_plots() {
+    let out = tmp("slices.csv");
+    let svg = tmp("slices.svg");
+    let o = phase(
+        &[
+            "--dx=-2:2:5",
+            "--dy=-2:2:5",
+            "--dtheta-slices",
+            "3",
+            "--plot",
+            svg.to_str().unwrap(),
+        ],
+        &out,
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = std::fs::read_to_string(&out).unwrap();
+    assert_eq!(text.lines().count(), 1 + 75);
+    assert!(std::fs::read_to_string(&svg).unwrap().contains("Δθ"));
+    let vol = tmp("vol.csv");
+    let o = bin()
+        .args([
+            "volume",
+            "--dx=-2:2:5",
+            "--dy=-2:2:5",
+            "--dtheta=-pi/4:pi/4:3",
+            "--out",
+            vol.to_str().unwrap(),
+            "--plot",
+            tmp("vol.svg").to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("cohesive volume fraction"));
+    let _ = ModelKind::ThreeD;
+}
