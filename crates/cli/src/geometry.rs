@@ -48,7 +48,8 @@ mod tests {
         let n = 399;
         let eight: Vec<(f64, f64)> = (0..=n)
             .map(|k| {
-                let t = std::f64::consts::TAU * k as f64 / n as f64;
+                // Start off the crossing point so that it is met inside two segments.
+                let t = 0.3 + std::f64::consts::TAU * k as f64 / n as f64;
                 (t.sin(), (t.sin() * t.cos()))
             })
             .collect();
