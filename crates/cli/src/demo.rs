@@ -2,7 +2,9 @@
 //! the two-dimensional model at the Fig. 8c configuration), each written as CSV data
 //! and an SVG plot, with a summary table (`summary.csv`, `summary.json`); the in-line
 //! speed (Figs. 7 and 12) and the cohesion boundary (the curves of Figs. 9 and 13)
-//! for both models; and the relative equilibria (`equilibria_3d.json`, `_2d`).
+//! for both models; the relative equilibria (`equilibria_3d.json`, `_2d`); and the
+//! Δθ = 0 phase diagrams with the boundary drawn over them (`fig9_phase_3d`,
+//! `fig13_phase_2d`, 81 × 81).
 
 use std::f64::consts::PI;
 use std::fmt::Write as _;
@@ -174,6 +176,35 @@ pub fn run(args: &DemoArgs) -> Result<()> {
             args.out.join(format!("equilibria_{}.json", model.name())),
             serde_json::to_string_pretty(&eq)?,
         )?;
+    }
+    // Phase diagrams at Δθ = 0 with the boundary (Figs. 9 and 13), at 81 × 81.
+    for (model, name) in [
+        (ModelKind::ThreeD, "fig9_phase_3d"),
+        (ModelKind::TwoD, "fig13_phase_2d"),
+    ] {
+        let out = args.out.join(format!("{name}.csv"));
+        for stale in [".partial", ".partial.json"] {
+            let mut p = out.as_os_str().to_owned();
+            p.push(stale);
+            let _ = std::fs::remove_file(std::path::PathBuf::from(p));
+        }
+        crate::phase::run_phase(&crate::phase::PhaseArgs {
+            model,
+            dx: "-5:5:81".into(),
+            dy: "-5:5:81".into(),
+            dtheta: 0.0,
+            dtheta_slices: None,
+            points: None,
+            plot: Some(args.out.join(format!("{name}.svg"))),
+            sweep: crate::phase::SweepArgs {
+                out,
+                resume: false,
+                shard: None,
+                threads: None,
+                stop_after: None,
+                options: crate::classify::ClassifyOptions::default(),
+            },
+        })?;
     }
     std::fs::write(args.out.join("summary.csv"), table)?;
     std::fs::write(

@@ -5,6 +5,7 @@
 #![warn(missing_docs)]
 
 pub mod angle;
+pub mod bench;
 pub mod boundary;
 pub mod chart;
 pub mod classify;

@@ -7,7 +7,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
-use cohesion_cli::{boundary, classify, demo, equilibria, phase, simulate, speed};
+use cohesion_cli::{bench, boundary, classify, demo, equilibria, phase, simulate, speed};
 
 /// Dynamics of hydrodynamically interacting inertial swimmers (Mabrouk & Floryan's
 /// far-field source–sink model). Lengths in body lengths ℓ, velocities in the
@@ -41,6 +41,8 @@ enum Command {
     Boundary(boundary::BoundaryArgs),
     /// In-line speed of a co-linear pair against separation, with its asymptotes.
     Speed(speed::SpeedArgs),
+    /// Speed measurements (configurations per second, share of time in the field).
+    Bench(bench::BenchArgs),
     /// Run the demonstration: the paper's figures as SVG plots and CSV data.
     Demo(demo::DemoArgs),
 }
@@ -56,6 +58,7 @@ fn main() -> ExitCode {
         Command::Equilibria(a) => equilibria::run(a),
         Command::Boundary(a) => boundary::run(a),
         Command::Speed(a) => speed::run(a),
+        Command::Bench(a) => bench::run(a),
         Command::Demo(a) => demo::run(a),
     };
     match result {

@@ -1,0 +1,110 @@
+//! `cohesion bench`: speed measurements reported as ratios against a baseline run in
+//! the same process (the cost of one reduced-field evaluation).
+//!
+//! `cohesion bench phase` sweeps the Δθ = 0 diagram on an n × n grid over
+//! [−5, 5]² in memory (no files) on all cores and reports configurations per
+//! second, field evaluations, and the share of the CPU time spent evaluating the
+//! reduced field (evaluations × baseline cost / (wall time × threads)).
+
+use std::hint::black_box;
+use std::time::Instant;
+
+use anyhow::Result;
+use cohesion_model::{Kernel2d, Kernel3d, ModelKind, PlanarPair};
+use rayon::prelude::*;
+use serde_json::json;
+
+use crate::classify::{ClassifyOptions, classify_model};
+
+/// Arguments of `cohesion bench`.
+#[derive(Clone, Debug, clap::Args)]
+pub struct BenchArgs {
+    /// What to measure: `phase` (the Δθ = 0 diagram) or `volume` (n × n × m voxels).
+    #[arg(default_value = "phase")]
+    pub what: String,
+    /// Model.
+    #[arg(long, default_value = "3d")]
+    pub model: ModelKind,
+    /// Grid points per axis in (Δx, Δy).
+    #[arg(long, default_value_t = 201)]
+    pub n: usize,
+    /// Δθ slices for `volume` (over [−π/2, π/2]).
+    #[arg(long, default_value_t = 25)]
+    pub m: usize,
+}
+
+fn field_cost(model: ModelKind) -> f64 {
+    let reps = 5_000_000;
+    let q = [0.7, 1.3, 0.2];
+    let start = Instant::now();
+    let mut acc = 0.0;
+    for k in 0..reps {
+        let qq = [q[0] + 1e-9 * k as f64, q[1], q[2]];
+        acc += match model {
+            ModelKind::ThreeD => PlanarPair::<Kernel3d>::new().field(black_box(&qq))[0],
+            ModelKind::TwoD => PlanarPair::<Kernel2d>::new().field(black_box(&qq))[0],
+        };
+    }
+    black_box(acc);
+    start.elapsed().as_secs_f64() / reps as f64
+}
+
+/// `cohesion bench`.
+pub fn run(a: &BenchArgs) -> Result<()> {
+    if a.n < 2 || a.m < 1 {
+        anyhow::bail!("--n must be at least 2 and --m at least 1");
+    }
+    let t_eval = field_cost(a.model);
+    let axis: Vec<f64> = (0..a.n)
+        .map(|k| -5.0 + 10.0 * k as f64 / (a.n - 1) as f64)
+        .collect();
+    let thetas: Vec<f64> = match a.what.as_str() {
+        "phase" => vec![0.0],
+        "volume" => (0..a.m)
+            .map(|k| {
+                if a.m == 1 {
+                    0.0
+                } else {
+                    -std::f64::consts::FRAC_PI_2
+                        + std::f64::consts::PI * k as f64 / (a.m - 1) as f64
+                }
+            })
+            .collect(),
+        other => anyhow::bail!("unknown benchmark {other:?} (phase or volume)"),
+    };
+    let axis = if a.what == "volume" {
+        axis.iter().map(|v| 0.6 * v).collect()
+    } else {
+        axis
+    };
+    let mut points: Vec<[f64; 3]> = Vec::with_capacity(thetas.len() * axis.len() * axis.len());
+    for &t in &thetas {
+        for &x in &axis {
+            for &y in &axis {
+                points.push([x, y, t]);
+            }
+        }
+    }
+    let opts = ClassifyOptions::default();
+    let start = Instant::now();
+    let evals: usize = points
+        .par_iter()
+        .map(|&q| classify_model(a.model, q, &opts).evaluations)
+        .sum();
+    let wall = start.elapsed().as_secs_f64();
+    let threads = rayon::current_num_threads();
+    let out = json!({
+        "benchmark": a.what,
+        "model": a.model,
+        "configurations": points.len(),
+        "threads": threads,
+        "wall_seconds": wall,
+        "configurations_per_second": points.len() as f64 / wall,
+        "field_evaluation_ns": t_eval * 1e9,
+        "field_evaluations": evals,
+        "field_share_of_cpu_time": evals as f64 * t_eval / (wall * threads as f64),
+        "seconds_per_configuration_over_field_evaluation": (wall * threads as f64 / points.len() as f64) / t_eval,
+    });
+    println!("{}", serde_json::to_string_pretty(&out)?);
+    Ok(())
+}
