@@ -14,6 +14,8 @@
 //! * [`newton()`]: damped Newton for square systems, with a convergence report;
 //! * [`continue_curve`]: pseudo-arclength continuation with folds, branch points and
 //!   branch switching;
+//! * [`periodic`]: monodromy matrices, Floquet multipliers, shooting, symmetric
+//!   orbits by their return to a fixed set;
 //! * [`stability()`]: eigenvalues, eigenvectors and their classification (faer);
 //! * [`problems`]: test problems with exact solutions.
 #![warn(missing_docs)]
@@ -27,6 +29,7 @@ mod error;
 pub mod integrate;
 pub mod linalg;
 pub mod newton;
+pub mod periodic;
 pub mod problems;
 pub mod rk4;
 pub mod solver;
@@ -43,6 +46,9 @@ pub use equilibria::Equilibria;
 pub use error::AnalysisError;
 pub use integrate::{EventRecord, IntegrateOptions, Sampling, Termination, Trajectory, integrate};
 pub use newton::{NewtonOptions, NewtonReport, NewtonStop, newton, newton_report};
+pub use periodic::{
+    Floquet, PeriodicOrbit, ReturnProblem, ShootingOptions, floquet, monodromy, shoot,
+};
 pub use rk4::Rk4;
 pub use stability::{Stability, stability};
 pub use stepper::{Stats, Stepper};

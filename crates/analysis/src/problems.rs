@@ -199,3 +199,51 @@ impl cohesion_model::Map for CircleAndLine {
         jac.copy_from_slice(&[2.0 * x[0], 1.0, 2.0 * x[1], -1.0]);
     }
 }
+
+/// A twist system in the plane, x' = −ω(r) y, y' = ω(r) x with ω(r) = 1 + r²:
+/// every circle is a periodic orbit, of period T(r) = 2π/(1 + r²), so the orbits
+/// form a one-parameter family with a period–amplitude shear. Its monodromy matrix
+/// at (r, 0) is I + N with N nilpotent, a 2 × 2 Jordan block at the double
+/// multiplier 1 (see [`Twist::monodromy`]).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Twist;
+
+impl Twist {
+    /// Angular frequency on the circle of radius r.
+    pub fn omega(r: f64) -> f64 {
+        1.0 + r * r
+    }
+    /// Period of the circle of radius r.
+    pub fn period(r: f64) -> f64 {
+        std::f64::consts::TAU / Self::omega(r)
+    }
+    /// Exact monodromy matrix (column-major) of the orbit through (r, 0): the flow
+    /// maps (r + δr, 0) to angle T(r)ω(r + δr) = 2π + T(r)·2rδr, so
+    /// M = [[1, 0], [2 r² T(r), 1]] in (x, y) at (r, 0).
+    pub fn monodromy(r: f64) -> [f64; 4] {
+        [1.0, 2.0 * r * r * Self::period(r), 0.0, 1.0]
+    }
+}
+
+impl VectorField for Twist {
+    fn dim(&self) -> usize {
+        2
+    }
+    fn eval(&self, _t: f64, x: &[f64], dxdt: &mut [f64]) {
+        let w = Self::omega(x[0].hypot(x[1]));
+        dxdt[0] = -w * x[1];
+        dxdt[1] = w * x[0];
+    }
+}
+
+impl Jacobian for Twist {
+    fn jacobian(&self, _t: f64, x: &[f64], jac: &mut [f64]) {
+        let (a, b) = (x[0], x[1]);
+        let w = 1.0 + a * a + b * b;
+        // f = (−w b, w a), ∂w/∂a = 2a, ∂w/∂b = 2b.
+        jac[0] = -2.0 * a * b;
+        jac[1] = w + 2.0 * a * a;
+        jac[2] = -w - 2.0 * b * b;
+        jac[3] = 2.0 * a * b;
+    }
+}

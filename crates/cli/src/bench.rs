@@ -19,7 +19,8 @@ use crate::classify::{ClassifyOptions, classify_model};
 /// Arguments of `cohesion bench`.
 #[derive(Clone, Debug, clap::Args)]
 pub struct BenchArgs {
-    /// What to measure: `phase` (the Δθ = 0 diagram) or `volume` (n × n × m voxels).
+    /// What to measure: `phase` (the Δθ = 0 diagram), `volume` (n × n × m voxels) or
+    /// `orbit` (refine the Fig. 8c braid, then continue a family of 100 orbits).
     #[arg(default_value = "phase")]
     pub what: String,
     /// Model.
@@ -55,6 +56,42 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         anyhow::bail!("--n must be at least 2 and --m at least 1");
     }
     let t_eval = field_cost(a.model);
+    if a.what == "orbit" {
+        let start = Instant::now();
+        let r = crate::orbit::refine_model(a.model, [1.0, 1.0, 0.0], 1e-12)?;
+        let refine = start.elapsed().as_secs_f64();
+        let fa = crate::orbit::FamilyArgs {
+            model: a.model,
+            from: "1,1,0".into(),
+            points: 100,
+            step: 0.02,
+            max_half_period: 500.0,
+            rtol: 1e-11,
+            out: None,
+            plot: None,
+        };
+        let start = Instant::now();
+        let (_, members) = match a.model {
+            ModelKind::ThreeD => crate::orbit::family::<Kernel3d>(a.model, [1.0, 1.0, 0.0], &fa)?,
+            ModelKind::TwoD => crate::orbit::family::<Kernel2d>(a.model, [1.0, 1.0, 0.0], &fa)?,
+        };
+        let fam = start.elapsed().as_secs_f64();
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&json!({
+                "benchmark": "orbit",
+                "model": a.model,
+                "field_evaluation_ns": t_eval * 1e9,
+                "refine_seconds": refine,
+                "refine_over_field_evaluation": refine / t_eval,
+                "newton_residual_history": r.residual_history,
+                "family_members": members.len(),
+                "family_seconds": fam,
+                "family_seconds_per_member": fam / members.len().max(1) as f64,
+            }))?
+        );
+        return Ok(());
+    }
     let axis: Vec<f64> = (0..a.n)
         .map(|k| -5.0 + 10.0 * k as f64 / (a.n - 1) as f64)
         .collect();
@@ -70,7 +107,7 @@ pub fn run(a: &BenchArgs) -> Result<()> {
                 }
             })
             .collect(),
-        other => anyhow::bail!("unknown benchmark {other:?} (phase or volume)"),
+        other => anyhow::bail!("unknown benchmark {other:?} (phase, volume or orbit)"),
     };
     let axis = if a.what == "volume" {
         axis.iter().map(|v| 0.6 * v).collect()

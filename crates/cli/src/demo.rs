@@ -4,7 +4,8 @@
 //! speed (Figs. 7 and 12) and the cohesion boundary (the curves of Figs. 9 and 13)
 //! for both models; the relative equilibria (`equilibria_3d.json`, `_2d`); and the
 //! Δθ = 0 phase diagrams with the boundary drawn over them (`fig9_phase_3d`,
-//! `fig13_phase_2d`, 81 × 81).
+//! `fig13_phase_2d`, 81 × 81); the refined Fig. 8c braid and Fig. 10a orbit
+//! (`orbit_*.json`) and the family of orbits through the braid (`fig11b_family_3d`).
 
 use std::f64::consts::PI;
 use std::fmt::Write as _;
@@ -206,6 +207,32 @@ pub fn run(args: &DemoArgs) -> Result<()> {
             },
         })?;
     }
+    // Relative periodic orbits: the Fig. 8c braid and the Fig. 10a orbit refined, and
+    // the family through the braid (the orbits of Fig. 11b).
+    for (name, q) in [
+        ("orbit_fig8c", [1.0, 1.0, 0.0]),
+        ("orbit_fig10a", [-0.5, 1.5, std::f64::consts::FRAC_PI_4]),
+    ] {
+        let r = crate::orbit::refine_model(ModelKind::ThreeD, q, 1e-12)?;
+        std::fs::write(
+            args.out.join(format!("{name}.json")),
+            serde_json::to_string_pretty(&r)?,
+        )?;
+        eprintln!(
+            "{name}: {} with period {:.10}, residual {:.1e}, multipliers within {:.1e} of 1",
+            r.kind, r.period, r.residual, r.floquet.unit_multiplier_tolerance
+        );
+    }
+    crate::orbit::run_family(&crate::orbit::FamilyArgs {
+        model: ModelKind::ThreeD,
+        from: "1,1,0".into(),
+        points: 100,
+        step: 0.02,
+        max_half_period: 500.0,
+        rtol: 1e-11,
+        out: Some(args.out.join("fig11b_family_3d.csv")),
+        plot: Some(args.out.join("fig11b_family_3d.svg")),
+    })?;
     std::fs::write(args.out.join("summary.csv"), table)?;
     std::fs::write(
         args.out.join("summary.json"),

@@ -7,7 +7,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
-use cohesion_cli::{bench, boundary, classify, demo, equilibria, phase, simulate, speed};
+use cohesion_cli::{bench, boundary, classify, demo, equilibria, orbit, phase, simulate, speed};
 
 /// Dynamics of hydrodynamically interacting inertial swimmers (Mabrouk & Floryan's
 /// far-field source–sink model). Lengths in body lengths ℓ, velocities in the
@@ -35,6 +35,12 @@ enum Command {
     Volume(Box<phase::VolumeArgs>),
     /// Join the outputs of sharded sweeps (--shard K/N) into one file.
     Merge(phase::MergeArgs),
+    /// Refine a relative periodic orbit (braid or orbit): period, Floquet multipliers, drift.
+    #[command(allow_negative_numbers = true)]
+    Orbit(Box<orbit::OrbitArgs>),
+    /// Continue a family of relative periodic orbits.
+    #[command(allow_negative_numbers = true)]
+    OrbitFamily(Box<orbit::FamilyArgs>),
     /// Relative equilibria of the reduced pair field, with eigenvalues and stability.
     Equilibria(equilibria::EquilibriaArgs),
     /// The Δθ = 0 locus of relative equilibria (cohesion boundary), by continuation.
@@ -55,6 +61,8 @@ fn main() -> ExitCode {
         Command::Phase(a) => phase::run_phase(a),
         Command::Volume(a) => phase::run_volume(a),
         Command::Merge(a) => phase::run_merge(a),
+        Command::Orbit(a) => orbit::run(a),
+        Command::OrbitFamily(a) => orbit::run_family(a),
         Command::Equilibria(a) => equilibria::run(a),
         Command::Boundary(a) => boundary::run(a),
         Command::Speed(a) => speed::run(a),

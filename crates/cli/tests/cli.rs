@@ -412,3 +412,55 @@ fn analysis_commands_reject_bad_options() {
     rejects(&["speed", "--points", "1"], "--points");
     rejects(&["equilibria", "--model", "5d"], "5d");
 }
+
+#[test]
+fn orbit_commands_report_and_plot() {
+    let svg = tmp("orbit.svg");
+    let v = json(&[
+        "orbit",
+        "--dx",
+        "1",
+        "--dy",
+        "1",
+        "--dtheta",
+        "0",
+        "--json",
+        "--plot",
+        svg.to_str().unwrap(),
+    ]);
+    for key in [
+        "kind",
+        "state",
+        "period",
+        "residual",
+        "multipliers",
+        "drift",
+        "newton_iterations",
+    ] {
+        assert!(!v[key].is_null(), "missing {key}");
+    }
+    assert_eq!(v["kind"], "braid");
+    assert_eq!(v["multipliers"].as_array().unwrap().len(), 3);
+    assert!(std::fs::read_to_string(&svg).unwrap().contains("<svg"));
+    let (csv, fsvg) = (tmp("family.csv"), tmp("family.svg"));
+    let out = cohesion(&[
+        "orbit-family",
+        "--from",
+        "1,1,0",
+        "--points",
+        "20",
+        "--out",
+        csv.to_str().unwrap(),
+        "--plot",
+        fsvg.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&csv).unwrap();
+    assert!(text.starts_with("member,u,dx,dy,dtheta,period,kind\n") && text.lines().count() > 10);
+    rejects(&["orbit", "--dx", "5", "--dy", "0.5"], "no periodic orbit");
+    rejects(&["orbit-family", "--from", "1,1"], "three values");
+}

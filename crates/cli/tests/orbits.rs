@@ -1,0 +1,132 @@
+//! Relative periodic orbits of the swimmer pair.
+//!
+//! Expected values from outside the refinement: the return time measured by event
+//! location in the classifier at a tighter tolerance; tolerance invariance of the
+//! period; the Floquet theory of a family in a reversible system (every multiplier 1,
+//! split numerically by at most the derived tolerance ε^(1/j) for a Jordan block of
+//! size j, ε the trivial-multiplier error); the mirror symmetry of braids started on
+//! Δθ = 0 (their half-period point is the mirror image of the start); and the
+//! paper's classes for Figs. 8c, 8d and 10a.
+
+use cohesion_cli::classify::{ClassifyOptions, classify};
+use cohesion_cli::orbit::{FamilyArgs, Symmetry, family, refine};
+use cohesion_model::{Kernel3d, ModelKind};
+
+#[test]
+fn braid_of_fig8c_is_periodic_with_unit_multipliers() {
+    let r = refine::<Kernel3d>(ModelKind::ThreeD, [1.0, 1.0, 0.0], 1e-12).unwrap();
+    assert_eq!(r.kind, "braid");
+    assert_eq!(r.symmetry, Symmetry::R);
+    assert!(r.residual < 1e-10, "periodicity residual {}", r.residual);
+    assert!(r.floquet.trivial_multiplier_error < 1e-9);
+    for z in &r.multipliers {
+        assert!(
+            (z[0] - 1.0).hypot(z[1]) <= r.floquet.unit_multiplier_tolerance,
+            "{z:?} vs tolerance {}",
+            r.floquet.unit_multiplier_tolerance
+        );
+    }
+    // A Jordan block: the period changes along the family (shear ≠ 0).
+    assert!(r.floquet.jordan_block >= 2 && r.period_shear.abs() > 1.0);
+    // Braids translate: no rotation per period.
+    assert!(r.drift.rotation.abs() < 1e-8 && r.drift.centre.is_none());
+    // Newton converges at once from the located return (quadratic tail).
+    assert!(r.residual_history.last().unwrap() < &1e-14);
+    // The half-period point is the mirror image (−Δx, Δy, −Δθ) of the start.
+    assert!(r.mirror_defect.unwrap() < 1e-9, "{:?}", r.mirror_defect);
+}
+
+#[test]
+fn period_matches_the_return_time_and_is_tolerance_independent() {
+    for q in [
+        [1.0, 1.0, 0.0],
+        [0.5, 1.0, 0.0],
+        [-1.0, 2.0, std::f64::consts::PI / 6.0],
+    ] {
+        let a = refine::<Kernel3d>(ModelKind::ThreeD, q, 1e-10).unwrap();
+        let b = refine::<Kernel3d>(ModelKind::ThreeD, q, 1e-13).unwrap();
+        assert!(
+            (a.period - b.period).abs() < 1e-8,
+            "{q:?}: {} vs {}",
+            a.period,
+            b.period
+        );
+        let c = classify::<Kernel3d>(
+            q,
+            &ClassifyOptions {
+                rtol: 1e-13,
+                ..ClassifyOptions::default()
+            },
+        );
+        let t = c.period.unwrap();
+        assert!(
+            (b.period - t).abs() < 1e-9,
+            "{q:?}: shooting {} vs event location {t}",
+            b.period
+        );
+    }
+}
+
+#[test]
+fn orbit_of_fig10a_rotates_and_complex_braid_of_fig8d_crosses_itself() {
+    let o = refine::<Kernel3d>(
+        ModelKind::ThreeD,
+        [-0.5, 1.5, std::f64::consts::FRAC_PI_4],
+        1e-12,
+    )
+    .unwrap();
+    assert_eq!(o.kind, "orbit");
+    assert_eq!(o.symmetry, Symmetry::MR);
+    assert!(o.drift.rotation.abs() > 0.1 && o.drift.centre.is_some());
+    assert!(o.residual < 1e-10);
+    let d = refine::<Kernel3d>(ModelKind::ThreeD, [0.5, 1.0, 0.0], 1e-12).unwrap();
+    assert_eq!(d.kind, "complex-braid");
+    assert!(d.residual < 1e-10);
+}
+
+#[test]
+fn family_periods_agree_with_event_location() {
+    let a = FamilyArgs {
+        model: ModelKind::ThreeD,
+        from: "1,1,0".into(),
+        points: 30,
+        step: 0.02,
+        max_half_period: 200.0,
+        rtol: 1e-11,
+        out: None,
+        plot: None,
+    };
+    let (_, members) = family::<Kernel3d>(ModelKind::ThreeD, [1.0, 1.0, 0.0], &a).unwrap();
+    assert!(members.len() >= 20, "{}", members.len());
+    for m in members.iter().step_by(7) {
+        let c = classify::<Kernel3d>(
+            m.state,
+            &ClassifyOptions {
+                rtol: 1e-12,
+                ..ClassifyOptions::default()
+            },
+        );
+        assert!(
+            (c.period.unwrap() - m.period).abs() < 1e-7,
+            "{:?}: {} vs {}",
+            m.state,
+            c.period.unwrap(),
+            m.period
+        );
+    }
+    // Along the family the start moves on Δθ = 0 at fixed Δy.
+    assert!(
+        members
+            .iter()
+            .all(|m| m.state[1] == 1.0 && m.state[2] == 0.0)
+    );
+}
+
+#[test]
+fn non_periodic_guess_is_an_error() {
+    let e = refine::<Kernel3d>(ModelKind::ThreeD, [5.0, 0.5, 0.0], 1e-12).unwrap_err();
+    assert!(
+        e.to_string().contains("no periodic orbit") && e.to_string().contains("divergence"),
+        "{e}"
+    );
+}
