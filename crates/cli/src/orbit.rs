@@ -401,7 +401,10 @@ pub fn family<K: Kernel>(
     from: [f64; 3],
     a: &FamilyArgs,
 ) -> Result<(OrbitReport, Vec<Member>)> {
-    if a.points < 2 || !(a.step.is_finite() && a.step > 0.0) || !(a.max_half_period > 0.0) {
+    if a.points < 2
+        || !(a.step.is_finite() && a.step > 0.0)
+        || !(a.max_half_period.is_finite() && a.max_half_period > 0.0)
+    {
         bail!("need --points ≥ 2, a positive --step and a positive --max-half-period");
     }
     let base = refine::<K>(model, from, a.rtol)?;
