@@ -16,6 +16,8 @@
 //!   branch switching;
 //! * [`periodic`]: monodromy matrices, Floquet multipliers, shooting, symmetric
 //!   orbits by their return to a fixed set;
+//! * [`heteroclinic`]: connections between saddles (manifold start, projection
+//!   boundary conditions);
 //! * [`stability()`]: eigenvalues, eigenvectors and their classification (faer);
 //! * [`problems`]: test problems with exact solutions.
 #![warn(missing_docs)]
@@ -26,6 +28,7 @@ pub mod dop853;
 mod dop853_tableau;
 pub mod equilibria;
 mod error;
+pub mod heteroclinic;
 pub mod integrate;
 pub mod linalg;
 pub mod newton;
@@ -44,6 +47,7 @@ pub use continuation::{
 pub use dop853::{Dop853, Dop853Options};
 pub use equilibria::Equilibria;
 pub use error::AnalysisError;
+pub use heteroclinic::{ConnectionProblem, real_eigenpairs};
 pub use integrate::{EventRecord, IntegrateOptions, Sampling, Termination, Trajectory, integrate};
 pub use newton::{NewtonOptions, NewtonReport, NewtonStop, newton, newton_report};
 pub use periodic::{

@@ -247,3 +247,32 @@ impl Jacobian for Twist {
         jac[3] = 2.0 * a * b;
     }
 }
+
+/// The pendulum θ'' = −sin θ, state (θ, p). The saddles (±π, 0) (eigenvalues ±1,
+/// eigenvectors (1, ±1)) are joined by the separatrix θ(t) = 4 arctan(eᵗ) − π,
+/// p(t) = 2 sech t, on which the energy p²/2 − cos θ equals 1.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Pendulum;
+
+impl Pendulum {
+    /// The energy p²/2 − cos θ.
+    pub fn energy(x: &[f64]) -> f64 {
+        0.5 * x[1] * x[1] - x[0].cos()
+    }
+}
+
+impl VectorField for Pendulum {
+    fn dim(&self) -> usize {
+        2
+    }
+    fn eval(&self, _t: f64, x: &[f64], dxdt: &mut [f64]) {
+        dxdt[0] = x[1];
+        dxdt[1] = -x[0].sin();
+    }
+}
+
+impl Jacobian for Pendulum {
+    fn jacobian(&self, _t: f64, x: &[f64], jac: &mut [f64]) {
+        jac.copy_from_slice(&[0.0, -x[0].cos(), 1.0, 0.0]);
+    }
+}

@@ -5,7 +5,9 @@
 //! for both models; the relative equilibria (`equilibria_3d.json`, `_2d`); and the
 //! Δθ = 0 phase diagrams with the boundary drawn over them (`fig9_phase_3d`,
 //! `fig13_phase_2d`, 81 × 81); the refined Fig. 8c braid and Fig. 10a orbit
-//! (`orbit_*.json`) and the family of orbits through the braid (`fig11b_family_3d`).
+//! (`orbit_*.json`) and the family of orbits through the braid (`fig11b_family_3d`);
+//! the unstable manifolds and heteroclinic connection of a locus equilibrium and the
+//! state-space picture (`heteroclinic_3d.svg`, `fig11b_state_space_3d.svg`).
 
 use std::f64::consts::PI;
 use std::fmt::Write as _;
@@ -232,6 +234,19 @@ pub fn run(args: &DemoArgs) -> Result<()> {
         rtol: 1e-11,
         out: Some(args.out.join("fig11b_family_3d.csv")),
         plot: Some(args.out.join("fig11b_family_3d.svg")),
+    })?;
+    // Heteroclinic connections and the state space (Fig. 11b).
+    crate::heteroclinic::run(&crate::heteroclinic::HeteroclinicArgs {
+        model: ModelKind::ThreeD,
+        dy: 1.0,
+        family: None,
+        json: false,
+        plot: Some(args.out.join("heteroclinic_3d.svg")),
+    })?;
+    crate::heteroclinic::run_state_space(&crate::heteroclinic::StateSpaceArgs {
+        model: ModelKind::ThreeD,
+        plot: args.out.join("fig11b_state_space_3d.svg"),
+        dy: 1.0,
     })?;
     std::fs::write(args.out.join("summary.csv"), table)?;
     std::fs::write(

@@ -12,6 +12,7 @@ pub mod classify;
 pub mod demo;
 pub mod equilibria;
 pub mod geometry;
+pub mod heteroclinic;
 pub mod orbit;
 pub mod output;
 pub mod phase;

@@ -7,7 +7,9 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
-use cohesion_cli::{bench, boundary, classify, demo, equilibria, orbit, phase, simulate, speed};
+use cohesion_cli::{
+    bench, boundary, classify, demo, equilibria, heteroclinic, orbit, phase, simulate, speed,
+};
 
 /// Dynamics of hydrodynamically interacting inertial swimmers (Mabrouk & Floryan's
 /// far-field source–sink model). Lengths in body lengths ℓ, velocities in the
@@ -41,6 +43,10 @@ enum Command {
     /// Continue a family of relative periodic orbits.
     #[command(allow_negative_numbers = true)]
     OrbitFamily(Box<orbit::FamilyArgs>),
+    /// Heteroclinic connections from a relative equilibrium of the Δθ = 0 locus.
+    Heteroclinic(heteroclinic::HeteroclinicArgs),
+    /// The state space of the pair: orbits, the locus and a connection (paper Fig. 11b).
+    StateSpace(heteroclinic::StateSpaceArgs),
     /// Relative equilibria of the reduced pair field, with eigenvalues and stability.
     Equilibria(equilibria::EquilibriaArgs),
     /// The Δθ = 0 locus of relative equilibria (cohesion boundary), by continuation.
@@ -63,6 +69,8 @@ fn main() -> ExitCode {
         Command::Merge(a) => phase::run_merge(a),
         Command::Orbit(a) => orbit::run(a),
         Command::OrbitFamily(a) => orbit::run_family(a),
+        Command::Heteroclinic(a) => heteroclinic::run(a),
+        Command::StateSpace(a) => heteroclinic::run_state_space(a),
         Command::Equilibria(a) => equilibria::run(a),
         Command::Boundary(a) => boundary::run(a),
         Command::Speed(a) => speed::run(a),

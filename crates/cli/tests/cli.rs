@@ -464,3 +464,37 @@ fn orbit_commands_report_and_plot() {
     rejects(&["orbit", "--dx", "5", "--dy", "0.5"], "no periodic orbit");
     rejects(&["orbit-family", "--from", "1,1"], "three values");
 }
+
+#[test]
+fn heteroclinic_and_state_space_commands() {
+    let v = json(&["heteroclinic", "--model", "3d", "--dy", "1", "--json"]);
+    let c = v["branches"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|b| b["outcome"] == "connection")
+        .unwrap();
+    for key in ["from", "to", "unstable_eigenvalue", "residual", "path"] {
+        assert!(!c[key].is_null(), "missing {key}");
+    }
+    let svg = tmp("state.svg");
+    let out = cohesion(&[
+        "state-space",
+        "--model",
+        "3d",
+        "--plot",
+        svg.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(
+        std::fs::read_to_string(&svg)
+            .unwrap()
+            .contains("heteroclinic connection")
+    );
+    rejects(&["heteroclinic", "--dy", "0.2"], "branch point");
+    rejects(&["heteroclinic", "--dy", "nan"], "--dy");
+}
