@@ -407,6 +407,30 @@ pub fn family<K: Kernel>(dy_max: f64, steps: usize) -> Result<Vec<FamilyRow>> {
     Ok(rows)
 }
 
+/// Where the family of connections ends towards the branch point: the source Δy at
+/// which the connecting branch turns into a collision, located by bisection between
+/// the branch point and `dy_hi` (which must connect) to 1e-6.
+pub fn family_end<K: Kernel>(dy_hi: f64) -> Result<f64> {
+    let connects = |dy: f64| -> bool {
+        connections::<K>(dy)
+            .map(|cs| cs.iter().any(|c| c.outcome == "connection"))
+            .unwrap_or(false)
+    };
+    let b = crate::boundary::compute::<K>(ModelKind::ThreeD, dy_hi + 1.0)?;
+    let (mut lo, mut hi) = (b.branches[0].start[1] + 1e-6, dy_hi);
+    if !connects(hi) {
+        bail!("the source at Δy = {dy_hi} does not connect");
+    }
+    if connects(lo) {
+        return Ok(lo);
+    }
+    while hi - lo > 1e-6 {
+        let mid = 0.5 * (lo + hi);
+        if connects(mid) { hi = mid } else { lo = mid }
+    }
+    Ok(hi)
+}
+
 /// `cohesion heteroclinic`.
 pub fn run(a: &HeteroclinicArgs) -> Result<()> {
     let cs = match a.model {
@@ -442,9 +466,31 @@ pub fn run(a: &HeteroclinicArgs) -> Result<()> {
         plot_connections(path, a.model, &series)?;
     }
     if a.json {
-        let v = serde_json::json!({"model": a.model, "branches": cs, "family": fam.map(|f| f.into_iter().map(|(dy, o)| serde_json::json!({"source_dy": dy, "sides": o.into_iter().map(|(out, to)| serde_json::json!({"outcome": out, "to": to})).collect::<Vec<_>>()})).collect::<Vec<_>>())});
+        let end = match (a.family, a.model) {
+            (Some(_), ModelKind::ThreeD) => Some(family_end::<Kernel3d>(a.dy)?),
+            (Some(_), ModelKind::TwoD) => Some(family_end::<Kernel2d>(a.dy)?),
+            _ => None,
+        };
+        let v = serde_json::json!({"model": a.model, "branches": cs, "family_ends_at_source_dy": end, "family": fam.map(|f| f.into_iter().map(|(dy, o)| serde_json::json!({"source_dy": dy, "sides": o.into_iter().map(|(out, to)| serde_json::json!({"outcome": out, "to": to})).collect::<Vec<_>>()})).collect::<Vec<_>>())});
         println!("{}", serde_json::to_string_pretty(&v)?);
     } else {
+        if let Some(f) = &fam {
+            for (dy, sides) in f {
+                let to = sides.iter().find_map(|(_, t)| *t);
+                println!(
+                    "family: source Δy = {dy:.6} → {}",
+                    to.map_or("no connection".to_string(), |t| format!(
+                        "target ({:.6}, {:.6})",
+                        t[0], t[1]
+                    ))
+                );
+            }
+            let end = match a.model {
+                ModelKind::ThreeD => family_end::<Kernel3d>(a.dy)?,
+                ModelKind::TwoD => family_end::<Kernel2d>(a.dy)?,
+            };
+            println!("the family ends (the connecting branch collides) at source Δy = {end:.6}");
+        }
         for c in &cs {
             println!(
                 "from ({:.9}, {:.9}, 0) side {:+}: {}{}",
