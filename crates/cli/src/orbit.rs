@@ -113,6 +113,12 @@ pub struct OrbitReport {
     pub residual_history: Vec<f64>,
     /// Floquet multipliers as (re, im).
     pub multipliers: Vec<[f64; 2]>,
+    /// The monodromy matrix, column-major 3 × 3.
+    pub monodromy: Vec<f64>,
+    /// Cross-check by full-period shooting (Newton on (x₀, T) with the phase condition,
+    /// Δy held as the family coordinate): its period and residual. It needs no symmetry,
+    /// so it also serves orbits that have none.
+    pub full_period_check: Option<[f64; 2]>,
     /// Floquet analysis (trivial-multiplier check, singular values of M − I,
     /// Jordan block, tolerance on the unit multipliers).
     pub floquet: Floquet,
@@ -286,6 +292,20 @@ pub fn refine<K: Kernel>(model: ModelKind, guess: [f64; 3], rtol: f64) -> Result
         newton_iterations: nr.iterations,
         residual_history: nr.residuals,
         multipliers: fl.multipliers.clone(),
+        monodromy: m.as_slice().to_vec(),
+        full_period_check: cohesion_analysis::shoot(
+            &field,
+            &p,
+            period,
+            cohesion_analysis::ShootingOptions {
+                rtol,
+                tol: 1e-10,
+                max_iter: 20,
+                fixed: [Some(1), None, None, None],
+            },
+        )
+        .ok()
+        .map(|o| [o.period, o.residual]),
         floquet: fl,
         stability: stability.into(),
         period_shear,

@@ -32,6 +32,14 @@ fn braid_of_fig8c_is_periodic_with_unit_multipliers() {
     assert!(r.drift.rotation.abs() < 1e-8 && r.drift.centre.is_none());
     // Newton converges at once from the located return (quadratic tail).
     assert!(r.residual_history.last().unwrap() < &1e-14);
+    // Full-period shooting (no symmetry used) finds the same period.
+    let fp = r.full_period_check.unwrap();
+    assert!(
+        (fp[0] - r.period).abs() < 1e-8 && fp[1] < 1e-9,
+        "{fp:?} vs {}",
+        r.period
+    );
+    assert_eq!(r.monodromy.len(), 9);
     // The half-period point is the mirror image (−Δx, Δy, −Δθ) of the start.
     assert!(r.mirror_defect.unwrap() < 1e-9, "{:?}", r.mirror_defect);
 }
