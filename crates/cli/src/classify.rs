@@ -199,7 +199,8 @@ fn gap(contact: &Contact, q: &[f64]) -> f64 {
     contact.gap::<2>(&x).value
 }
 
-struct CollisionEv(Contact);
+/// Collision of the reduced planar pair (contact of the two swimmers built from q).
+pub(crate) struct CollisionEv(pub(crate) Contact);
 impl EventFunction for CollisionEv {
     fn name(&self) -> &str {
         "collision"
@@ -212,7 +213,8 @@ impl EventFunction for CollisionEv {
     }
 }
 
-struct DivergenceEv(f64);
+/// Divergence of the reduced planar pair: separation |d| above the radius, growing.
+pub(crate) struct DivergenceEv(pub(crate) f64);
 impl EventFunction for DivergenceEv {
     fn name(&self) -> &str {
         "divergence"

@@ -124,34 +124,6 @@ impl<K: Kernel> EventFunction for Approach<'_, K> {
     }
 }
 
-struct Gap(Contact);
-impl EventFunction for Gap {
-    fn name(&self) -> &str {
-        "collision"
-    }
-    fn value(&self, _t: f64, x: &[f64]) -> f64 {
-        let q = [x[0], x[1], x[2]];
-        let s = cohesion_model::planar_pair::<2>(q).map(|p| cohesion_model::pack(&p));
-        s.map(|v| self.0.gap::<2>(&v).value).unwrap_or(-1.0)
-    }
-    fn direction(&self) -> Direction {
-        Direction::Decreasing
-    }
-}
-
-struct Far(f64);
-impl EventFunction for Far {
-    fn name(&self) -> &str {
-        "divergence"
-    }
-    fn value(&self, _t: f64, x: &[f64]) -> f64 {
-        x[0].hypot(x[1]) - self.0
-    }
-    fn direction(&self) -> Direction {
-        Direction::Increasing
-    }
-}
-
 /// One branch of the unstable manifold and, if it connects, the refined connection.
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct Connection {
@@ -232,8 +204,8 @@ fn branch<K: Kernel>(pa: [f64; 3], side: f64, eps: f64) -> Result<(Connection, O
         min_distance: 0.02 * scale + 0.01,
         field,
     };
-    let ev_col = Gap(Contact::default());
-    let ev_far = Far(3.0 * scale + 10.0);
+    let ev_col = crate::classify::CollisionEv(Contact::default());
+    let ev_far = crate::classify::DivergenceEv(3.0 * scale + 10.0);
     let mut s = Dop853::new(Dop853Options {
         rtol: 1e-12,
         atol: 1e-14,
@@ -620,26 +592,7 @@ pub fn run_state_space(a: &StateSpaceArgs) -> Result<()> {
     let mut xt = Vec::new();
     let pick = members.len().div_ceil(6).max(1);
     for (k, m) in members.iter().enumerate().filter(|(k, _)| k % pick == 0) {
-        let mut s = Dop853::new(Dop853Options {
-            rtol: 1e-10,
-            atol: 1e-12,
-            ..Default::default()
-        })?;
-        let tr = integrate(
-            &PlanarPair::<Kernel3d>::new(),
-            &mut s,
-            0.0,
-            &m.state,
-            m.period,
-            &[],
-            IntegrateOptions {
-                max_steps: 10_000_000,
-                sampling: Sampling::Every(m.period / 300.0),
-            },
-        )?;
-        let pts: Vec<[f64; 3]> = (0..tr.len())
-            .map(|i| [tr.state(i)[0], tr.state(i)[1], tr.state(i)[2]])
-            .collect();
+        let pts = crate::orbit::orbit_points::<Kernel3d>(m.state, m.period)?;
         let name = if k == 0 {
             "relative periodic orbits".to_string()
         } else {

@@ -78,6 +78,18 @@ fn sigma(s: Symmetry, x: &[f64]) -> (f64, Vec<f64>) {
     }
 }
 
+/// The family coordinate's direction along the fixed set through p: Δx for R (at fixed
+/// Δy and Δθ), along the line Δx cos(Δθ/2) + Δy sin(Δθ/2) = 0 for M∘R.
+fn fixed_set_direction(s: Symmetry, p: &[f64]) -> [f64; 3] {
+    match s {
+        Symmetry::R => [1.0, 0.0, 0.0],
+        Symmetry::MR => {
+            let (sn, cs) = (0.5 * p[2]).sin_cos();
+            [-sn, cs, 0.0]
+        }
+    }
+}
+
 /// The drift of a relative periodic orbit over one period: the rigid motion of the
 /// plane taking the pair at the start to the pair one period later.
 #[derive(Clone, Debug, serde::Serialize)]
@@ -236,13 +248,7 @@ pub fn refine<K: Kernel>(model: ModelKind, guess: [f64; 3], rtol: f64) -> Result
         "unstable"
     };
     // Shear along the fixed set: the one-parameter return problem's implicit derivative.
-    let dir: [f64; 3] = match symmetry {
-        Symmetry::R => [1.0, 0.0, 0.0],
-        Symmetry::MR => {
-            let (sn, cs) = (0.5 * p[2]).sin_cos();
-            [-sn, cs, 0.0]
-        }
-    };
+    let dir = fixed_set_direction(symmetry, &p);
     let line = |u: &[f64]| {
         (
             vec![p[0] + u[0] * dir[0], p[1] + u[0] * dir[1], p[2]],
@@ -430,13 +436,7 @@ pub fn family<K: Kernel>(
     let base = refine::<K>(model, from, a.rtol)?;
     let p = base.state;
     let symmetry = base.symmetry;
-    let dir: [f64; 3] = match symmetry {
-        Symmetry::R => [1.0, 0.0, 0.0],
-        Symmetry::MR => {
-            let (sn, cs) = (0.5 * p[2]).sin_cos();
-            [-sn, cs, 0.0]
-        }
-    };
+    let dir = fixed_set_direction(symmetry, &p);
     let line = |u: &[f64]| {
         (
             vec![p[0] + u[0] * dir[0], p[1] + u[0] * dir[1], p[2]],
@@ -542,7 +542,8 @@ pub fn run_family(a: &FamilyArgs) -> Result<()> {
     Ok(())
 }
 
-fn orbit_points<K: Kernel>(q: [f64; 3], period: f64) -> Result<Vec<[f64; 3]>> {
+/// Samples (300 per period) of the reduced orbit through `q` over one period.
+pub fn orbit_points<K: Kernel>(q: [f64; 3], period: f64) -> Result<Vec<[f64; 3]>> {
     let mut s = Dop853::new(Dop853Options {
         rtol: 1e-10,
         atol: 1e-12,

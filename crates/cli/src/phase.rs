@@ -150,6 +150,32 @@ fn report(stats: &crate::sweep::SweepStats, rows: &BTreeMap<usize, String>, out:
     );
 }
 
+/// Runs a sweep with the shared options and reports it; returns the rows.
+fn sweep(
+    model: ModelKind,
+    points: &[[f64; 3]],
+    desc: serde_json::Value,
+    a: &SweepArgs,
+) -> Result<BTreeMap<usize, String>> {
+    let spec = SweepSpec {
+        model,
+        count: points.len(),
+        points: desc,
+        options: a.options,
+        version: env!("CARGO_PKG_VERSION").into(),
+    };
+    let run = RunSweep {
+        out: a.out.clone(),
+        resume: a.resume,
+        shard: a.shard,
+        threads: a.threads,
+        stop_after: a.stop_after,
+    };
+    let (rows, stats) = run_sweep(&spec, points, &run)?;
+    report(&stats, &rows, &a.out);
+    Ok(rows)
+}
+
 /// `cohesion phase`.
 pub fn run_phase(a: &PhaseArgs) -> Result<()> {
     let (points, desc) = if let Some(p) = &a.points {
@@ -170,22 +196,7 @@ pub fn run_phase(a: &PhaseArgs) -> Result<()> {
             json!({"dx": dx, "dy": dy, "dtheta": thetas}),
         )
     };
-    let spec = SweepSpec {
-        model: a.model,
-        count: points.len(),
-        points: desc,
-        options: a.sweep.options,
-        version: env!("CARGO_PKG_VERSION").into(),
-    };
-    let run = RunSweep {
-        out: a.sweep.out.clone(),
-        resume: a.sweep.resume,
-        shard: a.sweep.shard,
-        threads: a.sweep.threads,
-        stop_after: a.sweep.stop_after,
-    };
-    let (rows, stats) = run_sweep(&spec, &points, &run)?;
-    report(&stats, &rows, &a.sweep.out);
+    sweep(a.model, &points, desc, &a.sweep)?;
     if let Some(p) = &a.plot {
         plot_phase(p, a.model, &crate::sweep::read_rows(&a.sweep.out)?)?;
     }
@@ -315,22 +326,12 @@ pub fn run_volume(a: &VolumeArgs) -> Result<()> {
         parse_axis("--dtheta", &a.dtheta)?,
     );
     let points = grid_points(&dx, &dy, &dt.values);
-    let spec = SweepSpec {
-        model: a.model,
-        count: points.len(),
-        points: json!({"dx": dx, "dy": dy, "dtheta": dt}),
-        options: a.sweep.options,
-        version: env!("CARGO_PKG_VERSION").into(),
-    };
-    let run = RunSweep {
-        out: a.sweep.out.clone(),
-        resume: a.sweep.resume,
-        shard: a.sweep.shard,
-        threads: a.sweep.threads,
-        stop_after: a.sweep.stop_after,
-    };
-    let (rows, stats) = run_sweep(&spec, &points, &run)?;
-    report(&stats, &rows, &a.sweep.out);
+    let rows = sweep(
+        a.model,
+        &points,
+        json!({"dx": dx, "dy": dy, "dtheta": dt}),
+        &a.sweep,
+    )?;
     let cohesive_n = rows
         .values()
         .filter(|r| cohesive(r.split(',').nth(4).unwrap_or("")))
