@@ -75,6 +75,8 @@ pub struct Branch {
     pub end_separation: f64,
     /// Other special points met on the way (folds, branch points), as (Δx, Δy).
     pub special: Vec<[f64; 2]>,
+    /// Why the continuation stopped (`left_box` when it reached the maximum separation).
+    pub stop: cohesion_analysis::ContinuationStop,
 }
 
 /// The continued locus.
@@ -178,6 +180,7 @@ pub fn compute<K: Kernel>(model: ModelKind, max_separation: f64) -> Result<Bound
                     .filter(|s| !matches!(s.kind, SpecialKind::Boundary { .. }))
                     .map(|s| [s.x[0], s.x[1]])
                     .collect(),
+                stop: curve.stop,
                 points,
             });
         }
@@ -328,8 +331,12 @@ pub fn run(a: &BoundaryArgs) -> Result<()> {
         println!("{}", serde_json::to_string_pretty(&b)?);
     } else {
         for br in &b.branches {
+            let why = match br.stop {
+                cohesion_analysis::ContinuationStop::LeftBox => String::new(),
+                other => format!(" [stopped early: {other:?}]"),
+            };
             eprintln!(
-                "branch {:<3} from ({:.12}, {:.12}): {} points, |Δy|/|Δx| = {:.6} at separation {:.2} (paper {:.6})",
+                "branch {:<3} from ({:.12}, {:.12}): {} points, |Δy|/|Δx| = {:.6} at separation {:.2} (paper {:.6}){why}",
                 br.name,
                 br.start[0],
                 br.start[1],
