@@ -17,6 +17,7 @@
 //! * [`reconstruction`]: the lab-frame motion of a planar pair from the reduced field;
 //! * [`pair`]: pair configurations (planar and non-planar) and the reduction map;
 //! * [`locus`]: the Δθ = 0 locus of relative equilibria as a continuation problem;
+//! * [`ring`]: short, fat swimmers as thin vortex rings of fixed shape;
 //! * [`contact`]: collision and divergence events;
 //! * [`symmetry`]: equivariances and reversors.
 //!
@@ -32,6 +33,7 @@ pub mod locus;
 pub mod pair;
 pub mod planar;
 pub mod reconstruction;
+pub mod ring;
 pub mod swimmer;
 pub mod symmetry;
 
@@ -48,4 +50,5 @@ pub use locus::AlignedEquilibria;
 pub use pair::{nonplanar_pair, planar_pair, reduce_planar};
 pub use planar::{PairKinematics, PlanarPair};
 pub use reconstruction::ReconstructedPair;
+pub use ring::{CoreModel, RingModel, Rings};
 pub use swimmer::{Swimmer, pack, unpack};

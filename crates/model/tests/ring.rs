@@ -1,0 +1,158 @@
+//! The vortex-ring swimmer against independent results:
+//! * Kelvin's formula U = Γ/(4πa)(ln(8a/δ) − Δ) for a thin ring (Saffman, *Vortex
+//!   Dynamics*, §11.2): the discretised ring's speed converges as M grows;
+//! * the calibrated isolated ring moves at exactly U = 1 along its normal;
+//! * a least-squares rigid fit is exact for velocity fields that are rigid;
+//! * the far field of a ring is that of a dipole of moment m = Γπa² n,
+//!   u = (3(m·r̂)r̂ − m)/(4πr³) (Batchelor §2.10, §7.2);
+//! * symmetries: translations and rotations about the axis normal to the plane of
+//!   motion are exact; n → −n reverses the field.
+
+use cohesion_model::nalgebra::Vector3;
+use cohesion_model::ring::{CoreModel, RingModel, kelvin_speed};
+use cohesion_model::{Rings, VectorField};
+
+#[test]
+fn discrete_ring_speed_converges_towards_kelvin() {
+    let core = 0.1;
+    let mut errs = Vec::new();
+    for m in [16usize, 32, 64, 128, 256] {
+        let mut r = RingModel::new(m, core, CoreModel::Uniform).unwrap();
+        r.circulation = 1.0;
+        let u = r.self_speed();
+        let k = kelvin_speed(1.0, 0.5, core, CoreModel::Uniform);
+        errs.push((m, (u - k) / k));
+    }
+    // Converges (the differences between successive M shrink) to within the thin-core
+    // error O((μ/a)² ln(a/μ)) of Kelvin's formula.
+    for w in errs.windows(3) {
+        let (d1, d2) = ((w[1].1 - w[0].1).abs(), (w[2].1 - w[1].1).abs());
+        assert!(d2 < d1 || d2 < 1e-9, "{errs:?}");
+    }
+    // Measured: −18.7 %, −5.5 %, −0.53 %, −0.152 %, −0.151 % for M = 16 … 256: the
+    // discretisation error falls faster than any power once the spacing is below the
+    // cut-off, leaving the O((μ/a)²) thin-core difference from Kelvin's formula.
+    let last = errs.last().unwrap().1;
+    assert!(
+        last.abs() < 5e-3,
+        "relative difference from Kelvin at M = 256: {last}"
+    );
+    let (d128, d256) = (errs[3].1, errs[4].1);
+    assert!(
+        (d128 - d256).abs() < 1e-4,
+        "converged in M: {d128} vs {d256}"
+    );
+    eprintln!("relative difference from Kelvin's speed by M: {errs:?}");
+}
+
+#[test]
+fn isolated_calibrated_ring_moves_at_unit_speed() {
+    let r = RingModel::standard();
+    let f = Rings { model: r, count: 1 };
+    let n = Vector3::new(0.3, -0.8, 0.2).normalize();
+    let x = [1.0, 2.0, 3.0, n.x, n.y, n.z];
+    let mut d = [0.0; 6];
+    f.eval(0.0, &x, &mut d);
+    for k in 0..3 {
+        assert!((d[k] - n[k]).abs() < 1e-12, "{d:?}");
+        assert!(d[3 + k].abs() < 1e-12, "{d:?}");
+    }
+}
+
+#[test]
+fn rigid_fit_is_exact_for_rigid_fields() {
+    let r = RingModel::standard();
+    let c = Vector3::new(0.2, -0.1, 0.7);
+    let pts: Vec<Vector3<f64>> = r
+        .points(&c, &Vector3::new(0.0, 1.0, 0.0))
+        .into_iter()
+        .map(|p| p.0)
+        .collect();
+    let (v, w) = (Vector3::new(1.0, -2.0, 0.5), Vector3::new(0.3, 0.2, -0.4));
+    let u: Vec<Vector3<f64>> = pts.iter().map(|p| v + w.cross(&(p - c))).collect();
+    let (v2, w2) = RingModel::rigid_fit(&c, &pts, &u);
+    assert!((v2 - v).norm() < 1e-13);
+    // The spin about the ring's axis is determined too (the points span the plane).
+    assert!((w2 - w).norm() < 1e-12, "{w2:?}");
+}
+
+#[test]
+fn far_field_is_a_dipole() {
+    let r = RingModel::standard();
+    let pts = r.points(&Vector3::zeros(), &Vector3::z());
+    let m = Vector3::z() * (r.circulation * std::f64::consts::PI * 0.25);
+    for dir in [
+        Vector3::new(1.0, 0.0, 0.0),
+        Vector3::new(0.0, 0.0, 1.0),
+        Vector3::new(0.6, 0.0, 0.8),
+        Vector3::new(0.2, 0.5, -0.7).normalize(),
+    ] {
+        let x = dir * 40.0;
+        let rhat = dir;
+        let dip = (rhat * (3.0 * m.dot(&rhat)) - m) / (4.0 * std::f64::consts::PI * 40f64.powi(3));
+        let u = r.induced(&pts, &x);
+        assert!(
+            (u - dip).norm() < 2e-3 * dip.norm(),
+            "{u:?} vs dipole {dip:?}"
+        );
+    }
+}
+
+#[test]
+fn symmetries_of_the_ring_pair() {
+    let f = Rings {
+        model: RingModel::new(32, 0.1, CoreModel::Uniform).unwrap(),
+        count: 2,
+    };
+    let x = [0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.8, 0.9, 0.0, -0.3, 0.95, 0.0];
+    let mut d = [0.0; 12];
+    f.eval(0.0, &x, &mut d);
+    // Translation.
+    let mut xt = x;
+    for i in [0, 6] {
+        xt[i] += 3.0;
+        xt[i + 1] -= 1.0;
+        xt[i + 2] += 0.5;
+    }
+    let mut dt = [0.0; 12];
+    f.eval(0.0, &xt, &mut dt);
+    for k in 0..12 {
+        assert!((dt[k] - d[k]).abs() < 1e-12);
+    }
+    // Rotation about z (the normal of the plane of motion).
+    let (s, c) = 0.7f64.sin_cos();
+    let rot = |v: &[f64]| [c * v[0] - s * v[1], s * v[0] + c * v[1], v[2]];
+    let mut xr = [0.0; 12];
+    for i in 0..4 {
+        xr[3 * i..3 * i + 3].copy_from_slice(&rot(&x[3 * i..3 * i + 3]));
+    }
+    let mut dr = [0.0; 12];
+    f.eval(0.0, &xr, &mut dr);
+    for i in 0..4 {
+        let e = rot(&d[3 * i..3 * i + 3]);
+        for k in 0..3 {
+            assert!((dr[3 * i + k] - e[k]).abs() < 1e-12, "rotation");
+        }
+    }
+    // Time reversal n → −n: dx/dt → −dx/dt, dn/dt unchanged (a reversor).
+    let mut xv = x;
+    for i in [3, 4, 5, 9, 10, 11] {
+        xv[i] = -xv[i];
+    }
+    let mut dv = [0.0; 12];
+    f.eval(0.0, &xv, &mut dv);
+    for i in 0..2 {
+        for k in 0..3 {
+            assert!(
+                (dv[6 * i + k] + d[6 * i + k]).abs() < 1e-12,
+                "reversal of velocity"
+            );
+            assert!(
+                (dv[6 * i + 3 + k] - d[6 * i + 3 + k]).abs() < 1e-12,
+                "reversal of turning"
+            );
+        }
+    }
+    // The motion stays in the plane z = 0.
+    assert!(d[2].abs() < 1e-14 && d[5].abs() < 1e-14 && d[8].abs() < 1e-14 && d[11].abs() < 1e-14);
+}
