@@ -50,5 +50,5 @@ pub use locus::AlignedEquilibria;
 pub use pair::{nonplanar_pair, planar_pair, reduce_planar};
 pub use planar::{PairKinematics, PlanarPair};
 pub use reconstruction::ReconstructedPair;
-pub use ring::{CoreModel, RingModel, Rings};
+pub use ring::{CoreModel, RingModel, RingPair, Rings};
 pub use swimmer::{Swimmer, pack, unpack};

@@ -234,3 +234,57 @@ impl VectorField for Rings {
         }
     }
 }
+
+/// The reduced planar field F(Δx, Δy, Δθ) of a pair of rings whose normals lie in the
+/// plane of motion, with the conventions of [`crate::planar`] (ring 1 at the origin
+/// moving along +y, ring 2 at (Δx, Δy) with normal (−sin Δθ, cos Δθ)). It is computed
+/// from the two-ring field and the same rotating-frame kinematics as the source–sink
+/// pair: dd/dt = V₂ − V₁ − ω₁ J d, dΔθ/dt = ω₂ − ω₁, ωᵢ = ṅᵢ · J nᵢ.
+#[derive(Clone, Copy, Debug)]
+pub struct RingPair {
+    /// The ring model.
+    pub model: RingModel,
+}
+
+impl RingPair {
+    /// Body-frame kinematics of the ring pair at q.
+    pub fn kinematics(&self, q: &[f64; 3]) -> crate::PairKinematics {
+        let (s, c) = q[2].sin_cos();
+        let x = [0.0, 0.0, 0.0, 0.0, 1.0, 0.0, q[0], q[1], 0.0, -s, c, 0.0];
+        let mut d = [0.0; 12];
+        Rings {
+            model: self.model,
+            count: 2,
+        }
+        .eval(0.0, &x, &mut d);
+        // J n for n = (−sin θ, cos θ): (−cos θ, −sin θ).
+        let omega1 = -d[3];
+        let omega2 = d[9] * -c + d[10] * -s;
+        crate::PairKinematics {
+            v1: nalgebra::Vector2::new(d[0], d[1]),
+            v2: nalgebra::Vector2::new(d[6], d[7]),
+            omega1,
+            omega2,
+        }
+    }
+
+    /// F(q).
+    pub fn field(&self, q: &[f64; 3]) -> [f64; 3] {
+        let k = self.kinematics(q);
+        let dv = k.v2 - k.v1;
+        [
+            dv.x + k.omega1 * q[1],
+            dv.y - k.omega1 * q[0],
+            k.omega2 - k.omega1,
+        ]
+    }
+}
+
+impl VectorField for RingPair {
+    fn dim(&self) -> usize {
+        3
+    }
+    fn eval(&self, _t: f64, x: &[f64], dxdt: &mut [f64]) {
+        dxdt.copy_from_slice(&self.field(&[x[0], x[1], x[2]]));
+    }
+}

@@ -156,3 +156,74 @@ fn symmetries_of_the_ring_pair() {
     // The motion stays in the plane z = 0.
     assert!(d[2].abs() < 1e-14 && d[5].abs() < 1e-14 && d[8].abs() < 1e-14 && d[11].abs() < 1e-14);
 }
+
+/// The reduced ring-pair field against the two-ring field in a rotated, translated
+/// lab frame (rotations about the normal of the plane are exact symmetries of the
+/// discretisation), and its symmetries: mirror F(Mq) = M F(q), time reversal
+/// F(Tq) = −T F(q), with M(q) = (−Δx, Δy, −Δθ), T(q) = (−Δx, −Δy, Δθ).
+#[test]
+fn reduced_ring_pair_field() {
+    use cohesion_model::RingPair;
+    use cohesion_model::symmetry::{mirror, time_reversal};
+    let pair = RingPair {
+        model: RingModel::new(32, 0.1, CoreModel::Uniform).unwrap(),
+    };
+    for q in [[0.9, 1.3, 0.4], [-1.2, 0.2, -0.7], [0.3, -1.5, 2.0]] {
+        let f = pair.field(&q);
+        // Lab frame rotated by φ about z and shifted.
+        let phi = 0.83f64;
+        let (s, c) = phi.sin_cos();
+        let rot = |v: [f64; 3]| [c * v[0] - s * v[1], s * v[0] + c * v[1], v[2]];
+        let (st, ct) = q[2].sin_cos();
+        let p1 = rot([0.0, 0.0, 0.0]);
+        let n1 = rot([0.0, 1.0, 0.0]);
+        let p2 = rot([q[0], q[1], 0.0]);
+        let n2 = rot([-st, ct, 0.0]);
+        let x = [
+            p1[0] + 2.0,
+            p1[1] - 1.0,
+            0.0,
+            n1[0],
+            n1[1],
+            n1[2],
+            p2[0] + 2.0,
+            p2[1] - 1.0,
+            0.0,
+            n2[0],
+            n2[1],
+            n2[2],
+        ];
+        let mut d = [0.0; 12];
+        Rings {
+            model: pair.model,
+            count: 2,
+        }
+        .eval(0.0, &x, &mut d);
+        let jn = |n: &[f64]| [-n[1], n[0]];
+        let w1 = d[3] * jn(&n1)[0] + d[4] * jn(&n1)[1];
+        let w2 = d[9] * jn(&n2)[0] + d[10] * jn(&n2)[1];
+        let back = |v: [f64; 2]| [c * v[0] + s * v[1], -s * v[0] + c * v[1]];
+        let dv = back([d[6] - d[0], d[7] - d[1]]);
+        let kin = [dv[0] + w1 * q[1], dv[1] - w1 * q[0], w2 - w1];
+        for k in 0..3 {
+            assert!(
+                (kin[k] - f[k]).abs() < 1e-12 * (1.0 + f[k].abs()),
+                "{q:?}: {kin:?} vs {f:?}"
+            );
+        }
+        let fm = pair.field(&mirror(q));
+        let mf = mirror(f);
+        let ft = pair.field(&time_reversal(q));
+        let tf = time_reversal(f);
+        for k in 0..3 {
+            assert!(
+                (fm[k] - mf[k]).abs() < 1e-12 * (1.0 + f[k].abs()),
+                "mirror at {q:?}"
+            );
+            assert!(
+                (ft[k] + tf[k]).abs() < 1e-12 * (1.0 + f[k].abs()),
+                "time reversal at {q:?}"
+            );
+        }
+    }
+}
