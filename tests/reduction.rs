@@ -125,7 +125,7 @@ fn reconstruction_matches_the_lab_frame_integration() {
     use cohesion::model::ReconstructedPair;
     let q = [-0.5, 1.5, std::f64::consts::FRAC_PI_4];
     let mut s = Dop853::with_tolerances(1e-12, 1e-14).unwrap();
-    let ext = ReconstructedPair::<Kernel3d>::new();
+    let ext = ReconstructedPair::new(PlanarPair::<Kernel3d>::new());
     let a = integrate(
         &ext,
         &mut s,
@@ -136,7 +136,7 @@ fn reconstruction_matches_the_lab_frame_integration() {
         IntegrateOptions::default(),
     )
     .unwrap();
-    let lab = ReconstructedPair::<Kernel3d>::lab(a.final_state());
+    let lab = cohesion::model::reconstruction::lab(a.final_state());
     let full = FreeSwimmers::<Kernel3d, 2>::new(2);
     let x0 = pack(&planar_pair::<2>(q).unwrap());
     let b = integrate(

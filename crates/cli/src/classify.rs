@@ -29,11 +29,10 @@
 use cohesion_analysis::{
     Dop853, Dop853Options, IntegrateOptions, Sampling, Termination, integrate,
 };
-use cohesion_model::nalgebra::Vector2;
 use cohesion_model::pair::wrap_angle;
-use cohesion_model::planar::heading;
 use cohesion_model::{
-    Contact, Direction, EventFunction, Kernel, PlanarPair, ReconstructedPair, Swimmer, VectorField,
+    Contact, Direction, EventFunction, Kernel, PairModel, PlanarPair, ReconstructedPair,
+    VectorField,
 };
 
 /// Thresholds and limits of the classifier.
@@ -175,38 +174,14 @@ impl Classification {
     }
 }
 
-/// The pair of a reduced state (no validation: used inside the integration).
-fn swimmers(q: &[f64]) -> [Swimmer<2>; 2] {
-    [
-        Swimmer {
-            centre: Vector2::zeros(),
-            orientation: Vector2::new(0.0, 1.0),
-        },
-        Swimmer {
-            centre: Vector2::new(q[0], q[1]),
-            orientation: heading(q[2]),
-        },
-    ]
-}
-
-fn gap(contact: &Contact, q: &[f64]) -> f64 {
-    let s = swimmers(q);
-    let mut x = [0.0; 8];
-    for (i, sw) in s.iter().enumerate() {
-        x[4 * i..4 * i + 2].copy_from_slice(sw.centre.as_slice());
-        x[4 * i + 2..4 * i + 4].copy_from_slice(sw.orientation.as_slice());
-    }
-    contact.gap::<2>(&x).value
-}
-
-/// Collision of the reduced planar pair (contact of the two swimmers built from q).
-pub(crate) struct CollisionEv(pub(crate) Contact);
-impl EventFunction for CollisionEv {
+/// Collision of the reduced planar pair (the model's contact function at q).
+pub(crate) struct CollisionEv<P>(pub(crate) Contact, pub(crate) P);
+impl<P: PairModel> EventFunction for CollisionEv<P> {
     fn name(&self) -> &str {
         "collision"
     }
     fn value(&self, _t: f64, x: &[f64]) -> f64 {
-        gap(&self.0, x)
+        self.1.gap(&self.0, &[x[0], x[1], x[2]])
     }
     fn direction(&self) -> Direction {
         Direction::Decreasing
@@ -258,8 +233,8 @@ impl EventFunction for SectionMR {
 }
 
 /// The motion on the invariant co-linear line Δx = 0, Δθ = π: y' = F_y(0, y, π).
-struct ColinearOpposed<K: Kernel>(PlanarPair<K>);
-impl<K: Kernel> VectorField for ColinearOpposed<K> {
+struct ColinearOpposed<P>(P);
+impl<P: PairModel> VectorField for ColinearOpposed<P> {
     fn dim(&self) -> usize {
         1
     }
@@ -268,8 +243,8 @@ impl<K: Kernel> VectorField for ColinearOpposed<K> {
     }
 }
 
-struct Converged<'a, K: Kernel>(&'a ColinearOpposed<K>, f64);
-impl<K: Kernel> EventFunction for Converged<'_, K> {
+struct Converged<'a, P>(&'a ColinearOpposed<P>, f64);
+impl<P: PairModel> EventFunction for Converged<'_, P> {
     fn name(&self) -> &str {
         "equilibrium"
     }
@@ -285,21 +260,30 @@ impl<K: Kernel> EventFunction for Converged<'_, K> {
 
 /// Classifies the motion from the reduced planar state `q0` for kernel `K`.
 pub fn classify<K: Kernel>(q0: [f64; 3], o: &ClassifyOptions) -> Classification {
-    match classify_inner::<K>(q0, o) {
+    classify_pair(&PlanarPair::<K>::new(), q0, o)
+}
+
+/// Classifies the motion from `q0` for any pair model (source–sink or vortex ring).
+pub fn classify_pair<P: PairModel>(model: &P, q0: [f64; 3], o: &ClassifyOptions) -> Classification {
+    match classify_inner(model, q0, o) {
         Ok(c) => c,
         Err(e) => Classification::simple("error", None, f64::NAN, e.to_string()),
     }
 }
 
-fn classify_inner<K: Kernel>(q0: [f64; 3], o: &ClassifyOptions) -> anyhow::Result<Classification> {
+fn classify_inner<P: PairModel>(
+    model: &P,
+    q0: [f64; 3],
+    o: &ClassifyOptions,
+) -> anyhow::Result<Classification> {
     let contact = Contact::new(o.charge_contact, o.body_contact)?;
-    let field = PlanarPair::<K>::new();
+    let field = *model;
     let f0 = field.field(&q0);
     let residual = f0.iter().map(|v| v * v).sum::<f64>().sqrt();
     if !q0.iter().all(|v| v.is_finite()) {
         anyhow::bail!("non-finite configuration {q0:?}");
     }
-    let g0 = gap(&contact, &q0);
+    let g0 = field.gap(&contact, &q0);
     if g0 <= 0.0 {
         return Ok(Classification::simple(
             "overlap",
@@ -334,7 +318,7 @@ fn classify_inner<K: Kernel>(q0: [f64; 3], o: &ClassifyOptions) -> anyhow::Resul
     if q0[0] == 0.0 && wrap_angle(q0[2]).abs() == std::f64::consts::PI {
         let line = ColinearOpposed(field);
         let conv = Converged(&line, o.equilibrium_tol);
-        let col = LineCollision(contact);
+        let col = LineCollision(contact, field);
         let div = LineDivergence(radius);
         let tr = integrate(
             &line,
@@ -377,7 +361,7 @@ fn classify_inner<K: Kernel>(q0: [f64; 3], o: &ClassifyOptions) -> anyhow::Resul
         });
     }
     let events: [&dyn EventFunction; 4] = [
-        &CollisionEv(contact),
+        &CollisionEv(contact, field),
         &DivergenceEv(radius),
         &SectionR,
         &SectionMR,
@@ -450,18 +434,18 @@ fn classify_inner<K: Kernel>(q0: [f64; 3], o: &ClassifyOptions) -> anyhow::Resul
     };
     let crossings = hits[which].clone();
     let period = 2.0 * (crossings[1] - crossings[0]);
-    let mut c = evidence::<K>(q0, period, crossings, residual, o)?;
+    let mut c = evidence(field, q0, period, crossings, residual, o)?;
     c.evaluations += evals;
     Ok(c)
 }
 
-struct LineCollision(Contact);
-impl EventFunction for LineCollision {
+struct LineCollision<P>(Contact, P);
+impl<P: PairModel> EventFunction for LineCollision<P> {
     fn name(&self) -> &str {
         "collision"
     }
     fn value(&self, _t: f64, x: &[f64]) -> f64 {
-        gap(&self.0, &[0.0, x[0], std::f64::consts::PI])
+        self.1.gap(&self.0, &[0.0, x[0], std::f64::consts::PI])
     }
     fn direction(&self) -> Direction {
         Direction::Decreasing
@@ -482,14 +466,15 @@ impl EventFunction for LineDivergence {
 }
 
 /// Lab-frame evidence over two periods and the final class of a periodic orbit.
-fn evidence<K: Kernel>(
+fn evidence<P: PairModel>(
+    model: P,
     q0: [f64; 3],
     period: f64,
     crossings: Vec<f64>,
     residual: f64,
     o: &ClassifyOptions,
 ) -> anyhow::Result<Classification> {
-    let ext = ReconstructedPair::<K>::new();
+    let ext = ReconstructedPair::new(model);
     let n = o.samples_per_period;
     let mut s = Dop853::new(Dop853Options {
         rtol: o.rtol,
@@ -510,7 +495,7 @@ fn evidence<K: Kernel>(
     )?;
     let evaluations = tr.stats.evaluations;
     let lab: Vec<[f64; 6]> = (0..tr.len())
-        .map(|k| ReconstructedPair::<K>::lab(tr.state(k)))
+        .map(|k| cohesion_model::reconstruction::lab(tr.state(k)))
         .collect();
     let at_period = n.min(lab.len() - 1);
     let (l0, l1) = (lab[0], lab[at_period]);
@@ -521,7 +506,7 @@ fn evidence<K: Kernel>(
     let rotation = wrap_angle(l1[2] - l0[2]);
     let translation = [l1[0] - l0[0], l1[1] - l0[1]];
     // dθ/dt of each swimmer from the kinematics, over one period.
-    let field = PlanarPair::<K>::new();
+    let field = model;
     let mut reversals = [0usize; 2];
     let mut last = [0.0f64; 2];
     for k in 0..=at_period {

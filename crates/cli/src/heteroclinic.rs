@@ -204,7 +204,7 @@ fn branch<K: Kernel>(pa: [f64; 3], side: f64, eps: f64) -> Result<(Connection, O
         min_distance: 0.02 * scale + 0.01,
         field,
     };
-    let ev_col = crate::classify::CollisionEv(Contact::default());
+    let ev_col = crate::classify::CollisionEv(Contact::default(), field);
     let ev_far = crate::classify::DivergenceEv(3.0 * scale + 10.0);
     let mut s = Dop853::new(Dop853Options {
         rtol: 1e-12,

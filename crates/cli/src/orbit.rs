@@ -260,7 +260,7 @@ pub fn refine<K: Kernel>(model: ModelKind, guess: [f64; 3], rtol: f64) -> Result
     cohesion_model::Map::jacobian(&fam, &[0.0, tau], &mut j);
     let period_shear = -2.0 * j[0] / j[1];
     // Drift from the reconstruction over one period.
-    let ext = ReconstructedPair::<K>::new();
+    let ext = ReconstructedPair::new(PlanarPair::<K>::new());
     let tr = integrate(
         &ext,
         &mut s,

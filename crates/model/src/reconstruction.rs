@@ -16,26 +16,26 @@
 //! its drift: a translation for braids, a rotation for orbits.
 
 use crate::dynamics::VectorField;
-use crate::kernel::Kernel;
-use crate::planar::PlanarPair;
+use crate::pairmodel::PairModel;
 
 /// The reduced pair field extended by swimmer 1's lab heading and position:
 /// state `[Δx, Δy, Δθ, θ₁, X₁, Y₁]`.
 #[derive(Clone, Copy, Debug, Default)]
-pub struct ReconstructedPair<K: Kernel> {
-    field: PlanarPair<K>,
+pub struct ReconstructedPair<P: PairModel> {
+    field: P,
 }
 
-impl<K: Kernel> ReconstructedPair<K> {
-    /// The extended field for kernel `K`.
-    pub fn new() -> Self {
-        ReconstructedPair {
-            field: PlanarPair::new(),
-        }
+impl<P: PairModel> ReconstructedPair<P> {
+    /// The extended field of the pair model `field`.
+    pub fn new(field: P) -> Self {
+        ReconstructedPair { field }
     }
+}
 
-    /// Lab-frame centres and headings `(X₁, Y₁, θ₁, X₂, Y₂, θ₂)` of an extended state.
-    pub fn lab(x: &[f64]) -> [f64; 6] {
+/// Lab-frame centres and headings `(X₁, Y₁, θ₁, X₂, Y₂, θ₂)` of an extended state
+/// `[Δx, Δy, Δθ, θ₁, X₁, Y₁]`.
+pub fn lab(x: &[f64]) -> [f64; 6] {
+    {
         let (s, c) = x[3].sin_cos();
         [
             x[4],
@@ -48,7 +48,7 @@ impl<K: Kernel> ReconstructedPair<K> {
     }
 }
 
-impl<K: Kernel> VectorField for ReconstructedPair<K> {
+impl<P: PairModel> VectorField for ReconstructedPair<P> {
     fn dim(&self) -> usize {
         6
     }

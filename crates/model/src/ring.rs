@@ -209,18 +209,25 @@ impl VectorField for Rings {
             })
             .collect();
         for (i, (c, n, pts)) in rings.iter().enumerate() {
+            // The self-induced velocity at a ring's own points is exactly U n = n: by
+            // its M-fold rotational symmetry and its reflection symmetry in its own
+            // plane, and by the calibration of Γ. Only the other rings are summed.
             let y: Vec<Vector3<f64>> = pts.iter().map(|p| p.0).collect();
             let u: Vec<Vector3<f64>> = y
                 .iter()
                 .map(|p| {
-                    rings.iter().fold(Vector3::zeros(), |acc, (_, _, other)| {
-                        acc + self.model.induced(other, p)
-                    })
+                    rings
+                        .iter()
+                        .enumerate()
+                        .filter(|(j, _)| *j != i)
+                        .fold(Vector3::zeros(), |acc, (_, (_, _, other))| {
+                            acc + self.model.induced(other, p)
+                        })
                 })
                 .collect();
             let (v, omega) = RingModel::rigid_fit(c, &y, &u);
             let dn = omega.cross(n);
-            dxdt[6 * i..6 * i + 3].copy_from_slice(v.as_slice());
+            dxdt[6 * i..6 * i + 3].copy_from_slice((v + n).as_slice());
             dxdt[6 * i + 3..6 * i + 6].copy_from_slice(dn.as_slice());
         }
     }

@@ -48,6 +48,12 @@ fn discrete_ring_speed_converges_towards_kelvin() {
 #[test]
 fn isolated_calibrated_ring_moves_at_unit_speed() {
     let r = RingModel::standard();
+    // The self-induced velocity at every point of the ring is exactly n (symmetry),
+    // which the N-ring field relies on.
+    let pts = r.points(&Vector3::zeros(), &Vector3::z());
+    for (y, _) in &pts {
+        assert!((r.induced(&pts, y) - Vector3::z()).norm() < 1e-12);
+    }
     let f = Rings { model: r, count: 1 };
     let n = Vector3::new(0.3, -0.8, 0.2).normalize();
     let x = [1.0, 2.0, 3.0, n.x, n.y, n.z];
