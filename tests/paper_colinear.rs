@@ -23,6 +23,7 @@ fn speed_formula(model: ModelKind, dy: f64) -> f64 {
     match model {
         ModelKind::ThreeD => 1.0 + 2.0 * dy.abs() / (s * s),
         ModelKind::TwoD => 1.0 + 1.0 / s,
+        ModelKind::Ring => f64::NAN, // no closed form; not used here
     }
 }
 
@@ -31,6 +32,7 @@ fn approach_formula(model: ModelKind, dy: f64) -> f64 {
     match model {
         ModelKind::ThreeD => -2.0 + 4.0 * dy / (s * s),
         ModelKind::TwoD => -2.0 + 2.0 / s,
+        ModelKind::Ring => f64::NAN, // no closed form; not used here
     }
 }
 

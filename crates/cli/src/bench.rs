@@ -44,6 +44,7 @@ fn field_cost(model: ModelKind) -> f64 {
         acc += match model {
             ModelKind::ThreeD => PlanarPair::<Kernel3d>::new().field(black_box(&qq))[0],
             ModelKind::TwoD => PlanarPair::<Kernel2d>::new().field(black_box(&qq))[0],
+            ModelKind::Ring => crate::ring_pair().field(black_box(&qq))[0],
         };
     }
     black_box(acc);
@@ -74,6 +75,10 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         let (_, members) = match a.model {
             ModelKind::ThreeD => crate::orbit::family::<Kernel3d>(a.model, [1.0, 1.0, 0.0], &fa)?,
             ModelKind::TwoD => crate::orbit::family::<Kernel2d>(a.model, [1.0, 1.0, 0.0], &fa)?,
+            ModelKind::Ring => anyhow::bail!(
+                "{} is available for the source–sink models (--model 3d or 2d), not yet for --model ring",
+                "bench orbit"
+            ),
         };
         let fam = start.elapsed().as_secs_f64();
         println!(

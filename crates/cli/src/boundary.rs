@@ -189,6 +189,7 @@ pub fn compute<K: Kernel>(model: ModelKind, max_separation: f64) -> Result<Bound
     let paper_slope = match model {
         ModelKind::ThreeD => 0.5,
         ModelKind::TwoD => 1.0 / 3f64.sqrt(),
+        ModelKind::Ring => f64::NAN,
     };
     Ok(Boundary {
         model,
@@ -203,6 +204,10 @@ pub fn boundary(model: ModelKind, max_separation: f64) -> Result<Boundary> {
     match model {
         ModelKind::ThreeD => compute::<Kernel3d>(model, max_separation),
         ModelKind::TwoD => compute::<Kernel2d>(model, max_separation),
+        ModelKind::Ring => anyhow::bail!(
+            "{} is available for the source–sink models (--model 3d or 2d), not yet for --model ring",
+            "the boundary locus"
+        ),
     }
 }
 

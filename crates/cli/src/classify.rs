@@ -111,11 +111,12 @@ impl ClassifyOptions {
 }
 
 /// The classes, as written in files.
-pub const CLASSES: [&str; 10] = [
+pub const CLASSES: [&str; 11] = [
     "collision",
     "divergence",
     "following",
     "braid",
+    "oscillatory",
     "complex-braid",
     "orbit",
     "complex-orbit",
@@ -146,6 +147,8 @@ pub struct Classification {
     pub self_intersections: Option<[usize; 2]>,
     /// Sign changes of dθ/dt of each swimmer over one period.
     pub heading_reversals: Option<[usize; 2]>,
+    /// Crossings of one swimmer's path with the other's over two periods.
+    pub mutual_crossings: Option<usize>,
     /// |F(q₀)|.
     pub residual: f64,
     /// Right-hand-side evaluations spent (reduced and reconstruction fields).
@@ -167,6 +170,7 @@ impl Classification {
             translation: None,
             self_intersections: None,
             heading_reversals: None,
+            mutual_crossings: None,
             residual,
             evaluations: 0,
             reason,
@@ -436,6 +440,12 @@ fn classify_inner<P: PairModel>(
     let period = 2.0 * (crossings[1] - crossings[0]);
     let mut c = evidence(field, q0, period, crossings, residual, o)?;
     c.evaluations += evals;
+    // The paper's name for the rings' braid-like motion whose paths do not cross
+    // (§III.E): `oscillatory`.
+    if field.name() == "ring" && c.class == "braid" && c.mutual_crossings == Some(0) {
+        c.class = "oscillatory";
+        c.reason = "periodic (two returns to a reversor's fixed set), translating, the paths do not cross (oscillatory)".into();
+    }
     Ok(c)
 }
 
@@ -527,6 +537,7 @@ fn evidence<P: PairModel>(
         crate::geometry::self_intersections(&path(0)),
         crate::geometry::self_intersections(&path(1)),
     ];
+    let mutual = crate::geometry::crossings_between(&path(0), &path(1));
     let translating = rotation.abs() <= o.rotation_tol;
     let (class, reason) = if translating {
         if self_intersections.iter().any(|&c| c > 0) {
@@ -561,6 +572,7 @@ fn evidence<P: PairModel>(
         translation: Some(translation),
         self_intersections: Some(self_intersections),
         heading_reversals: Some(reversals),
+        mutual_crossings: Some(mutual),
         residual,
         evaluations,
         reason: reason.to_string(),
@@ -599,6 +611,7 @@ pub fn classify_model(
     match model {
         cohesion_model::ModelKind::ThreeD => classify::<cohesion_model::Kernel3d>(q, o),
         cohesion_model::ModelKind::TwoD => classify::<cohesion_model::Kernel2d>(q, o),
+        cohesion_model::ModelKind::Ring => classify_pair(&crate::ring_pair(), q, o),
     }
 }
 

@@ -155,6 +155,7 @@ pub fn run(args: &DemoArgs) -> Result<()> {
         let (fig_speed, fig_boundary) = match model {
             ModelKind::ThreeD => ("fig7_speed_3d", "fig9_boundary_3d"),
             ModelKind::TwoD => ("fig12_speed_2d", "fig13_boundary_2d"),
+            ModelKind::Ring => continue,
         };
         crate::speed::run(&crate::speed::SpeedArgs {
             model,
@@ -174,6 +175,7 @@ pub fn run(args: &DemoArgs) -> Result<()> {
         let eq = match model {
             ModelKind::ThreeD => crate::equilibria::find::<cohesion_model::Kernel3d>(model)?,
             ModelKind::TwoD => crate::equilibria::find::<cohesion_model::Kernel2d>(model)?,
+            ModelKind::Ring => continue,
         };
         std::fs::write(
             args.out.join(format!("equilibria_{}.json", model.name())),

@@ -182,6 +182,10 @@ pub fn run(a: &EquilibriaArgs) -> Result<()> {
     let list = match a.model {
         ModelKind::ThreeD => find::<Kernel3d>(a.model)?,
         ModelKind::TwoD => find::<Kernel2d>(a.model)?,
+        ModelKind::Ring => anyhow::bail!(
+            "{} is available for the source–sink models (--model 3d or 2d), not yet for --model ring",
+            "equilibria"
+        ),
     };
     if a.json {
         println!("{}", serde_json::to_string_pretty(&list)?);

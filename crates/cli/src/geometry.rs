@@ -37,9 +37,43 @@ pub fn self_intersections(p: &[(f64, f64)]) -> usize {
     count
 }
 
+/// Number of crossings between the polylines `a` and `b`.
+pub fn crossings_between(a: &[(f64, f64)], b: &[(f64, f64)]) -> usize {
+    let mut segs: Vec<(bool, usize, f64, f64)> = Vec::with_capacity(a.len() + b.len());
+    for (first, p) in [(true, a), (false, b)] {
+        for k in 0..p.len().saturating_sub(1) {
+            segs.push((first, k, p[k].0.min(p[k + 1].0), p[k].0.max(p[k + 1].0)));
+        }
+    }
+    segs.sort_by(|x, y| x.2.total_cmp(&y.2));
+    let mut count = 0;
+    for (u, &(fi, i, _, hi)) in segs.iter().enumerate() {
+        for &(fj, j, lo, _) in &segs[u + 1..] {
+            if lo > hi {
+                break;
+            }
+            if fi != fj {
+                let (s, t) = if fi { (i, j) } else { (j, i) };
+                if cross(a[s], a[s + 1], b[t], b[t + 1]) {
+                    count += 1;
+                }
+            }
+        }
+    }
+    count
+}
+
 #[cfg(test)]
 mod tests {
-    use super::self_intersections;
+    use super::{crossings_between, self_intersections};
+
+    #[test]
+    fn two_lines_cross_once() {
+        let a = [(0.0, 0.0), (1.0, 1.0), (2.0, 2.0)];
+        let b = [(0.0, 2.0), (1.0, 1.5), (2.0, 0.0)];
+        assert_eq!(crossings_between(&a, &b), 1);
+        assert_eq!(crossings_between(&a, &[(0.0, 5.0), (2.0, 5.0)]), 0);
+    }
 
     #[test]
     fn figure_eight_crosses_once_and_a_circle_never() {

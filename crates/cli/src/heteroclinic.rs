@@ -408,11 +408,17 @@ pub fn run(a: &HeteroclinicArgs) -> Result<()> {
     let cs = match a.model {
         ModelKind::ThreeD => connections::<Kernel3d>(a.dy)?,
         ModelKind::TwoD => connections::<Kernel2d>(a.dy)?,
+        ModelKind::Ring => bail!(
+            "heteroclinic is available for the source–sink models (--model 3d or 2d), not yet for --model ring"
+        ),
     };
     let fam = match a.family {
         Some(n) if n > 0 => Some(match a.model {
             ModelKind::ThreeD => family::<Kernel3d>(a.dy, n)?,
             ModelKind::TwoD => family::<Kernel2d>(a.dy, n)?,
+            ModelKind::Ring => bail!(
+                "heteroclinic is available for the source–sink models (--model 3d or 2d), not yet for --model ring"
+            ),
         }),
         Some(_) => bail!("--family needs at least one step"),
         None => None,
@@ -441,6 +447,7 @@ pub fn run(a: &HeteroclinicArgs) -> Result<()> {
         let end = match (a.family, a.model) {
             (Some(_), ModelKind::ThreeD) => Some(family_end::<Kernel3d>(a.dy)?),
             (Some(_), ModelKind::TwoD) => Some(family_end::<Kernel2d>(a.dy)?),
+            (Some(_), ModelKind::Ring) => None,
             _ => None,
         };
         let v = serde_json::json!({"model": a.model, "branches": cs, "family_ends_at_source_dy": end, "family": fam.map(|f| f.into_iter().map(|(dy, o)| serde_json::json!({"source_dy": dy, "sides": o.into_iter().map(|(out, to)| serde_json::json!({"outcome": out, "to": to})).collect::<Vec<_>>()})).collect::<Vec<_>>())});
@@ -460,6 +467,9 @@ pub fn run(a: &HeteroclinicArgs) -> Result<()> {
             let end = match a.model {
                 ModelKind::ThreeD => family_end::<Kernel3d>(a.dy)?,
                 ModelKind::TwoD => family_end::<Kernel2d>(a.dy)?,
+                ModelKind::Ring => bail!(
+                    "heteroclinic is available for the source–sink models (--model 3d or 2d), not yet for --model ring"
+                ),
             };
             println!("the family ends (the connecting branch collides) at source Δy = {end:.6}");
         }
@@ -585,6 +595,9 @@ pub fn run_state_space(a: &StateSpaceArgs) -> Result<()> {
         ModelKind::TwoD => (
             crate::orbit::family::<Kernel2d>(a.model, [1.0, 1.0, 0.0], &fa)?.1,
             connections::<Kernel2d>(a.dy)?,
+        ),
+        ModelKind::Ring => bail!(
+            "state-space is available for the source–sink models (--model 3d or 2d), not yet for --model ring"
         ),
     };
     let proj = |q: &[f64; 3]| (q[0] + 0.45 * q[2], q[1] + 0.3 * q[2]);

@@ -5,6 +5,13 @@
 #![warn(missing_docs)]
 
 pub mod angle;
+
+/// The vortex-ring pair used by `--model ring` (M = 64 points, core 0.1, uniform).
+pub fn ring_pair() -> cohesion_model::RingPair {
+    cohesion_model::RingPair {
+        model: cohesion_model::RingModel::standard(),
+    }
+}
 pub mod bench;
 pub mod boundary;
 pub mod chart;

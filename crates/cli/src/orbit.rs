@@ -331,6 +331,9 @@ pub fn refine_model(model: ModelKind, guess: [f64; 3], rtol: f64) -> Result<Orbi
     match model {
         ModelKind::ThreeD => refine::<Kernel3d>(model, guess, rtol),
         ModelKind::TwoD => refine::<Kernel2d>(model, guess, rtol),
+        ModelKind::Ring => bail!(
+            "orbit is available for the source–sink models (--model 3d or 2d), not yet for --model ring"
+        ),
     }
 }
 
@@ -485,7 +488,7 @@ pub fn family<K: Kernel>(
         if let Some(cut) = pts.iter().position(|m| {
             !matches!(
                 m.kind.as_str(),
-                "braid" | "complex-braid" | "orbit" | "complex-orbit"
+                "braid" | "complex-braid" | "oscillatory" | "orbit" | "complex-orbit"
             )
         }) {
             pts.truncate(cut);
@@ -512,6 +515,9 @@ pub fn run_family(a: &FamilyArgs) -> Result<()> {
     let (base, members) = match a.model {
         ModelKind::ThreeD => family::<Kernel3d>(a.model, from, a)?,
         ModelKind::TwoD => family::<Kernel2d>(a.model, from, a)?,
+        ModelKind::Ring => bail!(
+            "orbit-family is available for the source–sink models (--model 3d or 2d), not yet for --model ring"
+        ),
     };
     if let Some(path) = &a.out {
         let mut s = String::from("member,u,dx,dy,dtheta,period,kind\n");
@@ -587,6 +593,9 @@ fn plot_family(
         let pts = match model {
             ModelKind::ThreeD => orbit_points::<Kernel3d>(m.state, m.period)?,
             ModelKind::TwoD => orbit_points::<Kernel2d>(m.state, m.period)?,
+            ModelKind::Ring => bail!(
+                "orbit-family is available for the source–sink models (--model 3d or 2d), not yet for --model ring"
+            ),
         };
         let shade = (40 + (k * 180) / members.len().max(1)) as u8;
         let colour = RGBColor(200 - shade / 2, 40, shade);

@@ -108,6 +108,7 @@ pub fn class_style(class: &str) -> (RGBColor, &'static str) {
         "following" => (RGBColor(240, 180, 0), "following"),
         "braid" => (RGBColor(0, 114, 178), "braid"),
         "complex-braid" => (RGBColor(86, 180, 233), "complex braid"),
+        "oscillatory" => (RGBColor(0, 80, 140), "oscillatory"),
         "orbit" => (RGBColor(0, 158, 115), "orbit"),
         "complex-orbit" => (RGBColor(150, 210, 120), "complex orbit"),
         "overlap" => (RGBColor(200, 200, 200), "overlap (excluded)"),
@@ -120,7 +121,7 @@ pub fn class_style(class: &str) -> (RGBColor, &'static str) {
 pub fn cohesive(class: &str) -> bool {
     matches!(
         class,
-        "following" | "braid" | "complex-braid" | "orbit" | "complex-orbit"
+        "following" | "braid" | "complex-braid" | "oscillatory" | "orbit" | "complex-orbit"
     )
 }
 
@@ -237,7 +238,7 @@ pub fn plot_phase(path: &Path, model: ModelKind, rows: &[([f64; 3], String)]) ->
         },
     );
     let pad = 0.02 * (xr.1 - xr.0).max(yr.1 - yr.0).max(1e-9);
-    let boundary = if slices.contains(&0.0) {
+    let boundary = if slices.contains(&0.0) && model != ModelKind::Ring {
         Some(crate::boundary::boundary(
             model,
             (yr.0.abs().max(yr.1.abs()) + 1.0).max(2.0),

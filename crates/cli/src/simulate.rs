@@ -70,7 +70,7 @@ pub struct RunArgs {
 /// Arguments of `cohesion simulate`.
 #[derive(Clone, Debug, clap::Args)]
 pub struct SimulateArgs {
-    /// Model: 3d (kernel r/|r|³) or 2d (kernel r/|r|²). Default 3d, or the swimmer file's.
+    /// Model: 3d (kernel r/|r|³), 2d (kernel r/|r|²) or ring (vortex rings). Default 3d, or the swimmer file's.
     #[arg(long)]
     pub model: Option<ModelKind>,
     /// Swimmer 2's centre, x (planar: in swimmer 1's body frame; non-planar: lab frame).
@@ -126,13 +126,19 @@ pub struct Initial {
 }
 
 impl Initial {
-    /// A planar pair from reduced coordinates (paper §III.A convention).
+    /// A planar pair from reduced coordinates (paper §III.A convention). Rings are
+    /// integrated in space (their normals in the plane z = 0).
     pub fn planar(model: ModelKind, q: [f64; 3]) -> Result<Self> {
+        let (dim, x0) = if model == ModelKind::Ring {
+            (3, pack(&planar_pair::<3>(q)?))
+        } else {
+            (2, pack(&planar_pair::<2>(q)?))
+        };
         Ok(Initial {
             model,
-            dim: 2,
+            dim,
             count: 2,
-            x0: pack(&planar_pair::<2>(q)?),
+            x0,
             reduced: Some(q),
             label: format!("{model}: Δx = {}, Δy = {}, Δθ = {:.6}", q[0], q[1], q[2]),
         })
@@ -182,7 +188,13 @@ impl Initial {
 
     fn from_file(model: ModelKind, file: &swimmer_file::SwimmerFile, name: &str) -> Result<Self> {
         let d = file.swimmers[0].centre.len();
-        let dim = if model == ModelKind::TwoD { 2 } else { d };
+        let dim = match model {
+            ModelKind::TwoD => 2,
+            ModelKind::Ring if d != 3 => {
+                bail!("the ring model is three-dimensional: give 3 components per vector")
+            }
+            _ => d,
+        };
         let mut x0 = Vec::with_capacity(2 * dim * file.swimmers.len());
         for (i, s) in file.swimmers.iter().enumerate() {
             if dim == 2 && d == 3 {
@@ -312,6 +324,7 @@ fn dispatch(initial: &Initial, run: &RunArgs, output_dt: f64) -> Result<SimOutpu
         (ModelKind::ThreeD, 2) => go::<Kernel3d, 2>(initial, run, output_dt),
         (ModelKind::ThreeD, 3) => go::<Kernel3d, 3>(initial, run, output_dt),
         (ModelKind::TwoD, 2) => go::<Kernel2d, 2>(initial, run, output_dt),
+        (ModelKind::Ring, 3) => go_rings(initial, run, output_dt),
         (m, d) => bail!("the {m} model cannot run in {d} dimensions"),
     }
 }
@@ -361,6 +374,80 @@ fn go<K: Kernel, const D: usize>(
         .collect();
     let unit_norm_error = (0..traj.len())
         .map(|k| unit_norm_error::<D>(traj.state(k)))
+        .fold(0.0, f64::max);
+    Ok(SimOutput {
+        initial,
+        integrator,
+        traj,
+        events,
+        unit_norm_error,
+    })
+}
+
+/// Vortex rings (`--model ring`): the N-ring field, ring collision (core to core
+/// within the charge contact distance) and divergence.
+fn go_rings(initial: Initial, run: &RunArgs, output_dt: f64) -> Result<SimOutput> {
+    let model = cohesion_model::RingModel::standard();
+    let collision = cohesion_model::RingCollision {
+        model,
+        distance: run.charge_contact,
+    };
+    if collision.closest(&initial.x0) <= run.charge_contact {
+        bail!(
+            "the rings overlap at the start: their cores are closer than the contact distance {}",
+            run.charge_contact
+        );
+    }
+    let divergence = Divergence::<3>::new(run.divergence_radius)?;
+    let mut events: Vec<&dyn EventFunction> = vec![&collision];
+    if !run.no_divergence {
+        events.push(&divergence);
+    }
+    let field = cohesion_model::Rings {
+        model,
+        count: initial.count,
+    };
+    let opts = IntegrateOptions {
+        max_steps: run.max_steps,
+        sampling: Sampling::Every(output_dt),
+    };
+    let (traj, integrator) = match run.integrator {
+        Scheme::Dop853 => {
+            let mut s = Dop853::new(Dop853Options {
+                rtol: run.rtol,
+                atol: run.atol,
+                ..Dop853Options::default()
+            })?;
+            (
+                integrate(&field, &mut s, 0.0, &initial.x0, run.t_end, &events, opts)?,
+                "dop853",
+            )
+        }
+        Scheme::Rk4 => {
+            let mut s = Rk4::new(run.dt)?;
+            (
+                integrate(&field, &mut s, 0.0, &initial.x0, run.t_end, &events, opts)?,
+                "rk4",
+            )
+        }
+    };
+    let events = traj
+        .events
+        .iter()
+        .map(|e| EventOut {
+            kind: e.kind.clone(),
+            t: e.t,
+            swimmers: None,
+            contact: (e.kind == "collision").then_some("core"),
+            distance: if e.kind == "collision" {
+                collision.closest(&e.state)
+            } else {
+                Divergence::<3>::diameter(&e.state)
+            },
+        })
+        .collect();
+    let unit_norm_error = (0..traj.len())
+        .map(|k| unit_norm_error::<3>(traj.state(k)))
         .fold(0.0, f64::max);
     Ok(SimOutput {
         initial,

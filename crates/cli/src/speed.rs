@@ -60,6 +60,11 @@ fn sample<K: Kernel>(dy: f64) -> Result<f64> {
 
 /// The in-line speed at `points` separations between the bounds.
 pub fn curve(model: ModelKind, min: f64, max: f64, points: usize) -> Result<Vec<SpeedSample>> {
+    if model == ModelKind::Ring {
+        bail!(
+            "speed is available for the source–sink models (--model 3d or 2d), not yet for --model ring"
+        );
+    }
     if !(min.is_finite() && max.is_finite() && min > 1.0 && max > min) {
         bail!("need 1 < --min-separation < --max-separation, got {min} and {max}");
     }
@@ -77,6 +82,7 @@ pub fn curve(model: ModelKind, min: f64, max: f64, points: usize) -> Result<Vec<
                     2.0 / dy.powi(3),
                 ),
                 ModelKind::TwoD => (sample::<Kernel2d>(dy)?, 0.5 / (dy - 1.0), 1.0 / (dy * dy)),
+                ModelKind::Ring => bail!("speed is not available for --model ring"),
             };
             Ok(SpeedSample {
                 dy,
@@ -109,6 +115,7 @@ pub fn run(a: &SpeedArgs) -> Result<()> {
         let (near, far) = match a.model {
             ModelKind::ThreeD => ("1/(2(|Δy| − 1)²)", "2/|Δy|³"),
             ModelKind::TwoD => ("1/(2(|Δy| − 1))", "1/Δy²"),
+            ModelKind::Ring => ("", ""),
         };
         let series = vec![
             Series {

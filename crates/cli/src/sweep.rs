@@ -28,7 +28,7 @@ use serde_json::{Value, json};
 use crate::classify::{Classification, ClassifyOptions, classify_model};
 
 /// Column names of sweep files.
-pub const HEADER: &str = "index,dx,dy,dtheta,class,t_event,period,rotation,winding1,winding2,self_intersections1,self_intersections2,heading_reversals1,heading_reversals2,translation_x,translation_y";
+pub const HEADER: &str = "index,dx,dy,dtheta,class,t_event,period,rotation,winding1,winding2,self_intersections1,self_intersections2,heading_reversals1,heading_reversals2,translation_x,translation_y,mutual_crossings";
 
 /// A grid axis `start:stop:count` (count evenly spaced values, both ends included).
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
@@ -185,7 +185,7 @@ pub fn row(index: usize, q: [f64; 3], c: &Classification) -> String {
         .unwrap_or((None, None));
     write!(
         s,
-        ",{},{},{},{},{},{},{},{},{},{},{}",
+        ",{},{},{},{},{},{},{},{},{},{},{},{}",
         opt(c.t_event),
         opt(c.period),
         opt(c.rotation),
@@ -196,7 +196,8 @@ pub fn row(index: usize, q: [f64; 3], c: &Classification) -> String {
         hr.0,
         hr.1,
         opt(tr.0),
-        opt(tr.1)
+        opt(tr.1),
+        c.mutual_crossings.map_or(String::new(), |m| m.to_string())
     )
     .expect("writing to a string");
     s

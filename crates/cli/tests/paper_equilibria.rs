@@ -41,9 +41,10 @@ fn facing_equilibria_to_full_precision() {
         ),
         (ModelKind::TwoD, y2, -4.0 * y2 / (y2 * y2 - 1.0).powi(2)),
     ] {
-        let list = match model {
-            ModelKind::ThreeD => find::<Kernel3d>(model).unwrap(),
-            ModelKind::TwoD => find::<Kernel2d>(model).unwrap(),
+        let list = if model == ModelKind::ThreeD {
+            find::<Kernel3d>(model).unwrap()
+        } else {
+            find::<Kernel2d>(model).unwrap()
         };
         let facing: Vec<_> = list.iter().filter(|e| e.kind == "facing").collect();
         assert_eq!(facing.len(), 1, "{model}: {facing:?}");

@@ -57,5 +57,22 @@ fn group(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, reduced::<Kernel3d>, reduced::<Kernel2d>, group);
+fn rings(c: &mut Criterion) {
+    let pair = cohesion_model::RingPair {
+        model: cohesion_model::RingModel::standard(),
+    };
+    let q = [1.6, 0.4, 0.3];
+    let mut g = c.benchmark_group("ring_pair_m64");
+    g.throughput(Throughput::Elements(1));
+    g.bench_function("field", |b| b.iter(|| pair.field(black_box(&q))));
+    g.finish();
+}
+
+criterion_group!(
+    benches,
+    reduced::<Kernel3d>,
+    reduced::<Kernel2d>,
+    group,
+    rings
+);
 criterion_main!(benches);

@@ -64,7 +64,7 @@ pub enum ModelError {
         value: f64,
     },
     /// An unknown model name.
-    #[error("unknown model {0:?} (expected \"3d\" or \"2d\")")]
+    #[error("unknown model {0:?} (expected \"3d\", \"2d\" or \"ring\")")]
     UnknownModel(String),
     /// A contact or divergence distance that is not positive and finite.
     #[error("{name} must be positive and finite, got {value}")]

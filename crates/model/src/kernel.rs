@@ -89,6 +89,9 @@ pub enum ModelKind {
     /// Two-dimensional hydrodynamics, kernel `r/|r|²`.
     #[serde(rename = "2d")]
     TwoD,
+    /// Short, fat swimmers: thin vortex rings of fixed shape (three-dimensional).
+    #[serde(rename = "ring")]
+    Ring,
 }
 
 impl ModelKind {
@@ -97,6 +100,7 @@ impl ModelKind {
         match self {
             ModelKind::ThreeD => Kernel3d::NAME,
             ModelKind::TwoD => Kernel2d::NAME,
+            ModelKind::Ring => "ring",
         }
     }
 }
@@ -113,6 +117,7 @@ impl std::str::FromStr for ModelKind {
         match s.to_ascii_lowercase().as_str() {
             "3d" => Ok(ModelKind::ThreeD),
             "2d" => Ok(ModelKind::TwoD),
+            "ring" => Ok(ModelKind::Ring),
             _ => Err(crate::ModelError::UnknownModel(s.to_string())),
         }
     }

@@ -52,5 +52,5 @@ pub use pair::{nonplanar_pair, planar_pair, reduce_planar};
 pub use pairmodel::PairModel;
 pub use planar::{PairKinematics, PlanarPair};
 pub use reconstruction::ReconstructedPair;
-pub use ring::{CoreModel, RingModel, RingPair, Rings};
+pub use ring::{CoreModel, RingCollision, RingModel, RingPair, Rings};
 pub use swimmer::{Swimmer, pack, unpack};

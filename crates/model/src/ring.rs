@@ -242,6 +242,57 @@ impl VectorField for Rings {
     }
 }
 
+/// Collision of rings in space (terminal, decreasing): the closest distance between
+/// material points of two different rings falls below `distance` (default: the
+/// charge contact distance 0.05).
+#[derive(Clone, Copy, Debug)]
+pub struct RingCollision {
+    /// The ring model (for the points).
+    pub model: RingModel,
+    /// Contact distance between the vortex cores.
+    pub distance: f64,
+}
+
+impl RingCollision {
+    /// Closest core-to-core distance between different rings of a flat state.
+    pub fn closest(&self, x: &[f64]) -> f64 {
+        let rings: Vec<Vec<Vector3<f64>>> = x
+            .chunks_exact(6)
+            .map(|c| {
+                let n = Vector3::new(c[3], c[4], c[5]).normalize();
+                self.model
+                    .points(&Vector3::new(c[0], c[1], c[2]), &n)
+                    .into_iter()
+                    .map(|p| p.0)
+                    .collect()
+            })
+            .collect();
+        let mut best = f64::INFINITY;
+        for i in 0..rings.len() {
+            for j in (i + 1)..rings.len() {
+                for p in &rings[i] {
+                    for q in &rings[j] {
+                        best = best.min((p - q).norm());
+                    }
+                }
+            }
+        }
+        best
+    }
+}
+
+impl crate::dynamics::EventFunction for RingCollision {
+    fn name(&self) -> &str {
+        "collision"
+    }
+    fn value(&self, _t: f64, x: &[f64]) -> f64 {
+        self.closest(x) - self.distance
+    }
+    fn direction(&self) -> crate::dynamics::Direction {
+        crate::dynamics::Direction::Decreasing
+    }
+}
+
 /// The reduced planar field F(Δx, Δy, Δθ) of a pair of rings whose normals lie in the
 /// plane of motion, with the conventions of [`crate::planar`] (ring 1 at the origin
 /// moving along +y, ring 2 at (Δx, Δy) with normal (−sin Δθ, cos Δθ)). It is computed

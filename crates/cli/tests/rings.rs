@@ -1,0 +1,78 @@
+//! The vortex-ring swimmer through the classifier, against the paper's §III.E
+//! (Fig. 14): (i) the cohesive set is much smaller than for source–sink swimmers,
+//! (ii) cohesive configurations have small vertical separations, (iii) rings collide
+//! only when Δy ≈ 0, and their bounded motion is "oscillatory" (braid-like, but the
+//! paths do not cross). Also the convergence in M of the ring-pair field that
+//! justifies M = 64.
+
+use cohesion_cli::classify::{ClassifyOptions, classify, classify_pair};
+use cohesion_cli::ring_pair;
+use cohesion_model::{CoreModel, Kernel3d, RingModel, RingPair};
+
+#[test]
+fn ring_phase_diagram_has_the_papers_features() {
+    let o = ClassifyOptions::default();
+    let ring = ring_pair();
+    let axis: Vec<f64> = (0..9).map(|k| -2.4 + 0.6 * k as f64).collect();
+    let (mut ring_cohesive, mut ss_cohesive) = (Vec::new(), Vec::new());
+    let mut collisions = Vec::new();
+    for &x in &axis {
+        for &y in &axis {
+            let q = [x, y, 0.0];
+            let c = classify_pair(&ring, q, &o).class;
+            if matches!(
+                c,
+                "oscillatory" | "braid" | "complex-braid" | "orbit" | "complex-orbit"
+            ) {
+                ring_cohesive.push(y.abs());
+                assert_eq!(c, "oscillatory", "bounded ring motion at {q:?} is {c}");
+            }
+            if c == "collision" {
+                collisions.push(q);
+            }
+            let s = classify::<Kernel3d>(q, &o).class;
+            if matches!(s, "braid" | "complex-braid" | "orbit" | "complex-orbit") {
+                ss_cohesive.push(y.abs());
+            }
+        }
+    }
+    assert!(!ring_cohesive.is_empty());
+    assert!(
+        ring_cohesive.len() * 2 < ss_cohesive.len(),
+        "rings {} vs source–sink {}",
+        ring_cohesive.len(),
+        ss_cohesive.len()
+    );
+    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+    assert!(
+        mean(&ring_cohesive) < 0.5 * mean(&ss_cohesive),
+        "{} vs {}",
+        mean(&ring_cohesive),
+        mean(&ss_cohesive)
+    );
+    for q in &collisions {
+        assert!(
+            q[1].abs() < 0.7 || q[0].abs() < 0.7,
+            "a ring collision away from Δy ≈ 0: {q:?}"
+        );
+    }
+}
+
+#[test]
+fn ring_pair_field_converges_in_m() {
+    let q = [1.6, 0.4, 0.3];
+    let f = |m: usize| {
+        RingPair {
+            model: RingModel::new(m, 0.1, CoreModel::Uniform).unwrap(),
+        }
+        .field(&q)
+    };
+    let (f32_, f64_, f128) = (f(32), f(64), f(128));
+    let d = |a: [f64; 3], b: [f64; 3]| (0..3).map(|k| (a[k] - b[k]).abs()).fold(0.0, f64::max);
+    let (e32, e64) = (d(f32_, f128), d(f64_, f128));
+    // Measured: 7.0e-3 (M = 32) and 4.8e-4 (M = 64) against M = 128.
+    assert!(
+        e64 < 1e-3 && e64 < 0.2 * e32,
+        "M = 32: {e32:e}, M = 64: {e64:e} (against M = 128)"
+    );
+}
