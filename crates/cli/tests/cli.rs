@@ -498,3 +498,26 @@ fn heteroclinic_and_state_space_commands() {
     rejects(&["heteroclinic", "--dy", "0.2"], "branch point");
     rejects(&["heteroclinic", "--dy", "nan"], "--dy");
 }
+
+#[test]
+fn ring_model_through_the_cli() {
+    let v = json(&[
+        "classify", "--model", "ring", "--dx", "2", "--dy", "0.3", "--json",
+    ]);
+    assert_eq!(v["class"], "oscillatory");
+    assert_eq!(v["mutual_crossings"], 0);
+    let v = json(&[
+        "simulate", "--model", "ring", "--dx", "2", "--dy", "0.3", "--t-end", "5", "--json",
+    ]);
+    assert_eq!(v["model"], "ring");
+    assert_eq!(v["dimension"], 3);
+    rejects(
+        &["simulate", "--model", "ring", "--dx", "0.5", "--dy", "0"],
+        "rings overlap",
+    );
+    rejects(&["boundary", "--model", "ring"], "not yet for --model ring");
+    rejects(
+        &["orbit", "--model", "ring", "--dx", "2", "--dy", "0.3"],
+        "not yet for --model ring",
+    );
+}
