@@ -7,7 +7,8 @@
 //! `fig13_phase_2d`, 81 × 81); the refined Fig. 8c braid and Fig. 10a orbit
 //! (`orbit_*.json`) and the family of orbits through the braid (`fig11b_family_3d`);
 //! the unstable manifolds and heteroclinic connection of a locus equilibrium and the
-//! state-space picture (`heteroclinic_3d.svg`, `fig11b_state_space_3d.svg`).
+//! state-space picture (`heteroclinic_3d.svg`, `fig11b_state_space_3d.svg`); and the
+//! streamlines of a swimmer and of a ring (`fig1a`–`fig1c`, `fig2`).
 
 use std::f64::consts::PI;
 use std::fmt::Write as _;
@@ -237,6 +238,21 @@ pub fn run(args: &DemoArgs) -> Result<()> {
         out: Some(args.out.join("fig11b_family_3d.csv")),
         plot: Some(args.out.join("fig11b_family_3d.svg")),
     })?;
+    // Streamlines: the source–sink swimmer (Fig. 1a–c) and the vortex ring (Fig. 2).
+    for (name, model, plane) in [
+        ("fig1a_streamlines", ModelKind::ThreeD, "side"),
+        ("fig1b_streamlines", ModelKind::ThreeD, "z=0.5"),
+        ("fig1c_streamlines", ModelKind::ThreeD, "z=-0.5"),
+        ("fig2_streamlines_ring", ModelKind::Ring, "side"),
+    ] {
+        crate::streamlines::run(&crate::streamlines::StreamlinesArgs {
+            model,
+            plane: plane.into(),
+            extent: 1.5,
+            seeds: 14,
+            plot: args.out.join(format!("{name}.svg")),
+        })?;
+    }
     // Heteroclinic connections and the state space (Fig. 11b).
     crate::heteroclinic::run(&crate::heteroclinic::HeteroclinicArgs {
         model: ModelKind::ThreeD,

@@ -26,5 +26,6 @@ pub mod phase;
 pub mod plot;
 pub mod simulate;
 pub mod speed;
+pub mod streamlines;
 pub mod sweep;
 pub mod swimmer_file;

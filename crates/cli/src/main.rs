@@ -9,6 +9,7 @@ use clap::{Parser, Subcommand};
 
 use cohesion_cli::{
     bench, boundary, classify, demo, equilibria, heteroclinic, orbit, phase, simulate, speed,
+    streamlines,
 };
 
 /// Dynamics of hydrodynamically interacting inertial swimmers (Mabrouk & Floryan's
@@ -53,6 +54,9 @@ enum Command {
     Boundary(boundary::BoundaryArgs),
     /// In-line speed of a co-linear pair against separation, with its asymptotes.
     Speed(speed::SpeedArgs),
+    /// Streamlines of the flow of one swimmer or ring (paper Figs. 1 and 2).
+    #[command(allow_negative_numbers = true)]
+    Streamlines(streamlines::StreamlinesArgs),
     /// Speed measurements (configurations per second, share of time in the field).
     Bench(bench::BenchArgs),
     /// Run the demonstration: the paper's figures as SVG plots and CSV data.
@@ -74,6 +78,7 @@ fn main() -> ExitCode {
         Command::Equilibria(a) => equilibria::run(a),
         Command::Boundary(a) => boundary::run(a),
         Command::Speed(a) => speed::run(a),
+        Command::Streamlines(a) => streamlines::run(a),
         Command::Bench(a) => bench::run(a),
         Command::Demo(a) => demo::run(a),
     };

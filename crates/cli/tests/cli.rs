@@ -521,3 +521,58 @@ fn ring_model_through_the_cli() {
         "not yet for --model ring",
     );
 }
+
+#[test]
+fn streamlines_for_swimmer_and_ring() {
+    for (model, plane) in [
+        ("3d", "side"),
+        ("3d", "z=0.5"),
+        ("2d", "side"),
+        ("ring", "side"),
+        ("ring", "z=0.2"),
+    ] {
+        let svg = tmp(&format!("stream-{model}-{plane}.svg"));
+        let out = cohesion(&[
+            "streamlines",
+            "--model",
+            model,
+            "--plane",
+            plane,
+            "--seeds",
+            "6",
+            "--plot",
+            svg.to_str().unwrap(),
+        ]);
+        assert!(
+            out.status.success(),
+            "{model} {plane}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        assert!(
+            std::fs::read_to_string(&svg).unwrap().contains("<polyline")
+                || std::fs::read_to_string(&svg).unwrap().contains("<path")
+        );
+    }
+    rejects(
+        &[
+            "streamlines",
+            "--plane",
+            "sideways",
+            "--plot",
+            tmp("x.svg").to_str().unwrap(),
+        ],
+        "invalid plane",
+    );
+    rejects(
+        &[
+            "streamlines",
+            "--model",
+            "2d",
+            "--plane",
+            "z=0.5",
+            "--plot",
+            tmp("x.svg").to_str().unwrap(),
+        ],
+        "2d model",
+    );
+}

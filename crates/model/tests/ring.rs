@@ -233,3 +233,83 @@ fn reduced_ring_pair_field() {
         }
     }
 }
+
+/// A tiny explicit RK4 (the model crate does not depend on the analysis crate); the
+/// shape is kept by construction (the points are re-laid rigidly from (c, n)) and |n|
+/// is a first integral of Ω × n̂.
+mod cohesion_analysis_free {
+    /// A tiny explicit RK4 used only here (the model crate does not depend on the
+    /// analysis crate).
+    pub fn integrate_rk4(
+        f: &dyn cohesion_model::VectorField,
+        x: &mut [f64],
+        dt: f64,
+        steps: usize,
+    ) {
+        let n = x.len();
+        let (mut k1, mut k2, mut k3, mut k4, mut y) = (
+            vec![0.0; n],
+            vec![0.0; n],
+            vec![0.0; n],
+            vec![0.0; n],
+            vec![0.0; n],
+        );
+        for _ in 0..steps {
+            f.eval(0.0, x, &mut k1);
+            for i in 0..n {
+                y[i] = x[i] + 0.5 * dt * k1[i];
+            }
+            f.eval(0.0, &y, &mut k2);
+            for i in 0..n {
+                y[i] = x[i] + 0.5 * dt * k2[i];
+            }
+            f.eval(0.0, &y, &mut k3);
+            for i in 0..n {
+                y[i] = x[i] + dt * k3[i];
+            }
+            f.eval(0.0, &y, &mut k4);
+            for i in 0..n {
+                x[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+            }
+        }
+    }
+}
+
+#[test]
+fn long_run_keeps_the_normals_unit() {
+    let f = Rings {
+        model: RingModel::new(32, 0.1, CoreModel::Uniform).unwrap(),
+        count: 2,
+    };
+    let mut x = vec![0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 2.0, 0.3, 0.0, 0.0, 1.0, 0.0];
+    cohesion_analysis_free::integrate_rk4(&f, &mut x, 0.01, 3000);
+    for i in [3usize, 9] {
+        let len = (x[i] * x[i] + x[i + 1] * x[i + 1] + x[i + 2] * x[i + 2]).sqrt();
+        // Exact first integral; RK4 (dt = 0.01, no projection) leaves its truncation
+        // error, measured 1.6e-10 after 3000 steps.
+        assert!((len - 1.0).abs() < 1e-9, "|n| = {len} after t = 30");
+    }
+    // Planar motion stays planar.
+    assert!(x[2].abs() < 1e-12 && x[8].abs() < 1e-12 && x[5].abs() < 1e-12 && x[11].abs() < 1e-12);
+}
+
+/// The ring's far field against the source–sink swimmer of equal dipole moment: the
+/// swimmer's moment is 4π n (strength 4π, one body length), so the ring's field equals
+/// the swimmer's flow times Γπa²/(4π) at large distance.
+#[test]
+fn far_field_matches_a_source_sink_swimmer_of_equal_moment() {
+    use cohesion_model::{Kernel3d, Swimmer, flow_velocity};
+    let r = RingModel::standard();
+    let pts = r.points(&Vector3::zeros(), &Vector3::z());
+    let sw = [Swimmer::new(0, Vector3::zeros(), Vector3::z()).unwrap()];
+    let scale = r.circulation * std::f64::consts::PI * 0.25 / (4.0 * std::f64::consts::PI);
+    for dir in [
+        Vector3::new(1.0, 0.0, 0.0),
+        Vector3::new(0.3, 0.4, 0.866).normalize(),
+    ] {
+        let x = dir * 50.0;
+        let ring = r.induced(&pts, &x);
+        let ss = flow_velocity::<Kernel3d, 3>(&sw, &x) * scale;
+        assert!((ring - ss).norm() < 2e-3 * ss.norm(), "{ring:?} vs {ss:?}");
+    }
+}
