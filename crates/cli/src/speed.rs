@@ -2,7 +2,8 @@
 //! computed from the model (the N-swimmer field of two aligned swimmers one behind
 //! the other), with the paper's asymptotes: near contact 1/(2(|Δy| − 1)²) (3D) or
 //! 1/(2(|Δy| − 1)) (2D), far away 2/|Δy|³ (3D) or 1/Δy² (2D), for the excess speed
-//! v − 1. The plot is log–log in the gap |Δy| − 1 between the bodies, where both
+//! v − 1. For `--model ring` (coaxial rings) the far-field asymptote is that of the
+//! ring's dipole, Γa²/(2|Δy|³), and there is no near-contact formula. The plot is log–log in the gap |Δy| − 1 between the bodies, where both
 //! asymptotes are straight lines.
 
 use std::path::PathBuf;
@@ -60,11 +61,6 @@ fn sample<K: Kernel>(dy: f64) -> Result<f64> {
 
 /// The in-line speed at `points` separations between the bounds.
 pub fn curve(model: ModelKind, min: f64, max: f64, points: usize) -> Result<Vec<SpeedSample>> {
-    if model == ModelKind::Ring {
-        bail!(
-            "speed is available for the source–sink models (--model 3d or 2d), not yet for --model ring"
-        );
-    }
     if !(min.is_finite() && max.is_finite() && min > 1.0 && max > min) {
         bail!("need 1 < --min-separation < --max-separation, got {min} and {max}");
     }
@@ -82,7 +78,17 @@ pub fn curve(model: ModelKind, min: f64, max: f64, points: usize) -> Result<Vec<
                     2.0 / dy.powi(3),
                 ),
                 ModelKind::TwoD => (sample::<Kernel2d>(dy)?, 0.5 / (dy - 1.0), 1.0 / (dy * dy)),
-                ModelKind::Ring => bail!("speed is not available for --model ring"),
+                ModelKind::Ring => {
+                    // Coaxial rings; far field of a dipole of moment Γπa² on its axis:
+                    // u = 2m/(4π Δy³) = Γa²/(2Δy³). No near-contact asymptote.
+                    let ring = crate::ring_pair();
+                    let a = ring.model.radius;
+                    (
+                        ring.kinematics(&[0.0, dy, 0.0]).v1.y,
+                        f64::NAN,
+                        ring.model.circulation * a * a / (2.0 * dy.powi(3)),
+                    )
+                }
             };
             Ok(SpeedSample {
                 dy,
@@ -115,9 +121,9 @@ pub fn run(a: &SpeedArgs) -> Result<()> {
         let (near, far) = match a.model {
             ModelKind::ThreeD => ("1/(2(|Δy| − 1)²)", "2/|Δy|³"),
             ModelKind::TwoD => ("1/(2(|Δy| − 1))", "1/Δy²"),
-            ModelKind::Ring => ("", ""),
+            ModelKind::Ring => ("", "Γa²/(2|Δy|³) (dipole)"),
         };
-        let series = vec![
+        let mut series = vec![
             Series {
                 name: "model: v − 1".into(),
                 points: c.iter().map(|q| (q.dy - 1.0, q.speed - 1.0)).collect(),
@@ -148,6 +154,8 @@ pub fn run(a: &SpeedArgs) -> Result<()> {
                 markers: false,
             },
         ];
+        // No near-contact asymptote for rings.
+        series.retain(|s| s.points.iter().all(|p| p.1.is_finite()));
         line_chart(
             p,
             &format!(

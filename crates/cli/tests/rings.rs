@@ -76,3 +76,20 @@ fn ring_pair_field_converges_in_m() {
         "M = 32: {e32:e}, M = 64: {e64:e} (against M = 128)"
     );
 }
+
+#[test]
+fn coaxial_ring_speed_approaches_the_dipole_formula() {
+    // Far apart, each ring moves at 1 + (on-axis dipole velocity of the other),
+    // 2m/(4πΔy³) with m = Γπa²: 1 + Γa²/(2Δy³).
+    let c = cohesion_cli::speed::curve(cohesion_model::ModelKind::Ring, 1.5, 60.0, 12).unwrap();
+    let last = c.last().unwrap();
+    let ring = ring_pair();
+    let dipole = ring.model.circulation * 0.25 / (2.0 * last.dy.powi(3));
+    assert!(
+        ((last.speed - 1.0) - dipole).abs() < 2e-3 * dipole,
+        "{} vs {dipole}",
+        last.speed - 1.0
+    );
+    // Closer, the rings speed each other up more.
+    assert!(c.windows(2).all(|w| w[0].speed > w[1].speed));
+}
