@@ -343,30 +343,7 @@ fn go<K: Kernel, const D: usize>(
         events.push(&divergence);
     }
     let field = FreeSwimmers::<K, D>::new(initial.count);
-    let opts = IntegrateOptions {
-        max_steps: run.max_steps,
-        sampling: Sampling::Every(output_dt),
-    };
-    let (traj, integrator) = match run.integrator {
-        Scheme::Dop853 => {
-            let mut s = Dop853::new(Dop853Options {
-                rtol: run.rtol,
-                atol: run.atol,
-                ..Dop853Options::default()
-            })?;
-            (
-                integrate(&field, &mut s, 0.0, &initial.x0, run.t_end, &events, opts)?,
-                "dop853",
-            )
-        }
-        Scheme::Rk4 => {
-            let mut s = Rk4::new(run.dt)?;
-            (
-                integrate(&field, &mut s, 0.0, &initial.x0, run.t_end, &events, opts)?,
-                "rk4",
-            )
-        }
-    };
+    let (traj, integrator) = integrate_with(&field, &initial.x0, run, &events, output_dt)?;
     let events = traj
         .events
         .iter()
@@ -381,6 +358,45 @@ fn go<K: Kernel, const D: usize>(
         traj,
         events,
         unit_norm_error,
+    })
+}
+
+/// Integrates `field` from `x0` with the scheme, tolerances and limits of `run`.
+fn integrate_with<F: cohesion_model::VectorField>(
+    field: &F,
+    x0: &[f64],
+    run: &RunArgs,
+    events: &[&dyn EventFunction],
+    output_dt: f64,
+) -> Result<(Trajectory, &'static str)> {
+    let opts = IntegrateOptions {
+        max_steps: run.max_steps,
+        sampling: Sampling::Every(output_dt),
+    };
+    Ok(match run.integrator {
+        Scheme::Dop853 => {
+            let mut s = Dop853::new(Dop853Options {
+                rtol: run.rtol,
+                atol: run.atol,
+                ..Dop853Options::default()
+            })?;
+            (
+                integrate(field, &mut s, 0.0, x0, run.t_end, events, opts)?,
+                "dop853",
+            )
+        }
+        Scheme::Rk4 => (
+            integrate(
+                field,
+                &mut Rk4::new(run.dt)?,
+                0.0,
+                x0,
+                run.t_end,
+                events,
+                opts,
+            )?,
+            "rk4",
+        ),
     })
 }
 
@@ -407,30 +423,7 @@ fn go_rings(initial: Initial, run: &RunArgs, output_dt: f64) -> Result<SimOutput
         model,
         count: initial.count,
     };
-    let opts = IntegrateOptions {
-        max_steps: run.max_steps,
-        sampling: Sampling::Every(output_dt),
-    };
-    let (traj, integrator) = match run.integrator {
-        Scheme::Dop853 => {
-            let mut s = Dop853::new(Dop853Options {
-                rtol: run.rtol,
-                atol: run.atol,
-                ..Dop853Options::default()
-            })?;
-            (
-                integrate(&field, &mut s, 0.0, &initial.x0, run.t_end, &events, opts)?,
-                "dop853",
-            )
-        }
-        Scheme::Rk4 => {
-            let mut s = Rk4::new(run.dt)?;
-            (
-                integrate(&field, &mut s, 0.0, &initial.x0, run.t_end, &events, opts)?,
-                "rk4",
-            )
-        }
-    };
+    let (traj, integrator) = integrate_with(&field, &initial.x0, run, &events, output_dt)?;
     let events = traj
         .events
         .iter()
