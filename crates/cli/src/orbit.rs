@@ -22,12 +22,12 @@ use cohesion_analysis::{
 };
 use cohesion_model::nalgebra::DMatrix;
 use cohesion_model::{
-    Kernel, Kernel2d, Kernel3d, ModelKind, PlanarPair, ReconstructedPair, VectorField,
+    Jacobian, Kernel, Kernel2d, Kernel3d, ModelKind, PairModel, PlanarPair, ReconstructedPair,
 };
 use plotters::style::RGBColor;
 
 use crate::chart::{Axes, Panel, Series, panels};
-use crate::classify::{ClassifyOptions, classify};
+use crate::classify::{ClassifyOptions, classify_pair};
 
 /// Arguments of `cohesion orbit`.
 #[derive(Clone, Debug, clap::Args)]
@@ -129,7 +129,7 @@ pub struct OrbitReport {
     pub monodromy: Vec<f64>,
     /// Cross-check by full-period shooting (Newton on (x₀, T) with the phase condition,
     /// Δy held as the family coordinate): its period and residual. It needs no symmetry,
-    /// so it also serves orbits that have none.
+    /// so it also serves orbits that have none. Not computed for rings (cost).
     pub full_period_check: Option<[f64; 2]>,
     /// Floquet analysis (trivial-multiplier check, singular values of M − I,
     /// Jordan block, tolerance on the unit multipliers).
@@ -152,19 +152,37 @@ pub struct OrbitReport {
 
 /// Refines the orbit through (or near) `guess` for kernel `K`.
 pub fn refine<K: Kernel>(model: ModelKind, guess: [f64; 3], rtol: f64) -> Result<OrbitReport> {
+    refine_pair(model, PlanarPair::<K>::new(), guess, rtol)
+}
+
+/// Refines the orbit through (or near) `guess` for any pair model with a Jacobian
+/// (the vortex rings use a finite-difference one).
+pub fn refine_pair<P: PairModel + Jacobian>(
+    model: ModelKind,
+    pair: P,
+    guess: [f64; 3],
+    rtol: f64,
+) -> Result<OrbitReport> {
     for (n, v) in [("dx", guess[0]), ("dy", guess[1]), ("dtheta", guess[2])] {
         cohesion_model::finite(n, v)?;
     }
     if !(rtol.is_finite() && rtol > 0.0) {
         bail!("--rtol must be positive and finite, got {rtol}");
     }
+    // The rings' finite-difference Jacobian carries relative noise of ~1e-10, below which
+    // the variational equations cannot be integrated (the step size collapses).
+    let rtol = if pair.name() == "ring" {
+        rtol.max(1e-9)
+    } else {
+        rtol
+    };
     // A loose classification (rtol 1e-8) finds the symmetry and a first guess of the
     // return; Newton at `rtol` then refines it (and shows its quadratic convergence).
     let copts = ClassifyOptions {
         rtol: 1e-8,
         ..ClassifyOptions::default()
     };
-    let c = classify::<K>(guess, &copts);
+    let c = classify_pair(&pair, guess, &copts);
     if c.period.is_none() {
         bail!(
             "no periodic orbit through ({}, {}, {}): the motion is `{}` ({})",
@@ -175,7 +193,7 @@ pub fn refine<K: Kernel>(model: ModelKind, guess: [f64; 3], rtol: f64) -> Result
             c.reason
         );
     }
-    let field = PlanarPair::<K>::new();
+    let field = pair;
     let mut s = Dop853::new(Dop853Options {
         rtol,
         atol: rtol * 1e-2,
@@ -260,7 +278,7 @@ pub fn refine<K: Kernel>(model: ModelKind, guess: [f64; 3], rtol: f64) -> Result
     cohesion_model::Map::jacobian(&fam, &[0.0, tau], &mut j);
     let period_shear = -2.0 * j[0] / j[1];
     // Drift from the reconstruction over one period.
-    let ext = ReconstructedPair::new(PlanarPair::<K>::new());
+    let ext = ReconstructedPair::new(pair);
     let tr = integrate(
         &ext,
         &mut s,
@@ -299,19 +317,25 @@ pub fn refine<K: Kernel>(model: ModelKind, guess: [f64; 3], rtol: f64) -> Result
         residual_history: nr.residuals,
         multipliers: fl.multipliers.clone(),
         monodromy: m.as_slice().to_vec(),
-        full_period_check: cohesion_analysis::shoot(
-            &field,
-            &p,
-            period,
-            cohesion_analysis::ShootingOptions {
-                rtol,
-                tol: 1e-10,
-                max_iter: 20,
-                fixed: [Some(1), None, None, None],
-            },
-        )
-        .ok()
-        .map(|o| [o.period, o.residual]),
+        // Skipped for the rings, whose finite-difference Jacobian makes each
+        // variational integration some seconds long.
+        full_period_check: (pair.name() != "ring")
+            .then(|| {
+                cohesion_analysis::shoot(
+                    &field,
+                    &p,
+                    period,
+                    cohesion_analysis::ShootingOptions {
+                        rtol,
+                        tol: 1e-10,
+                        max_iter: 20,
+                        fixed: [Some(1), None, None, None],
+                    },
+                )
+                .ok()
+                .map(|o| [o.period, o.residual])
+            })
+            .flatten(),
         floquet: fl,
         stability: stability.into(),
         period_shear,
@@ -331,9 +355,7 @@ pub fn refine_model(model: ModelKind, guess: [f64; 3], rtol: f64) -> Result<Orbi
     match model {
         ModelKind::ThreeD => refine::<Kernel3d>(model, guess, rtol),
         ModelKind::TwoD => refine::<Kernel2d>(model, guess, rtol),
-        ModelKind::Ring => bail!(
-            "orbit is available for the source–sink models (--model 3d or 2d), not yet for --model ring"
-        ),
+        ModelKind::Ring => refine_pair(model, crate::ring_pair(), guess, rtol),
     }
 }
 
@@ -430,13 +452,23 @@ pub fn family<K: Kernel>(
     from: [f64; 3],
     a: &FamilyArgs,
 ) -> Result<(OrbitReport, Vec<Member>)> {
+    family_pair(model, PlanarPair::<K>::new(), from, a)
+}
+
+/// Continues the family through `from` for any pair model with a Jacobian.
+pub fn family_pair<P: PairModel + Jacobian>(
+    model: ModelKind,
+    pair: P,
+    from: [f64; 3],
+    a: &FamilyArgs,
+) -> Result<(OrbitReport, Vec<Member>)> {
     if a.points < 2
         || !(a.step.is_finite() && a.step > 0.0)
         || !(a.max_half_period.is_finite() && a.max_half_period > 0.0)
     {
         bail!("need --points ≥ 2, a positive --step and a positive --max-half-period");
     }
-    let base = refine::<K>(model, from, a.rtol)?;
+    let base = refine_pair(model, pair, from, a.rtol)?;
     let p = base.state;
     let symmetry = base.symmetry;
     let dir = fixed_set_direction(symmetry, &p);
@@ -447,7 +479,7 @@ pub fn family<K: Kernel>(
         )
     };
     let sec = move |x: &[f64]| sigma(symmetry, x);
-    let fam = ReturnProblem::new(PlanarPair::<K>::new(), 1, &line, &sec, a.rtol);
+    let fam = ReturnProblem::new(pair, 1, &line, &sec, a.rtol);
     let half = a.points / 2;
     let mut members = Vec::new();
     for sgn in [-1.0, 1.0] {
@@ -472,7 +504,7 @@ pub fn family<K: Kernel>(
             .skip(if sgn > 0.0 { 0 } else { 1 })
             .map(|q| {
                 let state = [p[0] + q.x[0] * dir[0], p[1] + q.x[0] * dir[1], p[2]];
-                let kind = classify::<K>(state, &ClassifyOptions::default())
+                let kind = classify_pair(&pair, state, &ClassifyOptions::default())
                     .class
                     .to_string();
                 Member {
@@ -515,9 +547,7 @@ pub fn run_family(a: &FamilyArgs) -> Result<()> {
     let (base, members) = match a.model {
         ModelKind::ThreeD => family::<Kernel3d>(a.model, from, a)?,
         ModelKind::TwoD => family::<Kernel2d>(a.model, from, a)?,
-        ModelKind::Ring => bail!(
-            "orbit-family is available for the source–sink models (--model 3d or 2d), not yet for --model ring"
-        ),
+        ModelKind::Ring => family_pair(a.model, crate::ring_pair(), from, a)?,
     };
     if let Some(path) = &a.out {
         let mut s = String::from("member,u,dx,dy,dtheta,period,kind\n");
@@ -550,13 +580,18 @@ pub fn run_family(a: &FamilyArgs) -> Result<()> {
 
 /// Samples (300 per period) of the reduced orbit through `q` over one period.
 pub fn orbit_points<K: Kernel>(q: [f64; 3], period: f64) -> Result<Vec<[f64; 3]>> {
+    orbit_points_pair(PlanarPair::<K>::new(), q, period)
+}
+
+/// Samples (300 per period) of the reduced orbit of any pair model.
+pub fn orbit_points_pair<P: PairModel>(pair: P, q: [f64; 3], period: f64) -> Result<Vec<[f64; 3]>> {
     let mut s = Dop853::new(Dop853Options {
         rtol: 1e-10,
         atol: 1e-12,
         ..Default::default()
     })?;
     let tr = integrate(
-        &PlanarPair::<K>::new(),
+        &pair,
         &mut s,
         0.0,
         &q,
@@ -593,9 +628,7 @@ fn plot_family(
         let pts = match model {
             ModelKind::ThreeD => orbit_points::<Kernel3d>(m.state, m.period)?,
             ModelKind::TwoD => orbit_points::<Kernel2d>(m.state, m.period)?,
-            ModelKind::Ring => bail!(
-                "orbit-family is available for the source–sink models (--model 3d or 2d), not yet for --model ring"
-            ),
+            ModelKind::Ring => orbit_points_pair(crate::ring_pair(), m.state, m.period)?,
         };
         let shade = (40 + (k * 180) / members.len().max(1)) as u8;
         let colour = RGBColor(200 - shade / 2, 40, shade);

@@ -517,9 +517,13 @@ fn ring_model_through_the_cli() {
     );
     rejects(&["boundary", "--model", "ring"], "not yet for --model ring");
     rejects(
-        &["orbit", "--model", "ring", "--dx", "2", "--dy", "0.3"],
+        &["equilibria", "--model", "ring"],
         "not yet for --model ring",
     );
+    let v = json(&[
+        "orbit", "--model", "ring", "--dx", "2", "--dy", "0.3", "--json",
+    ]);
+    assert_eq!(v["kind"], "oscillatory");
 }
 
 #[test]

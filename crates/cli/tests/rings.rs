@@ -93,3 +93,39 @@ fn coaxial_ring_speed_approaches_the_dipole_formula() {
     // Closer, the rings speed each other up more.
     assert!(c.windows(2).all(|w| w[0].speed > w[1].speed));
 }
+
+#[test]
+fn ring_oscillatory_orbit_is_refined_with_its_multipliers() {
+    use cohesion_cli::orbit::refine_pair;
+    let r = refine_pair(
+        cohesion_model::ModelKind::Ring,
+        ring_pair(),
+        [2.0, 0.3, 0.0],
+        1e-9,
+    )
+    .unwrap();
+    assert_eq!(r.kind, "oscillatory");
+    assert!(r.residual < 1e-8, "{}", r.residual);
+    // The period equals the return time located by the classifier at a tighter tolerance.
+    let c = classify_pair(
+        &ring_pair(),
+        [2.0, 0.3, 0.0],
+        &ClassifyOptions {
+            rtol: 1e-12,
+            ..ClassifyOptions::default()
+        },
+    );
+    assert!(
+        (r.period - c.period.unwrap()).abs() < 1e-8,
+        "{} vs {}",
+        r.period,
+        c.period.unwrap()
+    );
+    for z in &r.multipliers {
+        assert!(
+            (z[0] - 1.0).hypot(z[1]) <= r.floquet.unit_multiplier_tolerance,
+            "{z:?}"
+        );
+    }
+    assert!(r.drift.rotation.abs() < 1e-6);
+}

@@ -346,3 +346,21 @@ impl VectorField for RingPair {
         dxdt.copy_from_slice(&self.field(&[x[0], x[1], x[2]]));
     }
 }
+
+/// The Jacobian of the ring-pair field by central differences (step 1e-6 relative):
+/// the ring field has no closed-form derivative; this serves Newton's method and the
+/// variational equations (monodromy matrices) at an accuracy of about 1e-9.
+impl crate::dynamics::Jacobian for RingPair {
+    fn jacobian(&self, _t: f64, x: &[f64], jac: &mut [f64]) {
+        for j in 0..3 {
+            let h = 1e-6 * (1.0 + x[j].abs());
+            let (mut p, mut m) = ([x[0], x[1], x[2]], [x[0], x[1], x[2]]);
+            p[j] += h;
+            m[j] -= h;
+            let (fp, fm) = (self.field(&p), self.field(&m));
+            for i in 0..3 {
+                jac[i + 3 * j] = (fp[i] - fm[i]) / (2.0 * h);
+            }
+        }
+    }
+}
