@@ -12,7 +12,7 @@ use anyhow::Result;
 use cohesion_analysis::{Equilibria, NewtonOptions, newton_report, stability};
 use cohesion_model::pair::wrap_angle;
 use cohesion_model::{
-    Contact, Kernel, Kernel2d, Kernel3d, ModelKind, PlanarPair, pack, planar_pair,
+    Contact, Jacobian, Kernel, Kernel2d, Kernel3d, ModelKind, PairModel, PlanarPair,
 };
 
 /// Arguments of `cohesion equilibria`.
@@ -52,18 +52,18 @@ pub struct Equilibrium {
     pub note: String,
 }
 
-fn describe<K: Kernel>(kind: &str, q: [f64; 3], isolated: bool, note: &str) -> Result<Equilibrium> {
-    let f = PlanarPair::<K>::new();
-    let (v, j) = f.field_and_jacobian(&q);
-    let flat: Vec<f64> = (0..9).map(|k| j[k % 3][k / 3]).collect();
+fn describe<P: PairModel + Jacobian>(
+    pair: &P,
+    kind: &str,
+    q: [f64; 3],
+    isolated: bool,
+    note: &str,
+) -> Result<Equilibrium> {
+    let v = pair.field(&q);
+    let mut flat = vec![0.0; 9];
+    pair.jacobian(0.0, &q, &mut flat);
     let st = stability(&flat, 3, 1e-9)?;
-    let overlapping = planar_pair::<2>(q)
-        .map(|p| {
-            Contact::new(1e-9, 1e-9)
-                .map(|c| c.check::<2>(&pack(&p)).is_err())
-                .unwrap_or(true)
-        })
-        .unwrap_or(true);
+    let overlapping = pair.gap(&Contact::new(1e-9, 1e-9)?, &q) <= 0.0;
     Ok(Equilibrium {
         kind: kind.to_string(),
         state: q,
@@ -78,8 +78,8 @@ fn describe<K: Kernel>(kind: &str, q: [f64; 3], isolated: bool, note: &str) -> R
 }
 
 /// Isolated equilibria found by Newton's method from the start grid.
-pub fn isolated<K: Kernel>() -> Result<Vec<[f64; 3]>> {
-    let problem = Equilibria(PlanarPair::<K>::new());
+pub fn isolated<P: PairModel + Jacobian>(pair: P) -> Result<Vec<[f64; 3]>> {
+    let problem = Equilibria(pair);
     let contact = Contact::default();
     let mut found: Vec<[f64; 3]> = Vec::new();
     let opts = NewtonOptions {
@@ -94,7 +94,7 @@ pub fn isolated<K: Kernel>() -> Result<Vec<[f64; 3]>> {
                     -3.0 + 0.5 * j as f64,
                     -std::f64::consts::PI + (k as f64 + 1.0) * std::f64::consts::PI / 6.0,
                 ];
-                if contact.check::<2>(&pack(&planar_pair::<2>(q0)?)).is_err() {
+                if pair.gap(&contact, &q0) <= 0.0 {
                     continue;
                 }
                 let Ok(r) = newton_report(&problem, &q0, opts) else {
@@ -110,7 +110,10 @@ pub fn isolated<K: Kernel>() -> Result<Vec<[f64; 3]>> {
                     continue;
                 }
                 // Isolated: non-singular Jacobian (members of the continua are not).
-                let (_, jac) = PlanarPair::<K>::new().field_and_jacobian(&q);
+                let mut flat = [0.0; 9];
+                pair.jacobian(0.0, &q, &mut flat);
+                let jac: [[f64; 3]; 3] =
+                    std::array::from_fn(|r| std::array::from_fn(|c| flat[r + 3 * c]));
                 let det = nalgebra_det(&jac);
                 if det.abs() < 1e-8 {
                     continue;
@@ -136,8 +139,14 @@ fn nalgebra_det(j: &[[f64; 3]; 3]) -> f64 {
 
 /// Every relative equilibrium found for kernel `K`.
 pub fn find<K: Kernel>(model: ModelKind) -> Result<Vec<Equilibrium>> {
+    find_pair(model, PlanarPair::<K>::new())
+}
+
+/// Every relative equilibrium found for a pair model; the Δθ = 0 locus (from
+/// [`crate::boundary`]) only for the source–sink models.
+pub fn find_pair<P: PairModel + Jacobian>(model: ModelKind, pair: P) -> Result<Vec<Equilibrium>> {
     let mut out = Vec::new();
-    for q in isolated::<K>()? {
+    for q in isolated(pair)? {
         let colinear_opposed =
             q[0].abs() < 1e-9 && (q[2].abs() - std::f64::consts::PI).abs() < 1e-9;
         let kind = match (colinear_opposed, q[1] > 0.0) {
@@ -145,19 +154,30 @@ pub fn find<K: Kernel>(model: ModelKind) -> Result<Vec<Equilibrium>> {
             (true, false) => "facing_away",
             _ => "other",
         };
-        out.push(describe::<K>(kind, q, true, "Newton from the start grid")?);
+        out.push(describe(
+            &pair,
+            kind,
+            q,
+            true,
+            "Newton from the start grid",
+        )?);
     }
     for dy in [2.0, -2.0] {
-        out.push(describe::<K>(
+        out.push(describe(
+            &pair,
             "inline",
             [0.0, dy, 0.0],
             false,
             "member of the co-linear family Δx = 0, Δθ = 0, |Δy| > 1",
         )?);
     }
+    if model == ModelKind::Ring {
+        return Ok(out);
+    }
     let b = crate::boundary::boundary(model, 5.0)?;
     for bp in &b.branch_points {
-        out.push(describe::<K>(
+        out.push(describe(
+            &pair,
             "boundary_branch_point",
             [bp[0], bp[1], 0.0],
             false,
@@ -166,7 +186,8 @@ pub fn find<K: Kernel>(model: ModelKind) -> Result<Vec<Equilibrium>> {
     }
     for br in &b.branches {
         if let Some(p) = br.points.iter().find(|p| p.dy.abs() >= 2.0) {
-            out.push(describe::<K>(
+            out.push(describe(
+                &pair,
                 "boundary",
                 [p.dx, p.dy, 0.0],
                 false,
@@ -182,10 +203,7 @@ pub fn run(a: &EquilibriaArgs) -> Result<()> {
     let list = match a.model {
         ModelKind::ThreeD => find::<Kernel3d>(a.model)?,
         ModelKind::TwoD => find::<Kernel2d>(a.model)?,
-        ModelKind::Ring => anyhow::bail!(
-            "{} is available for the source–sink models (--model 3d or 2d), not yet for --model ring",
-            "equilibria"
-        ),
+        ModelKind::Ring => find_pair(a.model, crate::ring_pair())?,
     };
     if a.json {
         println!("{}", serde_json::to_string_pretty(&list)?);

@@ -517,8 +517,16 @@ fn ring_model_through_the_cli() {
     );
     rejects(&["boundary", "--model", "ring"], "not yet for --model ring");
     rejects(
-        &["equilibria", "--model", "ring"],
+        &["heteroclinic", "--model", "ring"],
         "not yet for --model ring",
+    );
+    let v = json(&["equilibria", "--model", "ring", "--json"]);
+    // The antiparallel ring pair near (±0.1658, ±0.0803, π) is an isolated equilibrium.
+    assert!(
+        v.as_array()
+            .unwrap()
+            .iter()
+            .any(|e| e["isolated"] == true && e["overlapping"] == false)
     );
     let v = json(&[
         "orbit", "--model", "ring", "--dx", "2", "--dy", "0.3", "--json",
