@@ -22,9 +22,9 @@
 use cohesion_model::{Jacobian, Map};
 use nalgebra::{DMatrix, DVector};
 
+use crate::Dop853;
 use crate::error::AnalysisError;
 use crate::integrate::{IntegrateOptions, Sampling, integrate};
-use crate::{Dop853, Dop853Options};
 
 /// A target equilibrium as a function of its parameters: p_b(s) and the rows of L(s).
 pub type Target<'a> = dyn Fn(&[f64]) -> Result<(Vec<f64>, DMatrix<f64>), AnalysisError> + 'a;
@@ -73,11 +73,7 @@ impl<'a, F: Jacobian + Clone> ConnectionProblem<'a, F> {
 
     /// φ_T(x₀).
     pub fn end(&self, t: f64) -> Result<Vec<f64>, AnalysisError> {
-        let mut s = Dop853::new(Dop853Options {
-            rtol: self.rtol,
-            atol: self.rtol * 1e-2,
-            ..Default::default()
-        })?;
+        let mut s = Dop853::with_tolerances(self.rtol, self.rtol * 1e-2)?;
         let tr = integrate(
             &self.field,
             &mut s,

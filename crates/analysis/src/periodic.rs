@@ -34,18 +34,14 @@ use std::cell::RefCell;
 use cohesion_model::{Jacobian, Map};
 use nalgebra::{DMatrix, DVector};
 
+use crate::Dop853;
 use crate::error::AnalysisError;
 use crate::integrate::{IntegrateOptions, Sampling, integrate};
 use crate::stability::{Complex, stability};
 use crate::variational::Variational;
-use crate::{Dop853, Dop853Options};
 
 fn solver(rtol: f64) -> Result<Dop853, AnalysisError> {
-    Dop853::new(Dop853Options {
-        rtol,
-        atol: rtol * 1e-2,
-        ..Dop853Options::default()
-    })
+    Dop853::with_tolerances(rtol, rtol * 1e-2)
 }
 
 /// φ_t(x₀) and its derivative Φ(t) (from the variational equations).

@@ -26,9 +26,7 @@
 //!    dθ/dt changes sign for each swimmer is a **complex-orbit**.
 //! 6. Anything else within `t_max` is **undetermined**.
 
-use cohesion_analysis::{
-    Dop853, Dop853Options, IntegrateOptions, Sampling, Termination, integrate,
-};
+use cohesion_analysis::{Dop853, IntegrateOptions, Sampling, Termination, integrate};
 use cohesion_model::pair::wrap_angle;
 use cohesion_model::{
     Contact, Direction, EventFunction, Kernel, PairModel, PlanarPair, ReconstructedPair,
@@ -307,13 +305,7 @@ fn classify_inner<P: PairModel>(
     let radius = o
         .divergence_radius
         .max(o.divergence_factor * q0[0].hypot(q0[1]));
-    let solver = || {
-        Dop853::new(Dop853Options {
-            rtol: o.rtol,
-            atol: o.rtol * 1e-2,
-            ..Default::default()
-        })
-    };
+    let solver = || Dop853::with_tolerances(o.rtol, o.rtol * 1e-2);
     let iopts = IntegrateOptions {
         max_steps: 2_000_000,
         sampling: Sampling::Ends,
@@ -486,11 +478,7 @@ fn evidence<P: PairModel>(
 ) -> anyhow::Result<Classification> {
     let ext = ReconstructedPair::new(model);
     let n = o.samples_per_period;
-    let mut s = Dop853::new(Dop853Options {
-        rtol: o.rtol,
-        atol: o.rtol * 1e-2,
-        ..Default::default()
-    })?;
+    let mut s = Dop853::with_tolerances(o.rtol, o.rtol * 1e-2)?;
     let tr = integrate(
         &ext,
         &mut s,

@@ -24,8 +24,8 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result, bail};
 use cohesion_analysis::{
-    ConnectionProblem, Dop853, Dop853Options, IntegrateOptions, NewtonOptions, Sampling, integrate,
-    newton, real_eigenpairs,
+    ConnectionProblem, Dop853, IntegrateOptions, NewtonOptions, Sampling, integrate, newton,
+    real_eigenpairs,
 };
 use cohesion_model::nalgebra::{DMatrix, DVector};
 use cohesion_model::{
@@ -206,11 +206,7 @@ fn branch<K: Kernel>(pa: [f64; 3], side: f64, eps: f64) -> Result<(Connection, O
     };
     let ev_col = crate::classify::CollisionEv(Contact::default(), field);
     let ev_far = crate::classify::DivergenceEv(3.0 * scale + 10.0);
-    let mut s = Dop853::new(Dop853Options {
-        rtol: 1e-12,
-        atol: 1e-14,
-        ..Default::default()
-    })?;
+    let mut s = Dop853::with_tolerances(1e-12, 1e-14)?;
     let tmax = 200.0 / lambda.max(1e-3);
     let tr = integrate(
         &field,
@@ -272,11 +268,7 @@ fn branch<K: Kernel>(pa: [f64; 3], side: f64, eps: f64) -> Result<(Connection, O
     .context("refining the connection")?;
     let full = target_fn::<K>(std::cell::Cell::new(guess_target[1]));
     let (pb, lfull) = full(&[r.x[0]])?;
-    let mut s2 = Dop853::new(Dop853Options {
-        rtol: 1e-12,
-        atol: 1e-14,
-        ..Default::default()
-    })?;
+    let mut s2 = Dop853::with_tolerances(1e-12, 1e-14)?;
     let path = integrate(
         &field,
         &mut s2,

@@ -17,8 +17,8 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result, bail};
 use cohesion_analysis::{
-    ContinuationOptions, Dop853, Dop853Options, Floquet, IntegrateOptions, NewtonOptions,
-    ReturnProblem, Sampling, continue_curve, floquet, integrate, monodromy, newton,
+    ContinuationOptions, Dop853, Floquet, IntegrateOptions, NewtonOptions, ReturnProblem, Sampling,
+    continue_curve, floquet, integrate, monodromy, newton,
 };
 use cohesion_model::nalgebra::DMatrix;
 use cohesion_model::{
@@ -194,11 +194,7 @@ pub fn refine_pair<P: PairModel + Jacobian>(
         );
     }
     let field = pair;
-    let mut s = Dop853::new(Dop853Options {
-        rtol,
-        atol: rtol * 1e-2,
-        ..Default::default()
-    })?;
+    let mut s = Dop853::with_tolerances(rtol, rtol * 1e-2)?;
     let ends = IntegrateOptions {
         max_steps: 10_000_000,
         sampling: Sampling::Ends,
@@ -585,11 +581,7 @@ pub fn orbit_points<K: Kernel>(q: [f64; 3], period: f64) -> Result<Vec<[f64; 3]>
 
 /// Samples (300 per period) of the reduced orbit of any pair model.
 pub fn orbit_points_pair<P: PairModel>(pair: P, q: [f64; 3], period: f64) -> Result<Vec<[f64; 3]>> {
-    let mut s = Dop853::new(Dop853Options {
-        rtol: 1e-10,
-        atol: 1e-12,
-        ..Default::default()
-    })?;
+    let mut s = Dop853::with_tolerances(1e-10, 1e-12)?;
     let tr = integrate(
         &pair,
         &mut s,

@@ -5,8 +5,7 @@ use std::path::PathBuf;
 
 use anyhow::{Result, bail};
 use cohesion_analysis::{
-    Dop853, Dop853Options, EventRecord, IntegrateOptions, Rk4, Sampling, Termination, Trajectory,
-    integrate,
+    Dop853, EventRecord, IntegrateOptions, Rk4, Sampling, Termination, Trajectory, integrate,
 };
 use cohesion_model::nalgebra::SVector;
 use cohesion_model::swimmer::unit_norm_error;
@@ -349,16 +348,26 @@ fn go<K: Kernel, const D: usize>(
         .iter()
         .map(|e| describe::<D>(&contact, e))
         .collect();
+    Ok(finish::<D>(initial, integrator, traj, events))
+}
+
+/// The simulation result, with the largest | |n| − 1 | over the samples.
+fn finish<const D: usize>(
+    initial: Initial,
+    integrator: &'static str,
+    traj: Trajectory,
+    events: Vec<EventOut>,
+) -> SimOutput {
     let unit_norm_error = (0..traj.len())
         .map(|k| unit_norm_error::<D>(traj.state(k)))
         .fold(0.0, f64::max);
-    Ok(SimOutput {
+    SimOutput {
         initial,
         integrator,
         traj,
         events,
         unit_norm_error,
-    })
+    }
 }
 
 /// Integrates `field` from `x0` with the scheme, tolerances and limits of `run`.
@@ -375,11 +384,7 @@ fn integrate_with<F: cohesion_model::VectorField>(
     };
     Ok(match run.integrator {
         Scheme::Dop853 => {
-            let mut s = Dop853::new(Dop853Options {
-                rtol: run.rtol,
-                atol: run.atol,
-                ..Dop853Options::default()
-            })?;
+            let mut s = Dop853::with_tolerances(run.rtol, run.atol)?;
             (
                 integrate(field, &mut s, 0.0, x0, run.t_end, events, opts)?,
                 "dop853",
@@ -439,16 +444,7 @@ fn go_rings(initial: Initial, run: &RunArgs, output_dt: f64) -> Result<SimOutput
             },
         })
         .collect();
-    let unit_norm_error = (0..traj.len())
-        .map(|k| unit_norm_error::<3>(traj.state(k)))
-        .fold(0.0, f64::max);
-    Ok(SimOutput {
-        initial,
-        integrator,
-        traj,
-        events,
-        unit_norm_error,
-    })
+    Ok(finish::<3>(initial, integrator, traj, events))
 }
 
 fn describe<const D: usize>(contact: &Contact, e: &EventRecord) -> EventOut {
