@@ -169,13 +169,8 @@ pub fn refine_pair<P: PairModel + Jacobian>(
     if !(rtol.is_finite() && rtol > 0.0) {
         bail!("--rtol must be positive and finite, got {rtol}");
     }
-    // The rings' finite-difference Jacobian carries relative noise of ~1e-10, below which
-    // the variational equations cannot be integrated (the step size collapses).
-    let rtol = if pair.name() == "ring" {
-        rtol.max(1e-9)
-    } else {
-        rtol
-    };
+    // A finite-difference Jacobian (rings) bounds the attainable tolerance.
+    let rtol = rtol.max(pair.variational_rtol_floor());
     // A loose classification (rtol 1e-8) finds the symmetry and a first guess of the
     // return; Newton at `rtol` then refines it (and shows its quadratic convergence).
     let copts = ClassifyOptions {
@@ -313,9 +308,9 @@ pub fn refine_pair<P: PairModel + Jacobian>(
         residual_history: nr.residuals,
         multipliers: fl.multipliers.clone(),
         monodromy: m.as_slice().to_vec(),
-        // Skipped for the rings, whose finite-difference Jacobian makes each
-        // variational integration some seconds long.
-        full_period_check: (pair.name() != "ring")
+        // Skipped for models with a finite-difference Jacobian (rings), for which each
+        // variational integration takes seconds.
+        full_period_check: (pair.variational_rtol_floor() == 0.0)
             .then(|| {
                 cohesion_analysis::shoot(
                     &field,

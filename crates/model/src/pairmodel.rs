@@ -22,6 +22,12 @@ pub trait PairModel: VectorField + Copy + Send + Sync {
     fn kinematics(&self, q: &[f64; 3]) -> PairKinematics;
     /// The collision event function at q: positive apart, zero at contact.
     fn gap(&self, contact: &Contact, q: &[f64; 3]) -> f64;
+    /// The smallest relative integration tolerance at which the variational equations
+    /// of this model can be integrated: 0 for an analytic Jacobian; for a
+    /// finite-difference one, the level of its noise.
+    fn variational_rtol_floor(&self) -> f64 {
+        0.0
+    }
 }
 
 impl<K: Kernel> PairModel for PlanarPair<K> {
@@ -53,6 +59,11 @@ impl<K: Kernel> PairModel for PlanarPair<K> {
 impl PairModel for RingPair {
     fn name(&self) -> &'static str {
         "ring"
+    }
+    /// The central-difference Jacobian (step 1e-6) carries relative noise of ~1e-10;
+    /// below 1e-9 the variational integration's step size collapses.
+    fn variational_rtol_floor(&self) -> f64 {
+        1e-9
     }
     fn field(&self, q: &[f64; 3]) -> [f64; 3] {
         RingPair::field(self, q)
