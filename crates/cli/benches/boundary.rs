@@ -8,11 +8,11 @@
 use std::hint::black_box;
 
 use cohesion_analysis::{ContinuationOptions, continue_curve};
-use cohesion_model::{AlignedEquilibria, Kernel3d, ModelKind};
+use cohesion_model::{AlignedEquilibria, Kernel3d, ModelKind, PlanarPair};
 use criterion::{Criterion, criterion_group, criterion_main};
 
 fn one_branch() -> usize {
-    let map = AlignedEquilibria::<Kernel3d>::new();
+    let map = AlignedEquilibria::<PlanarPair<Kernel3d>>::source_sink();
     let opts = ContinuationOptions {
         step: 0.005,
         max_step: 2.0,

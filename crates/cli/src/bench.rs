@@ -59,12 +59,18 @@ pub fn run(a: &BenchArgs) -> Result<()> {
     let t_eval = field_cost(a.model);
     if a.what == "orbit" {
         let start = Instant::now();
-        let r = crate::orbit::refine_model(a.model, [1.0, 1.0, 0.0], 1e-12)?;
+        // The Fig. 8c braid for swimmers; an oscillation for rings (whose family is
+        // benchmarked over fewer members: a ring orbit costs ~1 s).
+        let (guess, from, points) = match a.model {
+            ModelKind::Ring => ([2.0, 0.3, 0.0], "2,0.3,0", 20),
+            _ => ([1.0, 1.0, 0.0], "1,1,0", 100),
+        };
+        let r = crate::orbit::refine_model(a.model, guess, 1e-12)?;
         let refine = start.elapsed().as_secs_f64();
         let fa = crate::orbit::FamilyArgs {
             model: a.model,
-            from: "1,1,0".into(),
-            points: 100,
+            from: from.into(),
+            points,
             step: 0.02,
             max_half_period: 500.0,
             rtol: 1e-11,
@@ -73,12 +79,9 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         };
         let start = Instant::now();
         let (_, members) = match a.model {
-            ModelKind::ThreeD => crate::orbit::family::<Kernel3d>(a.model, [1.0, 1.0, 0.0], &fa)?,
-            ModelKind::TwoD => crate::orbit::family::<Kernel2d>(a.model, [1.0, 1.0, 0.0], &fa)?,
-            ModelKind::Ring => anyhow::bail!(
-                "{} is available for the source–sink models (--model 3d or 2d), not yet for --model ring",
-                "bench orbit"
-            ),
+            ModelKind::ThreeD => crate::orbit::family::<Kernel3d>(a.model, guess, &fa)?,
+            ModelKind::TwoD => crate::orbit::family::<Kernel2d>(a.model, guess, &fa)?,
+            ModelKind::Ring => crate::orbit::family_pair(a.model, crate::ring_pair(), guess, &fa)?,
         };
         let fam = start.elapsed().as_secs_f64();
         println!(

@@ -152,11 +152,11 @@ pub fn run(args: &DemoArgs) -> Result<()> {
             "summary": crate::output::summary(&out, &run),
         }));
     }
-    for model in [ModelKind::ThreeD, ModelKind::TwoD] {
+    for model in [ModelKind::ThreeD, ModelKind::TwoD, ModelKind::Ring] {
         let (fig_speed, fig_boundary) = match model {
             ModelKind::ThreeD => ("fig7_speed_3d", "fig9_boundary_3d"),
             ModelKind::TwoD => ("fig12_speed_2d", "fig13_boundary_2d"),
-            ModelKind::Ring => continue,
+            ModelKind::Ring => ("speed_ring", "boundary_ring"),
         };
         crate::speed::run(&crate::speed::SpeedArgs {
             model,
@@ -169,14 +169,19 @@ pub fn run(args: &DemoArgs) -> Result<()> {
         let b = crate::boundary::boundary(model, 50.0)?;
         crate::boundary::write_csv(&args.out.join(format!("{fig_boundary}.csv")), &b)?;
         crate::boundary::plot(&args.out.join(format!("{fig_boundary}.svg")), &b)?;
+        let seed = b.branches[0].start;
         eprintln!(
-            "{fig_boundary}: branch points (0, ±{:.12}); slope |Δy|/|Δx| at |Δy| = 50: {:.6} (paper {:.6})",
-            b.branch_points[0][1], b.branches[0].end_slope, b.paper_slope
+            "{fig_boundary}: starts at ({:.12}, {:.12}); slope |Δy|/|Δx| at |Δy| = 50: {:.6} ({} {:.6})",
+            seed[0],
+            seed[1],
+            b.branches[0].end_slope,
+            crate::boundary::slope_source(model),
+            b.paper_slope
         );
         let eq = match model {
             ModelKind::ThreeD => crate::equilibria::find::<cohesion_model::Kernel3d>(model)?,
             ModelKind::TwoD => crate::equilibria::find::<cohesion_model::Kernel2d>(model)?,
-            ModelKind::Ring => continue,
+            ModelKind::Ring => crate::equilibria::find_pair(model, crate::ring_pair())?,
         };
         std::fs::write(
             args.out.join(format!("equilibria_{}.json", model.name())),
@@ -257,6 +262,7 @@ pub fn run(args: &DemoArgs) -> Result<()> {
     crate::heteroclinic::run(&crate::heteroclinic::HeteroclinicArgs {
         model: ModelKind::ThreeD,
         dy: 1.0,
+        curve: None,
         family: None,
         json: false,
         plot: Some(args.out.join("heteroclinic_3d.svg")),
@@ -265,6 +271,7 @@ pub fn run(args: &DemoArgs) -> Result<()> {
         model: ModelKind::ThreeD,
         plot: args.out.join("fig11b_state_space_3d.svg"),
         dy: 1.0,
+        from: None,
     })?;
     std::fs::write(args.out.join("summary.csv"), table)?;
     std::fs::write(

@@ -142,8 +142,8 @@ pub fn find<K: Kernel>(model: ModelKind) -> Result<Vec<Equilibrium>> {
     find_pair(model, PlanarPair::<K>::new())
 }
 
-/// Every relative equilibrium found for a pair model; the Δθ = 0 locus (from
-/// [`crate::boundary`]) only for the source–sink models.
+/// Every relative equilibrium found for a pair model, with representatives of the
+/// Δθ = 0 locus (from [`crate::boundary`]).
 pub fn find_pair<P: PairModel + Jacobian>(model: ModelKind, pair: P) -> Result<Vec<Equilibrium>> {
     let mut out = Vec::new();
     for q in isolated(pair)? {
@@ -171,10 +171,7 @@ pub fn find_pair<P: PairModel + Jacobian>(model: ModelKind, pair: P) -> Result<V
             "member of the co-linear family Δx = 0, Δθ = 0, |Δy| > 1",
         )?);
     }
-    if model == ModelKind::Ring {
-        return Ok(out);
-    }
-    let b = crate::boundary::boundary(model, 5.0)?;
+    let b = crate::boundary::compute(model, pair, 5.0)?;
     for bp in &b.branch_points {
         out.push(describe(
             &pair,
@@ -182,6 +179,15 @@ pub fn find_pair<P: PairModel + Jacobian>(model: ModelKind, pair: P) -> Result<V
             [bp[0], bp[1], 0.0],
             false,
             "where the Δθ = 0 locus crosses the co-linear line",
+        )?);
+    }
+    for c in &b.axis_crossings {
+        out.push(describe(
+            &pair,
+            "boundary_axis_crossing",
+            [c[0], c[1], 0.0],
+            false,
+            "where the Δθ = 0 locus crosses the side-by-side axis Δy = 0",
         )?);
     }
     for br in &b.branches {

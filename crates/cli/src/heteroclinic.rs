@@ -29,8 +29,8 @@ use cohesion_analysis::{
 };
 use cohesion_model::nalgebra::{DMatrix, DVector};
 use cohesion_model::{
-    AlignedEquilibria, Contact, Direction, EventFunction, Kernel, Kernel2d, Kernel3d, Map,
-    ModelKind, PlanarPair,
+    AlignedEquilibria, Contact, Direction, EventFunction, Jacobian, Kernel2d, Kernel3d, Map,
+    ModelKind, PairModel, PlanarPair,
 };
 use plotters::style::RGBColor;
 
@@ -39,12 +39,17 @@ use crate::chart::{Axes, Panel, Series, panels};
 /// Arguments of `cohesion heteroclinic`.
 #[derive(Clone, Debug, clap::Args)]
 pub struct HeteroclinicArgs {
-    /// Model: 3d or 2d.
+    /// Model: 3d, 2d or ring.
     #[arg(long, default_value = "3d")]
     pub model: ModelKind,
-    /// Δy of the source equilibrium on the locus (first quadrant, above the branch point).
+    /// Δy of the source equilibrium (on branch I of the boundary, first quadrant above
+    /// the branch point; or on the in-line line).
     #[arg(long, default_value_t = 2.0)]
     pub dy: f64,
+    /// The curve of equilibria the source lies on [default: the one with a saddle at
+    /// --dy: the boundary for swimmers, the in-line line for rings].
+    #[arg(long, value_enum)]
+    pub curve: Option<SourceCurve>,
     /// Also continue the connection as the source moves along the locus, in this many steps.
     #[arg(long)]
     pub family: Option<usize>,
@@ -57,8 +62,8 @@ pub struct HeteroclinicArgs {
 }
 
 /// The equilibrium of the locus at (x, Δy) with x > 0, by Newton in x.
-fn locus_point<K: Kernel>(dy: f64, x_guess: f64) -> Result<[f64; 2]> {
-    let g = AlignedEquilibria::<K>::new();
+fn locus_point<P: PairModel + Jacobian>(pair: P, dy: f64, x_guess: f64) -> Result<[f64; 2]> {
+    let g = AlignedEquilibria::new(pair);
     let mut x = x_guess;
     for _ in 0..60 {
         let (mut v, mut j) = ([0.0], [0.0; 2]);
@@ -74,8 +79,8 @@ fn locus_point<K: Kernel>(dy: f64, x_guess: f64) -> Result<[f64; 2]> {
 }
 
 /// The equilibrium of the locus at Δx = s near Δy ≈ y_guess, by Newton in Δy.
-fn locus_at_x<K: Kernel>(s: f64, y_guess: f64) -> Option<[f64; 2]> {
-    let g = AlignedEquilibria::<K>::new();
+fn locus_at_x<P: PairModel + Jacobian>(pair: P, s: f64, y_guess: f64) -> Option<[f64; 2]> {
+    let g = AlignedEquilibria::new(pair);
     let mut y = y_guess;
     for _ in 0..60 {
         let (mut v, mut j) = ([0.0], [0.0; 2]);
@@ -95,18 +100,19 @@ fn locus_at_x<K: Kernel>(s: f64, y_guess: f64) -> Option<[f64; 2]> {
     None
 }
 
-fn jacobian<K: Kernel>(q: &[f64]) -> DMatrix<f64> {
-    let (_, j) = PlanarPair::<K>::new().field_and_jacobian(&[q[0], q[1], q[2]]);
-    DMatrix::from_fn(3, 3, |r, c| j[r][c])
+fn jacobian<P: Jacobian>(pair: &P, q: &[f64]) -> DMatrix<f64> {
+    let mut flat = [0.0; 9];
+    pair.jacobian(0.0, &q[..3], &mut flat);
+    DMatrix::from_column_slice(3, 3, &flat)
 }
 
-struct Approach<'a, K: Kernel> {
+struct Approach<'a, P> {
     from: &'a [f64],
     tol: f64,
     min_distance: f64,
-    field: PlanarPair<K>,
+    field: P,
 }
-impl<K: Kernel> EventFunction for Approach<'_, K> {
+impl<P: PairModel> EventFunction for Approach<'_, P> {
     fn name(&self) -> &str {
         "approach"
     }
@@ -163,18 +169,25 @@ type TargetResult = Result<(Vec<f64>, DMatrix<f64>), cohesion_analysis::Analysis
 /// One step of the connection family: the source's Δy and each side's outcome and target.
 pub type FamilyRow = (f64, Vec<(String, Option<[f64; 3]>)>);
 
-fn target_fn<K: Kernel>(y_guess: std::cell::Cell<f64>) -> impl Fn(&[f64]) -> TargetResult {
+fn target_fn<P: PairModel + Jacobian>(
+    pair: P,
+    curve: SourceCurve,
+    y_guess: std::cell::Cell<f64>,
+) -> impl Fn(&[f64]) -> TargetResult {
     move |s: &[f64]| {
-        let p = locus_at_x::<K>(s[0], y_guess.get()).ok_or(
-            cohesion_analysis::AnalysisError::BadOption {
-                name: "target on the locus",
-                value: s[0],
-                reason: "no equilibrium of the locus found at this Δx",
-            },
-        )?;
+        let p = match curve {
+            SourceCurve::Boundary => locus_at_x(pair, s[0], y_guess.get()).ok_or(
+                cohesion_analysis::AnalysisError::BadOption {
+                    name: "target on the locus",
+                    value: s[0],
+                    reason: "no equilibrium of the locus found at this Δx",
+                },
+            )?,
+            SourceCurve::InLine => [0.0, s[0]],
+        };
         y_guess.set(p[1]);
         let pb = vec![p[0], p[1], 0.0];
-        let pairs = real_eigenpairs(&jacobian::<K>(&pb).transpose())?;
+        let pairs = real_eigenpairs(&jacobian(&pair, &pb).transpose())?;
         // Left eigenvectors of the unstable and the zero eigenvalue: rows 0 and 1.
         let l = DMatrix::from_rows(&[pairs[0].1.transpose(), pairs[1].1.transpose()]);
         Ok((pb, l))
@@ -182,17 +195,27 @@ fn target_fn<K: Kernel>(y_guess: std::cell::Cell<f64>) -> impl Fn(&[f64]) -> Tar
 }
 
 /// Only the centre (zero-eigenvalue) row of the target's projection: which target.
-fn centre_target<K: Kernel>(y_guess: std::cell::Cell<f64>) -> impl Fn(&[f64]) -> TargetResult {
-    let full = target_fn::<K>(y_guess);
+fn centre_target<P: PairModel + Jacobian>(
+    pair: P,
+    curve: SourceCurve,
+    y_guess: std::cell::Cell<f64>,
+) -> impl Fn(&[f64]) -> TargetResult {
+    let full = target_fn(pair, curve, y_guess);
     move |s: &[f64]| {
         let (pb, l) = full(s)?;
         Ok((pb, l.rows(1, 1).into_owned()))
     }
 }
 
-fn branch<K: Kernel>(pa: [f64; 3], side: f64, eps: f64) -> Result<(Connection, Option<[f64; 3]>)> {
-    let field = PlanarPair::<K>::new();
-    let pairs = real_eigenpairs(&jacobian::<K>(&pa))?;
+fn branch<P: PairModel + Jacobian>(
+    pair: P,
+    curve: SourceCurve,
+    pa: [f64; 3],
+    side: f64,
+    eps: f64,
+) -> Result<(Connection, Option<[f64; 3]>)> {
+    let field = pair;
+    let pairs = real_eigenpairs(&jacobian(&pair, &pa))?;
     let (lambda, vu) = (pairs[0].0, pairs[0].1.clone() * side);
     let x0: Vec<f64> = (0..3).map(|i| pa[i] + eps * vu[i]).collect();
     let scale = pa[0].hypot(pa[1]);
@@ -249,16 +272,21 @@ fn branch<K: Kernel>(pa: [f64; 3], side: f64, eps: f64) -> Result<(Connection, O
     }
     let end = tr.final_state();
     let guess_target = [end[0], end[1]];
+    // The target's parameter along its curve: Δx on the boundary, Δy on the line.
+    let param = match curve {
+        SourceCurve::Boundary => guess_target[0],
+        SourceCurve::InLine => guess_target[1],
+    };
     // Reversibility makes W^u(locus) = W^s(locus) here, so the unstable projection
     // holds for every long enough flight: fix the flight time at the approach and
     // solve the centre projection for the target.
     let t = tr.t_final();
     let cell = std::cell::Cell::new(guess_target[1]);
-    let target = centre_target::<K>(cell);
+    let target = centre_target(pair, curve, cell);
     let prob = ConnectionProblem::new(field, x0.clone(), 1, &target, 1e-12).with_fixed_time(t);
     let r = newton(
         &prob,
-        &[guess_target[0]],
+        &[param],
         NewtonOptions {
             residual_tol: 1e-13,
             max_iter: 30,
@@ -266,7 +294,7 @@ fn branch<K: Kernel>(pa: [f64; 3], side: f64, eps: f64) -> Result<(Connection, O
         },
     )
     .context("refining the connection")?;
-    let full = target_fn::<K>(std::cell::Cell::new(guess_target[1]));
+    let full = target_fn(pair, curve, std::cell::Cell::new(guess_target[1]));
     let (pb, lfull) = full(&[r.x[0]])?;
     let mut s2 = Dop853::with_tolerances(1e-12, 1e-14)?;
     let path = integrate(
@@ -297,7 +325,7 @@ fn branch<K: Kernel>(pa: [f64; 3], side: f64, eps: f64) -> Result<(Connection, O
     let d = DVector::from_column_slice(xe) - DVector::from_column_slice(&pb);
     // The unstable projection: zero for a connection (up to O(|d|²) and rounding).
     let defect = (lfull.row(0) * &d)[0].abs();
-    let tpairs = real_eigenpairs(&jacobian::<K>(&pb))?;
+    let tpairs = real_eigenpairs(&jacobian(&pair, &pb))?;
     let vs = &tpairs[2].1;
     let norm = |q: &[f64]| {
         field
@@ -319,101 +347,213 @@ fn branch<K: Kernel>(pa: [f64; 3], side: f64, eps: f64) -> Result<(Connection, O
     Ok((c, Some([pb[0], pb[1], pb[2]])))
 }
 
-/// Both branches of the unstable manifold of the locus equilibrium at Δy (first
-/// quadrant), refined where they connect, with the ε/2 error estimate.
-pub fn connections<K: Kernel>(dy: f64) -> Result<Vec<Connection>> {
+/// The curve of Δθ = 0 relative equilibria a connection starts from. Both are curves
+/// of the locus G = 0 (see `cohesion boundary`); which one consists of saddles depends
+/// on the model: the boundary for the source–sink swimmers (their in-line equilibria
+/// are centres), the co-linear line for the rings (whose boundary equilibria are
+/// centres).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, clap::ValueEnum)]
+#[serde(rename_all = "kebab-case")]
+pub enum SourceCurve {
+    /// The cohesion boundary, branch I (first quadrant).
+    Boundary,
+    /// The co-linear in-line equilibria (0, Δy, 0).
+    InLine,
+}
+
+/// The equilibrium at Δy on `curve` and whether it is a real saddle (λ, 0, −λ).
+fn source_on<P: PairModel + Jacobian>(
+    model: ModelKind,
+    pair: P,
+    curve: SourceCurve,
+    dy: f64,
+) -> Result<([f64; 3], Option<String>)> {
+    let pa = match curve {
+        SourceCurve::InLine => [0.0, dy, 0.0],
+        SourceCurve::Boundary => {
+            let b = crate::boundary::compute(model, pair, (dy + 1.0).max(2.0))?;
+            let br = branch_one(&b)?;
+            if dy <= br.start[1] {
+                bail!(
+                    "--dy {dy} is below the branch point Δy* = {:.6}: the locus has no equilibrium there in the first quadrant",
+                    br.start[1]
+                );
+            }
+            let guess = br
+                .points
+                .iter()
+                .min_by(|a, b| (a.dy - dy).abs().total_cmp(&(b.dy - dy).abs()))
+                .map_or(2.0 * dy, |p| p.dx);
+            let p = locus_point(pair, dy, guess)?;
+            [p[0], p[1], 0.0]
+        }
+    };
+    let mut flat = [0.0; 9];
+    pair.jacobian(0.0, &pa, &mut flat);
+    let st = cohesion_analysis::stability(&flat, 3, 1e-9)?;
+    let saddle = st.class == "saddle" && st.imaginary == 0;
+    let why = (!saddle).then(|| {
+        let ev: Vec<String> = st
+            .eigenvalues
+            .iter()
+            .map(|e| format!("{:.4}{:+.4}i", e[0], e[1]))
+            .collect();
+        format!(
+            "the equilibrium ({:.6}, {:.6}, 0) on the {curve:?} curve is a {} (eigenvalues {}): it has no one-dimensional unstable manifold",
+            pa[0],
+            pa[1],
+            st.class,
+            ev.join(", ")
+        )
+    });
+    Ok((pa, why))
+}
+
+/// Both branches of the unstable manifold of the equilibrium at Δy on `curve` (or, for
+/// `None`, on whichever curve has a saddle there, the boundary first), refined where
+/// they connect, with the ε/2 error estimate.
+pub fn connections<P: PairModel + Jacobian>(
+    model: ModelKind,
+    pair: P,
+    dy: f64,
+    curve: Option<SourceCurve>,
+) -> Result<(SourceCurve, Vec<Connection>)> {
     if !(dy.is_finite() && dy > 0.0) {
         bail!("--dy must be positive and finite, got {dy}");
     }
-    let b = crate::boundary::compute::<K>(ModelKind::ThreeD, (dy + 1.0).max(2.0))?;
-    let br = b
-        .branches
-        .iter()
-        .find(|br| br.name == "I")
-        .context("branch I")?;
-    if dy <= br.start[1] {
-        bail!(
-            "--dy {dy} is below the branch point Δy* = {:.6}: the locus has no equilibrium there in the first quadrant",
-            br.start[1]
-        );
-    }
-    let guess = br
-        .points
-        .iter()
-        .min_by(|a, b| (a.dy - dy).abs().total_cmp(&(b.dy - dy).abs()))
-        .map_or(2.0 * dy, |p| p.dx);
-    let p = locus_point::<K>(dy, guess)?;
-    let pa = [p[0], p[1], 0.0];
+    let (curve, pa) = match curve {
+        Some(c) => {
+            let (pa, why) = source_on(model, pair, c, dy)?;
+            if let Some(why) = why {
+                bail!("{why}");
+            }
+            (c, pa)
+        }
+        None => {
+            let (pb, why_b) = source_on(model, pair, SourceCurve::Boundary, dy)?;
+            if why_b.is_none() {
+                (SourceCurve::Boundary, pb)
+            } else {
+                let (pl, why_l) = source_on(model, pair, SourceCurve::InLine, dy)?;
+                if let Some(why_l) = why_l {
+                    bail!(
+                        "no saddle at Δy = {dy} on either curve of the locus: {}; {why_l}",
+                        why_b.unwrap_or_default()
+                    );
+                }
+                (SourceCurve::InLine, pl)
+            }
+        }
+    };
     let mut out = Vec::new();
     for side in [1.0, -1.0] {
-        let (mut c, tgt) = branch::<K>(pa, side, 1e-6)?;
+        let (mut c, tgt) = branch(pair, curve, pa, side, 1e-6)?;
         if let Some(t1) = tgt
-            && let Ok((_, Some(t2))) = branch::<K>(pa, side, 5e-7)
+            && let Ok((_, Some(t2))) = branch(pair, curve, pa, side, 5e-7)
         {
             c.error_estimate = Some(((t1[0] - t2[0]).powi(2) + (t1[1] - t2[1]).powi(2)).sqrt());
         }
         out.push(c);
     }
-    Ok(out)
+    Ok((curve, out))
+}
+
+/// Branch I of the locus: the first-quadrant branch the connections start from.
+fn branch_one(b: &crate::boundary::Boundary) -> Result<&crate::boundary::Branch> {
+    b.branches
+        .iter()
+        .find(|br| br.name == "I")
+        .with_context(|| {
+            format!(
+                "the {} model's locus has no branch in the first quadrant",
+                b.model
+            )
+        })
 }
 
 /// The family of connections as the source moves along branch I: (source Δy, outcome
-/// of each side, target Δy) per step, from just above the branch point to `dy_max`.
-pub fn family<K: Kernel>(dy_max: f64, steps: usize) -> Result<Vec<FamilyRow>> {
-    let b = crate::boundary::compute::<K>(ModelKind::ThreeD, dy_max + 1.0)?;
-    let y0 = b.branches[0].start[1];
+/// of each side, target) per step, from just above the branch's start to `dy_max`.
+pub fn family<P: PairModel + Jacobian>(
+    model: ModelKind,
+    pair: P,
+    curve: SourceCurve,
+    dy_max: f64,
+    steps: usize,
+) -> Result<Vec<FamilyRow>> {
+    let y0 = curve_start(model, pair, curve, dy_max)?;
     let mut rows = Vec::new();
     for k in 1..=steps {
         let dy = y0 + (dy_max - y0) * k as f64 / steps as f64;
-        let cs = connections::<K>(dy)?;
+        let (_, cs) = connections(model, pair, dy, Some(curve))?;
         rows.push((dy, cs.into_iter().map(|c| (c.outcome, c.to)).collect()));
     }
     Ok(rows)
 }
 
-/// Where the family of connections ends towards the branch point: the source Δy at
-/// which the connecting branch turns into a collision, located by bisection between
-/// the branch point and `dy_hi` (which must connect) to 1e-6.
-pub fn family_end<K: Kernel>(dy_hi: f64) -> Result<f64> {
+/// Where the family of connections ends towards the start of branch I: the source Δy
+/// at which the connecting branch turns into a collision (or divergence), located by
+/// bisection between the branch's start and `dy_hi` (which must connect) to 1e-6.
+/// `None` when the family reaches the start of the branch.
+pub fn family_end<P: PairModel + Jacobian>(
+    model: ModelKind,
+    pair: P,
+    curve: SourceCurve,
+    dy_hi: f64,
+) -> Result<Option<f64>> {
     let connects = |dy: f64| -> bool {
-        connections::<K>(dy)
-            .map(|cs| cs.iter().any(|c| c.outcome == "connection"))
+        connections(model, pair, dy, Some(curve))
+            .map(|(_, cs)| cs.iter().any(|c| c.outcome == "connection"))
             .unwrap_or(false)
     };
-    let b = crate::boundary::compute::<K>(ModelKind::ThreeD, dy_hi + 1.0)?;
-    let (mut lo, mut hi) = (b.branches[0].start[1] + 1e-6, dy_hi);
+    let (mut lo, mut hi) = (curve_start(model, pair, curve, dy_hi)? + 1e-6, dy_hi);
     if !connects(hi) {
         bail!("the source at Δy = {dy_hi} does not connect");
     }
     if connects(lo) {
-        return Ok(lo);
+        return Ok(None);
     }
     while hi - lo > 1e-6 {
         let mid = 0.5 * (lo + hi);
         if connects(mid) { hi = mid } else { lo = mid }
     }
-    Ok(hi)
+    Ok(Some(hi))
+}
+
+/// The Δy where `curve` starts in the first quadrant: the start of branch I, or 0.
+fn curve_start<P: PairModel + Jacobian>(
+    model: ModelKind,
+    pair: P,
+    curve: SourceCurve,
+    dy_max: f64,
+) -> Result<f64> {
+    Ok(match curve {
+        SourceCurve::InLine => 0.0,
+        SourceCurve::Boundary => {
+            branch_one(&crate::boundary::compute(model, pair, dy_max + 1.0)?)?.start[1]
+        }
+    })
 }
 
 /// `cohesion heteroclinic`.
 pub fn run(a: &HeteroclinicArgs) -> Result<()> {
-    let cs = match a.model {
-        ModelKind::ThreeD => connections::<Kernel3d>(a.dy)?,
-        ModelKind::TwoD => connections::<Kernel2d>(a.dy)?,
-        ModelKind::Ring => bail!(
-            "heteroclinic is available for the source–sink models (--model 3d or 2d), not yet for --model ring"
-        ),
-    };
+    match a.model {
+        ModelKind::ThreeD => run_pair(a, PlanarPair::<Kernel3d>::new()),
+        ModelKind::TwoD => run_pair(a, PlanarPair::<Kernel2d>::new()),
+        ModelKind::Ring => run_pair(a, crate::ring_pair()),
+    }
+}
+
+fn run_pair<P: PairModel + Jacobian>(a: &HeteroclinicArgs, pair: P) -> Result<()> {
+    let (curve, cs) = connections(a.model, pair, a.dy, a.curve)?;
     let fam = match a.family {
-        Some(n) if n > 0 => Some(match a.model {
-            ModelKind::ThreeD => family::<Kernel3d>(a.dy, n)?,
-            ModelKind::TwoD => family::<Kernel2d>(a.dy, n)?,
-            ModelKind::Ring => bail!(
-                "heteroclinic is available for the source–sink models (--model 3d or 2d), not yet for --model ring"
-            ),
-        }),
+        Some(n) if n > 0 => Some(family(a.model, pair, curve, a.dy, n)?),
         Some(_) => bail!("--family needs at least one step"),
         None => None,
+    };
+    let connected = cs.iter().any(|c| c.outcome == "connection");
+    let end = match a.family {
+        Some(_) if connected => family_end(a.model, pair, curve, a.dy)?,
+        _ => None,
     };
     if let Some(path) = &a.plot {
         let mut series = Vec::new();
@@ -436,13 +576,7 @@ pub fn run(a: &HeteroclinicArgs) -> Result<()> {
         plot_connections(path, a.model, &series)?;
     }
     if a.json {
-        let end = match (a.family, a.model) {
-            (Some(_), ModelKind::ThreeD) => Some(family_end::<Kernel3d>(a.dy)?),
-            (Some(_), ModelKind::TwoD) => Some(family_end::<Kernel2d>(a.dy)?),
-            (Some(_), ModelKind::Ring) => None,
-            _ => None,
-        };
-        let v = serde_json::json!({"model": a.model, "branches": cs, "family_ends_at_source_dy": end, "family": fam.map(|f| f.into_iter().map(|(dy, o)| serde_json::json!({"source_dy": dy, "sides": o.into_iter().map(|(out, to)| serde_json::json!({"outcome": out, "to": to})).collect::<Vec<_>>()})).collect::<Vec<_>>())});
+        let v = serde_json::json!({"model": a.model, "curve": curve, "branches": cs, "family_ends_at_source_dy": end, "family": fam.map(|f| f.into_iter().map(|(dy, o)| serde_json::json!({"source_dy": dy, "sides": o.into_iter().map(|(out, to)| serde_json::json!({"outcome": out, "to": to})).collect::<Vec<_>>()})).collect::<Vec<_>>())});
         println!("{}", serde_json::to_string_pretty(&v)?);
     } else {
         if let Some(f) = &fam {
@@ -456,14 +590,13 @@ pub fn run(a: &HeteroclinicArgs) -> Result<()> {
                     ))
                 );
             }
-            let end = match a.model {
-                ModelKind::ThreeD => family_end::<Kernel3d>(a.dy)?,
-                ModelKind::TwoD => family_end::<Kernel2d>(a.dy)?,
-                ModelKind::Ring => bail!(
-                    "heteroclinic is available for the source–sink models (--model 3d or 2d), not yet for --model ring"
+            match end {
+                Some(end) => println!(
+                    "the family ends (the connecting branch collides) at source Δy = {end:.6}"
                 ),
-            };
-            println!("the family ends (the connecting branch collides) at source Δy = {end:.6}");
+                None if connected => println!("the family reaches the start of the branch"),
+                None => println!("no connection at the top of the family (Δy = {})", a.dy),
+            }
         }
         for c in &cs {
             println!(
@@ -553,7 +686,7 @@ fn plot_connections(
 /// Arguments of `cohesion state-space`.
 #[derive(Clone, Debug, clap::Args)]
 pub struct StateSpaceArgs {
-    /// Model: 3d or 2d.
+    /// Model: 3d, 2d or ring.
     #[arg(long, default_value = "3d")]
     pub model: ModelKind,
     /// Output SVG.
@@ -562,16 +695,35 @@ pub struct StateSpaceArgs {
     /// Δy of the source of the heteroclinic connection drawn.
     #[arg(long, default_value_t = 1.0)]
     pub dy: f64,
+    /// Starting guess of the orbit family, "Δx,Δy,Δθ" [default: the Fig. 8c braid
+    /// 1,1,0 for swimmers; the oscillation 2,0.3,0 for rings].
+    #[arg(long)]
+    pub from: Option<String>,
 }
 
 /// `cohesion state-space`: the paper's Fig. 11b. Relative periodic orbits of the
-/// family through the Fig. 8c braid, the Δθ = 0 locus of relative equilibria and a
-/// heteroclinic connection between two of its points, in an oblique projection of
-/// (Δx, Δy, Δθ) and on the (Δx, Δθ) plane.
+/// family through the Fig. 8c braid (for rings: through an oscillation), the Δθ = 0
+/// locus of relative equilibria and a heteroclinic connection between two of its
+/// points, in an oblique projection of (Δx, Δy, Δθ) and on the (Δx, Δθ) plane.
 pub fn run_state_space(a: &StateSpaceArgs) -> Result<()> {
+    match a.model {
+        ModelKind::ThreeD => state_space(a, PlanarPair::<Kernel3d>::new()),
+        ModelKind::TwoD => state_space(a, PlanarPair::<Kernel2d>::new()),
+        ModelKind::Ring => state_space(a, crate::ring_pair()),
+    }
+}
+
+fn state_space<P: PairModel + Jacobian>(a: &StateSpaceArgs, pair: P) -> Result<()> {
+    let default_from = if a.model == ModelKind::Ring {
+        "2,0.3,0"
+    } else {
+        "1,1,0"
+    };
+    let from_text = a.from.clone().unwrap_or_else(|| default_from.to_string());
+    let from = crate::orbit::parse_state(&from_text, "--from")?;
     let fa = crate::orbit::FamilyArgs {
         model: a.model,
-        from: "1,1,0".into(),
+        from: from_text,
         points: 40,
         step: 0.03,
         max_half_period: 200.0,
@@ -579,25 +731,14 @@ pub fn run_state_space(a: &StateSpaceArgs) -> Result<()> {
         out: None,
         plot: None,
     };
-    let (members, conns) = match a.model {
-        ModelKind::ThreeD => (
-            crate::orbit::family::<Kernel3d>(a.model, [1.0, 1.0, 0.0], &fa)?.1,
-            connections::<Kernel3d>(a.dy)?,
-        ),
-        ModelKind::TwoD => (
-            crate::orbit::family::<Kernel2d>(a.model, [1.0, 1.0, 0.0], &fa)?.1,
-            connections::<Kernel2d>(a.dy)?,
-        ),
-        ModelKind::Ring => bail!(
-            "state-space is available for the source–sink models (--model 3d or 2d), not yet for --model ring"
-        ),
-    };
+    let members = crate::orbit::family_pair(a.model, pair, from, &fa)?.1;
+    let (_, conns) = connections(a.model, pair, a.dy, None)?;
     let proj = |q: &[f64; 3]| (q[0] + 0.45 * q[2], q[1] + 0.3 * q[2]);
     let mut oblique = Vec::new();
     let mut xt = Vec::new();
     let pick = members.len().div_ceil(6).max(1);
     for (k, m) in members.iter().enumerate().filter(|(k, _)| k % pick == 0) {
-        let pts = crate::orbit::orbit_points::<Kernel3d>(m.state, m.period)?;
+        let pts = crate::orbit::orbit_points_pair(pair, m.state, m.period)?;
         let name = if k == 0 {
             "relative periodic orbits".to_string()
         } else {

@@ -524,17 +524,22 @@ pub fn family_pair<P: PairModel + Jacobian>(
     Ok((base, members))
 }
 
-/// `cohesion orbit-family`.
-pub fn run_family(a: &FamilyArgs) -> Result<()> {
-    let v: Vec<f64> = a
-        .from
+/// Parses a reduced state "Δx,Δy,Δθ" (angles in the units `crate::angle` accepts)
+/// given to option `name`.
+pub fn parse_state(text: &str, name: &str) -> Result<[f64; 3]> {
+    let v: Vec<f64> = text
         .split(',')
-        .map(|s| crate::angle::parse_angle(s.trim()).map_err(|e| anyhow::anyhow!("--from: {e}")))
+        .map(|s| crate::angle::parse_angle(s.trim()).map_err(|e| anyhow::anyhow!("{name}: {e}")))
         .collect::<Result<_>>()?;
     if v.len() != 3 {
-        bail!("--from needs three values DX,DY,DTHETA, got {:?}", a.from);
+        bail!("{name} needs three values DX,DY,DTHETA, got {text:?}");
     }
-    let from = [v[0], v[1], v[2]];
+    Ok([v[0], v[1], v[2]])
+}
+
+/// `cohesion orbit-family`.
+pub fn run_family(a: &FamilyArgs) -> Result<()> {
+    let from = parse_state(&a.from, "--from")?;
     let (base, members) = match a.model {
         ModelKind::ThreeD => family::<Kernel3d>(a.model, from, a)?,
         ModelKind::TwoD => family::<Kernel2d>(a.model, from, a)?,

@@ -238,7 +238,7 @@ pub fn plot_phase(path: &Path, model: ModelKind, rows: &[([f64; 3], String)]) ->
         },
     );
     let pad = 0.02 * (xr.1 - xr.0).max(yr.1 - yr.0).max(1e-9);
-    let boundary = if slices.contains(&0.0) && model != ModelKind::Ring {
+    let boundary = if slices.contains(&0.0) {
         Some(crate::boundary::boundary(
             model,
             (yr.0.abs().max(yr.1.abs()) + 1.0).max(2.0),

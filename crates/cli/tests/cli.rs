@@ -515,10 +515,30 @@ fn ring_model_through_the_cli() {
         &["simulate", "--model", "ring", "--dx", "0.5", "--dy", "0"],
         "rings overlap",
     );
-    rejects(&["boundary", "--model", "ring"], "not yet for --model ring");
+    let v = json(&[
+        "boundary",
+        "--model",
+        "ring",
+        "--max-separation",
+        "3",
+        "--json",
+    ]);
+    assert_eq!(v["branches"].as_array().unwrap().len(), 4);
+    assert_eq!(v["branches"][0]["start_kind"], "axis_crossing");
+    let v = json(&["heteroclinic", "--model", "ring", "--dy", "2", "--json"]);
+    assert_eq!(v["curve"], "in-line");
+    // The boundary equilibria of rings are centres: no unstable manifold to follow.
     rejects(
-        &["heteroclinic", "--model", "ring"],
-        "not yet for --model ring",
+        &[
+            "heteroclinic",
+            "--model",
+            "ring",
+            "--dy",
+            "2",
+            "--curve",
+            "boundary",
+        ],
+        "is a centre",
     );
     let v = json(&["equilibria", "--model", "ring", "--json"]);
     // The antiparallel ring pair near (±0.1658, ±0.0803, π) is an isolated equilibrium.

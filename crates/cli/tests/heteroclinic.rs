@@ -10,10 +10,11 @@
 //! to the start distance ε (error estimate).
 
 use cohesion_cli::heteroclinic::connections;
+use cohesion_model::ModelKind;
 use cohesion_model::{Kernel2d, Kernel3d, PlanarPair};
 
 fn check<K: cohesion_model::Kernel>(dy: f64) {
-    let cs = connections::<K>(dy).unwrap();
+    let (_, cs) = connections(ModelKind::ThreeD, PlanarPair::<K>::new(), dy, None).unwrap();
     assert_eq!(cs.len(), 2);
     let c = cs
         .iter()
@@ -111,6 +112,6 @@ fn connections_2d_join_mirror_equilibria() {
 
 #[test]
 fn below_the_branch_point_is_an_error() {
-    let e = connections::<Kernel3d>(0.3).unwrap_err();
+    let e = connections(ModelKind::ThreeD, PlanarPair::<Kernel3d>::new(), 0.3, None).unwrap_err();
     assert!(e.to_string().contains("branch point"), "{e}");
 }
