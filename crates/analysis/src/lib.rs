@@ -16,8 +16,12 @@
 //!   branch switching;
 //! * [`periodic`]: monodromy matrices, Floquet multipliers, shooting, symmetric
 //!   orbits by their return to a fixed set;
+//! * [`relative`]: relative periodic orbits φ_T(x) = g_φ x of fields with a
+//!   one-parameter symmetry group (shift as an unknown, co-moving multipliers);
 //! * [`heteroclinic`]: connections between saddles (manifold start, projection
 //!   boundary conditions);
+//! * [`torus`]: invariant circles of return maps (quasi-periodic motion) and their
+//!   rotation numbers;
 //! * [`stability()`]: eigenvalues, eigenvectors and their classification (faer);
 //! * [`problems`]: test problems with exact solutions.
 #![warn(missing_docs)]
@@ -34,10 +38,12 @@ pub mod linalg;
 pub mod newton;
 pub mod periodic;
 pub mod problems;
+pub mod relative;
 pub mod rk4;
 pub mod solver;
 pub mod stability;
 pub mod stepper;
+pub mod torus;
 pub mod variational;
 
 pub use continuation::{
@@ -53,6 +59,7 @@ pub use newton::{NewtonOptions, NewtonReport, NewtonStop, newton, newton_report}
 pub use periodic::{
     Floquet, PeriodicOrbit, ReturnProblem, ShootingOptions, floquet, monodromy, shoot,
 };
+pub use relative::{RelativePeriodicOrbit, shoot_relative};
 pub use rk4::Rk4;
 pub use stability::{Stability, stability};
 pub use stepper::{Stats, Stepper};

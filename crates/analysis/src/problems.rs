@@ -276,3 +276,66 @@ impl Jacobian for Pendulum {
         jac.copy_from_slice(&[0.0, -x[0].cos(), 1.0, 0.0]);
     }
 }
+
+/// Two uncoupled Stuart–Landau oscillators z_k' = (μ − |z_k|²) z_k + i ω_k z_k,
+/// state (Re z₁, Im z₁, Re z₂, Im z₂), with the diagonal S¹ symmetry
+/// (z₁, z₂) → e^{iφ}(z₁, z₂).
+///
+/// Known answer: the torus |z₁|² = |z₂|² = μ carries a relative periodic orbit
+/// (periodic in the quotient: the phase difference turns at ω₂ − ω₁) of period
+/// T = 2π/|ω₂ − ω₁| and shift ω₁T; its multipliers are 1 (flow), 1 (group) and
+/// e^{−2μT} twice (each amplitude relaxes at rate 2μ).
+#[derive(Clone, Copy, Debug)]
+pub struct TwoOscillators {
+    /// Growth rate μ > 0.
+    pub mu: f64,
+    /// Frequency of the first oscillator.
+    pub omega1: f64,
+    /// Frequency of the second oscillator.
+    pub omega2: f64,
+}
+
+impl VectorField for TwoOscillators {
+    fn dim(&self) -> usize {
+        4
+    }
+    fn eval(&self, _t: f64, x: &[f64], dxdt: &mut [f64]) {
+        for (k, w) in [(0, self.omega1), (2, self.omega2)] {
+            let (a, b) = (x[k], x[k + 1]);
+            let g = self.mu - a * a - b * b;
+            dxdt[k] = g * a - w * b;
+            dxdt[k + 1] = g * b + w * a;
+        }
+    }
+}
+
+impl Jacobian for TwoOscillators {
+    fn jacobian(&self, _t: f64, x: &[f64], jac: &mut [f64]) {
+        jac.iter_mut().for_each(|v| *v = 0.0);
+        for (k, w) in [(0, self.omega1), (2, self.omega2)] {
+            let (a, b) = (x[k], x[k + 1]);
+            let g = self.mu - a * a - b * b;
+            // Rows k, k+1; columns k, k+1 (column-major, n = 4).
+            jac[k + 4 * k] = g - 2.0 * a * a;
+            jac[k + 4 * (k + 1)] = -2.0 * a * b - w;
+            jac[k + 1 + 4 * k] = -2.0 * a * b + w;
+            jac[k + 1 + 4 * (k + 1)] = g - 2.0 * b * b;
+        }
+    }
+}
+
+impl cohesion_model::OneParameterSymmetry for TwoOscillators {
+    fn act(&self, phi: f64, x: &[f64], out: &mut [f64]) {
+        let (s, c) = phi.sin_cos();
+        for k in [0, 2] {
+            out[k] = c * x[k] - s * x[k + 1];
+            out[k + 1] = s * x[k] + c * x[k + 1];
+        }
+    }
+    fn generator(&self, x: &[f64], out: &mut [f64]) {
+        for k in [0, 2] {
+            out[k] = -x[k + 1];
+            out[k + 1] = x[k];
+        }
+    }
+}

@@ -78,6 +78,7 @@ pub fn run(a: &BenchArgs) -> Result<()> {
             rtol: 1e-11,
             out: None,
             plot: None,
+            transverse: false,
         };
         let start = Instant::now();
         let (_, members) = match a.model {

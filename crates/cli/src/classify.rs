@@ -582,6 +582,16 @@ pub struct ClassifyArgs {
     /// Relative heading, radians (pi/4 etc. accepted).
     #[arg(long, allow_hyphen_values = true, value_parser = crate::angle::parse_angle, default_value = "0")]
     pub dtheta: f64,
+    /// Non-planar pair (paper §III.D convention, see `docs/model.md`: swimmer 1 along
+    /// +x, --dx/--dy/--dz swimmer 2's centre): out-of-plane offset.
+    #[arg(long, allow_hyphen_values = true)]
+    pub dz: Option<f64>,
+    /// Non-planar pair: n₂ = R_z(Δα) R_y(Δβ) n₁, Δα in degrees.
+    #[arg(long, allow_hyphen_values = true)]
+    pub dalpha: Option<f64>,
+    /// Non-planar pair: Δβ in degrees.
+    #[arg(long, allow_hyphen_values = true)]
+    pub dbeta: Option<f64>,
     /// Classifier thresholds.
     #[command(flatten)]
     pub options: ClassifyOptions,
@@ -609,6 +619,9 @@ pub fn run(a: &ClassifyArgs) -> anyhow::Result<()> {
     for (name, v) in [("dx", a.dx), ("dy", a.dy), ("dtheta", a.dtheta)] {
         cohesion_model::finite(name, v)?;
     }
+    if a.dz.is_some() || a.dalpha.is_some() || a.dbeta.is_some() {
+        return run_nonplanar(a);
+    }
     let c = classify_model(a.model, [a.dx, a.dy, a.dtheta], &a.options);
     if c.class == "error" {
         anyhow::bail!("classification failed: {}", c.reason);
@@ -617,6 +630,41 @@ pub fn run(a: &ClassifyArgs) -> anyhow::Result<()> {
         let mut v = serde_json::to_value(&c)?;
         v["model"] = serde_json::json!(a.model);
         v["state"] = serde_json::json!([a.dx, a.dy, a.dtheta]);
+        println!("{}", serde_json::to_string_pretty(&v)?);
+    } else {
+        println!("{} ({})", c.class, c.reason);
+    }
+    Ok(())
+}
+
+/// `cohesion classify` for a non-planar configuration (paper convention).
+fn run_nonplanar(a: &ClassifyArgs) -> anyhow::Result<()> {
+    if a.model != cohesion_model::ModelKind::ThreeD {
+        anyhow::bail!(
+            "non-planar configurations (--dz, --dalpha, --dbeta) need --model 3d, got --model {}",
+            a.model
+        );
+    }
+    if a.dtheta != 0.0 {
+        anyhow::bail!("--dtheta is planar; a non-planar pair takes --dalpha and --dbeta (degrees)");
+    }
+    let p = [
+        a.dx,
+        a.dy,
+        a.dz.unwrap_or(0.0),
+        a.dalpha.unwrap_or(0.0),
+        a.dbeta.unwrap_or(0.0),
+    ];
+    let x0 = crate::nonplanar::paper_state(p)?;
+    let c = crate::nonplanar::classify_nonplanar(x0, &a.options);
+    if c.class == "error" {
+        anyhow::bail!("classification failed: {}", c.reason);
+    }
+    if a.json {
+        let mut v = serde_json::to_value(&c)?;
+        v["model"] = serde_json::json!(a.model);
+        v["paper_parameters"] = serde_json::json!({"dx": p[0], "dy": p[1], "dz": p[2], "dalpha_deg": p[3], "dbeta_deg": p[4]});
+        v["body_state"] = serde_json::json!(x0);
         println!("{}", serde_json::to_string_pretty(&v)?);
     } else {
         println!("{} ({})", c.class, c.reason);

@@ -242,6 +242,7 @@ pub fn run(args: &DemoArgs) -> Result<()> {
         rtol: 1e-11,
         out: Some(args.out.join("fig11b_family_3d.csv")),
         plot: Some(args.out.join("fig11b_family_3d.svg")),
+        transverse: true,
     })?;
     // Streamlines: the source–sink swimmer (Fig. 1a–c) and the vortex ring (Fig. 2).
     for (name, model, plane) in [

@@ -730,6 +730,7 @@ fn state_space<P: PairModel + Jacobian>(a: &StateSpaceArgs, pair: P) -> Result<(
         rtol: 1e-10,
         out: None,
         plot: None,
+        transverse: false,
     };
     let members = crate::orbit::family_pair(a.model, pair, from, &fa)?.1;
     let (_, conns) = connections(a.model, pair, a.dy, None)?;

@@ -56,6 +56,19 @@ pub struct OrbitArgs {
     /// Periods to plot.
     #[arg(long, default_value_t = 3.0)]
     pub periods: f64,
+    /// Non-planar guess (paper §III.D convention: swimmer 1 along +x, --dx/--dy/--dz
+    /// swimmer 2's centre): the out-of-plane offset.
+    #[arg(long, allow_hyphen_values = true)]
+    pub dz: Option<f64>,
+    /// Non-planar guess: n₂ = R_z(Δα) R_y(Δβ) n₁, Δα in degrees.
+    #[arg(long, allow_hyphen_values = true)]
+    pub dalpha: Option<f64>,
+    /// Non-planar guess: Δβ in degrees.
+    #[arg(long, allow_hyphen_values = true)]
+    pub dbeta: Option<f64>,
+    /// Also the stability of the (planar, 3d) orbit to out-of-plane tilts.
+    #[arg(long)]
+    pub transverse: bool,
 }
 
 /// Which reversor's fixed set the orbit is symmetric about.
@@ -350,33 +363,112 @@ pub fn refine_model(model: ModelKind, guess: [f64; 3], rtol: f64) -> Result<Orbi
     }
 }
 
+/// `cohesion orbit` for a non-planar guess.
+fn run_nonplanar(a: &OrbitArgs) -> Result<()> {
+    if a.model != ModelKind::ThreeD {
+        bail!(
+            "non-planar orbits (--dz, --dalpha, --dbeta) need --model 3d, got --model {}",
+            a.model
+        );
+    }
+    if a.dtheta != 0.0 {
+        bail!("--dtheta is planar; a non-planar guess takes --dalpha and --dbeta (degrees)");
+    }
+    let p = [
+        a.dx,
+        a.dy,
+        a.dz.unwrap_or(0.0),
+        a.dalpha.unwrap_or(0.0),
+        a.dbeta.unwrap_or(0.0),
+    ];
+    let r = crate::screw::refine_nonplanar(p, a.rtol)?;
+    if let Some(path) = &a.plot {
+        if !(a.periods.is_finite() && a.periods > 0.0) {
+            bail!("--periods must be positive, got {}", a.periods);
+        }
+        let x: [f64; 6] = r.state.clone().try_into().expect("six components");
+        let lab = cohesion_model::nonplanar::lab_state(&crate::nonplanar::extended(x));
+        let init = crate::simulate::Initial {
+            model: a.model,
+            dim: 3,
+            count: 2,
+            x0: lab.to_vec(),
+            reduced: None,
+            label: format!("relative periodic orbit near {p:?}"),
+        };
+        let run = crate::simulate::RunArgs {
+            t_end: a.periods * r.period,
+            output_dt: Some(r.period / 200.0),
+            ..crate::simulate::RunArgs::for_plots()
+        };
+        crate::plot::trajectory(path, &crate::simulate::simulate(init, &run)?)?;
+    }
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&r)?);
+    } else {
+        println!(
+            "relative periodic orbit ({} return(s) of the guess, {}): period {:.12}, shift {:.9} rad, residual {:.2e}; screw: {:.6}° per period about ({:.4}, {:.4}, {:.4}), pitch {:.6}, helix radius {:.4}, {:.3} periods per turn; multipliers {:?}",
+            r.returns,
+            r.guess_class,
+            r.period,
+            r.shift,
+            r.residual,
+            r.screw_angle,
+            r.screw.axis[0],
+            r.screw.axis[1],
+            r.screw.axis[2],
+            r.pitch,
+            r.screw.helix_radius,
+            r.screw.periods_per_turn,
+            r.multipliers
+        );
+    }
+    Ok(())
+}
+
 /// `cohesion orbit`.
 pub fn run(a: &OrbitArgs) -> Result<()> {
+    if a.dz.is_some() || a.dalpha.is_some() || a.dbeta.is_some() {
+        return run_nonplanar(a);
+    }
+    if a.transverse && a.model != ModelKind::ThreeD {
+        bail!(
+            "--transverse needs --model 3d (the {} model has no out-of-plane direction)",
+            a.model
+        );
+    }
     let r = refine_model(a.model, [a.dx, a.dy, a.dtheta], a.rtol)?;
+    let transverse = if a.transverse {
+        Some(crate::transverse::orbit(r.state, r.period, a.rtol)?)
+    } else {
+        None
+    };
     if let Some(path) = &a.plot {
         if !(a.periods.is_finite() && a.periods > 0.0) {
             bail!("--periods must be positive, got {}", a.periods);
         }
         let run = crate::simulate::RunArgs {
             t_end: a.periods * r.period,
-            integrator: crate::simulate::Scheme::Dop853,
-            dt: 0.01,
-            rtol: 1e-10,
-            atol: 1e-12,
             output_dt: Some(r.period / 200.0),
-            charge_contact: cohesion_model::Contact::DEFAULT_CHARGE,
-            body_contact: cohesion_model::Contact::DEFAULT_BODY,
-            divergence_radius: 1e6,
-            no_divergence: true,
-            max_steps: 10_000_000,
+            ..crate::simulate::RunArgs::for_plots()
         };
         let out =
             crate::simulate::simulate(crate::simulate::Initial::planar(a.model, r.state)?, &run)?;
         crate::plot::trajectory(path, &out)?;
     }
     if a.json {
-        println!("{}", serde_json::to_string_pretty(&r)?);
+        let mut v = serde_json::to_value(&r)?;
+        if let Some(t) = &transverse {
+            v["transverse"] = serde_json::to_value(t)?;
+        }
+        println!("{}", serde_json::to_string_pretty(&v)?);
     } else {
+        if let Some(t) = &transverse {
+            println!(
+                "transverse (tilt) multiplier {:.12} (accuracy {:.1e}): {} to a small tilt",
+                t.multiplier, t.accuracy, t.verdict
+            );
+        }
         println!(
             "{} ({:?}-symmetric) through ({:.12}, {:.12}, {:.12}): period {:.12}, residual {:.2e}, multipliers {:?}, drift rotation {:.3e}, translation ({:.6}, {:.6})",
             r.kind,
@@ -422,6 +514,10 @@ pub struct FamilyArgs {
     /// Plot period against the family coordinate and the orbits in the reduced space.
     #[arg(long)]
     pub plot: Option<PathBuf>,
+    /// Also the transverse (tilt) multiplier and precession of every member (3d), in
+    /// the CSV and as a map (`<plot>` with `-transverse` before the extension).
+    #[arg(long)]
+    pub transverse: bool,
 }
 
 /// One member of a family.
@@ -545,18 +641,72 @@ pub fn run_family(a: &FamilyArgs) -> Result<()> {
         ModelKind::TwoD => family::<Kernel2d>(a.model, from, a)?,
         ModelKind::Ring => family_pair(a.model, crate::ring_pair(), from, a)?,
     };
+    if a.transverse && a.model != ModelKind::ThreeD {
+        bail!(
+            "--transverse needs --model 3d (the {} model has no out-of-plane direction)",
+            a.model
+        );
+    }
+    let transverse: Vec<crate::transverse::TransverseOrbit> = if a.transverse {
+        members
+            .iter()
+            .map(|m| crate::transverse::orbit(m.state, m.period, a.rtol))
+            .collect::<Result<_>>()?
+    } else {
+        Vec::new()
+    };
     if let Some(path) = &a.out {
-        let mut s = String::from("member,u,dx,dy,dtheta,period,kind\n");
+        let mut s = String::from("member,u,dx,dy,dtheta,period,kind");
+        s.push_str(if a.transverse {
+            ",transverse_multiplier,transverse_accuracy,precession,transverse_verdict\n"
+        } else {
+            "\n"
+        });
         for (k, m) in members.iter().enumerate() {
             s.push_str(&format!(
-                "{k},{},{},{},{},{},{}\n",
+                "{k},{},{},{},{},{},{}",
                 m.u, m.state[0], m.state[1], m.state[2], m.period, m.kind
             ));
+            if let Some(t) = transverse.get(k) {
+                s.push_str(&format!(
+                    ",{},{},{},{}",
+                    t.multiplier,
+                    t.accuracy,
+                    t.precession.unwrap_or(f64::NAN),
+                    t.verdict
+                ));
+            }
+            s.push('\n');
         }
         std::fs::write(path, s).with_context(|| format!("cannot write {}", path.display()))?;
     }
     if let Some(path) = &a.plot {
         plot_family(path, a.model, &base, &members)?;
+        if a.transverse {
+            crate::transverse::plot_map(
+                &path.with_file_name(format!(
+                    "{}-transverse.svg",
+                    path.file_stem().and_then(|s| s.to_str()).unwrap_or("family")
+                )),
+                &members,
+                &transverse,
+            )?;
+        }
+    }
+    if a.transverse {
+        let worst = transverse
+            .iter()
+            .map(|t| (t.multiplier.abs() - 1.0).abs())
+            .fold(0.0, f64::max);
+        let verdicts: std::collections::BTreeMap<&str, usize> =
+            transverse.iter().fold(Default::default(), |mut m, t| {
+                *m.entry(t.verdict.as_str()).or_insert(0) += 1;
+                m
+            });
+        eprintln!(
+            "transverse: max ||μ⊥| − 1| = {worst:.2e} over {} members; verdicts {verdicts:?}",
+            members.len()
+        );
     }
     eprintln!(
         "{} members of the {:?}-symmetric family through ({:.6}, {:.6}, {:.6}): periods {:.4}..{:.4}",

@@ -107,6 +107,26 @@ pub struct SimulateArgs {
     pub json: bool,
 }
 
+impl RunArgs {
+    /// Settings for drawing a known bounded motion: DOP853 at rtol 1e-10, no
+    /// divergence stop, the default contact distances.
+    pub fn for_plots() -> Self {
+        RunArgs {
+            t_end: 1.0,
+            integrator: Scheme::Dop853,
+            dt: 0.01,
+            rtol: 1e-10,
+            atol: 1e-12,
+            output_dt: None,
+            charge_contact: cohesion_model::Contact::DEFAULT_CHARGE,
+            body_contact: cohesion_model::Contact::DEFAULT_BODY,
+            divergence_radius: 1e6,
+            no_divergence: true,
+            max_steps: 10_000_000,
+        }
+    }
+}
+
 /// An initial configuration, ready to integrate.
 #[derive(Clone, Debug)]
 pub struct Initial {

@@ -11,6 +11,7 @@
 //!   divergence, crossing a Poincaré section);
 //! * [`Involution`]: a linear or nonlinear map of phase space squaring to the
 //!   identity, used as a symmetry or a reversor;
+//! * [`OneParameterSymmetry`]: a continuous symmetry group, for relative periodic orbits;
 //! * [`Map`]: a smooth map G: ℝⁿ → ℝᵐ with its Jacobian, the problem type of root
 //!   finding (m = n) and of continuation (m = n − 1).
 
@@ -50,6 +51,16 @@ impl<F: Jacobian + ?Sized> Jacobian for &F {
     fn jacobian(&self, t: f64, x: &[f64], jac: &mut [f64]) {
         (**self).jacobian(t, x, jac)
     }
+}
+
+/// A one-parameter group of linear symmetries g_φ = exp(φL) of a vector field,
+/// F(g_φ x) = g_φ F(x) (e.g. rotations about an axis). Relative periodic orbits,
+/// φ_T(x) = g_φ x, are found with it.
+pub trait OneParameterSymmetry {
+    /// Writes g_φ x into `out`.
+    fn act(&self, phi: f64, x: &[f64], out: &mut [f64]);
+    /// Writes the generator L x = d/dφ g_φ x at φ = 0 into `out`.
+    fn generator(&self, x: &[f64], out: &mut [f64]);
 }
 
 /// Which zero crossings of an event function count.

@@ -15,6 +15,7 @@
 //! * [`group`]: the N-swimmer field and the flow field;
 //! * [`planar`]: the symmetry-reduced planar pair field F(Δx, Δy, Δθ) and its Jacobian;
 //! * [`reconstruction`]: the lab-frame motion of a planar pair from the reduced field;
+//! * [`nonplanar`]: the S¹-equivariant non-planar pair field, its invariants and reconstruction;
 //! * [`pair`]: pair configurations (planar and non-planar) and the reduction map;
 //! * [`locus`]: the Δθ = 0 locus of relative equilibria as a continuation problem;
 //! * [`ring`]: short, fat swimmers as thin vortex rings of fixed shape;
@@ -30,6 +31,7 @@ mod error;
 pub mod group;
 pub mod kernel;
 pub mod locus;
+pub mod nonplanar;
 pub mod pair;
 pub mod pairmodel;
 pub mod planar;
@@ -43,11 +45,14 @@ pub mod symmetry;
 pub use nalgebra;
 
 pub use contact::{Collision, Contact, Divergence};
-pub use dynamics::{Direction, EventFunction, Involution, Jacobian, Map, VectorField};
+pub use dynamics::{
+    Direction, EventFunction, Involution, Jacobian, Map, OneParameterSymmetry, VectorField,
+};
 pub use error::{ModelError, finite};
 pub use group::{FreeSwimmers, flow_velocity};
 pub use kernel::{Kernel, Kernel2d, Kernel3d, ModelKind};
 pub use locus::AlignedEquilibria;
+pub use nonplanar::{Invariants, NonPlanarPair, ReconstructedNonPlanar};
 pub use pair::{nonplanar_pair, planar_pair, reduce_planar};
 pub use pairmodel::PairModel;
 pub use planar::{PairKinematics, PlanarPair};
