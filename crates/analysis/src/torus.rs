@@ -55,10 +55,7 @@ pub fn circle_fit(points: &[Vec<f64>]) -> Option<CircleFit> {
     let vt = svd.v_t?;
     let mut order: Vec<usize> = (0..svd.singular_values.len()).collect();
     order.sort_by(|&a, &b| svd.singular_values[b].total_cmp(&svd.singular_values[a]));
-    let (s0, s1) = (
-        svd.singular_values[order[0]],
-        svd.singular_values[order[1]],
-    );
+    let (s0, s1) = (svd.singular_values[order[0]], svd.singular_values[order[1]]);
     if s1 <= 1e-12 * s0.max(1e-300) {
         return None;
     }
@@ -116,7 +113,11 @@ mod tests {
                 let t = std::f64::consts::TAU * rho * k as f64;
                 // A conjugated rotation: the angle is visited non-uniformly.
                 let s = t + 0.3 * t.sin();
-                vec![2.0 + 1.5 * s.cos(), 1.0 + 0.7 * s.sin(), 0.1 * (2.0 * s).cos()]
+                vec![
+                    2.0 + 1.5 * s.cos(),
+                    1.0 + 0.7 * s.sin(),
+                    0.1 * (2.0 * s).cos(),
+                ]
             })
             .collect();
         let f = circle_fit(&pts).unwrap();
@@ -130,7 +131,9 @@ mod tests {
     fn scatter_is_rough() {
         let mut s: u64 = 12345;
         let mut next = || {
-            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             (s >> 11) as f64 / (1u64 << 53) as f64
         };
         let pts: Vec<Vec<f64>> = (0..400).map(|_| vec![next(), next(), next()]).collect();

@@ -37,7 +37,11 @@ pub struct BenchArgs {
 fn field_cost(model: ModelKind) -> f64 {
     // About 0.1 s of work for each model (a ring-pair evaluation costs ~1 700 times
     // a source–sink one).
-    let reps = if model == ModelKind::Ring { 3_000 } else { 5_000_000 };
+    let reps = if model == ModelKind::Ring {
+        3_000
+    } else {
+        5_000_000
+    };
     let q = [0.7, 1.3, 0.2];
     let start = Instant::now();
     let mut acc = 0.0;

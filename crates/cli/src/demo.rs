@@ -207,6 +207,10 @@ pub fn run(args: &DemoArgs) -> Result<()> {
             dtheta_slices: None,
             points: None,
             plot: Some(args.out.join(format!("{name}.svg"))),
+            nonplanar: false,
+            dz: 0.0,
+            dalpha: "0".into(),
+            dbeta: "0".into(),
             sweep: crate::phase::SweepArgs {
                 out,
                 resume: false,

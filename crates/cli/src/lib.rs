@@ -21,6 +21,7 @@ pub mod equilibria;
 pub mod geometry;
 pub mod heteroclinic;
 pub mod nonplanar;
+pub mod npsweep;
 pub mod orbit;
 pub mod output;
 pub mod phase;

@@ -12,15 +12,20 @@
 //!   is handed to the planar classifier, whose classes it keeps.
 //! * Otherwise the S¹-lift and the reconstruction are integrated (DOP853) with the
 //!   events `collision`, `divergence` (as in the planar classifier) and the section
-//!   Σ = {local maxima of the separation |d|}, recorded without stopping, to `t_max`.
+//!   Σ = {local maxima of the separation |d|}, recorded without stopping, to `t_max`
+//!   (in chunks of 100, 200, 400, … time units, stopping early once the motion is
+//!   proven periodic).
 //! * A bounded motion is read off its section points Pₖ, taken in the S¹-invariants
 //!   (ρ, Δy, γ, det[d, n₁, n₂]) of the 4D reduced space: `relative-periodic` when Pₖ
-//!   repeats after one return (a relative periodic orbit of the reduced space),
-//!   `complex-relative-periodic` after k = 2..8 returns; `quasi-periodic` when the
-//!   points lie on a smooth invariant circle of the return map (a 2-torus of the
-//!   reduced flow; `cohesion_analysis::torus`), with frequencies ω₁ = 2π/⟨return
-//!   time⟩ and ω₂ = ρ ω₁ (ρ the rotation number); `bounded` for anything else
-//!   (irregular, or not resolved by `t_max`).
+//!   repeats after one return to [`PERIODIC_TOL`] (a relative periodic orbit of the
+//!   reduced space), `complex-relative-periodic` after k = 2..8 returns;
+//!   `quasi-periodic` when the points lie on a smooth invariant circle of the return
+//!   map (a 2-torus of the reduced flow; `cohesion_analysis::torus`) around which
+//!   they make at least [`TORUS_TURNS`] turns, with frequencies ω₁ = 2π/⟨return time⟩
+//!   and ω₂ = ρ ω₁ (ρ the rotation number); periodic again when the point repeats
+//!   only to [`DRIFT_TOL`] (drift along a neutral family at the integration error,
+//!   said in the reason); `bounded` for anything else (irregular, or not resolved by
+//!   `t_max`).
 //! * The lab frame adds the third scale: the rotation of swimmer 1's frame, reported
 //!   as the mean rotation angle per return and per unit time.
 
@@ -158,6 +163,11 @@ pub struct NonPlanarClassification {
 }
 
 impl NonPlanarClassification {
+    /// An `error` classification with the reason.
+    pub fn error(reason: String) -> Self {
+        Self::new("error", reason)
+    }
+
     fn new(class: &str, reason: String) -> Self {
         NonPlanarClassification {
             class: class.into(),
@@ -180,6 +190,14 @@ impl NonPlanarClassification {
 
 /// Roughness below which section points count as an invariant circle.
 pub const CIRCLE_ROUGHNESS: f64 = 60.0;
+/// The section point repeats to this (relative to 1 + the largest separation): periodic.
+pub const PERIODIC_TOL: f64 = 1e-6;
+/// Turns the section points must make around their circle to count as a torus.
+pub const TORUS_TURNS: f64 = 2.0;
+/// A repeat to this (relative) without a torus is a periodic orbit drifting along its
+/// family at the integration error (reversible families are neutral, so the error
+/// accumulates there: tightening the tolerance turns such cases into strict repeats).
+pub const DRIFT_TOL: f64 = 1e-4;
 
 /// Classifies the body-frame state `x0` (see the module documentation).
 pub fn classify_nonplanar(x0: [f64; 6], o: &ClassifyOptions) -> NonPlanarClassification {
@@ -221,39 +239,56 @@ fn classify_inner(x0: [f64; 6], o: &ClassifyOptions) -> Result<NonPlanarClassifi
     }
     let sep0 = (x0[0] * x0[0] + x0[1] * x0[1] + x0[2] * x0[2]).sqrt();
     let radius = o.divergence_radius.max(o.divergence_factor * sep0);
-    let ext = extended(x0);
     let (ev_col, ev_far) = (CollisionEv(contact), DivergenceEv(radius));
-    let mut s = Dop853::with_tolerances(o.rtol, o.rtol * 1e-2)?;
-    let tr = integrate(
-        &ReconstructedNonPlanar,
-        &mut s,
-        0.0,
-        &ext,
-        o.t_max,
-        &[&ev_col, &ev_far, &SectionEv],
-        IntegrateOptions {
-            max_steps: 50_000_000,
-            sampling: Sampling::Ends,
-        },
-    )?;
-    let evaluations = tr.stats.evaluations;
-    let sections: Vec<&cohesion_analysis::EventRecord> =
-        tr.events.iter().filter(|e| e.index == 2).collect();
-    let mut out = match tr.termination {
-        Termination::Event(0) => {
-            let mut c = NonPlanarClassification::new("collision", "the bodies touch".into());
-            c.t_event = Some(tr.t_final());
-            c
+    // Integrate in chunks (100, then doubling) so that a motion proven periodic stops
+    // early; a chunk restarts the integrator from the last state (its events and
+    // times continue).
+    let mut state = extended(x0).to_vec();
+    let (mut t, mut chunk) = (0.0, 100.0f64);
+    let mut sections: Vec<cohesion_analysis::EventRecord> = Vec::new();
+    let mut evaluations = 0;
+    let mut out = loop {
+        let t_end = (t + chunk).min(o.t_max);
+        let mut s = Dop853::with_tolerances(o.rtol, o.rtol * 1e-2)?;
+        let tr = integrate(
+            &ReconstructedNonPlanar,
+            &mut s,
+            t,
+            &state,
+            t_end,
+            &[&ev_col, &ev_far, &SectionEv],
+            IntegrateOptions {
+                max_steps: 50_000_000,
+                sampling: Sampling::Ends,
+            },
+        )?;
+        evaluations += tr.stats.evaluations;
+        sections.extend(tr.events.iter().filter(|e| e.index == 2).cloned());
+        match tr.termination {
+            Termination::Event(0) => {
+                let mut c = NonPlanarClassification::new("collision", "the bodies touch".into());
+                c.t_event = Some(tr.t_final());
+                break c;
+            }
+            Termination::Event(_) => {
+                let mut c = NonPlanarClassification::new(
+                    "divergence",
+                    format!("the separation passed {radius} and grows"),
+                );
+                c.t_event = Some(tr.t_final());
+                break c;
+            }
+            Termination::EndTime => {
+                let refs: Vec<&cohesion_analysis::EventRecord> = sections.iter().collect();
+                let c = bounded(&refs);
+                if t_end >= o.t_max || c.returns.is_some() {
+                    break c;
+                }
+            }
         }
-        Termination::Event(_) => {
-            let mut c = NonPlanarClassification::new(
-                "divergence",
-                format!("the separation passed {radius} and grows"),
-            );
-            c.t_event = Some(tr.t_final());
-            c
-        }
-        Termination::EndTime => bounded(&sections),
+        state = tr.final_state().to_vec();
+        t = t_end;
+        chunk *= 2.0;
     };
     out.evaluations = evaluations;
     out.section_points = sections.len();
@@ -311,45 +346,60 @@ fn bounded(sections: &[&cohesion_analysis::EventRecord]) -> NonPlanarClassificat
     };
     let scale = 1.0 + range[1];
     let tail = 10.min(n / 2);
-    let mut c = None;
-    for k in 1..=8usize {
-        if n < k + tail {
-            break;
-        }
-        let err = (n - tail - k..n - k)
-            .map(|i| dist(&pts[i], &pts[i + k]))
-            .fold(0.0, f64::max);
-        if err < 1e-6 * scale {
-            let period = (times[n - 1] - times[n - 1 - k * (tail / k).max(1)])
-                / (tail / k).max(1) as f64;
-            let mut r = NonPlanarClassification::new(
-                if k == 1 {
-                    "relative-periodic"
-                } else {
-                    "complex-relative-periodic"
-                },
-                format!(
-                    "the section point repeats after {k} return(s) to {err:.1e}: a relative periodic orbit of the reduced space"
-                ),
-            );
-            r.returns = Some(k);
-            r.period = Some(period);
-            r.frequencies = vec![std::f64::consts::TAU / period];
-            c = Some(r);
-            break;
-        }
-    }
-    let mut c = c.unwrap_or_else(|| {
+    // err[k − 1]: the largest |P_i − P_{i+k}| over the last `tail` returns.
+    let errs: Vec<(usize, f64)> = (1..=8usize)
+        .take_while(|&k| n >= k + tail)
+        .map(|k| {
+            let e = (n - tail - k..n - k)
+                .map(|i| dist(&pts[i], &pts[i + k]))
+                .fold(0.0, f64::max);
+            (k, e)
+        })
+        .collect();
+    let periodic = |k: usize, err: f64, note: &str| {
+        let m = (tail / k).max(1);
+        let period = (times[n - 1] - times[n - 1 - k * m]) / m as f64;
+        let mut r = NonPlanarClassification::new(
+            if k == 1 {
+                "relative-periodic"
+            } else {
+                "complex-relative-periodic"
+            },
+            format!(
+                "the section point repeats after {k} return(s) to {err:.1e}{note}: a relative periodic orbit of the reduced space"
+            ),
+        );
+        r.returns = Some(k);
+        r.period = Some(period);
+        r.frequencies = vec![std::f64::consts::TAU / period];
+        r
+    };
+    let strict = errs.iter().find(|(_, e)| *e < PERIODIC_TOL * scale);
+    let mut c = if let Some(&(k, e)) = strict {
+        periodic(k, e, "")
+    } else {
         let v: Vec<Vec<f64>> = pts.iter().map(|p| p.to_vec()).collect();
         let mean_return = (times[n - 1] - times[0]) / (n - 1) as f64;
         let w1 = std::f64::consts::TAU / mean_return;
-        match torus::circle_fit(&v) {
-            Some(f) if n >= 30 && f.roughness < CIRCLE_ROUGHNESS => {
+        let fit = torus::circle_fit(&v);
+        let loose = errs
+            .iter()
+            .copied()
+            .filter(|(_, e)| *e < DRIFT_TOL * scale)
+            .min_by(|a, b| a.1.total_cmp(&b.1));
+        match (fit, loose) {
+            (Some(f), _)
+                if n >= 30
+                    && f.roughness < CIRCLE_ROUGHNESS
+                    && f.rotation_number * n as f64 >= TORUS_TURNS =>
+            {
                 let mut r = NonPlanarClassification::new(
                     "quasi-periodic",
                     format!(
-                        "the section points lie on an invariant circle (roughness {:.1}, rotation number {:.6}): a 2-torus of the reduced flow",
-                        f.roughness, f.rotation_number
+                        "the section points lie on an invariant circle (roughness {:.1}, rotation number {:.6}, {:.1} turns): a 2-torus of the reduced flow",
+                        f.roughness,
+                        f.rotation_number,
+                        f.rotation_number * n as f64
                     ),
                 );
                 r.frequencies = vec![w1, f.rotation_number * w1];
@@ -357,7 +407,12 @@ fn bounded(sections: &[&cohesion_analysis::EventRecord]) -> NonPlanarClassificat
                 r.roughness = Some(f.roughness);
                 r
             }
-            fit => {
+            (_, Some((k, e))) => periodic(
+                k,
+                e,
+                " (a slow drift along the family at the integration tolerance; a smaller --classify-rtol sharpens it)",
+            ),
+            (fit, None) => {
                 let mut r = NonPlanarClassification::new(
                     "bounded",
                     format!(
@@ -369,7 +424,7 @@ fn bounded(sections: &[&cohesion_analysis::EventRecord]) -> NonPlanarClassificat
                 r
             }
         }
-    });
+    };
     c.lab_rotation_per_return = Some(per_return);
     c.lab_rotation_rate = Some(rate);
     c.separation_range = Some(range);

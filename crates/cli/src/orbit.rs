@@ -686,7 +686,9 @@ pub fn run_family(a: &FamilyArgs) -> Result<()> {
             crate::transverse::plot_map(
                 &path.with_file_name(format!(
                     "{}-transverse.svg",
-                    path.file_stem().and_then(|s| s.to_str()).unwrap_or("family")
+                    path.file_stem()
+                        .and_then(|s| s.to_str())
+                        .unwrap_or("family")
                 )),
                 &members,
                 &transverse,

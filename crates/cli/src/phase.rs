@@ -61,6 +61,20 @@ pub struct PhaseArgs {
     /// Write an SVG of the diagram(s).
     #[arg(long)]
     pub plot: Option<PathBuf>,
+    /// A slice of the non-planar phase space (3d model, paper §III.D convention:
+    /// swimmer 1 along +x): exactly two of --dx, --dy, --dalpha, --dbeta are grids
+    /// start:stop:count, the others single values; --dz is a value.
+    #[arg(long, conflicts_with_all = ["dtheta_slices", "points"])]
+    pub nonplanar: bool,
+    /// Non-planar slice: out-of-plane offset of swimmer 2's centre.
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    pub dz: f64,
+    /// Non-planar slice: Δα in degrees, a value or a grid.
+    #[arg(long, default_value = "0", allow_hyphen_values = true)]
+    pub dalpha: String,
+    /// Non-planar slice: Δβ in degrees, a value or a grid.
+    #[arg(long, default_value = "0", allow_hyphen_values = true)]
+    pub dbeta: String,
     /// Sweep options.
     #[command(flatten)]
     pub sweep: SweepArgs,
@@ -113,6 +127,10 @@ pub fn class_style(class: &str) -> (RGBColor, &'static str) {
         "complex-orbit" => (RGBColor(150, 210, 120), "complex orbit"),
         "overlap" => (RGBColor(200, 200, 200), "overlap (excluded)"),
         "undetermined" => (RGBColor(204, 121, 167), "undetermined"),
+        "relative-periodic" => (RGBColor(117, 112, 179), "relative periodic (3D braid)"),
+        "complex-relative-periodic" => (RGBColor(188, 150, 220), "complex relative periodic"),
+        "quasi-periodic" => (RGBColor(102, 166, 30), "quasi-periodic (torus)"),
+        "bounded" => (RGBColor(166, 86, 40), "bounded, irregular"),
         _ => (RGBColor(120, 0, 120), "error"),
     }
 }
@@ -121,7 +139,16 @@ pub fn class_style(class: &str) -> (RGBColor, &'static str) {
 pub fn cohesive(class: &str) -> bool {
     matches!(
         class,
-        "following" | "braid" | "complex-braid" | "oscillatory" | "orbit" | "complex-orbit"
+        "following"
+            | "braid"
+            | "complex-braid"
+            | "oscillatory"
+            | "orbit"
+            | "complex-orbit"
+            | "relative-periodic"
+            | "complex-relative-periodic"
+            | "quasi-periodic"
+            | "bounded"
     )
 }
 
@@ -129,10 +156,19 @@ fn err<E: std::fmt::Debug>(e: E) -> anyhow::Error {
     anyhow!("plotting failed: {e:?}")
 }
 
-fn report(stats: &crate::sweep::SweepStats, rows: &BTreeMap<usize, String>, out: &Path) {
+/// Prints where a sweep went, its speed and its class fractions (the class in CSV
+/// column `column`).
+pub(crate) fn report(
+    stats: &crate::sweep::SweepStats,
+    rows: &BTreeMap<usize, String>,
+    out: &Path,
+    column: usize,
+) {
     let mut counts: BTreeMap<&str, usize> = BTreeMap::new();
     for r in rows.values() {
-        *counts.entry(r.split(',').nth(4).unwrap_or("")).or_insert(0) += 1;
+        *counts
+            .entry(r.split(',').nth(column).unwrap_or(""))
+            .or_insert(0) += 1;
     }
     let total = rows.len().max(1) as f64;
     let fractions: Vec<String> = counts
@@ -164,6 +200,7 @@ fn sweep(
         points: desc,
         options: a.options,
         version: env!("CARGO_PKG_VERSION").into(),
+        header: crate::sweep::HEADER.into(),
     };
     let run = RunSweep {
         out: a.out.clone(),
@@ -173,12 +210,15 @@ fn sweep(
         stop_after: a.stop_after,
     };
     let (rows, stats) = run_sweep(&spec, points, &run)?;
-    report(&stats, &rows, &a.out);
+    report(&stats, &rows, &a.out, 4);
     Ok(rows)
 }
 
 /// `cohesion phase`.
 pub fn run_phase(a: &PhaseArgs) -> Result<()> {
+    if a.nonplanar {
+        return crate::npsweep::run(a);
+    }
     let (points, desc) = if let Some(p) = &a.points {
         let pts = read_points(p)?;
         (pts, json!({"file": p.display().to_string()}))

@@ -46,9 +46,10 @@ pub struct Screw {
 pub fn screw_of(q: &Matrix3<f64>, x: &Vector3<f64>, centre: &Vector3<f64>) -> Screw {
     let rot = Rotation3::from_matrix_unchecked(*q);
     let angle = rot.angle();
-    let axis = rot
-        .axis()
-        .map_or_else(|| x.try_normalize(1e-300).unwrap_or(Vector3::x()), |a| a.into_inner());
+    let axis = rot.axis().map_or_else(
+        || x.try_normalize(1e-300).unwrap_or(Vector3::x()),
+        |a| a.into_inner(),
+    );
     let pitch = x.dot(&axis);
     // A point p₀ of the axis: (I − Q) p₀ = x − h u, solved in the plane ⊥ u.
     let helix_radius = if angle > 1e-9 {
@@ -149,7 +150,10 @@ pub fn refine_nonplanar(p: [f64; 5], rtol: f64) -> Result<NonPlanarOrbitReport> 
             "{p:?} is quasi-periodic (a torus, rotation number {:.6}): no relative periodic orbit to refine there",
             c.rotation_number.unwrap_or(f64::NAN)
         ),
-        (class, _) => bail!("{p:?} is {class} ({}): no periodic motion to refine", c.reason),
+        (class, _) => bail!(
+            "{p:?} is {class} ({}): no periodic motion to refine",
+            c.reason
+        ),
     };
     // The guess: the first section point and its k-th return.
     let mut s = Dop853::with_tolerances(o.rtol, o.rtol * 1e-2)?;

@@ -30,6 +30,9 @@ use crate::classify::{Classification, ClassifyOptions, classify_model};
 /// Column names of sweep files.
 pub const HEADER: &str = "index,dx,dy,dtheta,class,t_event,period,rotation,winding1,winding2,self_intersections1,self_intersections2,heading_reversals1,heading_reversals2,translation_x,translation_y,mutual_crossings";
 
+/// Column names of non-planar sweep files (paper §III.D parameters, angles in degrees).
+pub const NONPLANAR_HEADER: &str = "index,dx,dy,dz,dalpha,dbeta,class,t_event,period,returns,omega1,omega2,rotation_number,lab_rotation_per_return";
+
 /// A grid axis `start:stop:count` (count evenly spaced values, both ends included).
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct Axis {
@@ -92,6 +95,11 @@ pub struct SweepSpec {
     pub version: String,
     /// Number of points.
     pub count: usize,
+    /// The CSV header (column names) of the sweep's rows: [`HEADER`] for planar
+    /// sweeps, [`NONPLANAR_HEADER`] for non-planar ones. Not part of the description
+    /// (it follows from it).
+    #[serde(skip)]
+    pub header: String,
 }
 
 /// Points of a grid, Δθ outermost, then Δx, then Δy.
@@ -204,10 +212,15 @@ pub fn row(index: usize, q: [f64; 3], c: &Classification) -> String {
 }
 
 /// Class counts of a set of rows.
-fn counts(rows: &BTreeMap<usize, String>) -> BTreeMap<String, usize> {
+/// The column of the class in rows with this header.
+pub fn class_column(header: &str) -> usize {
+    header.split(',').position(|c| c == "class").unwrap_or(4)
+}
+
+fn counts(rows: &BTreeMap<usize, String>, column: usize) -> BTreeMap<String, usize> {
     let mut m = BTreeMap::new();
     for r in rows.values() {
-        let class = r.split(',').nth(4).unwrap_or("").to_string();
+        let class = r.split(',').nth(column).unwrap_or("").to_string();
         *m.entry(class).or_insert(0) += 1;
     }
     m
@@ -222,7 +235,7 @@ fn sidecar(
         "spec": spec,
         "shard": shard.map(|(k, n)| json!({"k": k, "n": n})),
         "rows": rows.len(),
-        "class_counts": counts(rows),
+        "class_counts": counts(rows, class_column(&spec.header)),
     })
 }
 
@@ -253,7 +266,7 @@ pub fn write_final(
     shard: Option<(usize, usize)>,
 ) -> Result<()> {
     let mut text = String::with_capacity(rows.len() * 120);
-    text.push_str(HEADER);
+    text.push_str(&spec.header);
     text.push('\n');
     for r in rows.values() {
         text.push_str(r);
@@ -336,12 +349,27 @@ pub struct SweepStats {
     pub evaluations: usize,
 }
 
-/// Runs (or resumes) a sweep and writes the final CSV and sidecar. Returns the rows
-/// (all of this shard's points).
+/// Runs (or resumes) a planar sweep and writes the final CSV and sidecar. Returns
+/// the rows (all of this shard's points).
 pub fn run_sweep(
     spec: &SweepSpec,
     points: &[[f64; 3]],
     r: &RunSweep,
+) -> Result<(BTreeMap<usize, String>, SweepStats)> {
+    run_sweep_with(spec, points, r, |i, q| {
+        let c = classify_model(spec.model, *q, &spec.options);
+        (row(i, *q, &c), c.evaluations)
+    })
+}
+
+/// Runs (or resumes) a sweep of any kind of point: `job(i, point)` classifies point
+/// `i` and returns its CSV row (matching `spec.header`) and the field evaluations
+/// spent.
+pub fn run_sweep_with<P: Sync>(
+    spec: &SweepSpec,
+    points: &[P],
+    r: &RunSweep,
+    job: impl Fn(usize, &P) -> (String, usize) + Sync,
 ) -> Result<(BTreeMap<usize, String>, SweepStats)> {
     spec.options.validate()?;
     if points.is_empty() {
@@ -355,7 +383,7 @@ pub fn run_sweep(
     let spec_text = serde_json::to_string_pretty(
         &json!({"spec": spec, "shard": r.shard.map(|(k, n)| json!({"k": k, "n": n}))}),
     )?;
-    let fields = HEADER.split(',').count();
+    let fields = spec.header.split(',').count();
     let mut rows = BTreeMap::new();
     if partial.exists() || partial_spec.exists() {
         if !r.resume {
@@ -414,9 +442,8 @@ pub fn run_sweep(
         todo.par_iter()
             .progress_with(bar.clone())
             .map(|&i| {
-                let c = classify_model(spec.model, points[i], &spec.options);
-                evaluations.fetch_add(c.evaluations, std::sync::atomic::Ordering::Relaxed);
-                let line = row(i, points[i], &c);
+                let (line, evals) = job(i, &points[i]);
+                evaluations.fetch_add(evals, std::sync::atomic::Ordering::Relaxed);
                 let mut w = writer.lock().expect("writer lock");
                 // One write per line, flushed: a kill loses at most the lines in flight.
                 let _ = writeln!(w, "{line}").and_then(|_| w.flush());
@@ -455,7 +482,13 @@ pub fn merge(parts: &[PathBuf], out: &Path) -> Result<()> {
     }
     let mut spec: Option<Value> = None;
     let mut rows = BTreeMap::new();
-    let fields = HEADER.split(',').count();
+    let first = std::fs::read_to_string(&parts[0])
+        .with_context(|| format!("cannot read {}", parts[0].display()))?;
+    let header = first.lines().next().unwrap_or("").to_string();
+    if header != HEADER && header != NONPLANAR_HEADER {
+        bail!("{} is not a sweep file (wrong header)", parts[0].display());
+    }
+    let fields = header.split(',').count();
     for p in parts {
         let side: Value =
             serde_json::from_str(&std::fs::read_to_string(sidecar_path(p)).with_context(|| {
@@ -478,7 +511,7 @@ pub fn merge(parts: &[PathBuf], out: &Path) -> Result<()> {
         let text =
             std::fs::read_to_string(p).with_context(|| format!("cannot read {}", p.display()))?;
         let mut lines = text.lines();
-        if lines.next() != Some(HEADER) {
+        if lines.next() != Some(header.as_str()) {
             bail!("{} is not a sweep file (wrong header)", p.display());
         }
         for (k, l) in lines.enumerate() {
@@ -506,6 +539,7 @@ pub fn merge(parts: &[PathBuf], out: &Path) -> Result<()> {
             .context("options in the sidecar")?,
         version: spec_v["version"].as_str().unwrap_or("").to_string(),
         count: spec_v["count"].as_u64().unwrap_or(0) as usize,
+        header,
     };
     let missing: Vec<usize> = (0..spec.count).filter(|i| !rows.contains_key(i)).collect();
     if !missing.is_empty() {

@@ -608,3 +608,101 @@ fn streamlines_for_swimmer_and_ring() {
         "2d model",
     );
 }
+
+#[test]
+fn nonplanar_commands() {
+    let v = json(&[
+        "classify",
+        "--dx",
+        "1.5",
+        "--dy",
+        "1",
+        "--dz",
+        "0",
+        "--dalpha=-15",
+        "--dbeta=-15",
+        "--json",
+    ]);
+    assert_eq!(v["class"], "relative-periodic");
+    assert_eq!(v["planar"], false);
+    let v = json(&[
+        "orbit",
+        "--dx",
+        "1.5",
+        "--dy",
+        "1",
+        "--dalpha=-15",
+        "--dbeta=-15",
+        "--json",
+    ]);
+    assert!(v["screw_angle"].as_f64().unwrap() > 0.0);
+    assert!(v["pitch"].as_f64().unwrap().is_finite());
+    let v = json(&["orbit", "--dx", "1", "--dy", "1", "--transverse", "--json"]);
+    assert_eq!(v["transverse"]["verdict"], "neutral");
+    let out = tmp("np_slice.csv");
+    let plot = tmp("np_slice.svg");
+    let o = cohesion(&[
+        "phase",
+        "--nonplanar",
+        "--dx",
+        "1.5",
+        "--dy",
+        "1",
+        "--dalpha=-30:30:5",
+        "--dbeta=-30:30:5",
+        "--out",
+        out.to_str().unwrap(),
+        "--plot",
+        plot.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = std::fs::read_to_string(&out).unwrap();
+    assert!(text.starts_with("index,dx,dy,dz,dalpha,dbeta,class"));
+    assert_eq!(text.lines().count(), 26);
+    assert!(std::fs::read_to_string(&plot).unwrap().contains("<svg"));
+    // The slice is symmetric under z → −z (Δβ → −Δβ): the class of (α, β) and (α, −β)
+    // agree.
+    let rows: Vec<Vec<String>> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(String::from).collect())
+        .collect();
+    for r in &rows {
+        let twin = rows
+            .iter()
+            .find(|s| s[4] == r[4] && s[5].parse::<f64>().unwrap() == -r[5].parse::<f64>().unwrap())
+            .unwrap();
+        assert_eq!(twin[6], r[6], "{r:?} vs {twin:?}");
+    }
+    rejects(
+        &[
+            "phase",
+            "--nonplanar",
+            "--dx=0:1:3",
+            "--dy=0:1:3",
+            "--dalpha=0:1:3",
+            "--out",
+            out.to_str().unwrap(),
+        ],
+        "exactly two",
+    );
+    rejects(
+        &[
+            "classify", "--model", "2d", "--dx", "1", "--dy", "1", "--dalpha", "10",
+        ],
+        "need --model 3d",
+    );
+    rejects(
+        &[
+            "orbit",
+            "--model",
+            "2d",
+            "--dx",
+            "1",
+            "--dy",
+            "1",
+            "--transverse",
+        ],
+        "--transverse needs --model 3d",
+    );
+}

@@ -108,17 +108,16 @@ impl NonPlanarPair {
 
     /// Swimmer 1's velocity and angular velocity in its body frame.
     pub fn kinematics(&self, x: &[f64]) -> NonPlanarKinematics {
-        let g = Geometry::new(x);
-        let [kff, kfb, kbf, kbb] = g.r.map(|r| Kernel3d::velocity(&r));
-        let delta1 = kff - kfb - kbf + kbb;
-        NonPlanarKinematics {
-            v1: EY + (kff - kfb + kbf - kbb) * 0.5,
-            omega1: Vector3::new(delta1.z, 0.0, -delta1.x),
-        }
+        self.field_and_kinematics(x).1
     }
 
     /// dx/dt at `x`.
     pub fn field(&self, x: &[f64]) -> [f64; 6] {
+        self.field_and_kinematics(x).0
+    }
+
+    /// dx/dt at `x` and swimmer 1's kinematics, from one set of kernel evaluations.
+    pub fn field_and_kinematics(&self, x: &[f64]) -> ([f64; 6], NonPlanarKinematics) {
         let g = Geometry::new(x);
         let [kff, kfb, kbf, kbb] = g.r.map(|r| Kernel3d::velocity(&r));
         let dv = g.nh - EY - kff + kbb;
@@ -127,7 +126,13 @@ impl NonPlanarPair {
         let dn2 = -delta1 + g.nh * delta1.dot(&g.nh);
         let fd = dv - omega1.cross(&g.d);
         let fnn = dn2 - omega1.cross(&g.n);
-        [fd.x, fd.y, fd.z, fnn.x, fnn.y, fnn.z]
+        (
+            [fd.x, fd.y, fd.z, fnn.x, fnn.y, fnn.z],
+            NonPlanarKinematics {
+                v1: EY + (kff - kfb + kbf - kbb) * 0.5,
+                omega1,
+            },
+        )
     }
 
     /// The field and its Jacobian, `jac[i + 6 j] = ∂F_i/∂x_j` (column-major).
@@ -143,7 +148,11 @@ impl NonPlanarPair {
         let fnn = dn2 - omega1.cross(&g.n);
         // Ω₁ = L Δ₁.
         let l = Matrix3::new(0.0, 0.0, 1.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0);
-        let (cd, cn, co) = (cross_matrix(&g.d), cross_matrix(&g.n), cross_matrix(&omega1));
+        let (cd, cn, co) = (
+            cross_matrix(&g.d),
+            cross_matrix(&g.n),
+            cross_matrix(&omega1),
+        );
         let mut jac = [0.0; 36];
         // Column blocks: derivatives with respect to d (block 0) and n (block 1).
         for block in 0..2 {
@@ -354,9 +363,8 @@ impl VectorField for ReconstructedNonPlanar {
         18
     }
     fn eval(&self, _t: f64, x: &[f64], dxdt: &mut [f64]) {
-        let p = NonPlanarPair;
-        dxdt[..6].copy_from_slice(&p.field(&x[..6]));
-        let k = p.kinematics(&x[..6]);
+        let (f, k) = NonPlanarPair.field_and_kinematics(&x[..6]);
+        dxdt[..6].copy_from_slice(&f);
         let r = Matrix3::from_column_slice(&x[6..15]);
         let dr = r * cross_matrix(&k.omega1);
         dxdt[6..15].copy_from_slice(dr.as_slice());

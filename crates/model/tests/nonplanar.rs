@@ -37,7 +37,11 @@ fn field(x: &[f64]) -> [f64; 6] {
 }
 
 fn dist(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(p, q)| (p - q).powi(2)).sum::<f64>().sqrt()
+    a.iter()
+        .zip(b)
+        .map(|(p, q)| (p - q).powi(2))
+        .sum::<f64>()
+        .sqrt()
 }
 
 /// Directional derivative of `g` at `x` along `v` by central differences.
