@@ -19,8 +19,9 @@ use crate::classify::{ClassifyOptions, classify_model};
 /// Arguments of `cohesion bench`.
 #[derive(Clone, Debug, clap::Args)]
 pub struct BenchArgs {
-    /// What to measure: `phase` (the Δθ = 0 diagram), `volume` (n × n × m voxels) or
-    /// `orbit` (refine the Fig. 8c braid, then continue a family of 100 orbits).
+    /// What to measure: `phase` (the Δθ = 0 diagram), `volume` (n × n × m voxels),
+    /// `orbit` (refine the Fig. 8c braid, then continue a family of 100 orbits) or
+    /// `nonplanar` (an n × n (Δx, Δy) slice at Δα = Δβ = −15°, 3d).
     #[arg(default_value = "phase")]
     pub what: String,
     /// Model.
@@ -107,6 +108,9 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         );
         return Ok(());
     }
+    if a.what == "nonplanar" {
+        return nonplanar(a, t_eval);
+    }
     let axis: Vec<f64> = (0..a.n)
         .map(|k| -5.0 + 10.0 * k as f64 / (a.n - 1) as f64)
         .collect();
@@ -122,7 +126,7 @@ pub fn run(a: &BenchArgs) -> Result<()> {
                 }
             })
             .collect(),
-        other => anyhow::bail!("unknown benchmark {other:?} (phase, volume or orbit)"),
+        other => anyhow::bail!("unknown benchmark {other:?} (phase, volume, orbit or nonplanar)"),
     };
     let axis = if a.what == "volume" {
         axis.iter().map(|v| 0.6 * v).collect()
@@ -153,6 +157,57 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         "wall_seconds": wall,
         "configurations_per_second": points.len() as f64 / wall,
         "field_evaluation_ns": t_eval * 1e9,
+        "field_evaluations": evals,
+        "field_share_of_cpu_time": evals as f64 * t_eval / (wall * threads as f64),
+        "seconds_per_configuration_over_field_evaluation": (wall * threads as f64 / points.len() as f64) / t_eval,
+    });
+    println!("{}", serde_json::to_string_pretty(&out)?);
+    Ok(())
+}
+
+/// `cohesion bench nonplanar`: the (Δx, Δy) ∈ [−3, 3]² slice at Δz = 0,
+/// Δα = Δβ = −15° (the Fig. 15b angles), classified in memory on all cores; the
+/// baseline is one evaluation of the non-planar field in this process.
+fn nonplanar(a: &BenchArgs, t_planar: f64) -> Result<()> {
+    let reps = 2_000_000;
+    let x = crate::nonplanar::paper_state([1.5, 1.0, 0.0, -15.0, -15.0])?;
+    let start = Instant::now();
+    let mut acc = 0.0;
+    for k in 0..reps {
+        let mut y = x;
+        y[0] += 1e-9 * k as f64;
+        acc += cohesion_model::NonPlanarPair.field(black_box(&y))[0];
+    }
+    black_box(acc);
+    let t_eval = start.elapsed().as_secs_f64() / reps as f64;
+    let axis: Vec<f64> = (0..a.n)
+        .map(|k| -3.0 + 6.0 * k as f64 / (a.n - 1) as f64)
+        .collect();
+    let points: Vec<[f64; 5]> = axis
+        .iter()
+        .flat_map(|&px| axis.iter().map(move |&py| [px, py, 0.0, -15.0, -15.0]))
+        .collect();
+    let opts = ClassifyOptions::default();
+    let start = Instant::now();
+    let evals: usize = points
+        .par_iter()
+        .map(|&p| {
+            crate::nonplanar::paper_state(p)
+                .map(|x| crate::nonplanar::classify_nonplanar(x, &opts).evaluations)
+                .unwrap_or(0)
+        })
+        .sum();
+    let wall = start.elapsed().as_secs_f64();
+    let threads = rayon::current_num_threads();
+    let out = json!({
+        "benchmark": "nonplanar",
+        "configurations": points.len(),
+        "threads": threads,
+        "wall_seconds": wall,
+        "configurations_per_second": points.len() as f64 / wall,
+        "nonplanar_field_evaluation_ns": t_eval * 1e9,
+        "planar_field_evaluation_ns": t_planar * 1e9,
+        "nonplanar_over_planar_field": t_eval / t_planar,
         "field_evaluations": evals,
         "field_share_of_cpu_time": evals as f64 * t_eval / (wall * threads as f64),
         "seconds_per_configuration_over_field_evaluation": (wall * threads as f64 / points.len() as f64) / t_eval,

@@ -78,17 +78,17 @@ fn cases() -> Result<Vec<Case>> {
         },
         Case {
             name: "fig15a",
-            caption: "Fig. 15a (non-planar divergence)",
+            caption: "Fig. 15a (paper: divergence; here a planar braid in a tilted plane)",
             initial: Initial::nonplanar(ThreeD, [2.0, 0.0, 0.0], -30.0, -15.0)?,
         },
         Case {
             name: "fig15b",
-            caption: "Fig. 15b (non-planar braid)",
+            caption: "Fig. 15b (paper: three-scale braid; here a screw-drifting relative periodic orbit)",
             initial: Initial::nonplanar(ThreeD, [1.5, 1.0, 0.0], -15.0, -15.0)?,
         },
         Case {
             name: "fig15c",
-            caption: "Fig. 15c (non-planar complex braid)",
+            caption: "Fig. 15c (paper: complex three-scale braid; here one of two returns)",
             initial: Initial::nonplanar(ThreeD, [1.0, 0.5, 0.0], -18.0, -18.0)?,
         },
     ])
@@ -194,11 +194,7 @@ pub fn run(args: &DemoArgs) -> Result<()> {
         (ModelKind::TwoD, "fig13_phase_2d"),
     ] {
         let out = args.out.join(format!("{name}.csv"));
-        for stale in [".partial", ".partial.json"] {
-            let mut p = out.as_os_str().to_owned();
-            p.push(stale);
-            let _ = std::fs::remove_file(std::path::PathBuf::from(p));
-        }
+        remove_partials(&out);
         crate::phase::run_phase(&crate::phase::PhaseArgs {
             model,
             dx: "-5:5:81".into(),
@@ -248,6 +244,45 @@ pub fn run(args: &DemoArgs) -> Result<()> {
         plot: Some(args.out.join("fig11b_family_3d.svg")),
         transverse: true,
     })?;
+    // Non-planar pairs: the Fig. 15b and 15c relative periodic orbits with their screw
+    // drift, and a (Δα, Δβ) slice of the non-planar phase diagram at (Δx, Δy) = (1.5, 1).
+    for (name, p) in [
+        ("orbit_fig15b", [1.5, 1.0, 0.0, -15.0, -15.0]),
+        ("orbit_fig15c", [1.0, 0.5, 0.0, -18.0, -18.0]),
+    ] {
+        let r = crate::screw::refine_nonplanar(p, 1e-12)?;
+        std::fs::write(
+            args.out.join(format!("{name}.json")),
+            serde_json::to_string_pretty(&r)?,
+        )?;
+        eprintln!(
+            "{name}: relative periodic orbit, period {:.10}, screw {:.4}° per period, pitch {:.6}, {:.3} periods per helix turn",
+            r.period, r.screw_angle, r.pitch, r.screw.periods_per_turn
+        );
+    }
+    let np_out = args.out.join("nonplanar_slice_alpha_beta.csv");
+    remove_partials(&np_out);
+    crate::phase::run_phase(&crate::phase::PhaseArgs {
+        model: ModelKind::ThreeD,
+        dx: "1.5".into(),
+        dy: "1".into(),
+        dtheta: 0.0,
+        dtheta_slices: None,
+        points: None,
+        plot: Some(args.out.join("nonplanar_slice_alpha_beta.svg")),
+        nonplanar: true,
+        dz: 0.0,
+        dalpha: "-90:90:61".into(),
+        dbeta: "-90:90:61".into(),
+        sweep: crate::phase::SweepArgs {
+            out: np_out,
+            resume: false,
+            shard: None,
+            threads: None,
+            stop_after: None,
+            options: crate::classify::ClassifyOptions::default(),
+        },
+    })?;
     // Streamlines: the source–sink swimmer (Fig. 1a–c) and the vortex ring (Fig. 2).
     for (name, model, plane) in [
         ("fig1a_streamlines", ModelKind::ThreeD, "side"),
@@ -288,4 +323,14 @@ pub fn run(args: &DemoArgs) -> Result<()> {
         args.out.display()
     );
     Ok(())
+}
+
+/// Removes the partial files of an earlier interrupted demo sweep writing `out` (the
+/// demo always recomputes).
+fn remove_partials(out: &std::path::Path) {
+    for stale in [".partial", ".partial.json"] {
+        let mut p = out.as_os_str().to_owned();
+        p.push(stale);
+        let _ = std::fs::remove_file(std::path::PathBuf::from(p));
+    }
 }

@@ -103,6 +103,7 @@ fn family_periods_agree_with_event_location() {
         rtol: 1e-11,
         out: None,
         plot: None,
+        transverse: false,
     };
     let (_, members) = family::<Kernel3d>(ModelKind::ThreeD, [1.0, 1.0, 0.0], &a).unwrap();
     assert!(members.len() >= 20, "{}", members.len());

@@ -32,6 +32,9 @@ fn state(d: [f64; 3], a: f64, b: f64) -> Option<[f64; 6]> {
     Some([d[0], d[1], d[2], n.x, n.y, n.z])
 }
 
+/// A linear symmetry of the lift.
+type Symmetry = Box<dyn Fn(&[f64]) -> [f64; 6]>;
+
 fn field(x: &[f64]) -> [f64; 6] {
     NonPlanarPair.field(x)
 }
@@ -137,7 +140,7 @@ proptest! {
         let f = field(&x);
         let tol = 1e-12 * (1.0 + f.iter().fold(0.0f64, |m, v| m.max(v.abs())));
         // Equivariance under the linear symmetries g: F(g x) = g F(x).
-        let gs: [(&str, Box<dyn Fn(&[f64]) -> [f64; 6]>); 3] = [
+        let gs: [(&str, Symmetry); 3] = [
             ("S¹", Box::new(move |v: &[f64]| rotate_about_axis(v, phi))),
             ("Z", Box::new(|v: &[f64]| reflect_z(v))),
             ("M", Box::new(|v: &[f64]| mirror(v))),
