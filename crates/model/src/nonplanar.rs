@@ -16,7 +16,8 @@
 //! a surface that planar braids cross (Δx = 0 or Δθ = 0). This module therefore
 //! evolves the S¹-equivariant lift on ℝ³ × S² (state **x** = (**d**, **n**), six
 //! numbers), which is regular everywhere, and reads off the quotient through the
-//! S¹-invariants [`Invariants`] (four numbers). This is the method of slices'
+//! S¹-invariants [`Invariants`] (four numbers); [`ReducedChart`] is the 4D field in
+//! the chart (ρ, Δy, γ, ψ), valid away from its singular set. This is the method of slices'
 //! standard alternative (Budanur, Cvitanović, Davidchack & Siminos, "Reduction of
 //! SO(2) symmetry for spatially extended dynamical systems", PRL 114, 084102, 2015,
 //! discuss the slice borders that force it).
@@ -348,6 +349,79 @@ pub fn body_axes(n1: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>
     let ez = (helper - ey * helper.dot(&ey)).normalize();
     let ex = ey.cross(&ez);
     (ex, ey, ez)
+}
+
+/// The 4D reduced field in the chart c = (ρ, Δy, γ, ψ) of the quotient: ρ > 0 the
+/// distance of swimmer 2's centre from swimmer 1's axis, Δy its position along it,
+/// γ ∈ (0, π) the angle between the axes, ψ the dihedral angle about swimmer 1's axis
+/// from the half-plane of swimmer 2's centre to that of its axis. The representative
+/// of c is d = (ρ, Δy, 0), n = (sin γ cos ψ, cos γ, sin γ sin ψ), and
+///
+/// ```text
+///   ρ' = ḋ_x,  Δy' = ḋ_y,  γ' = −ṅ_y / sin γ,
+///   ψ' = (n_x ṅ_z − n_z ṅ_x)/(n_x² + n_z²) − ḋ_z/ρ        (at the representative).
+/// ```
+///
+/// The chart is singular at ρ = 0 (swimmer 2 on swimmer 1's axis) and γ ∈ {0, π}
+/// (parallel axes), which planar braids reach; use it away from there, and the
+/// S¹-lift [`NonPlanarPair`] elsewhere. The planar configurations are ψ ∈ {0, π}
+/// (invariant): ψ = π, γ = Δθ is the planar state (Δx, Δy, Δθ) = (ρ, Δy, γ) with
+/// Δθ > 0, ψ = 0 the one with Δθ = −γ. Its Jacobian is by central differences
+/// ([`Jacobian`] implementation; the lift's is analytic).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct ReducedChart;
+
+impl ReducedChart {
+    /// The representative (d, n) of the chart point `c`.
+    pub fn embed(c: &[f64]) -> [f64; 6] {
+        let (sg, cg) = c[2].sin_cos();
+        let (sp, cp) = c[3].sin_cos();
+        [c[0], c[1], 0.0, sg * cp, cg, sg * sp]
+    }
+
+    /// The chart point of a lift state (its S¹-orbit's coordinates).
+    pub fn chart(x: &[f64]) -> [f64; 4] {
+        let n = Vector3::new(x[3], x[4], x[5]).normalize();
+        let psi = n.z.atan2(n.x) - x[2].atan2(x[0]);
+        [
+            x[0].hypot(x[2]),
+            x[1],
+            n.y.clamp(-1.0, 1.0).acos(),
+            psi.sin().atan2(psi.cos()),
+        ]
+    }
+}
+
+impl VectorField for ReducedChart {
+    fn dim(&self) -> usize {
+        4
+    }
+    fn eval(&self, _t: f64, c: &[f64], dcdt: &mut [f64]) {
+        let x = Self::embed(c);
+        let f = NonPlanarPair.field(&x);
+        let n2 = x[3] * x[3] + x[5] * x[5];
+        dcdt[0] = f[0];
+        dcdt[1] = f[1];
+        dcdt[2] = -f[4] / c[2].sin();
+        dcdt[3] = (x[3] * f[5] - x[5] * f[3]) / n2 - f[2] / c[0];
+    }
+}
+
+impl Jacobian for ReducedChart {
+    fn jacobian(&self, t: f64, c: &[f64], jac: &mut [f64]) {
+        for j in 0..4 {
+            let h = 1e-6 * (1.0 + c[j].abs());
+            let (mut p, mut m) = ([c[0], c[1], c[2], c[3]], [c[0], c[1], c[2], c[3]]);
+            p[j] += h;
+            m[j] -= h;
+            let (mut fp, mut fm) = ([0.0; 4], [0.0; 4]);
+            self.eval(t, &p, &mut fp);
+            self.eval(t, &m, &mut fm);
+            for i in 0..4 {
+                jac[i + 4 * j] = (fp[i] - fm[i]) / (2.0 * h);
+            }
+        }
+    }
 }
 
 /// The non-planar field extended by swimmer 1's lab frame and centre: state

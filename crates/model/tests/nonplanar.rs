@@ -179,3 +179,37 @@ fn planar_subspace_is_invariant_and_the_reversor_fixes_aligned_states() {
     let ry = reversor(&y);
     assert!(dist(&orbit_invariants(&ry), &orbit_invariants(&y)) < 1e-15);
 }
+
+/// The 4D chart field is the lift's field seen through the chart: its rate equals
+/// the chart map's derivative along the lift (central differences), and on the planar
+/// configurations ψ = π it is the planar field.
+#[test]
+fn reduced_chart_agrees_with_the_lift_and_the_plane() {
+    use cohesion_model::nonplanar::ReducedChart;
+    for c in [
+        [1.2, 0.8, 0.7, 2.1],
+        [2.0, -0.5, 1.9, -0.4],
+        [0.9, 1.6, 0.4, 3.0],
+    ] {
+        let mut f4 = [0.0; 4];
+        ReducedChart.eval(0.0, &c, &mut f4);
+        let x = ReducedChart::embed(&c);
+        let rate = along(ReducedChart::chart, &x, &field(&x));
+        for k in 0..4 {
+            assert!(
+                (f4[k] - rate[k]).abs() < 1e-7 * (1.0 + rate[k].abs()),
+                "{k}: {f4:?} vs {rate:?}"
+            );
+        }
+        let back = ReducedChart::chart(&x);
+        assert!(dist(&back, &c) < 1e-12, "{back:?} vs {c:?}");
+    }
+    let q = [1.3, 0.6, 0.8];
+    let mut f4 = [0.0; 4];
+    ReducedChart.eval(0.0, &[q[0], q[1], q[2], std::f64::consts::PI], &mut f4);
+    let f = PlanarPair::<Kernel3d>::new().field(&q);
+    for k in 0..3 {
+        assert!((f4[k] - f[k]).abs() < 1e-12, "{f4:?} vs {f:?}");
+    }
+    assert!(f4[3].abs() < 1e-12);
+}
