@@ -8,8 +8,8 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 use cohesion_cli::{
-    bench, boundary, classify, demo, equilibria, heteroclinic, orbit, phase, simulate, speed,
-    streamlines,
+    bench, boundary, classify, demo, equilibria, figure, heteroclinic, orbit, phase, report,
+    simulate, speed, streamlines,
 };
 
 /// Dynamics of hydrodynamically interacting inertial swimmers (Mabrouk & Floryan's
@@ -59,6 +59,10 @@ enum Command {
     Streamlines(streamlines::StreamlinesArgs),
     /// Speed measurements (configurations per second, share of time in the field).
     Bench(bench::BenchArgs),
+    /// Regenerate a figure of the paper (or all of them) from the model: SVG, CSV, notes.
+    Figure(figure::FigureArgs),
+    /// A stability report (equilibria, boundary, orbits, connections, volume fractions).
+    Report(report::ReportArgs),
     /// Run the demonstration: the paper's figures as SVG plots and CSV data.
     Demo(demo::DemoArgs),
 }
@@ -80,6 +84,8 @@ fn main() -> ExitCode {
         Command::Speed(a) => speed::run(a),
         Command::Streamlines(a) => streamlines::run(a),
         Command::Bench(a) => bench::run(a),
+        Command::Figure(a) => figure::run(a),
+        Command::Report(a) => report::run(a),
         Command::Demo(a) => demo::run(a),
     };
     match result {

@@ -34,6 +34,9 @@ pub struct StreamlinesArgs {
     /// Output SVG.
     #[arg(long)]
     pub plot: PathBuf,
+    /// Also write the streamlines as CSV (`line,x,y`, plane coordinates).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
 }
 
 #[derive(Clone, Copy)]
@@ -150,6 +153,16 @@ pub fn run(a: &StreamlinesArgs) -> Result<()> {
                 }
             }
         }
+    }
+    if let Some(path) = &a.out {
+        use std::fmt::Write as _;
+        let mut text = String::from("line,x,y\n");
+        for (k, line) in lines.iter().enumerate() {
+            for (x, y) in line {
+                writeln!(text, "{k},{x},{y}")?;
+            }
+        }
+        std::fs::write(path, text).map_err(|e| anyhow!("cannot write {}: {e}", path.display()))?;
     }
     let err = |e: &dyn std::fmt::Debug| anyhow!("plotting failed: {e:?}");
     let root = SVGBackend::new(&a.plot, (680, 680)).into_drawing_area();

@@ -307,21 +307,90 @@ fn bad_input_gets_a_clear_error_and_exit_code_2() {
 #[test]
 fn demo_writes_plots_and_data() {
     let dir = tmp("demo");
-    let out = cohesion(&["demo", "--out", dir.to_str().unwrap(), "--t-end", "5"]);
+    let out = cohesion(&["demo", "--out", dir.to_str().unwrap(), "--quick"]);
     assert!(
         out.status.success(),
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    for case in ["fig8a", "fig8c", "fig10a", "fig15b"] {
-        assert!(dir.join(format!("{case}.csv")).is_file());
-        assert!(dir.join(format!("{case}.svg")).is_file());
+    for case in [
+        "fig8a", "fig8c", "fig10a", "fig15b", "fig9", "fig14", "fig4",
+    ] {
+        assert!(dir.join(format!("{case}.csv")).is_file(), "{case}.csv");
+        assert!(dir.join(format!("{case}.svg")).is_file(), "{case}.svg");
+    }
+    for f in [
+        "orbit_fig15b.json",
+        "boundary_ring.svg",
+        "family_3d-transverse.svg",
+        "index.md",
+    ] {
+        assert!(dir.join(f).is_file(), "{f}");
     }
     let s: Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
-    let fig8a = &s["cases"][0];
-    assert_eq!(fig8a["case"], "fig8a");
-    assert_eq!(fig8a["summary"]["outcome"], "collision");
+    let figs = s["figures"].as_array().unwrap();
+    assert_eq!(figs.len(), 24);
+    let note = |id: &str| figs.iter().find(|f| f["id"] == id).unwrap().clone();
+    // The classifier decides agreement with the captions: Fig. 8a is a collision as the
+    // paper says; Fig. 10b collides where the paper shows a complex orbit, and Fig. 15a
+    // is planar (bounded) where the paper says it diverges (docs/model.md).
+    assert_eq!(note("8a")["agrees"], true);
+    assert_eq!(note("8c")["agrees"], true);
+    assert_eq!(note("10b")["agrees"], false);
+    assert_eq!(note("15a")["agrees"], false);
+    assert_eq!(note("15b")["agrees"], true);
+}
+
+#[test]
+fn figure_and_report_commands() {
+    let dir = tmp("figure");
+    let o = cohesion(&["figure", "7", "--out", dir.to_str().unwrap(), "--quick"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(dir.join("fig7.svg").is_file() && dir.join("fig7.csv").is_file());
+    let idx: Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("index.json")).unwrap()).unwrap();
+    assert_eq!(idx["figures"][0]["id"], "7");
+    rejects(
+        &["figure", "99", "--out", dir.to_str().unwrap()],
+        "unknown figure",
+    );
+    let md = dir.join("report.md");
+    let o = cohesion(&[
+        "report",
+        "--model",
+        "2d",
+        "--out",
+        md.to_str().unwrap(),
+        "--json",
+        "--quick",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = std::fs::read_to_string(&md).unwrap();
+    for section in [
+        "Relative equilibria",
+        "cohesion boundary",
+        "Relative periodic orbits",
+        "Heteroclinic",
+        "Volume fractions",
+    ] {
+        assert!(text.contains(section), "{section}");
+    }
+    let v: Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("report.md.json")).unwrap())
+            .unwrap();
+    // The 2D facing equilibrium is at Δy = √2 exactly (paper, 2D model).
+    let facing = v["equilibria"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|e| e["kind"] == "facing")
+        .unwrap()
+        .clone();
+    assert!((facing["state"][1].as_f64().unwrap() - 2f64.sqrt()).abs() < 1e-12);
+    // The locus tends to the paper's 1/√3.
+    let slope = v["locus"]["branches"][0]["end_slope"].as_f64().unwrap();
+    assert!((slope - 1.0 / 3f64.sqrt()).abs() < 1e-3);
 }
 
 #[test]

@@ -64,6 +64,16 @@ impl<const D: usize> Swimmer<D> {
     pub fn sink(&self) -> SVector<f64, D> {
         self.centre - self.orientation * 0.5
     }
+
+    /// dn/dt of this swimmer in an external flow `u` (paper eq. 10 with ℓ = 1): the
+    /// difference Δ = u(source) − u(sink) of the flow sampled along the body, less
+    /// its component along the body, Δ − (Δ·n)n. Self-propulsion moves both ends
+    /// alike and does not turn the body.
+    pub fn turning_in(&self, u: impl Fn(&SVector<f64, D>) -> SVector<f64, D>) -> SVector<f64, D> {
+        let n = self.orientation.normalize();
+        let delta = u(&self.source()) - u(&self.sink());
+        delta - n * delta.dot(&n)
+    }
 }
 
 /// Number of `f64` per swimmer in the flat layout.
