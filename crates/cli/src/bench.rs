@@ -74,17 +74,7 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         };
         let r = crate::orbit::refine_model(a.model, guess, 1e-12)?;
         let refine = start.elapsed().as_secs_f64();
-        let fa = crate::orbit::FamilyArgs {
-            model: a.model,
-            from: from.into(),
-            points,
-            step: 0.02,
-            max_half_period: 500.0,
-            rtol: 1e-11,
-            out: None,
-            plot: None,
-            transverse: false,
-        };
+        let fa = crate::orbit::FamilyArgs::new(a.model, from, points);
         let start = Instant::now();
         let (_, members) = match a.model {
             ModelKind::ThreeD => crate::orbit::family::<Kernel3d>(a.model, guess, &fa)?,

@@ -190,14 +190,15 @@ impl<P: PairModel> EventFunction for CollisionEv<P> {
     }
 }
 
-/// Divergence of the reduced planar pair: separation |d| above the radius, growing.
-pub(crate) struct DivergenceEv(pub(crate) f64);
+/// Divergence of a reduced pair: the separation |d| (the first `.1` components of the
+/// state: 2 planar, 3 non-planar) above the radius `.0`, growing.
+pub(crate) struct DivergenceEv(pub(crate) f64, pub(crate) usize);
 impl EventFunction for DivergenceEv {
     fn name(&self) -> &str {
         "divergence"
     }
     fn value(&self, _t: f64, x: &[f64]) -> f64 {
-        x[0].hypot(x[1]) - self.0
+        x[..self.1].iter().map(|v| v * v).sum::<f64>().sqrt() - self.0
     }
     fn direction(&self) -> Direction {
         Direction::Increasing
@@ -358,7 +359,7 @@ fn classify_inner<P: PairModel>(
     }
     let events: [&dyn EventFunction; 4] = [
         &CollisionEv(contact, field),
-        &DivergenceEv(radius),
+        &DivergenceEv(radius, 2),
         &SectionR,
         &SectionMR,
     ];
@@ -582,16 +583,9 @@ pub struct ClassifyArgs {
     /// Relative heading, radians (pi/4 etc. accepted).
     #[arg(long, allow_hyphen_values = true, value_parser = crate::angle::parse_angle, default_value = "0")]
     pub dtheta: f64,
-    /// Non-planar pair (paper §III.D convention, see `docs/model.md`: swimmer 1 along
-    /// +x, --dx/--dy/--dz swimmer 2's centre): out-of-plane offset.
-    #[arg(long, allow_hyphen_values = true)]
-    pub dz: Option<f64>,
-    /// Non-planar pair: n₂ = R_z(Δα) R_y(Δβ) n₁, Δα in degrees.
-    #[arg(long, allow_hyphen_values = true)]
-    pub dalpha: Option<f64>,
-    /// Non-planar pair: Δβ in degrees.
-    #[arg(long, allow_hyphen_values = true)]
-    pub dbeta: Option<f64>,
+    /// Non-planar pair (paper §III.D convention, `docs/model.md`).
+    #[command(flatten)]
+    pub nonplanar: crate::nonplanar::NonPlanarArgs,
     /// Classifier thresholds.
     #[command(flatten)]
     pub options: ClassifyOptions,
@@ -619,7 +613,7 @@ pub fn run(a: &ClassifyArgs) -> anyhow::Result<()> {
     for (name, v) in [("dx", a.dx), ("dy", a.dy), ("dtheta", a.dtheta)] {
         cohesion_model::finite(name, v)?;
     }
-    if a.dz.is_some() || a.dalpha.is_some() || a.dbeta.is_some() {
+    if a.nonplanar.given() {
         return run_nonplanar(a);
     }
     let c = classify_model(a.model, [a.dx, a.dy, a.dtheta], &a.options);
@@ -648,13 +642,7 @@ fn run_nonplanar(a: &ClassifyArgs) -> anyhow::Result<()> {
     if a.dtheta != 0.0 {
         anyhow::bail!("--dtheta is planar; a non-planar pair takes --dalpha and --dbeta (degrees)");
     }
-    let p = [
-        a.dx,
-        a.dy,
-        a.dz.unwrap_or(0.0),
-        a.dalpha.unwrap_or(0.0),
-        a.dbeta.unwrap_or(0.0),
-    ];
+    let p = a.nonplanar.paper(a.dx, a.dy);
     let x0 = crate::nonplanar::paper_state(p)?;
     let c = crate::nonplanar::classify_nonplanar(x0, &a.options);
     if c.class == "error" {

@@ -164,6 +164,25 @@ pub struct Connection {
     pub path: Vec<[f64; 3]>,
 }
 
+impl Connection {
+    /// The outcome, with the target, flight time, residual and error estimate of a
+    /// connection.
+    pub fn describe(&self) -> String {
+        let target = self.to.map_or(String::new(), |t| {
+            format!(
+                " to ({:.9}, {:.9}, {:.1e}), T = {:.6}, residual {:.1e}, error estimate {:.1e}",
+                t[0],
+                t[1],
+                t[2],
+                self.time.unwrap_or(f64::NAN),
+                self.residual.unwrap_or(f64::NAN),
+                self.error_estimate.unwrap_or(f64::NAN)
+            )
+        });
+        format!("{}{target}", self.outcome)
+    }
+}
+
 /// A target equilibrium and its projection rows, as the analysis crate wants them.
 type TargetResult = Result<(Vec<f64>, DMatrix<f64>), cohesion_analysis::AnalysisError>;
 /// One step of the connection family: the source's Δy and each side's outcome and target.
@@ -228,7 +247,7 @@ fn branch<P: PairModel + Jacobian>(
         field,
     };
     let ev_col = crate::classify::CollisionEv(Contact::default(), field);
-    let ev_far = crate::classify::DivergenceEv(3.0 * scale + 10.0);
+    let ev_far = crate::classify::DivergenceEv(3.0 * scale + 10.0, 2);
     let mut s = Dop853::with_tolerances(1e-12, 1e-14)?;
     let tmax = 200.0 / lambda.max(1e-3);
     let tr = integrate(
@@ -600,20 +619,11 @@ fn run_pair<P: PairModel + Jacobian>(a: &HeteroclinicArgs, pair: P) -> Result<()
         }
         for c in &cs {
             println!(
-                "from ({:.9}, {:.9}, 0) side {:+}: {}{}",
+                "from ({:.9}, {:.9}, 0) side {:+}: {}",
                 c.from[0],
                 c.from[1],
                 c.side,
-                c.outcome,
-                c.to.map_or(String::new(), |t| format!(
-                    " to ({:.9}, {:.9}, {:.1e}), T = {:.6}, residual {:.1e}, error estimate {:.1e}",
-                    t[0],
-                    t[1],
-                    t[2],
-                    c.time.unwrap_or(f64::NAN),
-                    c.residual.unwrap_or(f64::NAN),
-                    c.error_estimate.unwrap_or(f64::NAN)
-                ))
+                c.describe()
             );
         }
     }

@@ -38,7 +38,41 @@ use cohesion_model::{
     nonplanar_pair,
 };
 
-use crate::classify::{ClassifyOptions, classify};
+use crate::classify::{ClassifyOptions, DivergenceEv, classify};
+
+/// The non-planar options shared by `simulate`, `classify` and `orbit` (paper §III.D
+/// convention: swimmer 1 along +x, `--dx`/`--dy`/`--dz` swimmer 2's centre,
+/// n₂ = R_z(Δα) R_y(Δβ) n₁, degrees).
+#[derive(Clone, Debug, Default, clap::Args)]
+pub struct NonPlanarArgs {
+    /// Non-planar: swimmer 2's centre, z (the paper takes 0).
+    #[arg(long, allow_hyphen_values = true)]
+    pub dz: Option<f64>,
+    /// Non-planar: rotation of n₂ about z, degrees (n₂ = R_z(Δα) R_y(Δβ) e_x).
+    #[arg(long, allow_hyphen_values = true)]
+    pub dalpha: Option<f64>,
+    /// Non-planar: rotation of n₂ about y, degrees.
+    #[arg(long, allow_hyphen_values = true)]
+    pub dbeta: Option<f64>,
+}
+
+impl NonPlanarArgs {
+    /// Whether any non-planar option was given.
+    pub fn given(&self) -> bool {
+        self.dz.is_some() || self.dalpha.is_some() || self.dbeta.is_some()
+    }
+
+    /// The paper parameters (Δx, Δy, Δz, Δα°, Δβ°) with these options (0 where absent).
+    pub fn paper(&self, dx: f64, dy: f64) -> [f64; 5] {
+        [
+            dx,
+            dy,
+            self.dz.unwrap_or(0.0),
+            self.dalpha.unwrap_or(0.0),
+            self.dbeta.unwrap_or(0.0),
+        ]
+    }
+}
 
 /// The body-frame state of the paper's non-planar configuration
 /// (Δx, Δy, Δz, Δα°, Δβ°).
@@ -95,19 +129,6 @@ impl EventFunction for CollisionEv {
     }
     fn direction(&self) -> Direction {
         Direction::Decreasing
-    }
-}
-
-pub(crate) struct DivergenceEv(pub(crate) f64);
-impl EventFunction for DivergenceEv {
-    fn name(&self) -> &str {
-        "divergence"
-    }
-    fn value(&self, _t: f64, x: &[f64]) -> f64 {
-        (x[0] * x[0] + x[1] * x[1] + x[2] * x[2]).sqrt() - self.0
-    }
-    fn direction(&self) -> Direction {
-        Direction::Increasing
     }
 }
 
@@ -239,7 +260,7 @@ fn classify_inner(x0: [f64; 6], o: &ClassifyOptions) -> Result<NonPlanarClassifi
     }
     let sep0 = (x0[0] * x0[0] + x0[1] * x0[1] + x0[2] * x0[2]).sqrt();
     let radius = o.divergence_radius.max(o.divergence_factor * sep0);
-    let (ev_col, ev_far) = (CollisionEv(contact), DivergenceEv(radius));
+    let (ev_col, ev_far) = (CollisionEv(contact), DivergenceEv(radius, 3));
     // Integrate in chunks (100, then doubling) so that a motion proven periodic stops
     // early; a chunk restarts the integrator from the last state (its events and
     // times continue).

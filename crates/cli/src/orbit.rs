@@ -56,16 +56,9 @@ pub struct OrbitArgs {
     /// Periods to plot.
     #[arg(long, default_value_t = 3.0)]
     pub periods: f64,
-    /// Non-planar guess (paper §III.D convention: swimmer 1 along +x, --dx/--dy/--dz
-    /// swimmer 2's centre): the out-of-plane offset.
-    #[arg(long, allow_hyphen_values = true)]
-    pub dz: Option<f64>,
-    /// Non-planar guess: n₂ = R_z(Δα) R_y(Δβ) n₁, Δα in degrees.
-    #[arg(long, allow_hyphen_values = true)]
-    pub dalpha: Option<f64>,
-    /// Non-planar guess: Δβ in degrees.
-    #[arg(long, allow_hyphen_values = true)]
-    pub dbeta: Option<f64>,
+    /// Non-planar guess (paper §III.D convention, `docs/model.md`).
+    #[command(flatten)]
+    pub nonplanar: crate::nonplanar::NonPlanarArgs,
     /// Also the stability of the (planar, 3d) orbit to out-of-plane tilts.
     #[arg(long)]
     pub transverse: bool,
@@ -374,13 +367,7 @@ fn run_nonplanar(a: &OrbitArgs) -> Result<()> {
     if a.dtheta != 0.0 {
         bail!("--dtheta is planar; a non-planar guess takes --dalpha and --dbeta (degrees)");
     }
-    let p = [
-        a.dx,
-        a.dy,
-        a.dz.unwrap_or(0.0),
-        a.dalpha.unwrap_or(0.0),
-        a.dbeta.unwrap_or(0.0),
-    ];
+    let p = a.nonplanar.paper(a.dx, a.dy);
     let r = crate::screw::refine_nonplanar(p, a.rtol)?;
     if let Some(path) = &a.plot {
         if !(a.periods.is_finite() && a.periods > 0.0) {
@@ -407,19 +394,10 @@ fn run_nonplanar(a: &OrbitArgs) -> Result<()> {
         println!("{}", serde_json::to_string_pretty(&r)?);
     } else {
         println!(
-            "relative periodic orbit ({} return(s) of the guess, {}): period {:.12}, shift {:.9} rad, residual {:.2e}; screw: {:.6}° per period about ({:.4}, {:.4}, {:.4}), pitch {:.6}, helix radius {:.4}, {:.3} periods per turn; multipliers {:?}",
+            "relative periodic orbit ({} return(s) of the guess, {}): {}; multipliers {:?}",
             r.returns,
             r.guess_class,
-            r.period,
-            r.shift,
-            r.residual,
-            r.screw_angle,
-            r.screw.axis[0],
-            r.screw.axis[1],
-            r.screw.axis[2],
-            r.pitch,
-            r.screw.helix_radius,
-            r.screw.periods_per_turn,
+            r.describe(),
             r.multipliers
         );
     }
@@ -428,7 +406,7 @@ fn run_nonplanar(a: &OrbitArgs) -> Result<()> {
 
 /// `cohesion orbit`.
 pub fn run(a: &OrbitArgs) -> Result<()> {
-    if a.dz.is_some() || a.dalpha.is_some() || a.dbeta.is_some() {
+    if a.nonplanar.given() {
         return run_nonplanar(a);
     }
     if a.transverse && a.model != ModelKind::ThreeD {
@@ -518,6 +496,24 @@ pub struct FamilyArgs {
     /// the CSV and as a map (`<plot>` with `-transverse` before the extension).
     #[arg(long)]
     pub transverse: bool,
+}
+
+impl FamilyArgs {
+    /// A family of `points` members through `from` with the default step (0.02),
+    /// half-period limit (500) and tolerance (1e-11), without files.
+    pub fn new(model: ModelKind, from: &str, points: usize) -> Self {
+        FamilyArgs {
+            model,
+            from: from.into(),
+            points,
+            step: 0.02,
+            max_half_period: 500.0,
+            rtol: 1e-11,
+            out: None,
+            plot: None,
+            transverse: false,
+        }
+    }
 }
 
 /// One member of a family.
@@ -696,18 +692,14 @@ pub fn run_family(a: &FamilyArgs) -> Result<()> {
         }
     }
     if a.transverse {
-        let worst = transverse
-            .iter()
-            .map(|t| (t.multiplier.abs() - 1.0).abs())
-            .fold(0.0, f64::max);
-        let verdicts: std::collections::BTreeMap<&str, usize> =
-            transverse.iter().fold(Default::default(), |mut m, t| {
-                *m.entry(t.verdict.as_str()).or_insert(0) += 1;
-                m
-            });
+        let sm = crate::transverse::summary(&transverse);
         eprintln!(
-            "transverse: max ||μ⊥| − 1| = {worst:.2e} over {} members; verdicts {verdicts:?}",
-            members.len()
+            "transverse: max ||μ⊥| − 1| = {:.2e} over {} members; verdicts {:?}; precession {:.3}..{:.3}",
+            sm.worst,
+            members.len(),
+            sm.verdicts,
+            sm.precession[0],
+            sm.precession[1]
         );
     }
     eprintln!(

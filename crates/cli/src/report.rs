@@ -154,21 +154,12 @@ fn build<P: PairModel + Jacobian>(a: &ReportArgs, pair: P) -> Result<(String, Va
         ([1.0, 1.0, 0.0], "1,1,0")
     };
     let r = crate::orbit::refine_pair(m, pair, guess, 1e-12)?;
-    let fa = crate::orbit::FamilyArgs {
-        model: m,
-        from: from.into(),
-        points: match (m, a.quick) {
-            (ModelKind::Ring, _) => 8,
-            (_, true) => 30,
-            _ => 100,
-        },
-        step: 0.02,
-        max_half_period: 500.0,
-        rtol: 1e-11,
-        out: None,
-        plot: None,
-        transverse: false,
+    let points = match (m, a.quick) {
+        (ModelKind::Ring, _) => 8,
+        (_, true) => 30,
+        _ => 100,
     };
+    let fa = crate::orbit::FamilyArgs::new(m, from, points);
     let (_, members) = crate::orbit::family_pair(m, pair, guess, &fa)?;
     writeln!(md, "\n## 3. Relative periodic orbits\n")?;
     writeln!(
@@ -201,32 +192,17 @@ fn build<P: PairModel + Jacobian>(a: &ReportArgs, pair: P) -> Result<(String, Va
             .iter()
             .map(|mm| crate::transverse::orbit(mm.state, mm.period, 1e-11))
             .collect::<Result<_>>()?;
-        let worst = t
-            .iter()
-            .map(|t| (t.multiplier.abs() - 1.0).abs())
-            .fold(0.0, f64::max);
-        let (smin, smax) = t
-            .iter()
-            .filter_map(|t| t.precession)
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), s| {
-                (a.min(s), b.max(s))
-            });
+        let sm = crate::transverse::summary(&t);
         writeln!(
             md,
-            "Out-of-plane tilts: max ||μ⊥| − 1| = {worst:.1e} over the family (reversibility requires μ⊥ = ±1): neutral; a tilt makes the orbit precess about swimmer 1's axis by s ∈ [{smin:.3}, {smax:.3}] rad per period per unit tilt.\n"
+            "Out-of-plane tilts: max ||μ⊥| − 1| = {:.1e} over the family (reversibility requires μ⊥ = ±1), verdicts {:?}; a tilt makes the orbit precess about swimmer 1's axis by s ∈ [{:.3}, {:.3}] rad per period per unit tilt.\n",
+            sm.worst, sm.verdicts, sm.precession[0], sm.precession[1]
         )?;
         let np = crate::screw::refine_nonplanar([1.5, 1.0, 0.0, -15.0, -15.0], 1e-12)?;
         writeln!(
             md,
-            "Non-planar (Fig. 15b, (1.5, 1, 0, −15°, −15°)): a relative periodic orbit of the 4D reduced space, period {:.10}, residual {:.1e}; screw {:.4}° per period about ({:.4}, {:.4}, {:.4}), pitch {:.6}, {:.3} periods per helix turn.\n",
-            np.period,
-            np.residual,
-            np.screw_angle,
-            np.screw.axis[0],
-            np.screw.axis[1],
-            np.screw.axis[2],
-            np.pitch,
-            np.screw.periods_per_turn
+            "Non-planar (Fig. 15b, (1.5, 1, 0, −15°, −15°)): a relative periodic orbit of the 4D reduced space, {}.\n",
+            np.describe()
         )?;
         orbits["transverse"] = serde_json::to_value(&t)?;
         orbits["nonplanar_fig15b"] = serde_json::to_value(&np)?;
@@ -239,21 +215,7 @@ fn build<P: PairModel + Jacobian>(a: &ReportArgs, pair: P) -> Result<(String, Va
     writeln!(md, "\n## 4. Heteroclinic connections\n")?;
     writeln!(md, "From the {curve:?} equilibrium at Δy = {dy}:\n")?;
     for k in &cs {
-        writeln!(
-            md,
-            "- side {:+}: {}{}",
-            k.side,
-            k.outcome,
-            k.to.map_or(String::new(), |t| format!(
-                " to ({:.9}, {:.9}, {:.1e}), flight time {:.4}, residual {:.1e}, ε/2 error estimate {:.1e}",
-                t[0],
-                t[1],
-                t[2],
-                k.time.unwrap_or(f64::NAN),
-                k.residual.unwrap_or(f64::NAN),
-                k.error_estimate.unwrap_or(f64::NAN)
-            ))
-        )?;
+        writeln!(md, "- side {:+}: {}", k.side, k.describe())?;
     }
     data.insert(
         "heteroclinic".into(),

@@ -136,6 +136,26 @@ pub struct NonPlanarOrbitReport {
     pub rtol: f64,
 }
 
+impl NonPlanarOrbitReport {
+    /// One line: period, shift, residual and the screw.
+    pub fn describe(&self) -> String {
+        let sc = &self.screw;
+        format!(
+            "period {:.12}, shift {:.9} rad, residual {:.2e}; screw: {:.6}° per period about ({:.4}, {:.4}, {:.4}), pitch {:.6}, helix radius {:.4}, {:.3} periods per turn",
+            self.period,
+            self.shift,
+            self.residual,
+            self.screw_angle,
+            sc.axis[0],
+            sc.axis[1],
+            sc.axis[2],
+            self.pitch,
+            sc.helix_radius,
+            sc.periods_per_turn
+        )
+    }
+}
+
 /// Refines the relative periodic orbit near the paper configuration `p`.
 pub fn refine_nonplanar(p: [f64; 5], rtol: f64) -> Result<NonPlanarOrbitReport> {
     let x0 = paper_state(p)?;

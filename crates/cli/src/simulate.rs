@@ -81,15 +81,9 @@ pub struct SimulateArgs {
     /// Planar: swimmer 2's heading relative to swimmer 1, radians (accepts pi/4 etc.).
     #[arg(long, allow_hyphen_values = true, value_parser = parse_angle)]
     pub dtheta: Option<f64>,
-    /// Non-planar: swimmer 2's centre, z (the paper takes 0).
-    #[arg(long, allow_hyphen_values = true)]
-    pub dz: Option<f64>,
-    /// Non-planar: rotation of n₂ about z, degrees (n₂ = R_z(Δα) R_y(Δβ) e_x).
-    #[arg(long, allow_hyphen_values = true)]
-    pub dalpha: Option<f64>,
-    /// Non-planar: rotation of n₂ about y, degrees.
-    #[arg(long, allow_hyphen_values = true)]
-    pub dbeta: Option<f64>,
+    /// Non-planar pair (paper §III.D convention, `docs/model.md`).
+    #[command(flatten)]
+    pub nonplanar: crate::nonplanar::NonPlanarArgs,
     /// A TOML or JSON file listing N swimmers (see docs/cli.md).
     #[arg(long, conflicts_with_all = ["dx", "dy", "dtheta", "dz", "dalpha", "dbeta"])]
     pub swimmers: Option<PathBuf>,
@@ -188,7 +182,7 @@ impl Initial {
             return Self::from_file(model, &file, &path.display().to_string());
         }
         let model = a.model.unwrap_or(ModelKind::ThreeD);
-        let nonplanar = a.dz.is_some() || a.dalpha.is_some() || a.dbeta.is_some();
+        let nonplanar = a.nonplanar.given();
         let (Some(dx), Some(dy)) = (a.dx, a.dy) else {
             bail!(
                 "give the configuration: --dx and --dy (with --dtheta for a planar pair, or --dz/--dalpha/--dbeta for a non-planar one), or --swimmers FILE"
@@ -198,8 +192,8 @@ impl Initial {
             if a.dtheta.is_some() {
                 bail!("--dtheta is planar; a non-planar pair takes --dalpha and --dbeta (degrees)");
             }
-            let d = [dx, dy, a.dz.unwrap_or(0.0)];
-            Self::nonplanar(model, d, a.dalpha.unwrap_or(0.0), a.dbeta.unwrap_or(0.0))
+            let p = a.nonplanar.paper(dx, dy);
+            Self::nonplanar(model, [p[0], p[1], p[2]], p[3], p[4])
         } else {
             Self::planar(model, [dx, dy, a.dtheta.unwrap_or(0.0)])
         }

@@ -145,6 +145,39 @@ pub fn equilibrium(q: [f64; 3]) -> TransverseEquilibrium {
     }
 }
 
+/// Summary of the tilt stability along a family.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct Summary {
+    /// max ||μ⊥| − 1|.
+    pub worst: f64,
+    /// Members per verdict.
+    pub verdicts: std::collections::BTreeMap<String, usize>,
+    /// Range of the precession s.
+    pub precession: [f64; 2],
+}
+
+/// The [`Summary`] of `t`.
+pub fn summary(t: &[TransverseOrbit]) -> Summary {
+    let mut verdicts = std::collections::BTreeMap::new();
+    for o in t {
+        *verdicts.entry(o.verdict.clone()).or_insert(0) += 1;
+    }
+    let precession = t
+        .iter()
+        .filter_map(|o| o.precession)
+        .fold([f64::INFINITY, f64::NEG_INFINITY], |[a, b], s| {
+            [a.min(s), b.max(s)]
+        });
+    Summary {
+        worst: t
+            .iter()
+            .map(|o| (o.multiplier.abs() - 1.0).abs())
+            .fold(0.0, f64::max),
+        verdicts,
+        precession,
+    }
+}
+
 /// The transverse-stability map of a family: |μ⊥| − 1 and the precession s against
 /// the family coordinate u.
 pub fn plot_map(

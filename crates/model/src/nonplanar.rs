@@ -96,6 +96,37 @@ impl Geometry {
     }
 }
 
+/// The terms of the field from the four kernel velocities K_ff, K_fb, K_bf, K_bb.
+struct Terms {
+    delta1: Vector3<f64>,
+    omega1: Vector3<f64>,
+    fd: Vector3<f64>,
+    fnn: Vector3<f64>,
+}
+
+impl Terms {
+    #[inline]
+    fn new(g: &Geometry, k: &[Vector3<f64>; 4]) -> Self {
+        let [kff, kfb, kbf, kbb] = *k;
+        let dv = g.nh - EY - kff + kbb;
+        let delta1 = kff - kfb - kbf + kbb;
+        let omega1 = Vector3::new(delta1.z, 0.0, -delta1.x);
+        let dn2 = -delta1 + g.nh * delta1.dot(&g.nh);
+        Terms {
+            delta1,
+            omega1,
+            fd: dv - omega1.cross(&g.d),
+            fnn: dn2 - omega1.cross(&g.n),
+        }
+    }
+
+    #[inline]
+    fn field(&self) -> [f64; 6] {
+        let (a, b) = (self.fd, self.fnn);
+        [a.x, a.y, a.z, b.x, b.y, b.z]
+    }
+}
+
 #[inline]
 fn cross_matrix(v: &Vector3<f64>) -> Matrix3<f64> {
     Matrix3::new(0.0, -v.z, v.y, v.z, 0.0, -v.x, -v.y, v.x, 0.0)
@@ -120,18 +151,14 @@ impl NonPlanarPair {
     /// dx/dt at `x` and swimmer 1's kinematics, from one set of kernel evaluations.
     pub fn field_and_kinematics(&self, x: &[f64]) -> ([f64; 6], NonPlanarKinematics) {
         let g = Geometry::new(x);
-        let [kff, kfb, kbf, kbb] = g.r.map(|r| Kernel3d::velocity(&r));
-        let dv = g.nh - EY - kff + kbb;
-        let delta1 = kff - kfb - kbf + kbb;
-        let omega1 = Vector3::new(delta1.z, 0.0, -delta1.x);
-        let dn2 = -delta1 + g.nh * delta1.dot(&g.nh);
-        let fd = dv - omega1.cross(&g.d);
-        let fnn = dn2 - omega1.cross(&g.n);
+        let k = g.r.map(|r| Kernel3d::velocity(&r));
+        let t = Terms::new(&g, &k);
+        let [kff, kfb, kbf, kbb] = k;
         (
-            [fd.x, fd.y, fd.z, fnn.x, fnn.y, fnn.z],
+            t.field(),
             NonPlanarKinematics {
                 v1: EY + (kff - kfb + kbf - kbb) * 0.5,
-                omega1,
+                omega1: t.omega1,
             },
         )
     }
@@ -139,14 +166,9 @@ impl NonPlanarPair {
     /// The field and its Jacobian, `jac[i + 6 j] = ∂F_i/∂x_j` (column-major).
     pub fn field_and_jacobian(&self, x: &[f64]) -> ([f64; 6], [f64; 36]) {
         let g = Geometry::new(x);
-        let [kff, kfb, kbf, kbb] = g.r.map(|r| Kernel3d::velocity(&r));
+        let t = Terms::new(&g, &g.r.map(|r| Kernel3d::velocity(&r)));
         let [gff, gfb, gbf, gbb] = g.r.map(|r| Kernel3d::gradient(&r));
-        let dv = g.nh - EY - kff + kbb;
-        let delta1 = kff - kfb - kbf + kbb;
-        let omega1 = Vector3::new(delta1.z, 0.0, -delta1.x);
-        let dn2 = -delta1 + g.nh * delta1.dot(&g.nh);
-        let fd = dv - omega1.cross(&g.d);
-        let fnn = dn2 - omega1.cross(&g.n);
+        let (delta1, omega1) = (t.delta1, t.omega1);
         // Ω₁ = L Δ₁.
         let l = Matrix3::new(0.0, 0.0, 1.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0);
         let (cd, cn, co) = (
@@ -188,7 +210,7 @@ impl NonPlanarPair {
                 }
             }
         }
-        ([fd.x, fd.y, fd.z, fnn.x, fnn.y, fnn.z], jac)
+        (t.field(), jac)
     }
 }
 
