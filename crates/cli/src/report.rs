@@ -44,6 +44,16 @@ fn c(z: &[f64; 2]) -> String {
 
 /// `cohesion report`.
 pub fn run(a: &ReportArgs) -> Result<()> {
+    if let Some(dir) = a.out.parent()
+        && !dir.as_os_str().is_empty()
+        && !dir.is_dir()
+    {
+        anyhow::bail!(
+            "cannot write {}: the directory {} does not exist",
+            a.out.display(),
+            dir.display()
+        );
+    }
     let (md, data) = match a.model {
         ModelKind::ThreeD => build(a, PlanarPair::<Kernel3d>::new())?,
         ModelKind::TwoD => build(a, PlanarPair::<Kernel2d>::new())?,
