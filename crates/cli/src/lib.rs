@@ -29,6 +29,7 @@ pub mod phase;
 pub mod plot;
 pub mod report;
 pub mod sampling;
+pub mod school;
 pub mod screw;
 pub mod simulate;
 pub mod speed;

@@ -9,7 +9,7 @@ use clap::{Parser, Subcommand};
 
 use cohesion_cli::{
     bench, boundary, classify, demo, equilibria, figure, heteroclinic, orbit, phase, report,
-    simulate, speed, streamlines,
+    school, simulate, speed, streamlines,
 };
 
 /// Dynamics of hydrodynamically interacting inertial swimmers (Mabrouk & Floryan's
@@ -63,6 +63,8 @@ enum Command {
     Figure(figure::FigureArgs),
     /// A stability report (equilibria, boundary, orbits, connections, volume fractions).
     Report(report::ReportArgs),
+    /// Simulate a school of swimmers with its group metrics, snapshots and checkpoints.
+    School(Box<school::SchoolArgs>),
     /// Run the demonstration: the paper's figures as SVG plots and CSV data.
     Demo(demo::DemoArgs),
 }
@@ -86,6 +88,7 @@ fn main() -> ExitCode {
         Command::Bench(a) => bench::run(a),
         Command::Figure(a) => figure::run(a),
         Command::Report(a) => report::run(a),
+        Command::School(a) => school::run(a),
         Command::Demo(a) => demo::run(a),
     };
     match result {

@@ -30,7 +30,8 @@
 //!
 //! Cost: each unordered pair needs the four displacements source–source,
 //! source–sink, sink–source and sink–sink; oddness of the kernel gives the reverse
-//! interaction for free, so a field evaluation costs 4·N(N−1)/2 kernel calls.
+//! interaction for free, so a field evaluation costs 4·N(N−1)/2 kernel calls. From
+//! [`PARALLEL_FROM`] swimmers on the sum runs in parallel over the receivers.
 
 use std::marker::PhantomData;
 
@@ -117,6 +118,35 @@ fn add<const D: usize>(dst: &mut [f64], v: &SVector<f64, D>) {
     dst.iter_mut().zip(v.iter()).for_each(|(d, s)| *d += s);
 }
 
+/// From this many swimmers on, [`FreeSwimmers`] sums in parallel (rayon).
+pub const PARALLEL_FROM: usize = 256;
+
+impl<K: Kernel, const D: usize> FreeSwimmers<K, D> {
+    /// The bead velocities as [`FreeSwimmers::bead_velocities`], computed in parallel
+    /// over the receiving swimmers, each summing over all the others (twice the
+    /// kernel calls of the pair-symmetric serial sum, but the work splits over the
+    /// cores; the result does not depend on the number of threads).
+    pub fn bead_velocities_parallel(&self, x: &[f64], out: &mut [f64]) {
+        use rayon::prelude::*;
+        let swimmers: Vec<Swimmer<D>> = (0..self.n).map(|i| unit_swimmer_at::<D>(x, i)).collect();
+        let beads: Vec<(SVector<f64, D>, SVector<f64, D>)> =
+            swimmers.iter().map(|s| (s.source(), s.sink())).collect();
+        out.par_chunks_mut(2 * D).enumerate().for_each(|(i, o)| {
+            let (fi, bi) = beads[i];
+            let n = swimmers[i].orientation;
+            let (mut vf, mut vb) = (n, n);
+            for (j, &(fj, bj)) in beads.iter().enumerate() {
+                if j != i {
+                    vf += K::velocity(&(fi - fj)) - K::velocity(&(fi - bj));
+                    vb += K::velocity(&(bi - fj)) - K::velocity(&(bi - bj));
+                }
+            }
+            o[..D].copy_from_slice(vf.as_slice());
+            o[D..].copy_from_slice(vb.as_slice());
+        });
+    }
+}
+
 impl<K: Kernel, const D: usize> VectorField for FreeSwimmers<K, D> {
     fn dim(&self) -> usize {
         2 * D * self.n
@@ -124,7 +154,11 @@ impl<K: Kernel, const D: usize> VectorField for FreeSwimmers<K, D> {
 
     fn eval(&self, _t: f64, x: &[f64], dxdt: &mut [f64]) {
         // Bead velocities first, then transformed in place into (dx_c/dt, dn/dt).
-        self.bead_velocities(x, dxdt);
+        if self.n >= PARALLEL_FROM {
+            self.bead_velocities_parallel(x, dxdt);
+        } else {
+            self.bead_velocities(x, dxdt);
+        }
         for i in 0..self.n {
             let o = 2 * D * i;
             let n = unit_orientation::<D>(x, i);

@@ -19,6 +19,7 @@
 //! * [`pair`]: pair configurations (planar and non-planar) and the reduction map;
 //! * [`locus`]: the Δθ = 0 locus of relative equilibria as a continuation problem;
 //! * [`ring`]: short, fat swimmers as thin vortex rings of fixed shape;
+//! * [`school`], [`metrics`]: initial arrangements of schools and their group structure;
 //! * [`contact`]: collision and divergence events;
 //! * [`symmetry`]: equivariances and reversors.
 //!
@@ -31,12 +32,14 @@ mod error;
 pub mod group;
 pub mod kernel;
 pub mod locus;
+pub mod metrics;
 pub mod nonplanar;
 pub mod pair;
 pub mod pairmodel;
 pub mod planar;
 pub mod reconstruction;
 pub mod ring;
+pub mod school;
 pub mod swimmer;
 pub mod symmetry;
 

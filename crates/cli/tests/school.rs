@@ -1,0 +1,150 @@
+//! `cohesion school`: a run interrupted at a checkpoint and resumed writes the same
+//! metrics as a run straight through (RK4 restarts exactly at the chunk ends); the
+//! ring of swimmers keeps its N-fold symmetry under RK4 to round-off (the symmetry
+//! of the physics); bad input is a one-line error.
+
+use std::path::PathBuf;
+use std::process::Command;
+
+use cohesion_analysis::{IntegrateOptions, Rk4, Sampling, integrate};
+use cohesion_model::school::ring;
+use cohesion_model::{FreeSwimmers, Kernel2d, pack};
+
+fn cohesion(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_cohesion"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("cohesion-school-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+#[test]
+fn resumed_run_equals_straight_run() {
+    let (a, c) = (dir("a"), dir("c"));
+    let args = |out: &PathBuf| -> Vec<String> {
+        [
+            "school",
+            "--arrangement",
+            "diamond",
+            "--rows",
+            "2",
+            "--snapshot-dt",
+            "5",
+            "--t-end",
+            "30",
+            "--out",
+        ]
+        .iter()
+        .map(|s| s.to_string())
+        .chain([out.to_str().unwrap().to_string()])
+        .collect()
+    };
+    let run = |v: Vec<String>| cohesion(&v.iter().map(String::as_str).collect::<Vec<_>>());
+    let o = run(args(&a));
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    // Interrupted after the checkpoint at t = 15 (as a kill would leave it) ...
+    let mut v = args(&c);
+    v.extend(["--stop-at".into(), "15".into()]);
+    let o = run(v);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--resume"));
+    let partial = std::fs::read_to_string(c.join("metrics.csv")).unwrap();
+    assert_eq!(
+        partial.lines().last().unwrap().split(',').next(),
+        Some("15")
+    );
+    // ... and resumed: the same file as the run straight through.
+    let mut v = args(&c);
+    v.push("--resume".into());
+    let o = run(v);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(
+        std::fs::read_to_string(c.join("metrics.csv")).unwrap(),
+        std::fs::read_to_string(a.join("metrics.csv")).unwrap()
+    );
+    // A checkpoint of a run with other options is refused.
+    let mut v = args(&c);
+    v.extend(["--resume".into(), "--spacing".into(), "2".into()]);
+    let o = run(v);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("other options"));
+}
+
+#[test]
+fn ring_keeps_its_symmetry() {
+    let n = 8;
+    let x0 = pack(&ring::<2>(n, 2.5).unwrap());
+    let f = FreeSwimmers::<Kernel2d, 2>::new(n);
+    let tr = integrate(
+        &f,
+        &mut Rk4::new(0.01).unwrap(),
+        0.0,
+        &x0,
+        3.0,
+        &[],
+        IntegrateOptions {
+            max_steps: 1_000_000,
+            sampling: Sampling::Ends,
+        },
+    )
+    .unwrap();
+    let x = tr.final_state();
+    // Rotating swimmer k by 2π/n gives swimmer k + 1.
+    let (s, c) = (std::f64::consts::TAU / n as f64).sin_cos();
+    for k in 0..n {
+        let a = &x[4 * k..4 * k + 4];
+        let b = &x[4 * ((k + 1) % n)..4 * ((k + 1) % n) + 4];
+        let rot = [
+            c * a[0] - s * a[1],
+            s * a[0] + c * a[1],
+            c * a[2] - s * a[3],
+            s * a[2] + c * a[3],
+        ];
+        for i in 0..4 {
+            assert!(
+                (rot[i] - b[i]).abs() < 1e-12,
+                "swimmer {k}: {rot:?} vs {b:?}"
+            );
+        }
+    }
+}
+
+#[test]
+fn bad_school_input() {
+    let d = dir("bad");
+    for (args, needle) in [
+        (
+            vec!["school", "--arrangement", "blob"],
+            "unknown arrangement",
+        ),
+        (
+            vec!["school", "--model", "2d", "--arrangement", "octahedron"],
+            "three-dimensional",
+        ),
+        (vec!["school", "--t-end=-1"], "--t-end must be positive"),
+        (
+            vec![
+                "school",
+                "--arrangement",
+                "triangle",
+                "--spacing",
+                "0.5",
+                "--rows",
+                "3",
+            ],
+            "overlap",
+        ),
+    ] {
+        let mut v = args.clone();
+        v.extend(["--out", d.to_str().unwrap()]);
+        let o = cohesion(&v);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{v:?}: {err}");
+        assert!(err.contains(needle), "{v:?}: {err}");
+    }
+}

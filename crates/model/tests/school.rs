@@ -1,0 +1,81 @@
+//! Schools: the parallel direct sum against the pair-symmetric serial one (the same
+//! physics summed in another order), translation and rotation equivariance of the
+//! N-swimmer field for random groups, and the arrangements' geometry.
+
+use cohesion_model::nalgebra::{Rotation3, Vector3};
+use cohesion_model::school::{SplitMix64, diamond, octahedron, ring, sphere, triangle};
+use cohesion_model::{FreeSwimmers, Kernel3d, VectorField, pack};
+
+fn random_group(n: usize, seed: u64) -> Vec<f64> {
+    let s = sphere(n, 0.05, 1.05, 0.5, seed).unwrap();
+    pack(&s)
+}
+
+#[test]
+fn parallel_sum_equals_the_serial_one() {
+    let x = random_group(300, 7);
+    let f = FreeSwimmers::<Kernel3d, 3>::new(300);
+    let (mut a, mut b) = (vec![0.0; x.len()], vec![0.0; x.len()]);
+    f.bead_velocities(&x, &mut a);
+    f.bead_velocities_parallel(&x, &mut b);
+    let scale = a.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let err = a
+        .iter()
+        .zip(&b)
+        .fold(0.0f64, |m, (p, q)| m.max((p - q).abs()));
+    assert!(err < 1e-13 * scale, "{err}");
+}
+
+#[test]
+fn field_is_translation_and_rotation_equivariant() {
+    let mut rng = SplitMix64::new(3);
+    for (n, seed) in [(5, 1), (40, 2), (300, 3)] {
+        let x = random_group(n, seed);
+        let f = FreeSwimmers::<Kernel3d, 3>::new(n);
+        let mut fx = vec![0.0; x.len()];
+        f.eval(0.0, &x, &mut fx);
+        let axis = Vector3::new(rng.normal(), rng.normal(), rng.normal()).normalize();
+        let q = Rotation3::from_axis_angle(
+            &cohesion_model::nalgebra::Unit::new_unchecked(axis),
+            2.0 * rng.uniform(),
+        );
+        let shift = Vector3::new(rng.normal(), rng.normal(), rng.normal()) * 10.0;
+        let mut y = x.clone();
+        for c in y.chunks_mut(3).enumerate() {
+            let (k, v) = c;
+            let p = q * Vector3::new(v[0], v[1], v[2])
+                + if k % 2 == 0 { shift } else { Vector3::zeros() };
+            v.copy_from_slice(p.as_slice());
+        }
+        let mut fy = vec![0.0; y.len()];
+        f.eval(0.0, &y, &mut fy);
+        let scale = fx.iter().fold(1.0f64, |m, v| m.max(v.abs()));
+        for (a, b) in fx.chunks(3).zip(fy.chunks(3)) {
+            let qa = q * Vector3::new(a[0], a[1], a[2]);
+            assert!(
+                (qa - Vector3::new(b[0], b[1], b[2])).norm() < 1e-12 * scale,
+                "n = {n}"
+            );
+        }
+    }
+}
+
+#[test]
+fn arrangements_have_the_stated_sizes() {
+    assert_eq!(triangle::<3>(4, 1.5).unwrap().len(), 10);
+    assert_eq!(diamond::<2>(3, 1.5).unwrap().len(), 9);
+    assert_eq!(ring::<2>(7, 2.0).unwrap().len(), 7);
+    // |i| + |j| + |k| ≤ L has (2L + 1)(2L² + 2L + 3)/3 points.
+    assert_eq!(octahedron(3, 2.0).unwrap().len(), 7 * 27 / 3);
+    let s = sphere(500, 0.05, 1.05, 0.0, 9).unwrap();
+    assert_eq!(s.len(), 500);
+    let same = sphere(500, 0.05, 1.05, 0.0, 9).unwrap();
+    assert_eq!(pack(&s), pack(&same), "seeded");
+    for (i, a) in s.iter().enumerate() {
+        for b in &s[i + 1..] {
+            assert!((a.centre - b.centre).norm() >= 1.05);
+        }
+    }
+    assert!(sphere(10, 0.0, 1.0, 0.0, 1).is_err());
+    assert!(triangle::<3>(0, 1.0).is_err());
+}
