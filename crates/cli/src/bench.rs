@@ -21,7 +21,8 @@ use crate::classify::{ClassifyOptions, classify_model};
 pub struct BenchArgs {
     /// What to measure: `phase` (the Δθ = 0 diagram), `volume` (n × n × m voxels),
     /// `orbit` (refine the Fig. 8c braid, then continue a family of 100 orbits) or
-    /// `nonplanar` (an n × n (Δx, Δy) slice at Δα = Δβ = −15°, 3d).
+    /// `nonplanar` (an n × n (Δx, Δy) slice at Δα = Δβ = −15°, 3d) or `school` (one
+    /// field evaluation and one RK4 step of the direct sum for N = 10² … 10⁴, 3d).
     #[arg(default_value = "phase")]
     pub what: String,
     /// Model.
@@ -101,6 +102,9 @@ pub fn run(a: &BenchArgs) -> Result<()> {
     if a.what == "nonplanar" {
         return nonplanar(a, t_eval);
     }
+    if a.what == "school" {
+        return school();
+    }
     let axis: Vec<f64> = (0..a.n)
         .map(|k| -5.0 + 10.0 * k as f64 / (a.n - 1) as f64)
         .collect();
@@ -116,7 +120,9 @@ pub fn run(a: &BenchArgs) -> Result<()> {
                 }
             })
             .collect(),
-        other => anyhow::bail!("unknown benchmark {other:?} (phase, volume, orbit or nonplanar)"),
+        other => {
+            anyhow::bail!("unknown benchmark {other:?} (phase, volume, orbit, nonplanar or school)")
+        }
     };
     let axis = if a.what == "volume" {
         axis.iter().map(|v| 0.6 * v).collect()
@@ -203,5 +209,42 @@ fn nonplanar(a: &BenchArgs, t_planar: f64) -> Result<()> {
         "seconds_per_configuration_over_field_evaluation": (wall * threads as f64 / points.len() as f64) / t_eval,
     });
     println!("{}", serde_json::to_string_pretty(&out)?);
+    Ok(())
+}
+
+/// `cohesion bench school`: the direct N-body field of random spherical groups
+/// (density 0.05, seeded) for N = 100, 300, 1000, 3000, 10000: seconds per field
+/// evaluation and per RK4 step (four evaluations), and the ratio to N = 100, against
+/// the N² of the direct sum.
+fn school() -> Result<()> {
+    use cohesion_model::VectorField;
+    let mut rows = Vec::new();
+    let mut base = None;
+    for n in [100usize, 300, 1000, 3000, 10000] {
+        let x = cohesion_model::pack(&cohesion_model::school::sphere(n, 0.05, 1.05, 0.2, 1)?);
+        let f = cohesion_model::FreeSwimmers::<Kernel3d, 3>::new(n);
+        let mut out = vec![0.0; x.len()];
+        let reps = (2_000_000 / (n * n)).max(1);
+        let start = Instant::now();
+        for _ in 0..reps {
+            f.eval(0.0, black_box(&x), &mut out);
+        }
+        let per = start.elapsed().as_secs_f64() / reps as f64;
+        let b = *base.get_or_insert(per);
+        rows.push(json!({
+            "n": n,
+            "field_seconds": per,
+            "rk4_step_seconds": 4.0 * per,
+            "ratio_to_n100": per / b,
+            "n_squared_ratio": (n as f64 / 100.0).powi(2),
+            "parallel": n >= cohesion_model::group::PARALLEL_FROM,
+        }));
+    }
+    println!(
+        "{}",
+        serde_json::to_string_pretty(
+            &json!({"benchmark": "school", "threads": rayon::current_num_threads(), "rows": rows})
+        )?
+    );
     Ok(())
 }

@@ -21,6 +21,7 @@ pub mod equilibria;
 pub mod figure;
 pub mod geometry;
 pub mod heteroclinic;
+pub mod milling;
 pub mod nonplanar;
 pub mod npsweep;
 pub mod orbit;

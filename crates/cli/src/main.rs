@@ -8,8 +8,8 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 use cohesion_cli::{
-    bench, boundary, classify, demo, equilibria, figure, heteroclinic, orbit, phase, report,
-    school, simulate, speed, streamlines,
+    bench, boundary, classify, demo, equilibria, figure, heteroclinic, milling, orbit, phase,
+    report, school, simulate, speed, streamlines,
 };
 
 /// Dynamics of hydrodynamically interacting inertial swimmers (Mabrouk & Floryan's
@@ -63,6 +63,8 @@ enum Command {
     Figure(figure::FigureArgs),
     /// A stability report (equilibria, boundary, orbits, connections, volume fractions).
     Report(report::ReportArgs),
+    /// Milling rings of N swimmers: the relative equilibrium, its rotation and stability.
+    Milling(milling::MillingArgs),
     /// Simulate a school of swimmers with its group metrics, snapshots and checkpoints.
     School(Box<school::SchoolArgs>),
     /// Run the demonstration: the paper's figures as SVG plots and CSV data.
@@ -89,6 +91,7 @@ fn main() -> ExitCode {
         Command::Figure(a) => figure::run(a),
         Command::Report(a) => report::run(a),
         Command::School(a) => school::run(a),
+        Command::Milling(a) => milling::run(a),
         Command::Demo(a) => demo::run(a),
     };
     match result {
