@@ -8,8 +8,10 @@
 //! appended (and flushed) to `metrics.csv`, and at every `--snapshot-dt` the state is
 //! written to `snapshots/t<time>.csv` and to `checkpoint.json` (atomically). With
 //! `--resume` a run continues from its checkpoint, dropping metric rows after it.
-//! Collision policy: the run stops at the first contact of two swimmers (the event
-//! time, the pair and the distance are reported); the contact check is the direct
+//! Collision policy (`--on-collision`): `stop` ends the run at the first contact of
+//! two swimmers; `remove` takes the pair out and continues (every collision is in
+//! `collisions.csv` with its time, the original indices, and the limiting distance;
+//! the run stops when fewer than two would remain). The contact check is the direct
 //! all-pairs one.
 
 use std::fmt::Write as _;
@@ -78,6 +80,10 @@ pub struct SchoolArgs {
     /// Interval of the snapshots and checkpoints (a multiple of --metrics-dt).
     #[arg(long, default_value_t = 10.0)]
     pub snapshot_dt: f64,
+    /// At a collision: `stop` the run, or `remove` the colliding pair (recorded in
+    /// `collisions.csv`) and continue without it.
+    #[arg(long, default_value = "stop", value_parser = ["stop", "remove"])]
+    pub on_collision: String,
     /// Swimmers within this distance of each other belong to one subgroup.
     #[arg(long, default_value_t = 3.0)]
     pub cohesion_distance: f64,
@@ -176,13 +182,16 @@ pub fn run(a: &SchoolArgs) -> Result<()> {
 struct Checkpoint {
     t: f64,
     state: Vec<f64>,
+    /// Original indices of the swimmers still in the run.
+    ids: Vec<usize>,
     args: serde_json::Value,
 }
 
 fn metrics_row(t: f64, m: &GroupMetrics) -> String {
     let sizes: Vec<String> = m.sizes.iter().map(|s| s.to_string()).collect();
     format!(
-        "{t},{},{},{},{},{},{}",
+        "{t},{},{},{},{},{},{},{}",
+        m.labels.len(),
         m.sizes.len(),
         m.sizes.first().copied().unwrap_or(0),
         m.diverged_fraction,
@@ -198,8 +207,9 @@ fn go<K: Kernel, const D: usize>(a: &SchoolArgs) -> Result<()> {
     let args_json = serde_json::to_value(a)?;
     let ckpt_path = a.out.join("checkpoint.json");
     let metrics_path = a.out.join("metrics.csv");
-    let header = "t,subgroups,largest,diverged_fraction,polarisation,milling,sizes";
-    let (mut t, mut x) = if a.resume {
+    let header = "t,alive,subgroups,largest,diverged_fraction,polarisation,milling,sizes";
+    let collisions_path = a.out.join("collisions.csv");
+    let (mut t, mut x, mut ids) = if a.resume {
         let c: Checkpoint = serde_json::from_str(
             &std::fs::read_to_string(&ckpt_path)
                 .with_context(|| format!("--resume: cannot read {}", ckpt_path.display()))?,
@@ -226,7 +236,7 @@ fn go<K: Kernel, const D: usize>(a: &SchoolArgs) -> Result<()> {
             }
         }
         std::fs::write(&metrics_path, kept)?;
-        (c.t, c.state)
+        (c.t, c.state, c.ids)
     } else {
         let sw = arrangement::<D>(a)?;
         if sw.is_empty() {
@@ -239,11 +249,12 @@ fn go<K: Kernel, const D: usize>(a: &SchoolArgs) -> Result<()> {
             &metrics_path,
             format!("{header}\n{}\n", metrics_row(0.0, &m)),
         )?;
-        write_snapshot(&a.out, 0.0, &x, &m, D)?;
-        (0.0, x)
+        let ids: Vec<usize> = (0..sw.len()).collect();
+        write_snapshot(&a.out, 0.0, &x, &ids, &m, D)?;
+        std::fs::write(&collisions_path, "t,swimmer_a,swimmer_b,what,distance\n")?;
+        (0.0, x, ids)
     };
     let n = x.len() / (2 * D);
-    let field = FreeSwimmers::<K, D>::new(n);
     let contact = Contact::default().event::<D>();
     let mut file = std::fs::OpenOptions::new()
         .append(true)
@@ -263,40 +274,63 @@ fn go<K: Kernel, const D: usize>(a: &SchoolArgs) -> Result<()> {
             max_steps: 100_000_000,
             sampling: Sampling::Ends,
         };
-        let tr = match a.integrator {
-            Scheme::Rk4 => integrate(&field, &mut Rk4::new(a.dt)?, t, &x, t1, &[&contact], opts)?,
-            Scheme::Dop853 => integrate(
-                &field,
-                &mut Dop853::with_tolerances(a.rtol, a.rtol * 1e-2)?,
-                t,
-                &x,
-                t1,
-                &[&contact],
-                opts,
-            )?,
-        };
-        x = tr.final_state().to_vec();
-        t = tr.t_final();
+        // One chunk; with `remove`, each collision inside it takes out the pair and
+        // the chunk goes on from the collision time.
+        while t < t1 - 1e-12 && stop.is_none() {
+            let field = FreeSwimmers::<K, D>::new(x.len() / (2 * D));
+            let tr = match a.integrator {
+                Scheme::Rk4 => {
+                    integrate(&field, &mut Rk4::new(a.dt)?, t, &x, t1, &[&contact], opts)?
+                }
+                Scheme::Dop853 => integrate(
+                    &field,
+                    &mut Dop853::with_tolerances(a.rtol, a.rtol * 1e-2)?,
+                    t,
+                    &x,
+                    t1,
+                    &[&contact],
+                    opts,
+                )?,
+            };
+            x = tr.final_state().to_vec();
+            t = tr.t_final();
+            if matches!(tr.termination, Termination::Event(_)) {
+                let g = Contact::default().gap::<D>(&x);
+                let (ia, ib) = (ids[g.i], ids[g.j]);
+                let mut f = std::fs::OpenOptions::new()
+                    .append(true)
+                    .create(true)
+                    .open(&collisions_path)?;
+                writeln!(f, "{t},{ia},{ib},{},{}", g.what, g.distance)?;
+                if a.on_collision == "stop" || x.len() / (2 * D) <= 3 {
+                    stop = Some(format!(
+                        "collision of swimmers {ia} and {ib} at t = {t:.6} ({} distance {:.3e})",
+                        g.what, g.distance
+                    ));
+                } else {
+                    for i in [g.i.max(g.j), g.i.min(g.j)] {
+                        x.drain(2 * D * i..2 * D * (i + 1));
+                        ids.remove(i);
+                    }
+                }
+            }
+        }
         let m = metrics::<D>(&x, a.cohesion_distance);
         writeln!(file, "{}", metrics_row(t, &m))?;
         file.flush()?;
         k += 1;
         bar.inc(1);
         bar.set_message(format!("{t:.2}"));
-        if matches!(tr.termination, Termination::Event(_)) {
-            let g = Contact::default().gap::<D>(&x);
-            stop = Some(format!(
-                "collision of swimmers {} and {} at t = {t:.6} ({} distance {:.3e})",
-                g.i, g.j, g.what, g.distance
-            ));
-            write_snapshot(&a.out, t, &x, &m, D)?;
+        if stop.is_some() {
+            write_snapshot(&a.out, t, &x, &ids, &m, D)?;
             break;
         }
         if k.is_multiple_of(every) || t >= a.t_end - 1e-12 {
-            write_snapshot(&a.out, t, &x, &m, D)?;
+            write_snapshot(&a.out, t, &x, &ids, &m, D)?;
             let text = serde_json::to_string(&Checkpoint {
                 t,
                 state: x.clone(),
+                ids: ids.clone(),
                 args: args_json.clone(),
             })?;
             let tmp = ckpt_path.with_extension("json.tmp");
@@ -313,6 +347,7 @@ fn go<K: Kernel, const D: usize>(a: &SchoolArgs) -> Result<()> {
     plot(&a.out, &metrics_path, &x, &m, D)?;
     let summary = json!({
         "swimmers": n,
+        "alive": ids.len(),
         "t_final": t,
         "stopped": stop,
         "final": {"subgroups": m.sizes, "diverged_fraction": m.diverged_fraction,
@@ -323,8 +358,9 @@ fn go<K: Kernel, const D: usize>(a: &SchoolArgs) -> Result<()> {
         serde_json::to_string_pretty(&summary)?,
     )?;
     eprintln!(
-        "{} swimmers to t = {t:.3}{}: {} subgroup(s) {:?}, diverged fraction {:.3}, polarisation {:.3}, milling {:.3}; wrote {}",
+        "{} swimmers ({} left) to t = {t:.3}{}: {} subgroup(s) {:?}, diverged fraction {:.3}, polarisation {:.3}, milling {:.3}; wrote {}",
         n,
+        ids.len(),
         stop.as_ref().map_or(String::new(), |s| format!(" ({s})")),
         m.sizes.len(),
         &m.sizes[..m.sizes.len().min(8)],
@@ -336,7 +372,14 @@ fn go<K: Kernel, const D: usize>(a: &SchoolArgs) -> Result<()> {
     Ok(())
 }
 
-fn write_snapshot(dir: &Path, t: f64, x: &[f64], m: &GroupMetrics, d: usize) -> Result<()> {
+fn write_snapshot(
+    dir: &Path,
+    t: f64,
+    x: &[f64],
+    ids: &[usize],
+    m: &GroupMetrics,
+    d: usize,
+) -> Result<()> {
     let mut s = String::from(if d == 3 {
         "swimmer,x,y,z,nx,ny,nz,subgroup\n"
     } else {
@@ -344,7 +387,7 @@ fn write_snapshot(dir: &Path, t: f64, x: &[f64], m: &GroupMetrics, d: usize) -> 
     });
     for (i, c) in x.chunks(2 * d).enumerate() {
         let v: Vec<String> = c.iter().map(|v| v.to_string()).collect();
-        writeln!(s, "{i},{},{}", v.join(","), m.labels[i])?;
+        writeln!(s, "{},{},{}", ids[i], v.join(","), m.labels[i])?;
     }
     std::fs::write(dir.join("snapshots").join(format!("t{t:010.3}.csv")), s)
         .context("cannot write a snapshot")
@@ -357,11 +400,11 @@ fn plot(dir: &Path, metrics_csv: &Path, x: &[f64], m: &GroupMetrics, d: usize) -
         .skip(1)
         .map(|l| {
             l.split(',')
-                .take(6)
+                .take(7)
                 .filter_map(|v| v.parse().ok())
                 .collect()
         })
-        .filter(|r: &Vec<f64>| r.len() == 6)
+        .filter(|r: &Vec<f64>| r.len() == 7)
         .collect();
     let line = |k: usize, name: &str, c: RGBColor| Series {
         name: name.into(),
@@ -378,9 +421,9 @@ fn plot(dir: &Path, metrics_csv: &Path, x: &[f64], m: &GroupMetrics, d: usize) -
                 title: "order parameters and the diverged fraction".into(),
                 labels: ("t / (ℓ/U)".into(), "".into()),
                 series: vec![
-                    line(4, "polarisation", RGBColor(0, 114, 178)),
-                    line(5, "milling", RGBColor(0, 158, 115)),
-                    line(3, "diverged fraction", RGBColor(213, 60, 60)),
+                    line(5, "polarisation", RGBColor(0, 114, 178)),
+                    line(6, "milling", RGBColor(0, 158, 115)),
+                    line(4, "diverged fraction", RGBColor(213, 60, 60)),
                 ],
                 axes: Axes::Linear(false),
             },
@@ -388,8 +431,9 @@ fn plot(dir: &Path, metrics_csv: &Path, x: &[f64], m: &GroupMetrics, d: usize) -
                 title: "subgroups".into(),
                 labels: ("t / (ℓ/U)".into(), "count / size".into()),
                 series: vec![
-                    line(1, "number of subgroups", RGBColor(90, 90, 90)),
-                    line(2, "largest subgroup", RGBColor(213, 94, 0)),
+                    line(2, "number of subgroups", RGBColor(90, 90, 90)),
+                    line(3, "largest subgroup", RGBColor(213, 94, 0)),
+                    line(1, "swimmers left", RGBColor(0, 114, 178)),
                 ],
                 axes: Axes::Linear(false),
             },

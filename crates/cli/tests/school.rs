@@ -148,3 +148,37 @@ fn bad_school_input() {
         assert!(err.contains(needle), "{v:?}: {err}");
     }
 }
+
+#[test]
+fn remove_policy_continues_without_the_pair() {
+    let d = dir("remove");
+    let o = cohesion(&[
+        "school",
+        "--arrangement",
+        "triangle",
+        "--rows",
+        "6",
+        "--spacing",
+        "2",
+        "--t-end",
+        "20",
+        "--on-collision",
+        "remove",
+        "--out",
+        d.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let col = std::fs::read_to_string(d.join("collisions.csv")).unwrap();
+    let removed = 2 * (col.lines().count() - 1);
+    assert!(removed > 0, "the triangle of 21 has collisions by t = 20");
+    let m = std::fs::read_to_string(d.join("metrics.csv")).unwrap();
+    let last: Vec<&str> = m.lines().last().unwrap().split(',').collect();
+    assert_eq!(last[0], "20");
+    assert_eq!(last[1].parse::<usize>().unwrap(), 21 - removed);
+    // The subgroup sizes add up to the swimmers left.
+    let total: usize = last[7]
+        .split(' ')
+        .map(|v| v.parse::<usize>().unwrap())
+        .sum();
+    assert_eq!(total, 21 - removed);
+}
