@@ -26,8 +26,9 @@
 //!   only to [`DRIFT_TOL`] (drift along a neutral family at the integration error,
 //!   said in the reason); `bounded` for anything else (irregular, or not resolved by
 //!   `t_max`).
-//! * The lab frame adds the third scale: the rotation of swimmer 1's frame, reported
-//!   as the mean rotation angle per return and per unit time.
+//! * The lab frame adds the third scale: the rotation of the pair's frame ([`pair_frame`]),
+//!   reported as the mean rotation angle per return and per unit time (for a relative
+//!   periodic orbit with one return, the screw angle of `cohesion orbit`).
 
 use anyhow::{Result, bail};
 use cohesion_analysis::{Dop853, IntegrateOptions, Sampling, Termination, integrate, torus};
@@ -316,6 +317,18 @@ fn classify_inner(x0: [f64; 6], o: &ClassifyOptions) -> Result<NonPlanarClassifi
     Ok(out)
 }
 
+/// The lab frame of the pair in an extended state: columns swimmer 1's axis, the unit
+/// direction of swimmer 2's centre across that axis, and their cross product.
+pub fn pair_frame(e: &[f64]) -> Matrix3<f64> {
+    let r = Matrix3::from_column_slice(&e[6..15]);
+    let a = r.column(1).into_owned();
+    let across = r * Vector3::new(e[0], 0.0, e[2]);
+    let b = across
+        .try_normalize(1e-300)
+        .unwrap_or_else(|| r.column(0).into_owned());
+    Matrix3::from_columns(&[a, b, a.cross(&b)])
+}
+
 /// The extended state (body state, identity frame, origin) of `x0`.
 pub fn extended(x0: [f64; 6]) -> [f64; 18] {
     let mut ext = [0.0; 18];
@@ -348,10 +361,10 @@ fn bounded(sections: &[&cohesion_analysis::EventRecord]) -> NonPlanarClassificat
     ];
     let times: Vec<f64> = sections.iter().map(|e| e.t).collect();
     // Lab rotation of swimmer 1's frame between consecutive returns.
-    let frames: Vec<Matrix3<f64>> = sections
-        .iter()
-        .map(|e| Matrix3::from_column_slice(&e.state[6..15]))
-        .collect();
+    // The pair's frame (swimmer 1's axis, the direction of swimmer 2's centre across
+    // it, their cross product) in the lab: independent of the S¹ gauge of the body
+    // frame, so for a relative periodic orbit its rotation per period is the screw's.
+    let frames: Vec<Matrix3<f64>> = sections.iter().map(|e| pair_frame(&e.state)).collect();
     let angles: Vec<f64> = frames
         .windows(2)
         .map(|w| Rotation3::from_matrix_unchecked(w[1] * w[0].transpose()).angle())

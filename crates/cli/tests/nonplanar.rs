@@ -162,6 +162,13 @@ fn fig15b_relative_periodic_orbit_and_its_screw() {
         c.period.unwrap(),
         r.period
     );
+    // ... and the rotation of the pair's frame between its returns is the screw angle.
+    let per_return = c.lab_rotation_per_return.unwrap();
+    assert!(
+        (per_return - r.screw.angle).abs() < 1e-6,
+        "{per_return} vs {}",
+        r.screw.angle
+    );
     // Three periods of the full 12-dimensional field from the orbit's lab state move
     // swimmer 1 by the screw applied three times.
     let x: [f64; 6] = r.state.clone().try_into().unwrap();
