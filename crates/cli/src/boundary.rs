@@ -20,9 +20,7 @@ use anyhow::{Context, Result, bail};
 use cohesion_analysis::{
     ContinuationOptions, SpecialKind, branch_directions, continue_curve, stability,
 };
-use cohesion_model::{
-    AlignedEquilibria, Jacobian, Kernel2d, Kernel3d, Map, ModelKind, PairModel, PlanarPair,
-};
+use cohesion_model::{AlignedEquilibria, Jacobian, Map, ModelKind, PairModel};
 use plotters::style::RGBColor;
 
 use crate::chart::{Axes, Panel, Series, panels};
@@ -312,11 +310,7 @@ pub fn compute<P: PairModel + Jacobian>(
 
 /// The locus for a run-time model choice.
 pub fn boundary(model: ModelKind, max_separation: f64) -> Result<Boundary> {
-    match model {
-        ModelKind::ThreeD => compute(model, PlanarPair::<Kernel3d>::new(), max_separation),
-        ModelKind::TwoD => compute(model, PlanarPair::<Kernel2d>::new(), max_separation),
-        ModelKind::Ring => compute(model, crate::ring_pair(), max_separation),
-    }
+    crate::with_pair!(model, pair => compute(model, pair, max_separation))
 }
 
 /// Writes the locus as CSV: `branch,dx,dy,dtheta,arclength,eig1_re,eig1_im,…,stability`.

@@ -600,11 +600,7 @@ pub fn classify_model(
     q: [f64; 3],
     o: &ClassifyOptions,
 ) -> Classification {
-    match model {
-        cohesion_model::ModelKind::ThreeD => classify::<cohesion_model::Kernel3d>(q, o),
-        cohesion_model::ModelKind::TwoD => classify::<cohesion_model::Kernel2d>(q, o),
-        cohesion_model::ModelKind::Ring => classify_pair(&crate::ring_pair(), q, o),
-    }
+    crate::with_pair!(model, pair => classify_pair(&pair, q, o))
 }
 
 /// `cohesion classify`.

@@ -29,8 +29,7 @@ use cohesion_analysis::{
 };
 use cohesion_model::nalgebra::{DMatrix, DVector};
 use cohesion_model::{
-    AlignedEquilibria, Contact, Direction, EventFunction, Jacobian, Kernel2d, Kernel3d, Map,
-    ModelKind, PairModel, PlanarPair,
+    AlignedEquilibria, Contact, Direction, EventFunction, Jacobian, Map, ModelKind, PairModel,
 };
 use plotters::style::RGBColor;
 
@@ -555,11 +554,7 @@ fn curve_start<P: PairModel + Jacobian>(
 
 /// `cohesion heteroclinic`.
 pub fn run(a: &HeteroclinicArgs) -> Result<()> {
-    match a.model {
-        ModelKind::ThreeD => run_pair(a, PlanarPair::<Kernel3d>::new()),
-        ModelKind::TwoD => run_pair(a, PlanarPair::<Kernel2d>::new()),
-        ModelKind::Ring => run_pair(a, crate::ring_pair()),
-    }
+    crate::with_pair!(a.model, pair => run_pair(a, pair))
 }
 
 fn run_pair<P: PairModel + Jacobian>(a: &HeteroclinicArgs, pair: P) -> Result<()> {
@@ -716,11 +711,7 @@ pub struct StateSpaceArgs {
 /// locus of relative equilibria and a heteroclinic connection between two of its
 /// points, in an oblique projection of (Δx, Δy, Δθ) and on the (Δx, Δθ) plane.
 pub fn run_state_space(a: &StateSpaceArgs) -> Result<()> {
-    match a.model {
-        ModelKind::ThreeD => state_space(a, PlanarPair::<Kernel3d>::new()),
-        ModelKind::TwoD => state_space(a, PlanarPair::<Kernel2d>::new()),
-        ModelKind::Ring => state_space(a, crate::ring_pair()),
-    }
+    crate::with_pair!(a.model, pair => state_space(a, pair))
 }
 
 fn state_space<P: PairModel + Jacobian>(a: &StateSpaceArgs, pair: P) -> Result<()> {

@@ -11,7 +11,7 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use anyhow::{Context, Result};
-use cohesion_model::{Jacobian, Kernel2d, Kernel3d, ModelKind, PairModel, PlanarPair};
+use cohesion_model::{Jacobian, ModelKind, PairModel};
 use rayon::prelude::*;
 use serde_json::{Value, json};
 
@@ -54,11 +54,7 @@ pub fn run(a: &ReportArgs) -> Result<()> {
             dir.display()
         );
     }
-    let (md, data) = match a.model {
-        ModelKind::ThreeD => build(a, PlanarPair::<Kernel3d>::new())?,
-        ModelKind::TwoD => build(a, PlanarPair::<Kernel2d>::new())?,
-        ModelKind::Ring => build(a, crate::ring_pair())?,
-    };
+    let (md, data) = crate::with_pair!(a.model, pair => build(a, pair))?;
     std::fs::write(&a.out, md).with_context(|| format!("cannot write {}", a.out.display()))?;
     if a.json {
         let mut p = a.out.as_os_str().to_owned();

@@ -440,15 +440,7 @@ fn plot(dir: &Path, metrics_csv: &Path, x: &[f64], m: &GroupMetrics, d: usize) -
         ],
         (1300, 520),
     )?;
-    let palette = [
-        RGBColor(0, 114, 178),
-        RGBColor(213, 94, 0),
-        RGBColor(0, 158, 115),
-        RGBColor(204, 121, 167),
-        RGBColor(230, 159, 0),
-        RGBColor(86, 180, 233),
-        RGBColor(90, 90, 90),
-    ];
+    let palette = crate::plot::PALETTE;
     let groups = m.sizes.len().min(palette.len());
     let proj = |pa: usize, pb: usize| -> Vec<Series> {
         (0..groups)
