@@ -212,38 +212,62 @@ fn nonplanar(a: &BenchArgs, t_planar: f64) -> Result<()> {
     Ok(())
 }
 
-/// `cohesion bench school`: the direct N-body field of random spherical groups
-/// (density 0.05, seeded) for N = 100, 300, 1000, 3000, 10000: seconds per field
-/// evaluation and per RK4 step (four evaluations), and the ratio to N = 100, against
-/// the N² of the direct sum.
+/// `cohesion bench school`: the N-swimmer field of random spherical groups (density
+/// 0.05, seeded) for N = 100 … 10⁵: seconds per field evaluation (an RK4 step is four)
+/// by the direct sum (to N = 10⁴) and by Barnes–Hut at θ = 0.3, the tree's relative
+/// error against the direct sum, and the ratios to N = 100.
 fn school() -> Result<()> {
     use cohesion_model::VectorField;
+    let time = |f: &dyn Fn()| {
+        let start = Instant::now();
+        let mut reps = 0;
+        while reps == 0 || start.elapsed().as_secs_f64() < 0.5 {
+            f();
+            reps += 1;
+        }
+        start.elapsed().as_secs_f64() / reps as f64
+    };
     let mut rows = Vec::new();
     let mut base = None;
-    for n in [100usize, 300, 1000, 3000, 10000] {
+    for n in [100usize, 1000, 10000, 100000] {
         let x = cohesion_model::pack(&cohesion_model::school::sphere(n, 0.05, 1.05, 0.2, 1)?);
-        let f = cohesion_model::FreeSwimmers::<Kernel3d, 3>::new(n);
-        let mut out = vec![0.0; x.len()];
-        let reps = (2_000_000 / (n * n)).max(1);
-        let start = Instant::now();
-        for _ in 0..reps {
-            f.eval(0.0, black_box(&x), &mut out);
-        }
-        let per = start.elapsed().as_secs_f64() / reps as f64;
-        let b = *base.get_or_insert(per);
+        let mut direct = vec![0.0; x.len()];
+        let mut tree = vec![0.0; x.len()];
+        let td = (n <= 10000).then(|| {
+            let f = cohesion_model::FreeSwimmers::<Kernel3d, 3>::new(n);
+            let t = time(&|| {
+                let mut o = vec![0.0; x.len()];
+                f.eval(0.0, black_box(&x), &mut o);
+            });
+            f.eval(0.0, &x, &mut direct);
+            t
+        });
+        let tf = cohesion_model::tree::TreeSwimmers { n, theta: 0.3 };
+        let tt = time(&|| {
+            let mut o = vec![0.0; x.len()];
+            tf.eval(0.0, black_box(&x), &mut o);
+        });
+        tf.eval(0.0, &x, &mut tree);
+        let err = td.map(|_| {
+            let num: f64 = tree.iter().zip(&direct).map(|(a, b)| (a - b).powi(2)).sum();
+            let den: f64 = direct.iter().map(|v| v * v).sum();
+            (num / den).sqrt()
+        });
+        let b = *base.get_or_insert(td.unwrap_or(tt));
         rows.push(json!({
             "n": n,
-            "field_seconds": per,
-            "rk4_step_seconds": 4.0 * per,
-            "ratio_to_n100": per / b,
-            "n_squared_ratio": (n as f64 / 100.0).powi(2),
-            "parallel": n >= cohesion_model::group::PARALLEL_FROM,
+            "direct_seconds": td,
+            "tree_seconds": tt,
+            "tree_over_direct": td.map(|d| tt / d),
+            "direct_over_n100": td.map(|d| d / b),
+            "tree_over_n100_direct": tt / b,
+            "tree_relative_error": err,
         }));
     }
     println!(
         "{}",
         serde_json::to_string_pretty(
-            &json!({"benchmark": "school", "threads": rayon::current_num_threads(), "rows": rows})
+            &json!({"benchmark": "school", "threads": rayon::current_num_threads(), "theta": 0.3, "rows": rows})
         )?
     );
     Ok(())

@@ -80,6 +80,14 @@ pub struct SchoolArgs {
     /// Interval of the snapshots and checkpoints (a multiple of --metrics-dt).
     #[arg(long, default_value_t = 10.0)]
     pub snapshot_dt: f64,
+    /// Summation of the induced velocities: `direct` (exact, O(N²)) or `tree`
+    /// (Barnes–Hut with quadrupoles, 3d; error ∝ θ⁴, see `cohesion_model::tree`).
+    #[arg(long, default_value = "direct", value_parser = ["direct", "tree"])]
+    pub summation: String,
+    /// Opening angle of the tree summation (relative field error about 1e-3 at 0.4,
+    /// 2e-5 at 0.2).
+    #[arg(long, default_value_t = 0.3)]
+    pub theta: f64,
     /// At a collision: `stop` the run, or `remove` the colliding pair (recorded in
     /// `collisions.csv`) and continue without it.
     #[arg(long, default_value = "stop", value_parser = ["stop", "remove"])]
@@ -170,6 +178,15 @@ pub fn run(a: &SchoolArgs) -> Result<()> {
         if !(v.is_finite() && v > 0.0) {
             bail!("{name} must be positive and finite, got {v}");
         }
+    }
+    if !(a.theta.is_finite() && a.theta > 0.0 && a.theta < 1.0) {
+        bail!("--theta must lie in (0, 1), got {}", a.theta);
+    }
+    if a.summation == "tree" && a.model != ModelKind::ThreeD {
+        bail!(
+            "--summation tree is for the 3d model, got --model {}",
+            a.model
+        );
     }
     match a.model {
         ModelKind::ThreeD => go::<Kernel3d, 3>(a),
@@ -277,20 +294,23 @@ fn go<K: Kernel, const D: usize>(a: &SchoolArgs) -> Result<()> {
         // One chunk; with `remove`, each collision inside it takes out the pair and
         // the chunk goes on from the collision time.
         while t < t1 - 1e-12 && stop.is_none() {
-            let field = FreeSwimmers::<K, D>::new(x.len() / (2 * D));
-            let tr = match a.integrator {
-                Scheme::Rk4 => {
-                    integrate(&field, &mut Rk4::new(a.dt)?, t, &x, t1, &[&contact], opts)?
-                }
-                Scheme::Dop853 => integrate(
-                    &field,
-                    &mut Dop853::with_tolerances(a.rtol, a.rtol * 1e-2)?,
+            let count = x.len() / (2 * D);
+            let tr = if a.summation == "tree" {
+                let field = cohesion_model::tree::TreeSwimmers {
+                    n: count,
+                    theta: a.theta,
+                };
+                step(a, &field, t, &x, t1, &contact, opts)?
+            } else {
+                step(
+                    a,
+                    &FreeSwimmers::<K, D>::new(count),
                     t,
                     &x,
                     t1,
-                    &[&contact],
+                    &contact,
                     opts,
-                )?,
+                )?
             };
             x = tr.final_state().to_vec();
             t = tr.t_final();
@@ -370,6 +390,30 @@ fn go<K: Kernel, const D: usize>(a: &SchoolArgs) -> Result<()> {
         a.out.display()
     );
     Ok(())
+}
+
+/// One chunk of the integration with the chosen scheme.
+fn step<F: cohesion_model::VectorField>(
+    a: &SchoolArgs,
+    field: &F,
+    t: f64,
+    x: &[f64],
+    t1: f64,
+    contact: &dyn cohesion_model::EventFunction,
+    opts: IntegrateOptions,
+) -> Result<cohesion_analysis::Trajectory> {
+    Ok(match a.integrator {
+        Scheme::Rk4 => integrate(field, &mut Rk4::new(a.dt)?, t, x, t1, &[contact], opts)?,
+        Scheme::Dop853 => integrate(
+            field,
+            &mut Dop853::with_tolerances(a.rtol, a.rtol * 1e-2)?,
+            t,
+            x,
+            t1,
+            &[contact],
+            opts,
+        )?,
+    })
 }
 
 fn write_snapshot(

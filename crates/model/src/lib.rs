@@ -19,7 +19,8 @@
 //! * [`pair`]: pair configurations (planar and non-planar) and the reduction map;
 //! * [`locus`]: the Δθ = 0 locus of relative equilibria as a continuation problem;
 //! * [`ring`]: short, fat swimmers as thin vortex rings of fixed shape;
-//! * [`school`], [`metrics`]: initial arrangements of schools and their group structure;
+//! * [`school`], [`metrics`], [`tree`]: initial arrangements of schools, their group
+//!   structure, and Barnes–Hut summation for large groups;
 //! * [`contact`]: collision and divergence events;
 //! * [`symmetry`]: equivariances and reversors.
 //!
@@ -42,6 +43,7 @@ pub mod ring;
 pub mod school;
 pub mod swimmer;
 pub mod symmetry;
+pub mod tree;
 
 /// The linear-algebra crate of the model's vector types, re-exported so that users
 /// get the matching version.

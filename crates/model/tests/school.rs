@@ -79,3 +79,52 @@ fn arrangements_have_the_stated_sizes() {
     assert!(sphere(10, 0.0, 1.0, 0.0, 1).is_err());
     assert!(triangle::<3>(0, 1.0).is_err());
 }
+
+/// Barnes–Hut against the direct sum: the error of the field falls with the opening
+/// angle like θ³ or faster (quadrupole truncation), and is small at θ = 0.3.
+#[test]
+fn tree_sum_converges_to_the_direct_sum() {
+    use cohesion_model::tree::TreeSwimmers;
+    let n = 2000;
+    let x = random_group(n, 11);
+    let mut direct = vec![0.0; x.len()];
+    FreeSwimmers::<Kernel3d, 3>::new(n).eval(0.0, &x, &mut direct);
+    // Compare the induced part (subtract the self-propulsion n̂ from the velocities).
+    let induced = |f: &[f64]| -> Vec<f64> {
+        f.chunks(6)
+            .zip(x.chunks(6))
+            .flat_map(|(a, s)| {
+                let l = (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]).sqrt();
+                [
+                    a[0] - s[3] / l,
+                    a[1] - s[4] / l,
+                    a[2] - s[5] / l,
+                    a[3],
+                    a[4],
+                    a[5],
+                ]
+            })
+            .collect()
+    };
+    let d = induced(&direct);
+    let scale = d.iter().map(|v| v * v).sum::<f64>().sqrt();
+    let mut errs = Vec::new();
+    for theta in [0.8, 0.4, 0.2] {
+        let mut t = vec![0.0; x.len()];
+        TreeSwimmers { n, theta }.eval(0.0, &x, &mut t);
+        let e = induced(&t)
+            .iter()
+            .zip(&d)
+            .map(|(a, b)| (a - b).powi(2))
+            .sum::<f64>()
+            .sqrt()
+            / scale;
+        errs.push(e);
+    }
+    eprintln!("relative errors at θ = 0.8, 0.4, 0.2: {errs:?}");
+    assert!(errs[2] < 1e-3, "{errs:?}");
+    assert!(
+        errs[1] < errs[0] / 4.0 && errs[2] < errs[1] / 4.0,
+        "{errs:?}"
+    );
+}
