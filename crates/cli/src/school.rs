@@ -140,7 +140,7 @@ pub fn arrangement<const D: usize>(a: &SchoolArgs) -> Result<Vec<Swimmer<D>>> {
         "diamond" => school::diamond::<D>(a.rows, a.spacing)?,
         "ring" => school::ring::<D>(a.n, a.radius)?,
         "octahedron" => three(school::octahedron(a.rows, a.spacing))?,
-        "sphere" => three(school::sphere(a.n, a.density, 1.05, a.noise, a.seed))?,
+        "sphere" => three(school::sphere(a.n, a.density, 1.5, a.noise, a.seed))?,
         "file" => {
             let path = a.file.as_ref().context("--arrangement file needs --file")?;
             let f = crate::swimmer_file::read(path)?;
