@@ -368,6 +368,7 @@ fn go<K: Kernel, const D: usize>(a: &SchoolArgs) -> Result<()> {
     let summary = json!({
         "swimmers": n,
         "alive": ids.len(),
+        "peak_memory_kib": peak_memory_kib(),
         "t_final": t,
         "stopped": stop,
         "final": {"subgroups": m.sizes, "diverged_fraction": m.diverged_fraction,
@@ -390,6 +391,18 @@ fn go<K: Kernel, const D: usize>(a: &SchoolArgs) -> Result<()> {
         a.out.display()
     );
     Ok(())
+}
+
+/// The process's peak resident memory (`VmHWM` of /proc/self/status, Linux), KiB.
+pub fn peak_memory_kib() -> Option<u64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    status
+        .lines()
+        .find(|l| l.starts_with("VmHWM:"))?
+        .split_whitespace()
+        .nth(1)?
+        .parse()
+        .ok()
 }
 
 /// One chunk of the integration with the chosen scheme.
