@@ -11,8 +11,8 @@
 //! Collision policy (`--on-collision`): `stop` ends the run at the first contact of
 //! two swimmers; `remove` takes the pair out and continues (every collision is in
 //! `collisions.csv` with its time, the original indices, and the limiting distance;
-//! the run stops when fewer than two would remain). The contact check is the direct
-//! all-pairs one.
+//! the run stops when fewer than two would remain). The contact check uses a cell list
+//! from `cohesion_model::contact::CELL_LIST_FROM` swimmers on.
 
 use std::fmt::Write as _;
 use std::io::Write as _;

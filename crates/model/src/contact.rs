@@ -56,6 +56,9 @@ pub fn segment_distance<const D: usize>(
     ((p1 + d1 * s) - (p2 + d2 * t)).norm()
 }
 
+/// From this many swimmers on, [`Contact::gap`] uses a cell list.
+pub const CELL_LIST_FROM: usize = 64;
+
 /// Contact distances defining a collision.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Contact {
@@ -128,8 +131,77 @@ impl Contact {
     }
 
     /// The collision event function over all pairs of a flat state, with the pair
-    /// that attains it.
+    /// that attains it. From [`CELL_LIST_FROM`] swimmers on, only pairs whose centres
+    /// are within the reach 1.5 + (largest contact distance) are examined (a cell list
+    /// of that size, O(N)); when no pair is, the value returned is ½, a lower bound of
+    /// the gap, which keeps the event's sign.
     pub fn gap<const D: usize>(&self, x: &[f64]) -> Gap {
+        if x.len() / (2 * D) >= CELL_LIST_FROM {
+            return self.gap_cells::<D>(x);
+        }
+        self.gap_all::<D>(x)
+    }
+
+    fn gap_cells<const D: usize>(&self, x: &[f64]) -> Gap {
+        let n = x.len() / (2 * D);
+        // Centres farther apart than 1 + d + ½ put every charge and body more than
+        // d + ½ apart: their gap exceeds ½, the bound returned when no pair is nearer.
+        let d = self.charge_distance.max(self.body_distance);
+        let reach = 1.5 + d;
+        let mut best = Gap {
+            value: 0.5,
+            i: 0,
+            j: 1,
+            what: "none within reach",
+            distance: f64::INFINITY,
+        };
+        let key = |s: &Swimmer<D>| {
+            let mut k = [0i64; 3];
+            for c in 0..D.min(3) {
+                k[c] = (s.centre[c] / reach).floor() as i64;
+            }
+            k
+        };
+        let sw: Vec<Swimmer<D>> = (0..n).map(|i| swimmer_at::<D>(x, i)).collect();
+        let mut cells: std::collections::HashMap<[i64; 3], Vec<usize>> =
+            std::collections::HashMap::new();
+        for (i, s) in sw.iter().enumerate() {
+            cells.entry(key(s)).or_default().push(i);
+        }
+        for (i, si) in sw.iter().enumerate() {
+            let k = key(si);
+            for a in -1..=1i64 {
+                for b in -1..=1i64 {
+                    for c in -1..=1i64 {
+                        if D < 3 && c != 0 {
+                            continue;
+                        }
+                        let Some(js) = cells.get(&[k[0] + a, k[1] + b, k[2] + c]) else {
+                            continue;
+                        };
+                        for &j in js {
+                            if j <= i || (sw[j].centre - si.centre).norm() > reach {
+                                continue;
+                            }
+                            let (value, what, distance) = self.pair_gap(si, &sw[j]);
+                            if value < best.value {
+                                best = Gap {
+                                    value,
+                                    i,
+                                    j,
+                                    what,
+                                    distance,
+                                };
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        best
+    }
+
+    fn gap_all<const D: usize>(&self, x: &[f64]) -> Gap {
         let n = x.len() / (2 * D);
         let mut best = Gap {
             value: f64::INFINITY,

@@ -128,3 +128,29 @@ fn tree_sum_converges_to_the_direct_sum() {
         "{errs:?}"
     );
 }
+
+/// The cell-list contact check finds the same closest pair as the all-pairs one
+/// (a group of 64+ swimmers with one pair brought into near contact).
+#[test]
+fn cell_list_contact_matches_all_pairs() {
+    use cohesion_model::Contact;
+    let mut x = random_group(200, 5);
+    // Move swimmer 7 next to swimmer 3, side by side at 0.3.
+    for k in 0..3 {
+        x[6 * 7 + k] = x[6 * 3 + k] + if k == 0 { 0.3 } else { 0.0 };
+        x[6 * 7 + 3 + k] = x[6 * 3 + 3 + k];
+    }
+    let c = Contact::default();
+    let g = c.gap::<3>(&x);
+    assert_eq!((g.i.min(g.j), g.i.max(g.j)), (3, 7));
+    // Brute force over all pairs through two-swimmer states.
+    let mut best = f64::INFINITY;
+    for i in 0..200 {
+        for j in (i + 1)..200 {
+            let mut two = x[6 * i..6 * i + 6].to_vec();
+            two.extend_from_slice(&x[6 * j..6 * j + 6]);
+            best = best.min(c.gap::<3>(&two).value);
+        }
+    }
+    assert!((g.value - best).abs() < 1e-15, "{} vs {best}", g.value);
+}
