@@ -3,25 +3,13 @@
 //! Ω T/4, after a period it is back — and the growth rate of the fastest eigenmode is
 //! checked against the growth of a small perturbation in a direct simulation.
 
-use cohesion_analysis::{Dop853, IntegrateOptions, Sampling, integrate};
+mod common;
+
 use cohesion_cli::milling::{ring_state, solve, stability_of};
 use cohesion_model::{FreeSwimmers, Kernel3d};
 
 fn run(x0: &[f64], n: usize, t: f64) -> Vec<f64> {
-    let tr = integrate(
-        &FreeSwimmers::<Kernel3d, 2>::new(n),
-        &mut Dop853::with_tolerances(1e-12, 1e-14).unwrap(),
-        0.0,
-        x0,
-        t,
-        &[],
-        IntegrateOptions {
-            max_steps: 10_000_000,
-            sampling: Sampling::Ends,
-        },
-    )
-    .unwrap();
-    tr.final_state().to_vec()
+    common::flow(&FreeSwimmers::<Kernel3d, 2>::new(n), x0, t)
 }
 
 fn rotate(x: &[f64], a: f64) -> Vec<f64> {

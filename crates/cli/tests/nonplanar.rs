@@ -10,7 +10,8 @@
 //! (Δβ → −Δβ) for the classifier; and the classifier's event-timed returns against
 //! the Newton-refined period.
 
-use cohesion_analysis::{Dop853, IntegrateOptions, Sampling, integrate};
+mod common;
+
 use cohesion_cli::classify::ClassifyOptions;
 use cohesion_cli::nonplanar::{classify_nonplanar, extended, paper_state};
 use cohesion_cli::screw::refine_nonplanar;
@@ -20,24 +21,7 @@ use cohesion_model::nonplanar::{extended_state, lab_state, lift};
 use cohesion_model::{
     FreeSwimmers, Kernel3d, NonPlanarPair, PlanarPair, ReconstructedNonPlanar, nonplanar_pair, pack,
 };
-
-fn run<F: cohesion_model::VectorField>(f: &F, x0: &[f64], t: f64) -> Vec<f64> {
-    let mut s = Dop853::with_tolerances(1e-12, 1e-14).unwrap();
-    let tr = integrate(
-        f,
-        &mut s,
-        0.0,
-        x0,
-        t,
-        &[],
-        IntegrateOptions {
-            max_steps: 10_000_000,
-            sampling: Sampling::Ends,
-        },
-    )
-    .unwrap();
-    tr.final_state().to_vec()
-}
+use common::flow as run;
 
 #[test]
 fn reconstruction_reproduces_the_full_simulation() {
