@@ -21,8 +21,8 @@ use crate::classify::{ClassifyOptions, classify_model};
 pub struct BenchArgs {
     /// What to measure: `phase` (the Δθ = 0 diagram), `volume` (n × n × m voxels),
     /// `orbit` (refine the Fig. 8c braid, then continue a family of 100 orbits) or
-    /// `nonplanar` (an n × n (Δx, Δy) slice at Δα = Δβ = −15°, 3d) or `school` (one
-    /// field evaluation and one RK4 step of the direct sum for N = 10² … 10⁴, 3d).
+    /// `nonplanar` (an n × n (Δx, Δy) slice at Δα = Δβ = −15°, 3d) or `school` (field
+    /// evaluations and RK4 steps by direct sum, FMM and tree, N = 10² … 10⁶, 3d).
     #[arg(default_value = "phase")]
     pub what: String,
     /// Model.
@@ -34,6 +34,12 @@ pub struct BenchArgs {
     /// Δθ slices for `volume` (over [−π/2, π/2]).
     #[arg(long, default_value_t = 25)]
     pub m: usize,
+    /// `school`: the largest group (10² … 10⁶ swimmers, by decades).
+    #[arg(long, default_value_t = 100_000)]
+    pub max_swimmers: usize,
+    /// `school`: the FMM's requested relative accuracy.
+    #[arg(long, default_value_t = 1e-6)]
+    pub accuracy: f64,
 }
 
 fn field_cost(model: ModelKind) -> f64 {
@@ -103,7 +109,7 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         return nonplanar(a, t_eval);
     }
     if a.what == "school" {
-        return school();
+        return crate::schoolbench::run(a.max_swimmers, a.accuracy);
     }
     let axis: Vec<f64> = (0..a.n)
         .map(|k| -5.0 + 10.0 * k as f64 / (a.n - 1) as f64)
@@ -209,66 +215,5 @@ fn nonplanar(a: &BenchArgs, t_planar: f64) -> Result<()> {
         "seconds_per_configuration_over_field_evaluation": (wall * threads as f64 / points.len() as f64) / t_eval,
     });
     println!("{}", serde_json::to_string_pretty(&out)?);
-    Ok(())
-}
-
-/// `cohesion bench school`: the N-swimmer field of random spherical groups (density
-/// 0.05, seeded) for N = 100 … 10⁵: seconds per field evaluation (an RK4 step is four)
-/// by the direct sum (to N = 10⁴) and by Barnes–Hut at θ = 0.3, the tree's relative
-/// error against the direct sum, and the ratios to N = 100.
-fn school() -> Result<()> {
-    use cohesion_model::VectorField;
-    let time = |f: &dyn Fn()| {
-        let start = Instant::now();
-        let mut reps = 0;
-        while reps == 0 || start.elapsed().as_secs_f64() < 0.5 {
-            f();
-            reps += 1;
-        }
-        start.elapsed().as_secs_f64() / reps as f64
-    };
-    let mut rows = Vec::new();
-    let mut base = None;
-    for n in [100usize, 1000, 10000, 100000] {
-        let x = cohesion_model::pack(&cohesion_model::school::sphere(n, 0.05, 1.05, 0.2, 1)?);
-        let mut direct = vec![0.0; x.len()];
-        let mut tree = vec![0.0; x.len()];
-        let td = (n <= 10000).then(|| {
-            let f = cohesion_model::FreeSwimmers::<Kernel3d, 3>::new(n);
-            let t = time(&|| {
-                let mut o = vec![0.0; x.len()];
-                f.eval(0.0, black_box(&x), &mut o);
-            });
-            f.eval(0.0, &x, &mut direct);
-            t
-        });
-        let tf = cohesion_model::tree::TreeSwimmers { n, theta: 0.3 };
-        let tt = time(&|| {
-            let mut o = vec![0.0; x.len()];
-            tf.eval(0.0, black_box(&x), &mut o);
-        });
-        tf.eval(0.0, &x, &mut tree);
-        let err = td.map(|_| {
-            let num: f64 = tree.iter().zip(&direct).map(|(a, b)| (a - b).powi(2)).sum();
-            let den: f64 = direct.iter().map(|v| v * v).sum();
-            (num / den).sqrt()
-        });
-        let b = *base.get_or_insert(td.unwrap_or(tt));
-        rows.push(json!({
-            "n": n,
-            "direct_seconds": td,
-            "tree_seconds": tt,
-            "tree_over_direct": td.map(|d| tt / d),
-            "direct_over_n100": td.map(|d| d / b),
-            "tree_over_n100_direct": tt / b,
-            "tree_relative_error": err,
-        }));
-    }
-    println!(
-        "{}",
-        serde_json::to_string_pretty(
-            &json!({"benchmark": "school", "threads": rayon::current_num_threads(), "theta": 0.3, "rows": rows})
-        )?
-    );
     Ok(())
 }

@@ -8,8 +8,8 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 use cohesion_cli::{
-    bench, boundary, classify, demo, equilibria, figure, heteroclinic, milling, orbit, phase,
-    report, school, simulate, speed, streamlines,
+    bench, boundary, classify, demo, ensemble, equilibria, figure, heteroclinic, milling, orbit,
+    phase, report, school, simulate, speed, streamlines,
 };
 
 /// Dynamics of hydrodynamically interacting inertial swimmers (Mabrouk & Floryan's
@@ -67,6 +67,10 @@ enum Command {
     Milling(milling::MillingArgs),
     /// Simulate a school of swimmers with its group metrics, snapshots and checkpoints.
     School(Box<school::SchoolArgs>),
+    /// Many school runs (group sizes × seeds), shardable (--shard K/N) and resumable.
+    Ensemble(Box<ensemble::EnsembleArgs>),
+    /// Join the shard directories of an ensemble into one CSV with statistics.
+    EnsembleMerge(ensemble::EnsembleMergeArgs),
     /// Run the demonstration: the paper's figures as SVG plots and CSV data.
     Demo(demo::DemoArgs),
 }
@@ -79,6 +83,8 @@ fn main() -> ExitCode {
         Command::Phase(a) => phase::run_phase(a),
         Command::Volume(a) => phase::run_volume(a),
         Command::Merge(a) => phase::run_merge(a),
+        Command::Ensemble(a) => ensemble::run(a),
+        Command::EnsembleMerge(a) => ensemble::merge(a),
         Command::Orbit(a) => orbit::run(a),
         Command::OrbitFamily(a) => orbit::run_family(a),
         Command::Heteroclinic(a) => heteroclinic::run(a),

@@ -80,10 +80,15 @@ pub struct SchoolArgs {
     /// Interval of the snapshots and checkpoints (a multiple of --metrics-dt).
     #[arg(long, default_value_t = 10.0)]
     pub snapshot_dt: f64,
-    /// Summation of the induced velocities: `direct` (exact, O(N²)) or `tree`
-    /// (Barnes–Hut with quadrupoles, 3d; error ∝ θ⁴, see `cohesion_model::tree`).
-    #[arg(long, default_value = "direct", value_parser = ["direct", "tree"])]
+    /// Summation of the induced velocities: `direct` (exact, O(N²)), `fmm` (fast
+    /// multipole method, O(N), 3d, to the relative accuracy --accuracy; see
+    /// `cohesion_model::fmm`) or `tree` (Barnes–Hut with quadrupoles, 3d; error ∝ θ³).
+    #[arg(long, default_value = "direct", value_parser = ["direct", "fmm", "tree"])]
     pub summation: String,
+    /// Relative accuracy of the induced velocities for `--summation fmm` (sets the
+    /// expansion degree, see `FmmParams::for_accuracy`).
+    #[arg(long, default_value_t = 1e-6)]
+    pub accuracy: f64,
     /// Opening angle of the tree summation (relative field error about 1e-3 at 0.4,
     /// 2e-5 at 0.2).
     #[arg(long, default_value_t = 0.3)]
@@ -182,9 +187,13 @@ pub fn run(a: &SchoolArgs) -> Result<()> {
     if !(a.theta.is_finite() && a.theta > 0.0 && a.theta < 1.0) {
         bail!("--theta must lie in (0, 1), got {}", a.theta);
     }
-    if a.summation == "tree" && a.model != ModelKind::ThreeD {
+    if !(a.accuracy.is_finite() && a.accuracy > 0.0 && a.accuracy < 1.0) {
+        bail!("--accuracy must lie in (0, 1), got {}", a.accuracy);
+    }
+    if a.summation != "direct" && a.model != ModelKind::ThreeD {
         bail!(
-            "--summation tree is for the 3d model, got --model {}",
+            "--summation {} is for the 3d model, got --model {}",
+            a.summation,
             a.model
         );
     }
@@ -295,7 +304,13 @@ fn go<K: Kernel, const D: usize>(a: &SchoolArgs) -> Result<()> {
         // the chunk goes on from the collision time.
         while t < t1 - 1e-12 && stop.is_none() {
             let count = x.len() / (2 * D);
-            let tr = if a.summation == "tree" {
+            let tr = if a.summation == "fmm" {
+                let field = cohesion_model::fmm::FmmSwimmers {
+                    n: count,
+                    params: cohesion_model::fmm::FmmParams::for_accuracy(a.accuracy),
+                };
+                step(a, &field, t, &x, t1, &contact, opts)?
+            } else if a.summation == "tree" {
                 let field = cohesion_model::tree::TreeSwimmers {
                     n: count,
                     theta: a.theta,

@@ -128,6 +128,14 @@ fn bad_school_input() {
         ),
         (vec!["school", "--t-end=-1"], "--t-end must be positive"),
         (
+            vec!["school", "--summation", "fmm", "--accuracy", "2"],
+            "--accuracy must lie in (0, 1)",
+        ),
+        (
+            vec!["school", "--model", "2d", "--summation", "fmm"],
+            "is for the 3d model",
+        ),
+        (
             vec![
                 "school",
                 "--arrangement",
@@ -181,4 +189,68 @@ fn remove_policy_continues_without_the_pair() {
         .map(|v| v.parse::<usize>().unwrap())
         .sum();
     assert_eq!(total, 21 - removed);
+}
+
+/// `--summation fmm` follows the direct sum: a 3 000-swimmer sphere (the FMM uses
+/// far-field translations at this size) gives the same group metrics at t = 0.5.
+#[test]
+fn fmm_school_matches_the_direct_one() {
+    let (a, b) = (dir("fmm-direct"), dir("fmm-fmm"));
+    for (out, summation) in [(&a, "direct"), (&b, "fmm")] {
+        let o = cohesion(&[
+            "school",
+            "--arrangement",
+            "sphere",
+            "--n",
+            "3000",
+            "--noise",
+            "0.3",
+            "--t-end",
+            "0.5",
+            "--metrics-dt",
+            "0.25",
+            "--snapshot-dt",
+            "0.5",
+            "--dt",
+            "0.05",
+            "--summation",
+            summation,
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    }
+    let last = |d: &PathBuf| -> Vec<f64> {
+        let s = std::fs::read_to_string(d.join("snapshots").join("t000000.500.csv")).unwrap();
+        s.lines()
+            .skip(1)
+            .flat_map(|l| {
+                l.split(',')
+                    .skip(1)
+                    .take(6)
+                    .map(|v| v.parse::<f64>().unwrap())
+                    .collect::<Vec<_>>()
+            })
+            .collect()
+    };
+    let (x, y) = (last(&a), last(&b));
+    assert_eq!(x.len(), y.len());
+    let d = x
+        .iter()
+        .zip(&y)
+        .fold(0.0f64, |m, (p, q)| m.max((p - q).abs()));
+    assert!(d < 1e-6, "largest difference {d}");
+    let m = |d: &PathBuf| {
+        std::fs::read_to_string(d.join("metrics.csv"))
+            .unwrap()
+            .lines()
+            .last()
+            .unwrap()
+            .split(',')
+            .skip(1)
+            .take(4)
+            .map(String::from)
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(m(&a), m(&b));
 }

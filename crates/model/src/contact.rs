@@ -18,7 +18,11 @@
 //! The segment distance is the classical closest-point computation between two
 //! segments (C. Ericson, *Real-Time Collision Detection*, 2005, §5.1.9).
 
+use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
+
 use nalgebra::SVector;
+use rayon::prelude::*;
 
 use crate::dynamics::{Direction, EventFunction};
 use crate::error::ModelError;
@@ -148,7 +152,7 @@ impl Contact {
         // d + ½ apart: their gap exceeds ½, the bound returned when no pair is nearer.
         let d = self.charge_distance.max(self.body_distance);
         let reach = 1.5 + d;
-        let mut best = Gap {
+        let best = Gap {
             value: 0.5,
             i: 0,
             j: 1,
@@ -163,42 +167,51 @@ impl Contact {
             k
         };
         let sw: Vec<Swimmer<D>> = (0..n).map(|i| swimmer_at::<D>(x, i)).collect();
-        let mut cells: std::collections::HashMap<[i64; 3], Vec<usize>> =
-            std::collections::HashMap::new();
+        let mut cells: HashMap<[i64; 3], Vec<usize>, BuildHasherDefault<CellHasher>> =
+            HashMap::default();
         for (i, s) in sw.iter().enumerate() {
             cells.entry(key(s)).or_default().push(i);
         }
-        for (i, si) in sw.iter().enumerate() {
-            let k = key(si);
-            for a in -1..=1i64 {
-                for b in -1..=1i64 {
-                    for c in -1..=1i64 {
-                        if D < 3 && c != 0 {
-                            continue;
-                        }
-                        let Some(js) = cells.get(&[k[0] + a, k[1] + b, k[2] + c]) else {
-                            continue;
-                        };
-                        for &j in js {
-                            if j <= i || (sw[j].centre - si.centre).norm() > reach {
+        // In parallel over the swimmers; ties are broken by (i, j), so the result
+        // does not depend on the number of threads.
+        let order = |g: &Gap| (g.value, g.i, g.j);
+        (0..n)
+            .into_par_iter()
+            .map(|i| {
+                let si = &sw[i];
+                let k = key(si);
+                let mut best = best;
+                for a in -1..=1i64 {
+                    for b in -1..=1i64 {
+                        for c in -1..=1i64 {
+                            if D < 3 && c != 0 {
                                 continue;
                             }
-                            let (value, what, distance) = self.pair_gap(si, &sw[j]);
-                            if value < best.value {
-                                best = Gap {
+                            let Some(js) = cells.get(&[k[0] + a, k[1] + b, k[2] + c]) else {
+                                continue;
+                            };
+                            for &j in js {
+                                if j <= i || (sw[j].centre - si.centre).norm() > reach {
+                                    continue;
+                                }
+                                let (value, what, distance) = self.pair_gap(si, &sw[j]);
+                                let g = Gap {
                                     value,
                                     i,
                                     j,
                                     what,
                                     distance,
                                 };
+                                if order(&g) < order(&best) {
+                                    best = g;
+                                }
                             }
                         }
                     }
                 }
-            }
-        }
-        best
+                best
+            })
+            .reduce(|| best, |p, q| if order(&q) < order(&p) { q } else { p })
     }
 
     fn gap_all<const D: usize>(&self, x: &[f64]) -> Gap {
@@ -350,5 +363,30 @@ mod tests {
             (segment_distance(&v(0., 0.), &v(1., 0.), &v(1.5, 0.), &v(2.5, 0.)) - 0.5).abs()
                 < 1e-15
         );
+    }
+}
+
+/// A fast hasher for integer cell keys (the multiply–rotate step of rustc's FxHash):
+/// the cell list's lookups need speed, not resistance to adversarial keys.
+#[derive(Default)]
+struct CellHasher(u64);
+
+impl Hasher for CellHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.write_u64(u64::from(b));
+        }
+    }
+    fn write_u64(&mut self, v: u64) {
+        self.0 = (self.0.rotate_left(5) ^ v).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+    }
+    fn write_i64(&mut self, v: i64) {
+        self.write_u64(v as u64);
+    }
+    fn write_usize(&mut self, v: usize) {
+        self.write_u64(v as u64);
     }
 }

@@ -30,6 +30,7 @@
 pub mod contact;
 pub mod dynamics;
 mod error;
+pub mod fmm;
 pub mod group;
 pub mod kernel;
 pub mod locus;

@@ -1,0 +1,207 @@
+//! `cohesion bench school`: the N-swimmer field of random spherical groups (density
+//! 0.05, alignment noise 0.2, seeded) for N = 10² … `--max-swimmers`, by the direct
+//! sum (to N = 10⁴), the FMM at the requested `--accuracy` and Barnes–Hut at θ = 0.3
+//! (to N = 10⁵): seconds per field evaluation and per RK4 step of `cohesion school`
+//! (contact event included; three steps from a cold start, one at N = 10⁶), the relative L2 error of the induced
+//! velocities against the direct sum (all charges to N = 10⁴, 1 000 random charges
+//! beyond), the FMM's work (M2L translations, direct pairs), the peak memory so far,
+//! and every time as a ratio to the direct evaluation at N = 10² in this process.
+
+use std::hint::black_box;
+use std::time::Instant;
+
+use anyhow::Result;
+use cohesion_analysis::{IntegrateOptions, Rk4, Sampling, integrate};
+use cohesion_model::fmm::{FmmParams, FmmSwimmers};
+use cohesion_model::nalgebra::Vector3;
+use cohesion_model::school::SplitMix64;
+use cohesion_model::tree::TreeSwimmers;
+use cohesion_model::{Contact, FreeSwimmers, Kernel3d, VectorField};
+use rayon::prelude::*;
+use serde_json::json;
+
+/// Seconds per call of `f`, repeated for at least half a second.
+fn time(f: &dyn Fn()) -> f64 {
+    let start = Instant::now();
+    let mut reps = 0;
+    while reps == 0 || start.elapsed().as_secs_f64() < 0.5 {
+        f();
+        reps += 1;
+    }
+    start.elapsed().as_secs_f64() / reps as f64
+}
+
+/// Seconds per RK4 step (dt = 0.01) of `f` with the school's contact event over
+/// `steps` steps from a cold start (4 steps + 1 evaluations: the first evaluation
+/// is shared by the steps).
+fn rk4_step(f: &(dyn VectorField + Sync), x: &[f64], steps: usize) -> Result<f64> {
+    let contact = Contact::default().event::<3>();
+    let opts = IntegrateOptions {
+        max_steps: 10 * steps,
+        sampling: Sampling::Ends,
+    };
+    let start = Instant::now();
+    integrate(
+        f,
+        &mut Rk4::new(0.01)?,
+        0.0,
+        x,
+        0.01 * steps as f64,
+        &[&contact],
+        opts,
+    )?;
+    Ok(start.elapsed().as_secs_f64() / steps as f64)
+}
+
+/// Sources and sinks of the packed 3D state, with their charges.
+fn charges(x: &[f64]) -> Vec<(Vector3<f64>, f64)> {
+    x.chunks(6)
+        .flat_map(|s| {
+            let c = Vector3::new(s[0], s[1], s[2]);
+            let n = Vector3::new(s[3], s[4], s[5]).normalize();
+            [(c + n * 0.5, 1.0), (c - n * 0.5, -1.0)]
+        })
+        .collect()
+}
+
+/// The induced velocity at charge k by the exact sum over the charges of the other
+/// swimmers (k and k ^ 1 belong to one swimmer).
+fn exact_at(q: &[(Vector3<f64>, f64)], k: usize) -> Vector3<f64> {
+    let p = q[k].0;
+    q.iter().enumerate().filter(|&(j, _)| j / 2 != k / 2).fold(
+        Vector3::zeros(),
+        |acc, (_, &(y, w))| {
+            let s = p - y;
+            acc + s * (w / s.norm().powi(3))
+        },
+    )
+}
+
+/// Relative L2 error of induced velocities `w` (at every charge) against the exact
+/// sum, over all charges or over `sample` random ones.
+fn error(x: &[f64], w: &[Vector3<f64>], sample: Option<usize>) -> f64 {
+    let q = charges(x);
+    let ks: Vec<usize> = match sample {
+        None => (0..q.len()).collect(),
+        Some(m) => {
+            let mut rng = SplitMix64::new(99);
+            (0..m)
+                .map(|_| ((rng.uniform() * q.len() as f64) as usize).min(q.len() - 1))
+                .collect()
+        }
+    };
+    let (num, den) = ks
+        .par_iter()
+        .map(|&k| {
+            let e = exact_at(&q, k);
+            ((w[k] - e).norm_squared(), e.norm_squared())
+        })
+        .reduce(|| (0.0, 0.0), |a, b| (a.0 + b.0, a.1 + b.1));
+    (num / den).sqrt()
+}
+
+/// The Barnes–Hut induced velocities at every charge (the tree evaluated at the
+/// charges, as `TreeSwimmers` does).
+fn tree_induced(x: &[f64], theta: f64) -> Vec<Vector3<f64>> {
+    let q = charges(x);
+    let tree = cohesion_model::tree::Tree::new(
+        q.iter().map(|c| c.0).collect(),
+        q.iter().map(|c| c.1).collect(),
+        (0..q.len()).map(|k| k / 2).collect(),
+    );
+    (0..q.len())
+        .into_par_iter()
+        .map(|k| tree.velocity(&q[k].0, k / 2, &q[k ^ 1].0, theta))
+        .collect()
+}
+
+/// `cohesion bench school`.
+pub fn run(max_swimmers: usize, accuracy: f64) -> Result<()> {
+    if !(accuracy.is_finite() && accuracy > 0.0 && accuracy < 1.0) {
+        anyhow::bail!("--accuracy must lie in (0, 1), got {accuracy}");
+    }
+    if max_swimmers < 100 {
+        anyhow::bail!("--max-swimmers must be at least 100, got {max_swimmers}");
+    }
+    let prm = FmmParams::for_accuracy(accuracy);
+    let theta = 0.3;
+    let mut rows = Vec::new();
+    let mut base = None;
+    let sizes = [100usize, 1_000, 10_000, 100_000, 1_000_000];
+    for &n in sizes.iter().filter(|&&n| n <= max_swimmers) {
+        eprintln!("bench school: N = {n}");
+        let x = cohesion_model::pack(&cohesion_model::school::sphere(n, 0.05, 1.05, 0.2, 1)?);
+        let sample = (n > 10_000).then_some(1_000);
+        let direct = (n <= 10_000).then(|| FreeSwimmers::<Kernel3d, 3>::new(n));
+        let td = direct.as_ref().map(|f| {
+            time(&|| {
+                let mut o = vec![0.0; x.len()];
+                f.eval(0.0, black_box(&x), &mut o);
+            })
+        });
+        let b = *base.get_or_insert(td.unwrap_or(f64::NAN));
+        let steps = if n >= 1_000_000 { 1 } else { 3 };
+        let td_step = direct
+            .as_ref()
+            .map(|f| rk4_step(f, &x, steps))
+            .transpose()?;
+        let fmm = FmmSwimmers { n, params: prm };
+        let start = Instant::now();
+        let w = fmm.induced(&x);
+        let tf = start.elapsed().as_secs_f64();
+        let tf = if tf < 0.5 {
+            time(&|| {
+                black_box(fmm.induced(black_box(&x)));
+            })
+        } else {
+            tf
+        };
+        let tf_step = rk4_step(&fmm, &x, steps)?;
+        let ef = error(&x, &w, sample);
+        let pos: Vec<[f64; 3]> = charges(&x).iter().map(|c| [c.0.x, c.0.y, c.0.z]).collect();
+        let (cells, m2l, pairs) = cohesion_model::fmm::census(&pos, &prm);
+        let (tt, et) = if n <= 100_000 {
+            let tf_tree = TreeSwimmers { n, theta };
+            let t = time(&|| {
+                let mut o = vec![0.0; x.len()];
+                tf_tree.eval(0.0, black_box(&x), &mut o);
+            });
+            (Some(t), Some(error(&x, &tree_induced(&x, theta), sample)))
+        } else {
+            (None, None)
+        };
+        let row = json!({
+            "n": n,
+            "direct_eval_seconds": td,
+            "direct_rk4_step_seconds": td_step,
+            "fmm_eval_seconds": tf,
+            "fmm_rk4_step_seconds": tf_step,
+            "rk4_steps_timed": steps,
+            "rk4_evaluations_per_step": (4 * steps + 1) as f64 / steps as f64,
+            "fmm_relative_error": ef,
+            "fmm_error_over": if sample.is_some() { "1000 random charges" } else { "all charges" },
+            "fmm_cells": cells,
+            "fmm_m2l_translations": m2l,
+            "fmm_direct_pairs": pairs,
+            "tree_eval_seconds": tt,
+            "tree_relative_error": et,
+            "fmm_over_direct": td.map(|d| tf / d),
+            "direct_eval_over_n100": td.map(|d| d / b),
+            "fmm_eval_over_n100_direct": tf / b,
+            "peak_memory_kib": crate::school::peak_memory_kib(),
+        });
+        eprintln!("{}", serde_json::to_string(&row)?);
+        rows.push(row);
+    }
+    println!(
+        "{}",
+        serde_json::to_string_pretty(&json!({
+            "benchmark": "school",
+            "threads": rayon::current_num_threads(),
+            "fmm": {"accuracy": accuracy, "order": prm.order, "theta": prm.theta, "leaf": prm.leaf},
+            "tree_theta": theta,
+            "rows": rows,
+        }))?
+    );
+    Ok(())
+}

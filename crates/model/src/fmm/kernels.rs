@@ -1,0 +1,250 @@
+//! The two inner loops of the FMM, written for the vector units: the direct sum
+//! (P2P) and the multipole-to-local translation (M2L).
+//!
+//! Both are plain Rust over split (structure-of-arrays) data with independent lanes,
+//! so that the compiler vectorises them without reassociating any sum; they are
+//! compiled twice, for the baseline target and with AVX2 + FMA, and the second is
+//! chosen at run time when the processor has those features. Rust never contracts
+//! a·b + c into an FMA on its own, so both versions perform the same operations in
+//! the same order and give bit-identical results.
+#![allow(unsafe_code)]
+
+/// Lanes of the direct sum.
+const LANES: usize = 4;
+
+/// Charges in structure-of-arrays form.
+#[derive(Clone, Copy, Debug)]
+pub struct Sources<'a> {
+    /// x coordinates.
+    pub x: &'a [f64],
+    /// y coordinates.
+    pub y: &'a [f64],
+    /// z coordinates.
+    pub z: &'a [f64],
+    /// Charges.
+    pub q: &'a [f64],
+}
+
+#[inline(always)]
+fn pair(t: [f64; 3], x: f64, y: f64, z: f64, q: f64) -> [f64; 3] {
+    let (dx, dy, dz) = (t[0] - x, t[1] - y, t[2] - z);
+    let r2 = dx * dx + dy * dy + dz * dz;
+    let w = q / (r2 * r2.sqrt());
+    let w = if r2 > 0.0 { w } else { 0.0 };
+    [dx * w, dy * w, dz * w]
+}
+
+#[inline(always)]
+fn p2p_body(t: [f64; 3], s: Sources<'_>) -> [f64; 3] {
+    let (mut ux, mut uy, mut uz) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
+    let chunks =
+        s.x.chunks_exact(LANES)
+            .zip(s.y.chunks_exact(LANES))
+            .zip(s.z.chunks_exact(LANES))
+            .zip(s.q.chunks_exact(LANES));
+    for (((x, y), z), q) in chunks {
+        for l in 0..LANES {
+            let w = pair(t, x[l], y[l], z[l], q[l]);
+            ux[l] += w[0];
+            uy[l] += w[1];
+            uz[l] += w[2];
+        }
+    }
+    let sum = |a: &[f64; LANES]| a.iter().sum::<f64>();
+    let mut u = [sum(&ux), sum(&uy), sum(&uz)];
+    for j in s.q.len() - s.q.len() % LANES..s.q.len() {
+        let w = pair(t, s.x[j], s.y[j], s.z[j], s.q[j]);
+        u = [u[0] + w[0], u[1] + w[1], u[2] + w[2]];
+    }
+    u
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn p2p_avx2(t: [f64; 3], s: Sources<'_>) -> [f64; 3] {
+    p2p_body(t, s)
+}
+
+/// The direct sum with AVX-512 for [`TARGETS`] targets at once (each source load
+/// serves all of them): 1/r by the hardware estimate `vrsqrt14pd` (relative error
+/// < 2⁻¹⁴) and two Newton steps y ← y (3 − r² y²)/2, which square the error twice
+/// (< 6.1e-5 → 5.6e-9 → round-off); no division or square root, whose throughput
+/// bounds the portable loop. Eight sources per step.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+fn p2p_avx512(t: &[[f64; 3]; TARGETS], s: Sources<'_>) -> [[f64; 3]; TARGETS] {
+    use std::arch::x86_64::*;
+    let n = s.q.len().min(s.x.len()).min(s.y.len()).min(s.z.len());
+    let whole = n - n % 8;
+    let tv = t.map(|t| {
+        [
+            _mm512_set1_pd(t[0]),
+            _mm512_set1_pd(t[1]),
+            _mm512_set1_pd(t[2]),
+        ]
+    });
+    let (half, three_halves, zero) = (
+        _mm512_set1_pd(0.5),
+        _mm512_set1_pd(1.5),
+        _mm512_setzero_pd(),
+    );
+    let mut u = [[zero; 3]; TARGETS];
+    let mut j = 0;
+    while j < whole {
+        // SAFETY: j + 8 ≤ n ≤ the length of every slice read.
+        let (x, y, z, q) = unsafe {
+            (
+                _mm512_loadu_pd(s.x.as_ptr().add(j)),
+                _mm512_loadu_pd(s.y.as_ptr().add(j)),
+                _mm512_loadu_pd(s.z.as_ptr().add(j)),
+                _mm512_loadu_pd(s.q.as_ptr().add(j)),
+            )
+        };
+        for (tv, u) in tv.iter().zip(u.iter_mut()) {
+            let (dx, dy, dz) = (
+                _mm512_sub_pd(tv[0], x),
+                _mm512_sub_pd(tv[1], y),
+                _mm512_sub_pd(tv[2], z),
+            );
+            let r2 = _mm512_fmadd_pd(dz, dz, _mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dx, dx)));
+            let h = _mm512_mul_pd(half, r2);
+            let mut inv = _mm512_rsqrt14_pd(r2);
+            for _ in 0..2 {
+                inv = _mm512_mul_pd(
+                    inv,
+                    _mm512_fnmadd_pd(h, _mm512_mul_pd(inv, inv), three_halves),
+                );
+            }
+            let w = _mm512_mul_pd(q, _mm512_mul_pd(inv, _mm512_mul_pd(inv, inv)));
+            let w = _mm512_maskz_mov_pd(_mm512_cmp_pd_mask::<_CMP_GT_OQ>(r2, zero), w);
+            u[0] = _mm512_fmadd_pd(dx, w, u[0]);
+            u[1] = _mm512_fmadd_pd(dy, w, u[1]);
+            u[2] = _mm512_fmadd_pd(dz, w, u[2]);
+        }
+        j += 8;
+    }
+    let mut out = u.map(|u| u.map(|v| _mm512_reduce_add_pd(v)));
+    for (o, t) in out.iter_mut().zip(t) {
+        for j in whole..n {
+            let w = pair(*t, s.x[j], s.y[j], s.z[j], s.q[j]);
+            *o = [o[0] + w[0], o[1] + w[1], o[2] + w[2]];
+        }
+    }
+    out
+}
+
+/// Targets per pass of the direct sum.
+pub const TARGETS: usize = 4;
+
+/// The direct sum [`p2p`] for [`TARGETS`] targets.
+pub fn p2p_many(t: &[[f64; 3]; TARGETS], s: Sources<'_>) -> [[f64; 3]; TARGETS] {
+    #[cfg(target_arch = "x86_64")]
+    if has_avx512() {
+        // SAFETY: the processor supports AVX-512F (checked at run time).
+        return unsafe { p2p_avx512(t, s) };
+    }
+    t.map(|t| p2p(t, s))
+}
+
+/// Σ_j q_j (t − y_j)/|t − y_j|³ over the sources (a source at t itself contributes 0).
+pub fn p2p(t: [f64; 3], s: Sources<'_>) -> [f64; 3] {
+    #[cfg(target_arch = "x86_64")]
+    if has_avx2() {
+        // SAFETY: the processor supports AVX2 and FMA (checked at run time).
+        return unsafe { p2p_avx2(t, s) };
+    }
+    p2p_body(t, s)
+}
+
+/// Number of M2L translations computed together, one per vector lane.
+pub const BATCH: usize = 4;
+
+/// A batch of coefficients, lane-interleaved: `[coefficient][lane]`.
+pub type Lanes = [f64; BATCH];
+
+/// M2L for [`BATCH`] (source, displacement) pairs at once, lane by lane: for every
+/// source coefficient (n, m), n ≤ p, and target degree l ≤ p − n,
+/// `L[l, k] += M[n, m] · Θ[n + l, m + k]`, k = 0 … l (complex, split re/im), with `L`
+/// in the half layout l(l + 1)/2 + k and M, Θ in the full layout n² + n + m. Every
+/// lane follows the same index pattern, so the lane loop vectorises fully.
+#[inline(always)]
+fn m2l_body<const FUSED: bool>(
+    p: usize,
+    mre: &[Lanes],
+    mim: &[Lanes],
+    tre: &[Lanes],
+    tim: &[Lanes],
+    lre: &mut [Lanes],
+    lim: &mut [Lanes],
+) {
+    // a·b + c, fused where the processor has FMA (one rounding instead of two).
+    let madd = |a: f64, b: f64, c: f64| if FUSED { a.mul_add(b, c) } else { a * b + c };
+    for n in 0..=p {
+        let (mr, mi) = (
+            &mre[n * n..(n + 1) * (n + 1)],
+            &mim[n * n..(n + 1) * (n + 1)],
+        );
+        for l in 0..=(p - n) {
+            let h = l * (l + 1) / 2;
+            let (or, oi) = (&mut lre[h..=h + l], &mut lim[h..=h + l]);
+            // Θ_{n+l}^{m+k} for m = −n … n, k = 0 … l: the slice of row n + l from
+            // order −n to n + l.
+            let row = (n + l) * (n + l) + l;
+            let (tr, ti) = (&tre[row..=row + 2 * n + l], &tim[row..=row + 2 * n + l]);
+            for j in 0..=2 * n {
+                let (ar, ai) = (mr[j], mi[j]);
+                let (tr, ti) = (&tr[j..=j + l], &ti[j..=j + l]);
+                for (((or, oi), tr), ti) in or.iter_mut().zip(oi.iter_mut()).zip(tr).zip(ti) {
+                    for b in 0..BATCH {
+                        or[b] = madd(ar[b], tr[b], madd(-ai[b], ti[b], or[b]));
+                        oi[b] = madd(ar[b], ti[b], madd(ai[b], tr[b], oi[b]));
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn m2l_avx2(
+    p: usize,
+    mre: &[Lanes],
+    mim: &[Lanes],
+    tre: &[Lanes],
+    tim: &[Lanes],
+    lre: &mut [Lanes],
+    lim: &mut [Lanes],
+) {
+    m2l_body::<true>(p, mre, mim, tre, tim, lre, lim)
+}
+
+/// See [`m2l_body`]: the M2L sums of a batch, without the (−1)^l factor.
+pub fn m2l(
+    p: usize,
+    mre: &[Lanes],
+    mim: &[Lanes],
+    tre: &[Lanes],
+    tim: &[Lanes],
+    lre: &mut [Lanes],
+    lim: &mut [Lanes],
+) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if has_avx2() {
+            // SAFETY: the processor supports AVX2 and FMA (checked at run time).
+            return unsafe { m2l_avx2(p, mre, mim, tre, tim, lre, lim) };
+        }
+    }
+    m2l_body::<false>(p, mre, mim, tre, tim, lre, lim)
+}
+
+#[cfg(target_arch = "x86_64")]
+fn has_avx2() -> bool {
+    std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+}
+
+#[cfg(target_arch = "x86_64")]
+fn has_avx512() -> bool {
+    std::arch::is_x86_feature_detected!("avx512f") && std::arch::is_x86_feature_detected!("fma")
+}

@@ -1,0 +1,400 @@
+//! Fast multipole summation of the 3D swimmer field.
+//!
+//! Each swimmer is a +1 Laplace charge at its source and a −1 charge at its sink, and
+//! a charge q at y induces q (x − y)/|x − y|³ = −∇ q/|x − y| at x ([`crate::kernel`]).
+//! The induced velocity at all 2N charges is the gradient of a Laplace potential, which
+//! the fast multipole method of L. Greengard & V. Rokhlin ("A fast algorithm for
+//! particle simulations", J. Comput. Phys. 73 (1987) 325–348) evaluates in O(N):
+//!
+//! 1. an adaptive octree over the charges ([`octree`]);
+//! 2. upward pass: multipoles of the leaves (P2M), moved to the parents (M2M);
+//! 3. dual tree traversal ([`traverse`], Dehnen 2002) pairing cells either through
+//!    a multipole-to-local translation (M2L) or directly (P2P);
+//! 4. downward pass: local expansions moved to the children (L2L) and evaluated with
+//!    their gradient at the charges (L2P), plus the direct sums.
+//!
+//! The expansions are complex solid harmonics of degree ≤ p ([`harmonics`]). For a
+//! well-separated pair with (r_A + r_B)/|c_A − c_B| < θ the truncation error of one
+//! interaction is O(θ^{p+1}); [`FmmParams::for_accuracy`] chooses p from a requested
+//! relative accuracy, and the tests measure the error against the direct sum.
+//!
+//! Work is split over the cores (rayon) level by level in the upward pass and by
+//! target subtrees in the traversal and downward pass (each subtree owns the local
+//! expansions of its cells and the velocities of its charges, so no locks are needed).
+//! The result does not depend on the number of threads.
+
+pub mod harmonics;
+pub mod kernels;
+pub mod octree;
+pub mod traverse;
+
+use std::collections::HashMap;
+
+use nalgebra::Vector3;
+use rayon::prelude::*;
+
+use crate::dynamics::VectorField;
+use harmonics::{C, len};
+use kernels::Sources;
+use octree::Octree;
+use traverse::{Lists, traverse};
+
+/// Parameters of the FMM.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FmmParams {
+    /// Expansion degree p.
+    pub order: usize,
+    /// Acceptance parameter θ of the well-separation criterion (r_A + r_B < θ d).
+    pub theta: f64,
+    /// Largest number of charges in a leaf.
+    pub leaf: usize,
+}
+
+impl FmmParams {
+    /// The parameters for a requested relative accuracy `eps` (L2 norm over all
+    /// charges) of the induced velocities: θ = 1/2, leaves of 128 charges, and the
+    /// smallest degree p with 0.05 · 0.42^p ≤ eps (at least 2, at most 30).
+    ///
+    /// The rule is a calibration, not a bound: the worst-case error of one accepted
+    /// interaction is O(θ^{p+1}) (Dehnen 2002, eq. 20), but the errors of the many
+    /// interactions that add up at a charge partly cancel, and the measured error of
+    /// random spherical groups (N = 3 000, density 0.05, `cohesion bench fmm`) falls
+    /// as 0.015 · 0.42^p (p = 2 … 20: 5.5e-3, 8.1e-4, 1.9e-6 at p = 10, 7.5e-10 at
+    /// p = 20). The prefactor 0.05 leaves a margin of about 3; `tests/fmm.rs` checks
+    /// the requested accuracy on other groups (denser, a lattice, an elongated
+    /// cluster) for 1e-3, 1e-6 and 1e-9.
+    pub fn for_accuracy(eps: f64) -> Self {
+        let p = ((eps / 0.05).ln() / 0.42f64.ln()).ceil().clamp(2.0, 30.0) as usize;
+        FmmParams {
+            order: p,
+            theta: 0.5,
+            leaf: 128,
+        }
+    }
+}
+
+/// The velocity Σ_{k ≠ i} q_k (x_i − x_k)/|x_i − x_k|³ at every charge x_i
+/// (coincident charges contribute nothing to each other).
+pub fn velocities(pos: &[[f64; 3]], q: &[f64], prm: &FmmParams) -> Vec<[f64; 3]> {
+    let n = pos.len();
+    if n == 0 {
+        return Vec::new();
+    }
+    let tree = Octree::new(pos, prm.leaf.max(1));
+    let xs: Vec<[f64; 3]> = tree.order.iter().map(|&i| pos[i]).collect();
+    let qs: Vec<f64> = tree.order.iter().map(|&i| q[i]).collect();
+    let soa = [0, 1, 2].map(|k| xs.iter().map(|x| x[k]).collect::<Vec<f64>>());
+    let p = prm.order;
+    let nc = len(p);
+    let mult = upward(&tree, &xs, &qs, p);
+    let mre: Vec<f64> = mult.iter().map(|c| c.re).collect();
+    let mim: Vec<f64> = mult.iter().map(|c| c.im).collect();
+    drop(mult);
+    let frontier = frontier(&tree, 8 * rayon::current_num_threads().max(1));
+    let direct_below = (p + 1).pow(4) / 8;
+    let src = Sources {
+        x: &soa[0],
+        y: &soa[1],
+        z: &soa[2],
+        q: &qs,
+    };
+    let parts: Vec<(usize, Vec<[f64; 3]>)> = frontier
+        .par_iter()
+        .map(|&f| {
+            let mut lists = Lists::default();
+            traverse(&tree, f, 0, prm.theta, direct_below, &mut lists);
+            let local = translate(&tree, &mut lists.m2l, &mre, &mim, p);
+            let mut direct: HashMap<usize, Vec<usize>> = HashMap::new();
+            for &(a, b) in &lists.p2p {
+                direct.entry(a).or_default().push(b);
+            }
+            let mut down = Down {
+                tree: &tree,
+                local,
+                direct,
+                xs: &xs,
+                src,
+                p,
+                start: tree.cells[f].start,
+                scratch: vec![C::new(0.0, 0.0); nc],
+                gathered: Default::default(),
+            };
+            let mut out = vec![[0.0; 3]; tree.cells[f].count()];
+            down.run(f, None, &mut out);
+            (down.start, out)
+        })
+        .collect();
+    let mut u = vec![[0.0; 3]; n];
+    for (start, part) in parts {
+        for (k, v) in part.into_iter().enumerate() {
+            u[tree.order[start + k]] = v;
+        }
+    }
+    u
+}
+
+/// The local expansions (full layout) of the targets of `m2l` pairs: the pairs are
+/// grouped by target and translated [`kernels::BATCH`] at a time, one per vector
+/// lane; Θ(D) is computed once per displacement D = c_A − c_B (cell-centre
+/// differences are integer multiples of the smallest half-side, so they repeat).
+fn translate(
+    tree: &Octree,
+    m2l: &mut [(usize, usize)],
+    mre: &[f64],
+    mim: &[f64],
+    p: usize,
+) -> HashMap<usize, Vec<C>> {
+    use kernels::{BATCH, Lanes};
+    let nc = len(p);
+    let half = (p + 1) * (p + 2) / 2;
+    m2l.sort_unstable();
+    let mut theta = vec![C::new(0.0, 0.0); nc];
+    let (mut bmr, mut bmi) = (vec![[0.0; BATCH]; nc], vec![[0.0; BATCH]; nc]);
+    let (mut btr, mut bti) = (vec![[0.0; BATCH]; nc], vec![[0.0; BATCH]; nc]);
+    let mut out = HashMap::new();
+    let mut cache: HashMap<[i64; 3], (Vec<f64>, Vec<f64>)> = HashMap::new();
+    for group in m2l.chunk_by(|x, y| x.0 == y.0) {
+        let a = group[0].0;
+        let (mut lre, mut lim): (Vec<Lanes>, Vec<Lanes>) =
+            (vec![[0.0; BATCH]; half], vec![[0.0; BATCH]; half]);
+        for batch in group.chunks(BATCH) {
+            for j in 0..BATCH {
+                // Unused lanes: a zero multipole at a harmless displacement.
+                let Some(&(_, b)) = batch.get(j) else {
+                    for k in 0..nc {
+                        (bmr[k][j], bmi[k][j], btr[k][j], bti[k][j]) = (0.0, 0.0, 1.0, 0.0);
+                    }
+                    continue;
+                };
+                let d = [0, 1, 2].map(|k| tree.cells[a].centre[k] - tree.cells[b].centre[k]);
+                let key = d.map(|v| (v / tree.quantum).round() as i64);
+                let (tr, ti) = cache.entry(key).or_insert_with(|| {
+                    harmonics::irregular(d, p, &mut theta);
+                    (
+                        theta.iter().map(|t| t.re).collect(),
+                        theta.iter().map(|t| t.im).collect(),
+                    )
+                });
+                let (mr, mi) = (&mre[b * nc..(b + 1) * nc], &mim[b * nc..(b + 1) * nc]);
+                for k in 0..nc {
+                    (bmr[k][j], bmi[k][j], btr[k][j], bti[k][j]) = (mr[k], mi[k], tr[k], ti[k]);
+                }
+            }
+            kernels::m2l(p, &bmr, &bmi, &btr, &bti, &mut lre, &mut lim);
+        }
+        let mut l = vec![C::new(0.0, 0.0); nc];
+        for j in 0..=p {
+            let s = if j.is_multiple_of(2) { 1.0 } else { -1.0 };
+            for k in 0..=j {
+                let h = j * (j + 1) / 2 + k;
+                l[harmonics::idx(j, k as isize)] =
+                    C::new(lre[h].iter().sum(), lim[h].iter().sum()) * s;
+            }
+        }
+        harmonics::fill_negative(p, &mut l);
+        out.insert(a, l);
+    }
+    out
+}
+
+/// Multipoles of every cell (leaves by P2M, the rest by M2M), level by level.
+fn upward(tree: &Octree, xs: &[[f64; 3]], qs: &[f64], p: usize) -> Vec<C> {
+    let nc = len(p);
+    let mut mult = vec![C::new(0.0, 0.0); tree.cells.len() * nc];
+    for level in tree.levels.iter().rev() {
+        let (head, tail) = mult.split_at_mut(level.end * nc);
+        let base = level.end;
+        head[level.start * nc..]
+            .par_chunks_mut(nc)
+            .enumerate()
+            .for_each_init(
+                || vec![C::new(0.0, 0.0); nc],
+                |scratch, (i, m)| {
+                    let cell = &tree.cells[level.start + i];
+                    if cell.is_leaf() {
+                        for k in cell.start..cell.end {
+                            let s = [0, 1, 2].map(|j| xs[k][j] - cell.centre[j]);
+                            harmonics::p2m(s, qs[k], p, m, scratch);
+                        }
+                    } else {
+                        for c in cell.kids() {
+                            let d = [0, 1, 2].map(|j| tree.cells[c].centre[j] - cell.centre[j]);
+                            let child = &tail[(c - base) * nc..(c - base + 1) * nc];
+                            harmonics::m2m(child, d, p, m, scratch);
+                        }
+                    }
+                },
+            );
+    }
+    mult
+}
+
+/// Target subtrees for the parallel traversal: the cells of the first level with at
+/// least `want` cells (or the deepest), with the leaves above that level.
+fn frontier(tree: &Octree, want: usize) -> Vec<usize> {
+    let depth = tree
+        .levels
+        .iter()
+        .position(|l| l.len() >= want)
+        .unwrap_or(tree.levels.len() - 1);
+    let mut f: Vec<usize> = tree.levels[depth].clone().collect();
+    for level in &tree.levels[..depth] {
+        f.extend(level.clone().filter(|&c| tree.cells[c].is_leaf()));
+    }
+    f
+}
+
+/// The downward pass of one target subtree.
+struct Down<'a> {
+    tree: &'a Octree,
+    local: HashMap<usize, Vec<C>>,
+    direct: HashMap<usize, Vec<usize>>,
+    xs: &'a [[f64; 3]],
+    src: Sources<'a>,
+    p: usize,
+    /// First charge of the subtree.
+    start: usize,
+    scratch: Vec<C>,
+    /// Gathered direct-sum sources (x, y, z, q) of the current leaf.
+    gathered: [Vec<f64>; 4],
+}
+
+impl Down<'_> {
+    /// Moves the local expansions down the subtree of `cell` and evaluates them, with
+    /// the direct sums, at its charges (written to `out[k − start]`).
+    fn run(&mut self, cell: usize, parent: Option<(&[C], [f64; 3])>, out: &mut [[f64; 3]]) {
+        let (tree, p) = (self.tree, self.p);
+        let c = &tree.cells[cell];
+        let mut l = self.local.remove(&cell);
+        if let Some((pl, pc)) = parent {
+            let d = [0, 1, 2].map(|k| c.centre[k] - pc[k]);
+            let l = l.get_or_insert_with(|| vec![C::new(0.0, 0.0); len(p)]);
+            harmonics::l2l(pl, d, p, l, &mut self.scratch);
+        }
+        if c.is_leaf() {
+            // The sources of the direct sums, gathered into one contiguous block.
+            let g = &mut self.gathered;
+            g.iter_mut().for_each(Vec::clear);
+            for &b in self.direct.get(&cell).map(Vec::as_slice).unwrap_or(&[]) {
+                let r = tree.cells[b].start..tree.cells[b].end;
+                g[0].extend_from_slice(&self.src.x[r.clone()]);
+                g[1].extend_from_slice(&self.src.y[r.clone()]);
+                g[2].extend_from_slice(&self.src.z[r.clone()]);
+                g[3].extend_from_slice(&self.src.q[r]);
+            }
+            let src = Sources {
+                x: &g[0],
+                y: &g[1],
+                z: &g[2],
+                q: &g[3],
+            };
+            let mut k = c.start;
+            while k < c.end {
+                // TARGETS charges at a time (the last group padded with a repeat).
+                let group: [usize; kernels::TARGETS] =
+                    std::array::from_fn(|j| (k + j).min(c.end - 1));
+                let w = kernels::p2p_many(&group.map(|i| self.xs[i]), src);
+                for (j, &i) in group.iter().enumerate() {
+                    if i == k + j {
+                        let x = self.xs[i];
+                        let v = match &l {
+                            Some(l) => harmonics::l2p(
+                                l,
+                                [0, 1, 2].map(|j| x[j] - c.centre[j]),
+                                p,
+                                &mut self.scratch,
+                            ),
+                            None => [0.0; 3],
+                        };
+                        out[i - self.start] = [v[0] + w[j][0], v[1] + w[j][1], v[2] + w[j][2]];
+                    }
+                }
+                k += kernels::TARGETS;
+            }
+        } else {
+            for k in c.kids() {
+                self.run(k, l.as_deref().map(|l| (l, c.centre)), out);
+            }
+        }
+    }
+}
+
+/// The N-swimmer field of the 3D model (state layout of
+/// [`crate::group::FreeSwimmers`], D = 3) with the induced velocities summed by the
+/// FMM; a swimmer's own pair is removed exactly after the sum.
+#[derive(Clone, Copy, Debug)]
+pub struct FmmSwimmers {
+    /// Number of swimmers.
+    pub n: usize,
+    /// FMM parameters.
+    pub params: FmmParams,
+}
+
+impl FmmSwimmers {
+    /// The induced velocities (without self-propulsion) at the sources and sinks,
+    /// `[v_f,0, v_b,0, v_f,1, …]`.
+    pub fn induced(&self, x: &[f64]) -> Vec<Vector3<f64>> {
+        let n = self.n;
+        let mut pos = Vec::with_capacity(2 * n);
+        let mut q = Vec::with_capacity(2 * n);
+        for i in 0..n {
+            let c = Vector3::new(x[6 * i], x[6 * i + 1], x[6 * i + 2]);
+            let nh = Vector3::new(x[6 * i + 3], x[6 * i + 4], x[6 * i + 5]).normalize();
+            let (f, b) = (c + nh * 0.5, c - nh * 0.5);
+            pos.push([f.x, f.y, f.z]);
+            pos.push([b.x, b.y, b.z]);
+            q.push(1.0);
+            q.push(-1.0);
+        }
+        let u = velocities(&pos, &q, &self.params);
+        (0..2 * n)
+            .map(|k| {
+                let (me, other) = (Vector3::from(pos[k]), Vector3::from(pos[k ^ 1]));
+                let s = me - other;
+                // The partner charge q[k ^ 1] at distance 1, removed exactly.
+                Vector3::from(u[k]) - s * (q[k ^ 1] / s.norm().powi(3))
+            })
+            .collect()
+    }
+}
+
+impl VectorField for FmmSwimmers {
+    fn dim(&self) -> usize {
+        6 * self.n
+    }
+    fn eval(&self, _t: f64, x: &[f64], dxdt: &mut [f64]) {
+        let w = self.induced(x);
+        dxdt.par_chunks_mut(6).enumerate().for_each(|(i, o)| {
+            let nh = Vector3::new(x[6 * i + 3], x[6 * i + 4], x[6 * i + 5]).normalize();
+            let (vf, vb) = (nh + w[2 * i], nh + w[2 * i + 1]);
+            let dv = vf - vb;
+            let dn = dv - nh * dv.dot(&nh);
+            o[..3].copy_from_slice(((vf + vb) * 0.5).as_slice());
+            o[3..].copy_from_slice(dn.as_slice());
+        });
+    }
+    fn project(&self, x: &mut [f64]) {
+        for c in x.chunks_mut(6) {
+            let len = (c[3] * c[3] + c[4] * c[4] + c[5] * c[5]).sqrt();
+            if len > 0.0 {
+                c[3..].iter_mut().for_each(|v| *v /= len);
+            }
+        }
+    }
+}
+
+/// Counts of one evaluation (for tuning): cells, M2L translations and direct pair
+/// interactions.
+pub fn census(pos: &[[f64; 3]], prm: &FmmParams) -> (usize, usize, usize) {
+    let tree = Octree::new(pos, prm.leaf.max(1));
+    let p = prm.order;
+    let direct_below = (p + 1).pow(4) / 8;
+    let mut lists = Lists::default();
+    traverse(&tree, 0, 0, prm.theta, direct_below, &mut lists);
+    let pairs = lists
+        .p2p
+        .iter()
+        .map(|&(a, b)| tree.cells[a].count() * tree.cells[b].count())
+        .sum();
+    (tree.cells.len(), lists.m2l.len(), pairs)
+}
