@@ -113,12 +113,26 @@ fn bad_ensemble_input() {
     for (extra, msg) in [
         (vec!["--seeds", "5:2"], "empty"),
         (vec!["--seeds", "a,b"], "invalid --seeds"),
+        (vec!["--sizes", "10,x"], "invalid --sizes"),
         (vec!["--shard", "3/2"], "shard"),
     ] {
-        let o = ensemble(&d, &extra);
+        let mut v = vec![
+            "ensemble",
+            "--arrangement",
+            "sphere",
+            "--t-end",
+            "1",
+            "--out",
+            d.to_str().unwrap(),
+        ];
+        v.extend_from_slice(&extra);
+        let o = cohesion(&v);
         assert_eq!(o.status.code(), Some(2), "{extra:?}");
         let e = String::from_utf8_lossy(&o.stderr);
         assert!(e.contains(msg), "{extra:?}: {e}");
     }
+    let o = cohesion(&["ensemble-merge", d.join("nothing").to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("cannot read"));
     let _ = std::fs::remove_dir_all(d);
 }

@@ -3,10 +3,11 @@
 //!
 //! Both are plain Rust over split (structure-of-arrays) data with independent lanes,
 //! so that the compiler vectorises them without reassociating any sum; they are
-//! compiled twice, for the baseline target and with AVX2 + FMA, and the second is
-//! chosen at run time when the processor has those features. Rust never contracts
-//! a·b + c into an FMA on its own, so both versions perform the same operations in
-//! the same order and give bit-identical results.
+//! compiled for the baseline target and with AVX2 + FMA (M2L with fused
+//! multiply–adds), and the direct sum also with AVX-512 intrinsics (1/r by the
+//! hardware estimate and Newton steps); the best version the processor has is
+//! chosen at run time. The versions agree to round-off, not bit for bit: a run is
+//! reproducible on one kind of processor, and across kinds to ~1e-15 per evaluation.
 #![allow(unsafe_code)]
 
 /// Lanes of the direct sum.

@@ -56,7 +56,7 @@ impl FmmParams {
     /// smallest degree p with 0.05 · 0.42^p ≤ eps (at least 2, at most 30).
     ///
     /// The rule is a calibration, not a bound: the worst-case error of one accepted
-    /// interaction is O(θ^{p+1}) (Dehnen 2002, eq. 20), but the errors of the many
+    /// interaction is O(θ^{p+1}) (Dehnen 2002, §2), but the errors of the many
     /// interactions that add up at a charge partly cancel, and the measured error of
     /// random spherical groups (N = 3 000, density 0.05, `cohesion bench fmm`) falls
     /// as 0.015 · 0.42^p (p = 2 … 20: 5.5e-3, 8.1e-4, 1.9e-6 at p = 10, 7.5e-10 at
@@ -90,7 +90,9 @@ pub fn velocities(pos: &[[f64; 3]], q: &[f64], prm: &FmmParams) -> Vec<[f64; 3]>
     let mre: Vec<f64> = mult.iter().map(|c| c.re).collect();
     let mim: Vec<f64> = mult.iter().map(|c| c.im).collect();
     drop(mult);
-    let frontier = frontier(&tree, 8 * rayon::current_num_threads().max(1));
+    // A fixed frontier (not one per thread count) keeps the result independent of
+    // the number of threads.
+    let frontier = frontier(&tree, 64);
     let direct_below = (p + 1).pow(4) / 8;
     let src = Sources {
         x: &soa[0],
