@@ -40,6 +40,7 @@ pub mod bench;
 pub mod boundary;
 pub mod chart;
 pub mod classify;
+pub mod config;
 pub mod demo;
 pub mod ensemble;
 pub mod equilibria;

@@ -66,8 +66,10 @@ enum Command {
     /// Milling rings of N swimmers: the relative equilibrium, its rotation and stability.
     Milling(milling::MillingArgs),
     /// Simulate a school of swimmers with its group metrics, snapshots and checkpoints.
+    #[command(args_override_self = true)]
     School(Box<school::SchoolArgs>),
     /// Many school runs (group sizes × seeds), shardable (--shard K/N) and resumable.
+    #[command(args_override_self = true)]
     Ensemble(Box<ensemble::EnsembleArgs>),
     /// Join the shard directories of an ensemble into one CSV with statistics.
     EnsembleMerge(ensemble::EnsembleMergeArgs),
@@ -76,7 +78,29 @@ enum Command {
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    use clap::CommandFactory;
+    let known = |name: &str| -> Vec<String> {
+        Cli::command()
+            .find_subcommand(name)
+            .map(|c| {
+                c.get_arguments()
+                    .filter_map(|a| a.get_long().map(String::from))
+                    .collect()
+            })
+            .unwrap_or_default()
+    };
+    let args = match cohesion_cli::config::expand(
+        std::env::args().collect(),
+        &["school", "ensemble"],
+        &known,
+    ) {
+        Ok(a) => a,
+        Err(e) => {
+            eprintln!("error: {}", format!("{e:#}").replace('\n', " "));
+            return ExitCode::from(2);
+        }
+    };
+    let cli = Cli::parse_from(args);
     let result = match &cli.command {
         Command::Simulate(a) => simulate::run(a),
         Command::Classify(a) => classify::run(a),

@@ -29,9 +29,14 @@ use serde_json::json;
 use crate::chart::{Axes, Panel, Series, panels};
 use crate::simulate::Scheme;
 
-/// Arguments of `cohesion school`.
+/// Arguments of `cohesion school` (also from a TOML file: `--config FILE`, see
+/// [`crate::config`]).
 #[derive(Clone, Debug, clap::Args, serde::Serialize)]
 pub struct SchoolArgs {
+    /// TOML file of options (keys: the long options); flags given here override it.
+    #[arg(long, value_name = "FILE")]
+    #[serde(skip)]
+    pub config: Option<std::path::PathBuf>,
     /// Model: 3d or 2d.
     #[arg(long, default_value = "3d")]
     pub model: ModelKind,

@@ -254,3 +254,56 @@ fn fmm_school_matches_the_direct_one() {
     };
     assert_eq!(m(&a), m(&b));
 }
+
+/// `--config FILE` gives the same run as the same options as flags, a flag on the
+/// command line overrides the file, and an unknown key is an error naming it.
+#[test]
+fn config_file_equals_flags() {
+    let (a, b, d) = (dir("cfg-a"), dir("cfg-b"), dir("cfg"));
+    std::fs::create_dir_all(&d).unwrap();
+    let cfg = d.join("school.toml");
+    std::fs::write(
+        &cfg,
+        "arrangement = \"diamond\"\nrows = 2\nt_end = 9\nsnapshot_dt = 5\non-collision = \"remove\"\n",
+    )
+    .unwrap();
+    let o = cohesion(&[
+        "school",
+        "--config",
+        cfg.to_str().unwrap(),
+        "--t-end",
+        "4",
+        "--out",
+        a.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let o = cohesion(&[
+        "school",
+        "--arrangement",
+        "diamond",
+        "--rows",
+        "2",
+        "--t-end",
+        "4",
+        "--snapshot-dt",
+        "5",
+        "--on-collision",
+        "remove",
+        "--out",
+        b.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let m = |p: &PathBuf| std::fs::read_to_string(p.join("metrics.csv")).unwrap();
+    assert_eq!(m(&a), m(&b));
+    assert!(m(&a).lines().last().unwrap().starts_with("4,"));
+    std::fs::write(&cfg, "arrangement = \"diamond\"\nspeed = 3\n").unwrap();
+    let o = cohesion(&[
+        "school",
+        "--config",
+        cfg.to_str().unwrap(),
+        "--out",
+        a.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("unknown option \"speed\""));
+}
