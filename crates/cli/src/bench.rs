@@ -37,6 +37,9 @@ pub struct BenchArgs {
     /// `school`: the largest group (10² … 10⁶ swimmers, by decades).
     #[arg(long, default_value_t = 100_000)]
     pub max_swimmers: usize,
+    /// `school`: the smallest group (the baseline is the direct sum at 10² either way).
+    #[arg(long, default_value_t = 100)]
+    pub min_swimmers: usize,
     /// `school`: the FMM's requested relative accuracy.
     #[arg(long, default_value_t = 1e-6)]
     pub accuracy: f64,
@@ -109,7 +112,7 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         return nonplanar(a, t_eval);
     }
     if a.what == "school" {
-        return crate::schoolbench::run(a.max_swimmers, a.accuracy);
+        return crate::schoolbench::run(a.min_swimmers, a.max_swimmers, a.accuracy);
     }
     let axis: Vec<f64> = (0..a.n)
         .map(|k| -5.0 + 10.0 * k as f64 / (a.n - 1) as f64)

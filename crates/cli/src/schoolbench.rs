@@ -116,7 +116,7 @@ fn tree_induced(x: &[f64], theta: f64) -> Vec<Vector3<f64>> {
 }
 
 /// `cohesion bench school`.
-pub fn run(max_swimmers: usize, accuracy: f64) -> Result<()> {
+pub fn run(min_swimmers: usize, max_swimmers: usize, accuracy: f64) -> Result<()> {
     if !(accuracy.is_finite() && accuracy > 0.0 && accuracy < 1.0) {
         anyhow::bail!("--accuracy must lie in (0, 1), got {accuracy}");
     }
@@ -126,9 +126,18 @@ pub fn run(max_swimmers: usize, accuracy: f64) -> Result<()> {
     let prm = FmmParams::for_accuracy(accuracy);
     let theta = 0.3;
     let mut rows = Vec::new();
-    let mut base = None;
+    // The baseline: the direct sum at N = 10² (always measured).
+    let x100 = cohesion_model::pack(&cohesion_model::school::sphere(100, 0.05, 1.05, 0.2, 1)?);
+    let f100 = FreeSwimmers::<Kernel3d, 3>::new(100);
+    let b = time(&|| {
+        let mut o = vec![0.0; x100.len()];
+        f100.eval(0.0, black_box(&x100), &mut o);
+    });
     let sizes = [100usize, 1_000, 10_000, 100_000, 1_000_000];
-    for &n in sizes.iter().filter(|&&n| n <= max_swimmers) {
+    for &n in sizes
+        .iter()
+        .filter(|&&n| n >= min_swimmers && n <= max_swimmers)
+    {
         eprintln!("bench school: N = {n}");
         let x = cohesion_model::pack(&cohesion_model::school::sphere(n, 0.05, 1.05, 0.2, 1)?);
         let sample = (n > 10_000).then_some(1_000);
@@ -139,7 +148,6 @@ pub fn run(max_swimmers: usize, accuracy: f64) -> Result<()> {
                 f.eval(0.0, black_box(&x), &mut o);
             })
         });
-        let b = *base.get_or_insert(td.unwrap_or(f64::NAN));
         let steps = if n >= 1_000_000 { 1 } else { 3 };
         let td_step = direct
             .as_ref()
@@ -198,6 +206,7 @@ pub fn run(max_swimmers: usize, accuracy: f64) -> Result<()> {
         serde_json::to_string_pretty(&json!({
             "benchmark": "school",
             "threads": rayon::current_num_threads(),
+            "baseline_direct_eval_n100_seconds": b,
             "fmm": {"accuracy": accuracy, "order": prm.order, "theta": prm.theta, "leaf": prm.leaf},
             "tree_theta": theta,
             "rows": rows,
