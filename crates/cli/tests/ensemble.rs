@@ -3,19 +3,12 @@
 //! run in one process; incomplete or mixed ensembles are refused with a message.
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
-fn cohesion(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_cohesion"))
-        .args(args)
-        .output()
-        .unwrap()
-}
+mod common;
+use common::cohesion;
 
 fn dir(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("cohesion-ensemble-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
+    common::dir("ensemble", name)
 }
 
 fn ensemble(out: &Path, extra: &[&str]) -> std::process::Output {

@@ -4,23 +4,16 @@
 //! of the physics); bad input is a one-line error.
 
 use std::path::PathBuf;
-use std::process::Command;
 
 use cohesion_analysis::{IntegrateOptions, Rk4, Sampling, integrate};
 use cohesion_model::school::ring;
 use cohesion_model::{FreeSwimmers, Kernel2d, pack};
 
-fn cohesion(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_cohesion"))
-        .args(args)
-        .output()
-        .unwrap()
-}
+mod common;
+use common::cohesion;
 
 fn dir(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("cohesion-school-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
+    common::dir("school", name)
 }
 
 #[test]

@@ -249,11 +249,7 @@ impl VectorField for TreeSwimmers {
         });
     }
     fn project(&self, x: &mut [f64]) {
-        for c in x.chunks_mut(6) {
-            let len = (c[3] * c[3] + c[4] * c[4] + c[5] * c[5]).sqrt();
-            if len > 0.0 {
-                c[3..].iter_mut().for_each(|v| *v /= len);
-            }
-        }
+        // The same state layout and normalisation as the direct sum.
+        crate::group::FreeSwimmers::<crate::kernel::Kernel3d, 3>::new(self.n).project(x);
     }
 }

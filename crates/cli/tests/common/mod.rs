@@ -1,4 +1,6 @@
 //! Helpers shared by the integration tests.
+// Each test file uses a subset of the helpers.
+#![allow(dead_code)]
 
 use cohesion_analysis::{Dop853, IntegrateOptions, Sampling, integrate};
 use cohesion_model::VectorField;
@@ -20,4 +22,20 @@ pub fn flow<F: VectorField>(f: &F, x0: &[f64], t: f64) -> Vec<f64> {
     )
     .unwrap();
     tr.final_state().to_vec()
+}
+
+/// Runs the `cohesion` binary with `args`.
+pub fn cohesion(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_cohesion"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+/// A fresh (removed) temporary directory named after the test file's `prefix`, the
+/// process and `name`.
+pub fn dir(prefix: &str, name: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("cohesion-{prefix}-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
 }

@@ -91,8 +91,10 @@ pub fn velocities(pos: &[[f64; 3]], q: &[f64], prm: &FmmParams) -> Vec<[f64; 3]>
     let mim: Vec<f64> = mult.iter().map(|c| c.im).collect();
     drop(mult);
     // A fixed frontier (not one per thread count) keeps the result independent of
-    // the number of threads.
-    let frontier = frontier(&tree, 64);
+    // the number of threads; 16 subtrees or more (level 2 of a full tree) balance two
+    // to a few dozen threads, and larger ones share more of the Θ(D) cache (a
+    // frontier of 64 was 12 % slower at N = 10⁶).
+    let frontier = frontier(&tree, 16);
     let direct_below = (p + 1).pow(4) / 8;
     let src = Sources {
         x: &soa[0],
@@ -376,12 +378,8 @@ impl VectorField for FmmSwimmers {
         });
     }
     fn project(&self, x: &mut [f64]) {
-        for c in x.chunks_mut(6) {
-            let len = (c[3] * c[3] + c[4] * c[4] + c[5] * c[5]).sqrt();
-            if len > 0.0 {
-                c[3..].iter_mut().for_each(|v| *v /= len);
-            }
-        }
+        // The same state layout and normalisation as the direct sum.
+        crate::group::FreeSwimmers::<crate::kernel::Kernel3d, 3>::new(self.n).project(x);
     }
 }
 
