@@ -62,14 +62,14 @@ fn fmm_meets_the_requested_accuracy() {
     let groups: Vec<(&str, Vec<f64>)> = vec![
         (
             "sphere, density 0.05",
-            pack(&sphere(3000, 0.05, 1.05, 0.5, 21).unwrap()),
+            pack(&sphere(8000, 0.05, 1.05, 0.5, 21).unwrap()),
         ),
         (
             "sphere, density 0.2",
-            pack(&sphere(2000, 0.2, 1.05, 1.0, 5).unwrap()),
+            pack(&sphere(6000, 0.2, 1.05, 1.0, 5).unwrap()),
         ),
-        ("diamond lattice", pack(&octahedron(8, 2.0).unwrap())),
-        ("elongated cluster", pack(&elongated(1500, 9))),
+        ("diamond lattice", pack(&octahedron(14, 2.0).unwrap())),
+        ("elongated cluster", pack(&elongated(4000, 9))),
     ];
     for (name, x) in &groups {
         let n = x.len() / 6;

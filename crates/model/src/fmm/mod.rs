@@ -52,7 +52,7 @@ pub struct FmmParams {
 
 impl FmmParams {
     /// The parameters for a requested relative accuracy `eps` (L2 norm over all
-    /// charges) of the induced velocities: θ = 1/2, leaves of 128 charges, and the
+    /// charges) of the induced velocities: θ = 1/2, leaves of 256 charges, and the
     /// smallest degree p with 0.05 · 0.42^p ≤ eps (at least 2, at most 30).
     ///
     /// The rule is a calibration, not a bound: the worst-case error of one accepted
@@ -68,7 +68,7 @@ impl FmmParams {
         FmmParams {
             order: p,
             theta: 0.5,
-            leaf: 128,
+            leaf: 256,
         }
     }
 }
