@@ -163,21 +163,28 @@ pub const BATCH: usize = 4;
 /// A batch of coefficients, lane-interleaved: `[coefficient][lane]`.
 pub type Lanes = [f64; BATCH];
 
+/// The inputs of one M2L batch: multipoles M and irregular harmonics Θ(D), split
+/// into real and imaginary parts, full layout n² + n + m, one lane per translation.
+#[derive(Clone, Copy, Debug)]
+pub struct Batch<'a> {
+    /// Re M.
+    pub mre: &'a [Lanes],
+    /// Im M.
+    pub mim: &'a [Lanes],
+    /// Re Θ(D).
+    pub tre: &'a [Lanes],
+    /// Im Θ(D).
+    pub tim: &'a [Lanes],
+}
+
 /// M2L for [`BATCH`] (source, displacement) pairs at once, lane by lane: for every
 /// source coefficient (n, m), n ≤ p, and target degree l ≤ p − n,
 /// `L[l, k] += M[n, m] · Θ[n + l, m + k]`, k = 0 … l (complex, split re/im), with `L`
 /// in the half layout l(l + 1)/2 + k and M, Θ in the full layout n² + n + m. Every
 /// lane follows the same index pattern, so the lane loop vectorises fully.
 #[inline(always)]
-fn m2l_body<const FUSED: bool>(
-    p: usize,
-    mre: &[Lanes],
-    mim: &[Lanes],
-    tre: &[Lanes],
-    tim: &[Lanes],
-    lre: &mut [Lanes],
-    lim: &mut [Lanes],
-) {
+fn m2l_body<const FUSED: bool>(p: usize, input: Batch<'_>, lre: &mut [Lanes], lim: &mut [Lanes]) {
+    let Batch { mre, mim, tre, tim } = input;
     // a·b + c, fused where the processor has FMA (one rounding instead of two).
     let madd = |a: f64, b: f64, c: f64| if FUSED { a.mul_add(b, c) } else { a * b + c };
     for n in 0..=p {
@@ -208,36 +215,20 @@ fn m2l_body<const FUSED: bool>(
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-fn m2l_avx2(
-    p: usize,
-    mre: &[Lanes],
-    mim: &[Lanes],
-    tre: &[Lanes],
-    tim: &[Lanes],
-    lre: &mut [Lanes],
-    lim: &mut [Lanes],
-) {
-    m2l_body::<true>(p, mre, mim, tre, tim, lre, lim)
+fn m2l_avx2(p: usize, input: Batch<'_>, lre: &mut [Lanes], lim: &mut [Lanes]) {
+    m2l_body::<true>(p, input, lre, lim)
 }
 
 /// See [`m2l_body`]: the M2L sums of a batch, without the (−1)^l factor.
-pub fn m2l(
-    p: usize,
-    mre: &[Lanes],
-    mim: &[Lanes],
-    tre: &[Lanes],
-    tim: &[Lanes],
-    lre: &mut [Lanes],
-    lim: &mut [Lanes],
-) {
+pub fn m2l(p: usize, input: Batch<'_>, lre: &mut [Lanes], lim: &mut [Lanes]) {
     #[cfg(target_arch = "x86_64")]
     {
         if has_avx2() {
             // SAFETY: the processor supports AVX2 and FMA (checked at run time).
-            return unsafe { m2l_avx2(p, mre, mim, tre, tim, lre, lim) };
+            return unsafe { m2l_avx2(p, input, lre, lim) };
         }
     }
-    m2l_body::<false>(p, mre, mim, tre, tim, lre, lim)
+    m2l_body::<false>(p, input, lre, lim)
 }
 
 #[cfg(target_arch = "x86_64")]

@@ -184,7 +184,17 @@ fn translate(
                     (bmr[k][j], bmi[k][j], btr[k][j], bti[k][j]) = (mr[k], mi[k], tr[k], ti[k]);
                 }
             }
-            kernels::m2l(p, &bmr, &bmi, &btr, &bti, &mut lre, &mut lim);
+            kernels::m2l(
+                p,
+                kernels::Batch {
+                    mre: &bmr,
+                    mim: &bmi,
+                    tre: &btr,
+                    tim: &bti,
+                },
+                &mut lre,
+                &mut lim,
+            );
         }
         let mut l = vec![C::new(0.0, 0.0); nc];
         for j in 0..=p {
