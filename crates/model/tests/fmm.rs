@@ -186,8 +186,8 @@ fn direct_kernels_agree_with_the_formula() {
 /// Twenty RK4 steps of a 2 000-swimmer group with the FMM (ε = 1e-6) follow the same
 /// steps with the direct sum: for 99 % of the swimmers the states differ by less than
 /// ε t (velocities of order one, wrong by ε), the median by less than ε t / 100. The
-/// largest differences (≈ 3e-5) are swimmers in close encounters, whose motion
-/// amplifies any difference, not only the FMM's.
+/// largest differences (≈ 3e-5) are a few swimmers; close encounters, which amplify
+/// any difference, are the likely reason (not checked swimmer by swimmer).
 #[test]
 fn fmm_trajectory_follows_the_direct_one() {
     fn rk4(f: &dyn VectorField, x: &mut [f64], h: f64, steps: usize) {
