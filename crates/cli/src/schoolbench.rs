@@ -1,11 +1,13 @@
 //! `cohesion bench school`: the N-swimmer field of random spherical groups (density
-//! 0.05, alignment noise 0.2, seeded) for N = 10² … `--max-swimmers`, by the direct
-//! sum (to N = 10⁴), the FMM at the requested `--accuracy` and Barnes–Hut at θ = 0.3
-//! (to N = 10⁵): seconds per field evaluation and per RK4 step of `cohesion school`
-//! (contact event included; three steps from a cold start, one at N = 10⁶), the relative L2 error of the induced
-//! velocities against the direct sum (all charges to N = 10⁴, 1 000 random charges
-//! beyond), the FMM's work (M2L translations, direct pairs), the peak memory so far,
-//! and every time as a ratio to the direct evaluation at N = 10² in this process.
+//! 0.05, alignment noise 0.2, seeded) for N = 10² … `--max-swimmers`: the direct sum
+//! (evaluations to N = 10⁵, RK4 steps to 10⁴, an N² extrapolation beyond), the FMM
+//! at the requested `--accuracy` and Barnes–Hut at θ = 0.3 (to N = 10⁵). Reported:
+//! seconds per field evaluation and per RK4 step of `cohesion school` (contact event
+//! included; three steps from a cold start, one at N = 10⁶), the relative L2 error
+//! of the induced velocities against the direct sum (all charges to N = 10⁴, 1 000
+//! random charges beyond), the FMM's work (M2L translations, direct pairs), the peak
+//! memory so far, and every time as a ratio to the direct evaluation at N = 10² in
+//! this process.
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -134,6 +136,7 @@ pub fn run(min_swimmers: usize, max_swimmers: usize, accuracy: f64) -> Result<()
         f100.eval(0.0, black_box(&x100), &mut o);
     });
     let sizes = [100usize, 1_000, 10_000, 100_000, 1_000_000];
+    let mut last_direct: Option<(usize, f64)> = None;
     for &n in sizes
         .iter()
         .filter(|&&n| n >= min_swimmers && n <= max_swimmers)
@@ -141,16 +144,26 @@ pub fn run(min_swimmers: usize, max_swimmers: usize, accuracy: f64) -> Result<()
         eprintln!("bench school: N = {n}");
         let x = cohesion_model::pack(&cohesion_model::school::sphere(n, 0.05, 1.05, 0.2, 1)?);
         let sample = (n > 10_000).then_some(1_000);
-        let direct = (n <= 10_000).then(|| FreeSwimmers::<Kernel3d, 3>::new(n));
+        // The direct sum: evaluations to 10⁵ (one takes ~40 s there), RK4 steps to
+        // 10⁴; beyond, its N² extrapolation from the largest measured N.
+        let direct = (n <= 100_000).then(|| FreeSwimmers::<Kernel3d, 3>::new(n));
         let td = direct.as_ref().map(|f| {
             time(&|| {
                 let mut o = vec![0.0; x.len()];
                 f.eval(0.0, black_box(&x), &mut o);
             })
         });
+        if let Some(t) = td {
+            last_direct = Some((n, t));
+        }
+        let td_extrapolated = match (td, last_direct) {
+            (None, Some((m, t))) => Some(t * (n as f64 / m as f64).powi(2)),
+            _ => None,
+        };
         let steps = if n >= 1_000_000 { 1 } else { 3 };
         let td_step = direct
             .as_ref()
+            .filter(|_| n <= 10_000)
             .map(|f| rk4_step(f, &x, steps))
             .transpose()?;
         let fmm = FmmSwimmers { n, params: prm };
@@ -181,6 +194,7 @@ pub fn run(min_swimmers: usize, max_swimmers: usize, accuracy: f64) -> Result<()
         let row = json!({
             "n": n,
             "direct_eval_seconds": td,
+            "direct_eval_seconds_extrapolated_n2": td_extrapolated,
             "direct_rk4_step_seconds": td_step,
             "fmm_eval_seconds": tf,
             "fmm_rk4_step_seconds": tf_step,
