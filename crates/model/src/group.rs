@@ -118,6 +118,20 @@ fn add<const D: usize>(dst: &mut [f64], v: &SVector<f64, D>) {
     dst.iter_mut().zip(v.iter()).for_each(|(d, s)| *d += s);
 }
 
+/// The motion of a rigid swimmer of unit length and unit orientation `n` whose
+/// source and sink would move at `vf` and `vb` (paper eqs. 9–10):
+/// (dx_c/dt, dn/dt) = ((v_f + v_b)/2, (v_f − v_b) − [(v_f − v_b)·n] n). Shared by the
+/// direct, tree and FMM fields.
+#[inline]
+pub fn rigid_motion<const D: usize>(
+    n: &SVector<f64, D>,
+    vf: &SVector<f64, D>,
+    vb: &SVector<f64, D>,
+) -> (SVector<f64, D>, SVector<f64, D>) {
+    let dv = vf - vb;
+    ((vf + vb) * 0.5, dv - n * dv.dot(n))
+}
+
 /// From this many swimmers on, [`FreeSwimmers`] sums in parallel (rayon).
 pub const PARALLEL_FROM: usize = 256;
 
@@ -164,9 +178,8 @@ impl<K: Kernel, const D: usize> VectorField for FreeSwimmers<K, D> {
             let n = unit_orientation::<D>(x, i);
             let vf = SVector::<f64, D>::from_column_slice(&dxdt[o..o + D]);
             let vb = SVector::<f64, D>::from_column_slice(&dxdt[o + D..o + 2 * D]);
-            let dv = vf - vb;
-            let dn = dv - n * dv.dot(&n);
-            dxdt[o..o + D].copy_from_slice(((vf + vb) * 0.5).as_slice());
+            let (v, dn) = rigid_motion(&n, &vf, &vb);
+            dxdt[o..o + D].copy_from_slice(v.as_slice());
             dxdt[o + D..o + 2 * D].copy_from_slice(dn.as_slice());
         }
     }

@@ -241,9 +241,7 @@ impl VectorField for TreeSwimmers {
             let (f, b) = (c(i) + nh[i] * 0.5, c(i) - nh[i] * 0.5);
             let vf = nh[i] + tree.velocity(&f, i, &b, self.theta);
             let vb = nh[i] + tree.velocity(&b, i, &f, self.theta);
-            let dv = vf - vb;
-            let dn = dv - nh[i] * dv.dot(&nh[i]);
-            let v = (vf + vb) * 0.5;
+            let (v, dn) = crate::group::rigid_motion(&nh[i], &vf, &vb);
             o[..3].copy_from_slice(v.as_slice());
             o[3..].copy_from_slice(dn.as_slice());
         });

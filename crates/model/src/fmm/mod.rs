@@ -381,9 +381,8 @@ impl VectorField for FmmSwimmers {
         dxdt.par_chunks_mut(6).enumerate().for_each(|(i, o)| {
             let nh = Vector3::new(x[6 * i + 3], x[6 * i + 4], x[6 * i + 5]).normalize();
             let (vf, vb) = (nh + w[2 * i], nh + w[2 * i + 1]);
-            let dv = vf - vb;
-            let dn = dv - nh * dv.dot(&nh);
-            o[..3].copy_from_slice(((vf + vb) * 0.5).as_slice());
+            let (v, dn) = crate::group::rigid_motion(&nh, &vf, &vb);
+            o[..3].copy_from_slice(v.as_slice());
             o[3..].copy_from_slice(dn.as_slice());
         });
     }
