@@ -57,13 +57,8 @@ fn rk4_step(f: &(dyn VectorField + Sync), x: &[f64], steps: usize) -> Result<f64
 
 /// Sources and sinks of the packed 3D state, with their charges.
 fn charges(x: &[f64]) -> Vec<(Vector3<f64>, f64)> {
-    x.chunks(6)
-        .flat_map(|s| {
-            let c = Vector3::new(s[0], s[1], s[2]);
-            let n = Vector3::new(s[3], s[4], s[5]).normalize();
-            [(c + n * 0.5, 1.0), (c - n * 0.5, -1.0)]
-        })
-        .collect()
+    let (pos, q) = cohesion_model::fmm::charges(x);
+    pos.into_iter().map(Vector3::from).zip(q).collect()
 }
 
 /// The induced velocity at charge k by the exact sum over the charges of the other
@@ -179,7 +174,7 @@ pub fn run(min_swimmers: usize, max_swimmers: usize, accuracy: f64) -> Result<()
         };
         let tf_step = rk4_step(&fmm, &x, steps)?;
         let ef = error(&x, &w, sample);
-        let pos: Vec<[f64; 3]> = charges(&x).iter().map(|c| [c.0.x, c.0.y, c.0.z]).collect();
+        let pos = cohesion_model::fmm::charges(&x).0;
         let (cells, m2l, pairs) = cohesion_model::fmm::census(&pos, &prm);
         let (tt, et) = if n <= 100_000 {
             let tf_tree = TreeSwimmers { n, theta };

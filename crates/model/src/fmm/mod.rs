@@ -344,24 +344,31 @@ pub struct FmmSwimmers {
     pub params: FmmParams,
 }
 
+/// The charges of a packed 3D swimmer state: the source (+1) and sink (−1) of
+/// swimmer i at indices 2i and 2i + 1 (orientations normalised).
+pub fn charges(x: &[f64]) -> (Vec<[f64; 3]>, Vec<f64>) {
+    let pos = x
+        .chunks(6)
+        .flat_map(|s| {
+            let c = Vector3::new(s[0], s[1], s[2]);
+            let nh = Vector3::new(s[3], s[4], s[5]).normalize();
+            let (f, b) = (c + nh * 0.5, c - nh * 0.5);
+            [[f.x, f.y, f.z], [b.x, b.y, b.z]]
+        })
+        .collect::<Vec<_>>();
+    let q = (0..pos.len())
+        .map(|k| if k % 2 == 0 { 1.0 } else { -1.0 })
+        .collect();
+    (pos, q)
+}
+
 impl FmmSwimmers {
     /// The induced velocities (without self-propulsion) at the sources and sinks,
     /// `[v_f,0, v_b,0, v_f,1, …]`.
     pub fn induced(&self, x: &[f64]) -> Vec<Vector3<f64>> {
-        let n = self.n;
-        let mut pos = Vec::with_capacity(2 * n);
-        let mut q = Vec::with_capacity(2 * n);
-        for i in 0..n {
-            let c = Vector3::new(x[6 * i], x[6 * i + 1], x[6 * i + 2]);
-            let nh = Vector3::new(x[6 * i + 3], x[6 * i + 4], x[6 * i + 5]).normalize();
-            let (f, b) = (c + nh * 0.5, c - nh * 0.5);
-            pos.push([f.x, f.y, f.z]);
-            pos.push([b.x, b.y, b.z]);
-            q.push(1.0);
-            q.push(-1.0);
-        }
+        let (pos, q) = charges(x);
         let u = velocities(&pos, &q, &self.params);
-        (0..2 * n)
+        (0..2 * self.n)
             .map(|k| {
                 let (me, other) = (Vector3::from(pos[k]), Vector3::from(pos[k ^ 1]));
                 let s = me - other;
