@@ -29,6 +29,13 @@ fn swimmer<const D: usize>(x: f64, y: f64, z: f64, n: [f64; 3]) -> Result<Swimme
     Swimmer::new(0, c, o)
 }
 
+fn at_least_one(name: &'static str, v: usize) -> Result<(), ModelError> {
+    if v == 0 {
+        return Err(ModelError::BadParameter { name, value: 0.0 });
+    }
+    Ok(())
+}
+
 fn positive(name: &'static str, v: f64) -> Result<(), ModelError> {
     if v.is_finite() && v > 0.0 {
         Ok(())
@@ -40,12 +47,7 @@ fn positive(name: &'static str, v: f64) -> Result<(), ModelError> {
 /// The planar triangular school of `rows` rows.
 pub fn triangle<const D: usize>(rows: usize, spacing: f64) -> Result<Vec<Swimmer<D>>, ModelError> {
     positive("spacing", spacing)?;
-    if rows == 0 {
-        return Err(ModelError::BadParameter {
-            name: "rows",
-            value: 0.0,
-        });
-    }
+    at_least_one("rows", rows)?;
     let h = spacing * 3f64.sqrt() / 2.0;
     let mut v = Vec::new();
     for k in 0..rows {
@@ -60,12 +62,7 @@ pub fn triangle<const D: usize>(rows: usize, spacing: f64) -> Result<Vec<Swimmer
 /// The planar diamond (rhombic) school with `width` swimmers in its widest row.
 pub fn diamond<const D: usize>(width: usize, spacing: f64) -> Result<Vec<Swimmer<D>>, ModelError> {
     positive("spacing", spacing)?;
-    if width == 0 {
-        return Err(ModelError::BadParameter {
-            name: "width",
-            value: 0.0,
-        });
-    }
+    at_least_one("width", width)?;
     let h = spacing * 3f64.sqrt() / 2.0;
     let mut v = Vec::new();
     for k in 0..(2 * width - 1) {
