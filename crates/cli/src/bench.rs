@@ -21,8 +21,10 @@ use crate::classify::{ClassifyOptions, classify_model};
 pub struct BenchArgs {
     /// What to measure: `phase` (the Δθ = 0 diagram), `volume` (n × n × m voxels),
     /// `orbit` (refine the Fig. 8c braid, then continue a family of 100 orbits) or
-    /// `nonplanar` (an n × n (Δx, Δy) slice at Δα = Δβ = −15°, 3d) or `school` (field
-    /// evaluations and RK4 steps by direct sum, FMM and tree, N = 10² … 10⁶, 3d).
+    /// `nonplanar` (an n × n (Δx, Δy) slice at Δα = Δβ = −15°, 3d), `school` (field
+    /// evaluations and RK4 steps by direct sum, FMM and tree, N = 10² … 10⁶, 3d) or
+    /// `fmm` (the FMM's error against the direct sum for degrees p = 2 … 20: the
+    /// calibration of its accuracy rule).
     #[arg(default_value = "phase")]
     pub what: String,
     /// Model.
@@ -43,6 +45,9 @@ pub struct BenchArgs {
     /// `school`: the FMM's requested relative accuracy.
     #[arg(long, default_value_t = 1e-6)]
     pub accuracy: f64,
+    /// `fmm`: the acceptance parameter θ (default: the accuracy rule's).
+    #[arg(long)]
+    pub theta: Option<f64>,
 }
 
 fn field_cost(model: ModelKind) -> f64 {
@@ -114,6 +119,9 @@ pub fn run(a: &BenchArgs) -> Result<()> {
     if a.what == "school" {
         return crate::schoolbench::run(a.min_swimmers, a.max_swimmers, a.accuracy);
     }
+    if a.what == "fmm" {
+        return crate::schoolbench::calibrate(a.theta);
+    }
     let axis: Vec<f64> = (0..a.n)
         .map(|k| -5.0 + 10.0 * k as f64 / (a.n - 1) as f64)
         .collect();
@@ -130,7 +138,9 @@ pub fn run(a: &BenchArgs) -> Result<()> {
             })
             .collect(),
         other => {
-            anyhow::bail!("unknown benchmark {other:?} (phase, volume, orbit, nonplanar or school)")
+            anyhow::bail!(
+                "unknown benchmark {other:?} (phase, volume, orbit, nonplanar, school or fmm)"
+            )
         }
     };
     let axis = if a.what == "volume" {

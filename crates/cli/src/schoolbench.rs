@@ -2,10 +2,12 @@
 //! 0.05, alignment noise 0.2, seeded) for N = 10² … `--max-swimmers`: the direct sum
 //! (evaluations to N = 10⁵, RK4 steps to 10⁴, an N² extrapolation beyond), the FMM
 //! at the requested `--accuracy` and Barnes–Hut at θ = 0.3 (to N = 10⁵). Reported:
-//! seconds per field evaluation and per RK4 step of `cohesion school` (contact event
-//! included; three steps from a cold start, one at N = 10⁶), the relative L2 error
+//! seconds per field evaluation and per RK4 step of `cohesion school` (four
+//! evaluations, the projection and the contact event; the start of the run, one
+//! evaluation, timed apart; three steps, two at N = 10⁶), the relative L2 error
 //! of the induced velocities against the direct sum (all charges to N = 10⁴, 1 000
-//! random charges beyond), the FMM's work (M2L translations, direct pairs), the peak
+//! random charges beyond), the FMM's work (M2L translations, direct pairs listed and
+//! computed: a pair summed mutually counts once), the peak
 //! memory so far, and every time as a ratio to the direct evaluation at N = 10² in
 //! this process.
 
@@ -13,12 +15,12 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use anyhow::Result;
-use cohesion_analysis::{IntegrateOptions, Rk4, Sampling, integrate};
-use cohesion_model::fmm::{FmmParams, FmmSwimmers};
+use cohesion_analysis::{Rk4, Stepper};
+use cohesion_model::fmm::{self, FmmParams, FmmSwimmers};
 use cohesion_model::nalgebra::Vector3;
 use cohesion_model::school::SplitMix64;
 use cohesion_model::tree::TreeSwimmers;
-use cohesion_model::{Contact, FreeSwimmers, Kernel3d, VectorField};
+use cohesion_model::{Contact, EventFunction, FreeSwimmers, Kernel3d, VectorField};
 use rayon::prelude::*;
 use serde_json::json;
 
@@ -33,26 +35,31 @@ fn time(f: &dyn Fn()) -> f64 {
     start.elapsed().as_secs_f64() / reps as f64
 }
 
-/// Seconds per RK4 step (dt = 0.01) of `f` with the school's contact event over
-/// `steps` steps from a cold start (4 steps + 1 evaluations: the first evaluation
-/// is shared by the steps).
-fn rk4_step(f: &(dyn VectorField + Sync), x: &[f64], steps: usize) -> Result<f64> {
+/// An RK4 run (dt = 0.01) as `cohesion school` integrates: the start (one field
+/// evaluation and the contact event's value) and `steps` steps, each four
+/// evaluations, the projection and the contact event at its end (the event is
+/// only located within a step when it changes sign, which a benchmark run avoids).
+/// Returns (seconds for the start, seconds per step).
+fn rk4_step(f: &(dyn VectorField + Sync), x: &[f64], steps: usize) -> Result<(f64, f64)> {
     let contact = Contact::default().event::<3>();
-    let opts = IntegrateOptions {
-        max_steps: 10 * steps,
-        sampling: Sampling::Ends,
-    };
+    let mut rk = Rk4::new(0.01)?;
+    let t_end = 0.01 * (steps + 1) as f64;
     let start = Instant::now();
-    integrate(
-        f,
-        &mut Rk4::new(0.01)?,
-        0.0,
-        x,
-        0.01 * steps as f64,
-        &[&contact],
-        opts,
-    )?;
-    Ok(start.elapsed().as_secs_f64() / steps as f64)
+    rk.start(f, 0.0, x, t_end)?;
+    black_box(contact.value(0.0, x));
+    let t_start = start.elapsed().as_secs_f64();
+    let start = Instant::now();
+    for _ in 0..steps {
+        rk.step(f, t_end)?;
+        let g = contact.value(rk.t(), rk.x());
+        if g <= 0.0 {
+            anyhow::bail!(
+                "bench school: a collision at t = {} in the benchmark group",
+                rk.t()
+            );
+        }
+    }
+    Ok((t_start, start.elapsed().as_secs_f64() / steps as f64))
 }
 
 /// Sources and sinks of the packed 3D state, with their charges.
@@ -155,12 +162,13 @@ pub fn run(min_swimmers: usize, max_swimmers: usize, accuracy: f64) -> Result<()
             (None, Some((m, t))) => Some(t * (n as f64 / m as f64).powi(2)),
             _ => None,
         };
-        let steps = if n >= 1_000_000 { 1 } else { 3 };
+        let steps = if n >= 1_000_000 { 2 } else { 3 };
         let td_step = direct
             .as_ref()
             .filter(|_| n <= 10_000)
             .map(|f| rk4_step(f, &x, steps))
-            .transpose()?;
+            .transpose()?
+            .map(|(_, step)| step);
         let fmm = FmmSwimmers { n, params: prm };
         let start = Instant::now();
         let w = fmm.induced(&x);
@@ -172,10 +180,10 @@ pub fn run(min_swimmers: usize, max_swimmers: usize, accuracy: f64) -> Result<()
         } else {
             tf
         };
-        let tf_step = rk4_step(&fmm, &x, steps)?;
+        let (tf_start, tf_step) = rk4_step(&fmm, &x, steps)?;
         let ef = error(&x, &w, sample);
         let pos = cohesion_model::fmm::charges(&x).0;
-        let (cells, m2l, pairs) = cohesion_model::fmm::census(&pos, &prm);
+        let (cells, m2l, pairs, computed) = cohesion_model::fmm::census(&pos, &prm);
         let (tt, et) = if n <= 100_000 {
             let tf_tree = TreeSwimmers { n, theta };
             let t = time(&|| {
@@ -193,13 +201,16 @@ pub fn run(min_swimmers: usize, max_swimmers: usize, accuracy: f64) -> Result<()
             "direct_rk4_step_seconds": td_step,
             "fmm_eval_seconds": tf,
             "fmm_rk4_step_seconds": tf_step,
+            "fmm_rk4_start_seconds": tf_start,
+            "fmm_rk4_steps_per_minute": 60.0 / tf_step,
             "rk4_steps_timed": steps,
-            "rk4_evaluations_per_step": (4 * steps + 1) as f64 / steps as f64,
+            "rk4_evaluations_per_step": 4,
             "fmm_relative_error": ef,
             "fmm_error_over": if sample.is_some() { "1000 random charges" } else { "all charges" },
             "fmm_cells": cells,
             "fmm_m2l_translations": m2l,
             "fmm_direct_pairs": pairs,
+            "fmm_direct_pairs_computed": computed,
             "tree_eval_seconds": tt,
             "tree_relative_error": et,
             "fmm_over_direct": td.map(|d| tf / d),
@@ -219,6 +230,62 @@ pub fn run(min_swimmers: usize, max_swimmers: usize, accuracy: f64) -> Result<()
             "fmm": {"accuracy": accuracy, "order": prm.order, "theta": prm.theta, "leaf": prm.leaf},
             "tree_theta": theta,
             "rows": rows,
+        }))?
+    );
+    Ok(())
+}
+
+/// `cohesion bench fmm`: the relative L2 error of the FMM's induced velocities (all
+/// charges) against the direct sum for degrees p = 2, 4, … 20 at acceptance
+/// parameter θ (default: that of `FmmParams::for_accuracy`), leaves as the rule
+/// sets them, on two random spheres of 3 000 swimmers (density 0.05, alignment noise
+/// 0.2, seeds 1 and 2); with the least-squares fit err ≈ a · b^p over both, and the
+/// rule's own bound at each p. The fit is the calibration behind the rule.
+pub fn calibrate(theta: Option<f64>) -> Result<()> {
+    let rule = FmmParams::for_accuracy(1e-6);
+    let theta = theta.unwrap_or(rule.theta);
+    if !(theta.is_finite() && theta > 0.0 && theta < 1.0) {
+        anyhow::bail!("--theta must lie in (0, 1), got {theta}");
+    }
+    let n = 3_000;
+    let mut groups = Vec::new();
+    for seed in [1, 2] {
+        groups.push(cohesion_model::pack(&cohesion_model::school::sphere(
+            n, 0.05, 1.05, 0.2, seed,
+        )?));
+    }
+    let mut rows = Vec::new();
+    let (mut sp, mut sy, mut spp, mut spy, mut m) = (0.0, 0.0, 0.0, 0.0, 0.0);
+    for order in (2..=20).step_by(2) {
+        let params = FmmParams {
+            order,
+            theta,
+            newton: 2,
+            ..rule
+        };
+        let mut errs = Vec::new();
+        for x in &groups {
+            let w = FmmSwimmers { n, params }.induced(x);
+            let e = error(x, &w, None);
+            let (p, y) = (order as f64, e.ln());
+            (sp, sy, spp, spy, m) = (sp + p, sy + y, spp + p * p, spy + p * y, m + 1.0);
+            errs.push(e);
+        }
+        eprintln!("bench fmm: p = {order}: errors {errs:?}");
+        rows.push(json!({ "order": order, "relative_errors": errs }));
+    }
+    let slope = (m * spy - sp * sy) / (m * spp - sp * sp);
+    let intercept = (sy - slope * sp) / m;
+    println!(
+        "{}",
+        serde_json::to_string_pretty(&json!({
+            "benchmark": "fmm",
+            "swimmers": n,
+            "theta": theta,
+            "leaf": rule.leaf,
+            "rows": rows,
+            "fit": {"a": intercept.exp(), "b": slope.exp(), "form": "error ≈ a · b^p"},
+            "rule": {"a": fmm::RULE_PREFACTOR, "b": fmm::RULE_RATE, "form": "smallest p with a · b^p ≤ accuracy"},
         }))?
     );
     Ok(())

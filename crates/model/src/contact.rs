@@ -19,13 +19,13 @@
 //! segments (C. Ericson, *Real-Time Collision Detection*, 2005, §5.1.9).
 
 use std::collections::HashMap;
-use std::hash::{BuildHasherDefault, Hasher};
 
 use nalgebra::SVector;
 use rayon::prelude::*;
 
 use crate::dynamics::{Direction, EventFunction};
 use crate::error::ModelError;
+use crate::hash::CellHash;
 use crate::swimmer::{Swimmer, swimmer_at};
 
 /// Distance between the segments [p1, q1] and [p2, q2] (Ericson 2005, §5.1.9).
@@ -166,45 +166,59 @@ impl Contact {
             }
             k
         };
-        let sw: Vec<Swimmer<D>> = (0..n).map(|i| swimmer_at::<D>(x, i)).collect();
-        let mut cells: HashMap<[i64; 3], Vec<usize>, BuildHasherDefault<CellHasher>> =
-            HashMap::default();
-        for (i, s) in sw.iter().enumerate() {
-            cells.entry(key(s)).or_default().push(i);
+        // A cell list in sorted form: the swimmers ordered by cell (x, y, z); the
+        // cells of one (x, y) column are then one contiguous run, ordered by z, and a
+        // small table finds the run of a column.
+        let mut sw: Vec<([i64; 3], usize, Swimmer<D>)> = (0..n)
+            .into_par_iter()
+            .map(|i| {
+                let s = swimmer_at::<D>(x, i);
+                (key(&s), i, s)
+            })
+            .collect();
+        sw.par_sort_unstable_by_key(|e| (e.0, e.1));
+        let mut columns: HashMap<[i64; 2], (usize, usize), CellHash> = HashMap::default();
+        let mut s = 0;
+        while s < n {
+            let c = [sw[s].0[0], sw[s].0[1]];
+            let e = s + sw[s..].partition_point(|t| [t.0[0], t.0[1]] == c);
+            columns.insert(c, (s, e));
+            s = e;
         }
-        // In parallel over the swimmers; ties are broken by (i, j), so the result
-        // does not depend on the number of threads.
+        // In parallel over the swimmers, each pair once (the later one in cell
+        // order); ties are broken by (i, j), so the result does not depend on the
+        // number of threads.
         let order = |g: &Gap| (g.value, g.i, g.j);
         (0..n)
             .into_par_iter()
-            .map(|i| {
-                let si = &sw[i];
-                let k = key(si);
+            .map(|s| {
+                let (k, i, si) = &sw[s];
                 let mut best = best;
                 for a in -1..=1i64 {
                     for b in -1..=1i64 {
-                        for c in -1..=1i64 {
-                            if D < 3 && c != 0 {
+                        let Some(&(lo, hi)) = columns.get(&[k[0] + a, k[1] + b]) else {
+                            continue;
+                        };
+                        let column = &sw[lo..hi];
+                        let from = lo + column.partition_point(|t| t.0[2] < k[2] - 1);
+                        for t in from.max(s + 1)..hi {
+                            let (kt, j, sj) = &sw[t];
+                            if kt[2] > k[2] + 1 {
+                                break;
+                            }
+                            if (sj.centre - si.centre).norm() > reach {
                                 continue;
                             }
-                            let Some(js) = cells.get(&[k[0] + a, k[1] + b, k[2] + c]) else {
-                                continue;
+                            let (value, what, distance) = self.pair_gap(si, sj);
+                            let g = Gap {
+                                value,
+                                i: (*i).min(*j),
+                                j: (*i).max(*j),
+                                what,
+                                distance,
                             };
-                            for &j in js {
-                                if j <= i || (sw[j].centre - si.centre).norm() > reach {
-                                    continue;
-                                }
-                                let (value, what, distance) = self.pair_gap(si, &sw[j]);
-                                let g = Gap {
-                                    value,
-                                    i,
-                                    j,
-                                    what,
-                                    distance,
-                                };
-                                if order(&g) < order(&best) {
-                                    best = g;
-                                }
+                            if order(&g) < order(&best) {
+                                best = g;
                             }
                         }
                     }
@@ -363,30 +377,5 @@ mod tests {
             (segment_distance(&v(0., 0.), &v(1., 0.), &v(1.5, 0.), &v(2.5, 0.)) - 0.5).abs()
                 < 1e-15
         );
-    }
-}
-
-/// A fast hasher for integer cell keys (the multiply–rotate step of rustc's FxHash):
-/// the cell list's lookups need speed, not resistance to adversarial keys.
-#[derive(Default)]
-struct CellHasher(u64);
-
-impl Hasher for CellHasher {
-    fn finish(&self) -> u64 {
-        self.0
-    }
-    fn write(&mut self, bytes: &[u8]) {
-        for &b in bytes {
-            self.write_u64(u64::from(b));
-        }
-    }
-    fn write_u64(&mut self, v: u64) {
-        self.0 = (self.0.rotate_left(5) ^ v).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
-    }
-    fn write_i64(&mut self, v: i64) {
-        self.write_u64(v as u64);
-    }
-    fn write_usize(&mut self, v: usize) {
-        self.write_u64(v as u64);
     }
 }

@@ -32,6 +32,7 @@ pub mod dynamics;
 mod error;
 pub mod fmm;
 pub mod group;
+mod hash;
 pub mod kernel;
 pub mod locus;
 pub mod metrics;

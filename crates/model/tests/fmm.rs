@@ -7,9 +7,11 @@
 //! * the error falls as the expansion degree grows (truncation error O(θ^{p+1}));
 //! * two swimmers (one leaf: the FMM sums directly) reproduce the pair field to
 //!   round-off;
-//! * the vectorised direct-sum kernels agree with the plain formula.
+//! * the vectorised direct-sum kernels agree with the plain formula, and the mutual
+//!   one (each pair once, acting on both charges) with the plain formula both ways.
 
 use cohesion_model::fmm::kernels::{self, Sources};
+use cohesion_model::fmm::mutual::{Acc, p2p_mutual};
 use cohesion_model::fmm::{FmmParams, FmmSwimmers};
 use cohesion_model::nalgebra::Vector3;
 use cohesion_model::school::{SplitMix64, octahedron, sphere};
@@ -99,6 +101,7 @@ fn error_falls_with_the_expansion_degree() {
                     order,
                     theta: 0.5,
                     leaf: 64,
+                    newton: 2,
                 },
             };
             relative_error(&f.induced(&x), &d)
@@ -188,6 +191,85 @@ fn direct_kernels_agree_with_the_formula() {
 /// ε t (velocities of order one, wrong by ε), the median by less than ε t / 100. The
 /// largest differences (≈ 3e-5) are a few swimmers; close encounters, which amplify
 /// any difference, are the likely reason (not checked swimmer by swimmer).
+/// Σ_j q_j (t − y_j)/|t − y_j|³ by the plain formula (coincident charges skipped).
+fn plain(t: [f64; 3], s: &Sources<'_>) -> [f64; 3] {
+    let mut u = [0.0; 3];
+    for j in 0..s.q.len() {
+        let d = [t[0] - s.x[j], t[1] - s.y[j], t[2] - s.z[j]];
+        let r2: f64 = d.iter().map(|v| v * v).sum();
+        if r2 > 0.0 {
+            for k in 0..3 {
+                u[k] += s.q[j] * d[k] / (r2 * r2.sqrt());
+            }
+        }
+    }
+    u
+}
+
+#[test]
+fn mutual_kernel_agrees_with_the_formula_both_ways() {
+    let mut rng = SplitMix64::new(23);
+    // Lengths that are not multiples of the vector width or of the targets per
+    // pass; one charge of B coincides with one of A (it must contribute nothing).
+    for (na, nb) in [(13, 21), (1, 8), (40, 3), (64, 64)] {
+        let mut v = |m: usize, s: f64| (0..m).map(|_| s * rng.normal()).collect::<Vec<f64>>();
+        let (ax, ay, az, aq) = (v(na, 2.0), v(na, 2.0), v(na, 2.0), v(na, 1.0));
+        let (mut bx, mut by, mut bz, bq) = (v(nb, 2.0), v(nb, 2.0), v(nb, 2.0), v(nb, 1.0));
+        (bx[0], by[0], bz[0]) = (ax[0], ay[0], az[0]);
+        let a = Sources {
+            x: &ax,
+            y: &ay,
+            z: &az,
+            q: &aq,
+        };
+        let b = Sources {
+            x: &bx,
+            y: &by,
+            z: &bz,
+            q: &bq,
+        };
+        // One Newton step: 1/r³ within 1.7e-8 per pair; two: round-off.
+        for (newton, tol) in [(2, 1e-12), (1, 5e-8)] {
+            let [mut uax, mut uay, mut uaz] = [0, 1, 2].map(|_| vec![0.0; na]);
+            let [mut ubx, mut uby, mut ubz] = [0, 1, 2].map(|_| vec![0.0; nb]);
+            let ua = Acc {
+                x: &mut uax,
+                y: &mut uay,
+                z: &mut uaz,
+            };
+            let ub = Acc {
+                x: &mut ubx,
+                y: &mut uby,
+                z: &mut ubz,
+            };
+            p2p_mutual(a, ua, b, ub, newton);
+            let check = |got: [f64; 3], t: [f64; 3], s: &Sources<'_>| {
+                let exact = plain(t, s);
+                // The scale: the sum of the magnitudes of the terms.
+                let scale: f64 = (0..s.q.len())
+                    .map(|j| {
+                        let d = [t[0] - s.x[j], t[1] - s.y[j], t[2] - s.z[j]];
+                        let r2: f64 = d.iter().map(|v| v * v).sum();
+                        if r2 > 0.0 { s.q[j].abs() / r2 } else { 0.0 }
+                    })
+                    .sum();
+                for k in 0..3 {
+                    assert!(
+                        (got[k] - exact[k]).abs() <= tol * scale,
+                        "na {na} nb {nb} newton {newton}: {got:?} vs {exact:?}"
+                    );
+                }
+            };
+            for i in 0..na {
+                check([uax[i], uay[i], uaz[i]], [ax[i], ay[i], az[i]], &b);
+            }
+            for j in 0..nb {
+                check([ubx[j], uby[j], ubz[j]], [bx[j], by[j], bz[j]], &a);
+            }
+        }
+    }
+}
+
 #[test]
 fn fmm_trajectory_follows_the_direct_one() {
     fn rk4(f: &dyn VectorField, x: &mut [f64], h: f64, steps: usize) {

@@ -154,3 +154,47 @@ fn cell_list_contact_matches_all_pairs() {
     }
     assert!((g.value - best).abs() < 1e-15, "{} vs {best}", g.value);
 }
+
+/// The same in dense random groups in the plane and in space, where cells hold
+/// several swimmers and closest pairs straddle cell and column boundaries: the
+/// cell-list value and pair equal the all-pairs minimum.
+#[test]
+fn cell_list_contact_matches_all_pairs_in_dense_groups() {
+    use cohesion_model::Contact;
+    fn brute<const D: usize>(c: &Contact, x: &[f64]) -> (f64, usize, usize) {
+        let n = x.len() / (2 * D);
+        let mut best = (f64::INFINITY, 0, 0);
+        for i in 0..n {
+            for j in (i + 1)..n {
+                let mut two = x[2 * D * i..2 * D * (i + 1)].to_vec();
+                two.extend_from_slice(&x[2 * D * j..2 * D * (j + 1)]);
+                let v = c.gap::<D>(&two).value;
+                if v < best.0 {
+                    best = (v, i, j);
+                }
+            }
+        }
+        best
+    }
+    let c = Contact::default();
+    let mut rng = SplitMix64::new(41);
+    for trial in 0..6 {
+        let n = 150;
+        let side = 4.0 + trial as f64;
+        let mut x2 = Vec::new();
+        let mut x3 = Vec::new();
+        for _ in 0..n {
+            let a = 2.0 * std::f64::consts::PI * rng.uniform();
+            x2.extend([side * rng.uniform(), side * rng.uniform(), a.cos(), a.sin()]);
+            let o = Vector3::new(rng.normal(), rng.normal(), rng.normal()).normalize();
+            let c3 = [0, 1, 2].map(|_| side * rng.uniform());
+            x3.extend(c3.iter().chain(o.iter()));
+        }
+        let (g2, g3) = (c.gap::<2>(&x2), c.gap::<3>(&x3));
+        let (b2, b3) = (brute::<2>(&c, &x2), brute::<3>(&c, &x3));
+        assert!((g2.value - b2.0).abs() < 1e-14, "2d trial {trial}: {g2:?} vs {b2:?}");
+        assert!((g3.value - b3.0).abs() < 1e-14, "3d trial {trial}: {g3:?} vs {b3:?}");
+        assert_eq!((g2.i, g2.j), (b2.1, b2.2), "2d trial {trial}");
+        assert_eq!((g3.i, g3.j), (b3.1, b3.2), "3d trial {trial}");
+    }
+}

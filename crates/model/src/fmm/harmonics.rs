@@ -71,6 +71,24 @@ pub fn fill_negative(p: usize, out: &mut [C]) {
     }
 }
 
+/// Degrees with a tabulated recursion coefficient in [`regular`].
+const TABLE: usize = 32;
+
+/// 1/((n + m)(n − m)) for m < n < [`TABLE`]: the recursion's divisions, done once.
+static RECIPROCALS: [[f64; TABLE]; TABLE] = {
+    let mut t = [[0.0; TABLE]; TABLE];
+    let mut n = 1;
+    while n < TABLE {
+        let mut m = 0;
+        while m < n {
+            t[n][m] = 1.0 / ((n + m) * (n - m)) as f64;
+            m += 1;
+        }
+        n += 1;
+    }
+    t
+};
+
 /// The regular solid harmonics Υ_n^m(r) for n ≤ p.
 pub fn regular(r: [f64; 3], p: usize, out: &mut [C]) {
     let [x, y, z] = r;
@@ -84,7 +102,12 @@ pub fn regular(r: [f64; 3], p: usize, out: &mut [C]) {
         out[idx(m, m as isize)] = diag;
         let (mut prev2, mut prev) = (C::new(0.0, 0.0), diag);
         for n in (m + 1)..=p {
-            let cur = (prev * ((2 * n - 1) as f64 * z) - prev2 * r2) / ((n + m) * (n - m)) as f64;
+            let c = if n < TABLE {
+                RECIPROCALS[n][m]
+            } else {
+                1.0 / ((n + m) * (n - m)) as f64
+            };
+            let cur = (prev * ((2 * n - 1) as f64 * z) - prev2 * r2) * c;
             out[idx(n, m as isize)] = cur;
             prev2 = prev;
             prev = cur;

@@ -163,25 +163,32 @@ pub const BATCH: usize = 4;
 /// A batch of coefficients, lane-interleaved: `[coefficient][lane]`.
 pub type Lanes = [f64; BATCH];
 
-/// The inputs of one M2L batch: multipoles M and irregular harmonics Θ(D), split
-/// into real and imaginary parts, full layout n² + n + m, one lane per translation.
+/// The inputs of one M2L batch: multipoles M (one lane per translation) and the
+/// irregular harmonics Θ(D) of their common displacement D, split into real and
+/// imaginary parts, full layout n² + n + m.
 #[derive(Clone, Copy, Debug)]
 pub struct Batch<'a> {
     /// Re M.
     pub mre: &'a [Lanes],
     /// Im M.
     pub mim: &'a [Lanes],
-    /// Re Θ(D).
-    pub tre: &'a [Lanes],
-    /// Im Θ(D).
-    pub tim: &'a [Lanes],
+    /// Re Θ(D), shared by the lanes.
+    pub tre: &'a [f64],
+    /// Im Θ(D), shared by the lanes.
+    pub tim: &'a [f64],
 }
 
+/// Target orders k summed together by [`m2l_body`] (register blocking).
+const KB: usize = 4;
+
 /// M2L for [`BATCH`] (source, displacement) pairs at once, lane by lane: for every
-/// source coefficient (n, m), n ≤ p, and target degree l ≤ p − n,
-/// `L[l, k] += M[n, m] · Θ[n + l, m + k]`, k = 0 … l (complex, split re/im), with `L`
-/// in the half layout l(l + 1)/2 + k and M, Θ in the full layout n² + n + m. Every
-/// lane follows the same index pattern, so the lane loop vectorises fully.
+/// source degree n ≤ p and target degree l ≤ p − n,
+/// `L[l, k] += Σ_m M[n, m] · Θ[n + l, m + k]`, m = −n … n, k = 0 … l (complex, split
+/// re/im), with `L` in the half layout l(l + 1)/2 + k and M, Θ in the full layout
+/// n² + n + m. Every lane follows the same index pattern, so the lane loop
+/// vectorises fully; [`KB`] consecutive orders k are summed at once in registers,
+/// so that each M[n, m] is loaded once for all of them and the sums are stored once
+/// per (n, l) instead of once per term.
 #[inline(always)]
 fn m2l_body<const FUSED: bool>(p: usize, input: Batch<'_>, lre: &mut [Lanes], lim: &mut [Lanes]) {
     let Batch { mre, mim, tre, tim } = input;
@@ -194,19 +201,43 @@ fn m2l_body<const FUSED: bool>(p: usize, input: Batch<'_>, lre: &mut [Lanes], li
         );
         for l in 0..=(p - n) {
             let h = l * (l + 1) / 2;
-            let (or, oi) = (&mut lre[h..=h + l], &mut lim[h..=h + l]);
             // Θ_{n+l}^{m+k} for m = −n … n, k = 0 … l: the slice of row n + l from
             // order −n to n + l.
             let row = (n + l) * (n + l) + l;
             let (tr, ti) = (&tre[row..=row + 2 * n + l], &tim[row..=row + 2 * n + l]);
-            for j in 0..=2 * n {
-                let (ar, ai) = (mr[j], mi[j]);
-                let (tr, ti) = (&tr[j..=j + l], &ti[j..=j + l]);
-                for (((or, oi), tr), ti) in or.iter_mut().zip(oi.iter_mut()).zip(tr).zip(ti) {
-                    for b in 0..BATCH {
-                        or[b] = madd(ar[b], tr[b], madd(-ai[b], ti[b], or[b]));
-                        oi[b] = madd(ar[b], ti[b], madd(ai[b], tr[b], oi[b]));
+            let mut k = 0;
+            while k + KB <= l + 1 {
+                let (mut sr, mut si) = ([[0.0; BATCH]; KB], [[0.0; BATCH]; KB]);
+                for j in 0..=2 * n {
+                    let (ar, ai) = (mr[j], mi[j]);
+                    let (yr, yi) = (&tr[j + k..j + k + KB], &ti[j + k..j + k + KB]);
+                    for q in 0..KB {
+                        for b in 0..BATCH {
+                            sr[q][b] = madd(ar[b], yr[q], madd(-ai[b], yi[q], sr[q][b]));
+                            si[q][b] = madd(ar[b], yi[q], madd(ai[b], yr[q], si[q][b]));
+                        }
                     }
+                }
+                for q in 0..KB {
+                    for b in 0..BATCH {
+                        lre[h + k + q][b] += sr[q][b];
+                        lim[h + k + q][b] += si[q][b];
+                    }
+                }
+                k += KB;
+            }
+            for k in k..=l {
+                let (mut sr, mut si) = ([0.0; BATCH], [0.0; BATCH]);
+                for j in 0..=2 * n {
+                    let (ar, ai, yr, yi) = (mr[j], mi[j], tr[j + k], ti[j + k]);
+                    for b in 0..BATCH {
+                        sr[b] = madd(ar[b], yr, madd(-ai[b], yi, sr[b]));
+                        si[b] = madd(ar[b], yi, madd(ai[b], yr, si[b]));
+                    }
+                }
+                for b in 0..BATCH {
+                    lre[h + k][b] += sr[b];
+                    lim[h + k][b] += si[b];
                 }
             }
         }

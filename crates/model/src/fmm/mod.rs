@@ -25,7 +25,10 @@
 
 pub mod harmonics;
 pub mod kernels;
+pub mod mutual;
+mod near;
 pub mod octree;
+mod translate;
 pub mod traverse;
 
 use std::collections::HashMap;
@@ -34,6 +37,7 @@ use nalgebra::Vector3;
 use rayon::prelude::*;
 
 use crate::dynamics::VectorField;
+use crate::hash::CellHash;
 use harmonics::{C, len};
 use kernels::Sources;
 use octree::Octree;
@@ -48,7 +52,18 @@ pub struct FmmParams {
     pub theta: f64,
     /// Largest number of charges in a leaf.
     pub leaf: usize,
+    /// Newton steps after the hardware estimate of 1/r in the mutual direct sums
+    /// ([`mutual::p2p_mutual`], AVX-512): 1 (relative error < 1.7e-8 per pair) or 2
+    /// (round-off).
+    pub newton: usize,
 }
+
+/// θ of [`FmmParams::for_accuracy`].
+pub const RULE_THETA: f64 = 0.5;
+/// The prefactor a of [`FmmParams::for_accuracy`]'s rule a · b^p ≤ ε.
+pub const RULE_PREFACTOR: f64 = 0.05;
+/// The rate b of [`FmmParams::for_accuracy`]'s rule a · b^p ≤ ε.
+pub const RULE_RATE: f64 = 0.42;
 
 impl FmmParams {
     /// The parameters for a requested relative accuracy `eps` (L2 norm over all
@@ -57,18 +72,23 @@ impl FmmParams {
     ///
     /// The rule is a calibration, not a bound: the worst-case error of one accepted
     /// interaction is O(θ^{p+1}) (Dehnen 2002, §2), but the errors of the many
-    /// interactions that add up at a charge partly cancel, and the measured error of
-    /// random spherical groups (N = 3 000, density 0.05, `cohesion bench fmm`) falls
-    /// as 0.015 · 0.42^p (p = 2 … 20: 5.5e-3, 8.1e-4, 1.9e-6 at p = 10, 7.5e-10 at
-    /// p = 20). The prefactor 0.05 leaves a margin of about 3; `tests/fmm.rs` checks
-    /// the requested accuracy on other groups (denser, a lattice, an elongated
-    /// cluster) for 1e-3, 1e-6 and 1e-9.
+    /// interactions that add up at a charge partly cancel. `cohesion bench fmm`
+    /// measures the error of two random spherical groups (N = 3 000, density 0.05)
+    /// for p = 2 … 20 and fits 0.0077 · 0.40^p (1.2e-3 at p = 2, 9.9e-7 at p = 10,
+    /// 3.3e-8 at p = 14, 6e-11 at p = 20); the error grows slowly with N, and at
+    /// N = 10⁶ (`cohesion bench school`) it is 1.6e-7 at p = 13 (ε = 1e-6: the rule's
+    /// margin there is about 6, against 11 at N = 3 000). `tests/fmm.rs` checks the
+    /// requested accuracy on other groups (denser, a lattice, an elongated cluster)
+    /// for 1e-3, 1e-6 and 1e-9.
     pub fn for_accuracy(eps: f64) -> Self {
-        let p = ((eps / 0.05).ln() / 0.42f64.ln()).ceil().clamp(2.0, 30.0) as usize;
+        let p = ((eps / RULE_PREFACTOR).ln() / RULE_RATE.ln())
+            .ceil()
+            .clamp(2.0, 30.0) as usize;
         FmmParams {
             order: p,
-            theta: 0.5,
+            theta: RULE_THETA,
             leaf: 256,
+            newton: if eps >= NEWTON_ONCE_FROM { 1 } else { 2 },
         }
     }
 }
@@ -90,32 +110,23 @@ pub fn velocities(pos: &[[f64; 3]], q: &[f64], prm: &FmmParams) -> Vec<[f64; 3]>
     let mre: Vec<f64> = mult.iter().map(|c| c.re).collect();
     let mim: Vec<f64> = mult.iter().map(|c| c.im).collect();
     drop(mult);
-    // A fixed frontier (not one per thread count) keeps the result independent of
-    // the number of threads; 16 subtrees or more (level 2 of a full tree) balance two
-    // to a few dozen threads, and larger ones share more of the Θ(D) cache (a
-    // frontier of 64 was 12 % slower at N = 10⁶).
-    let frontier = frontier(&tree, 16);
-    let direct_below = (p + 1).pow(4) / 8;
+    let frontier = frontier(&tree, FRONTIER);
     let src = Sources {
         x: &soa[0],
         y: &soa[1],
         z: &soa[2],
         q: &qs,
     };
-    let parts: Vec<(usize, Vec<[f64; 3]>)> = frontier
+    let work = plan(&tree, &frontier, prm);
+    let parts: Vec<Part> = frontier
         .par_iter()
-        .map(|&f| {
-            let mut lists = Lists::default();
-            traverse(&tree, f, 0, prm.theta, direct_below, &mut lists);
-            let local = translate(&tree, &mut lists.m2l, &mre, &mim, p);
-            let mut direct: HashMap<usize, Vec<usize>> = HashMap::new();
-            for &(a, b) in &lists.p2p {
-                direct.entry(a).or_default().push(b);
-            }
+        .zip(work)
+        .map(|(&f, work)| {
+            let local = translate::translate(&tree, &work.m2l, &mre, &mim, p);
             let mut down = Down {
                 tree: &tree,
                 local,
-                direct,
+                direct: work.direct,
                 xs: &xs,
                 src,
                 p,
@@ -125,90 +136,47 @@ pub fn velocities(pos: &[[f64; 3]], q: &[f64], prm: &FmmParams) -> Vec<[f64; 3]>
             };
             let mut out = vec![[0.0; 3]; tree.cells[f].count()];
             down.run(f, None, &mut out);
-            (down.start, out)
+            let foreign = near::near(
+                &tree,
+                src,
+                tree.cells[f].start,
+                &work.mutual,
+                prm.newton,
+                &mut out,
+            );
+            Part {
+                start: down.start,
+                out,
+                foreign,
+            }
         })
         .collect();
     let mut u = vec![[0.0; 3]; n];
-    for (start, part) in parts {
-        for (k, v) in part.into_iter().enumerate() {
-            u[tree.order[start + k]] = v;
+    for part in &parts {
+        for (k, v) in part.out.iter().enumerate() {
+            u[tree.order[part.start + k]] = *v;
+        }
+    }
+    // Contributions to charges of other subtrees, added in subtree order (the order
+    // of the sums does not depend on the number of threads).
+    for part in &parts {
+        for (&b, [vx, vy, vz]) in &part.foreign {
+            let first = tree.cells[b].start;
+            for k in 0..vx.len() {
+                let v = &mut u[tree.order[first + k]];
+                *v = [v[0] + vx[k], v[1] + vy[k], v[2] + vz[k]];
+            }
         }
     }
     u
 }
 
-/// The local expansions (full layout) of the targets of `m2l` pairs: the pairs are
-/// grouped by target and translated [`kernels::BATCH`] at a time, one per vector
-/// lane; Θ(D) is computed once per displacement D = c_A − c_B (cell-centre
-/// differences are integer multiples of the smallest half-side, so they repeat).
-fn translate(
-    tree: &Octree,
-    m2l: &mut [(usize, usize)],
-    mre: &[f64],
-    mim: &[f64],
-    p: usize,
-) -> HashMap<usize, Vec<C>> {
-    use kernels::{BATCH, Lanes};
-    let nc = len(p);
-    let half = (p + 1) * (p + 2) / 2;
-    m2l.sort_unstable();
-    let mut theta = vec![C::new(0.0, 0.0); nc];
-    let (mut bmr, mut bmi) = (vec![[0.0; BATCH]; nc], vec![[0.0; BATCH]; nc]);
-    let (mut btr, mut bti) = (vec![[0.0; BATCH]; nc], vec![[0.0; BATCH]; nc]);
-    let mut out = HashMap::new();
-    let mut cache: HashMap<[i64; 3], (Vec<f64>, Vec<f64>)> = HashMap::new();
-    for group in m2l.chunk_by(|x, y| x.0 == y.0) {
-        let a = group[0].0;
-        let (mut lre, mut lim): (Vec<Lanes>, Vec<Lanes>) =
-            (vec![[0.0; BATCH]; half], vec![[0.0; BATCH]; half]);
-        for batch in group.chunks(BATCH) {
-            for j in 0..BATCH {
-                // Unused lanes: a zero multipole at a harmless displacement.
-                let Some(&(_, b)) = batch.get(j) else {
-                    for k in 0..nc {
-                        (bmr[k][j], bmi[k][j], btr[k][j], bti[k][j]) = (0.0, 0.0, 1.0, 0.0);
-                    }
-                    continue;
-                };
-                let d = [0, 1, 2].map(|k| tree.cells[a].centre[k] - tree.cells[b].centre[k]);
-                let key = d.map(|v| (v / tree.quantum).round() as i64);
-                let (tr, ti) = cache.entry(key).or_insert_with(|| {
-                    harmonics::irregular(d, p, &mut theta);
-                    (
-                        theta.iter().map(|t| t.re).collect(),
-                        theta.iter().map(|t| t.im).collect(),
-                    )
-                });
-                let (mr, mi) = (&mre[b * nc..(b + 1) * nc], &mim[b * nc..(b + 1) * nc]);
-                for k in 0..nc {
-                    (bmr[k][j], bmi[k][j], btr[k][j], bti[k][j]) = (mr[k], mi[k], tr[k], ti[k]);
-                }
-            }
-            kernels::m2l(
-                p,
-                kernels::Batch {
-                    mre: &bmr,
-                    mim: &bmi,
-                    tre: &btr,
-                    tim: &bti,
-                },
-                &mut lre,
-                &mut lim,
-            );
-        }
-        let mut l = vec![C::new(0.0, 0.0); nc];
-        for j in 0..=p {
-            let s = if j.is_multiple_of(2) { 1.0 } else { -1.0 };
-            for k in 0..=j {
-                let h = j * (j + 1) / 2 + k;
-                l[harmonics::idx(j, k as isize)] =
-                    C::new(lre[h].iter().sum(), lim[h].iter().sum()) * s;
-            }
-        }
-        harmonics::fill_negative(p, &mut l);
-        out.insert(a, l);
-    }
-    out
+/// What one target subtree computed: the velocities of its charges (tree order from
+/// `start`) and the mutual contributions to leaves of other subtrees.
+struct Part {
+    start: usize,
+    out: Vec<[f64; 3]>,
+    foreign: near::Foreign,
 }
 
 /// Multipoles of every cell (leaves by P2M, the rest by M2M), level by level.
@@ -243,6 +211,64 @@ fn upward(tree: &Octree, xs: &[[f64; 3]], qs: &[f64], p: usize) -> Vec<C> {
     mult
 }
 
+/// Target subtrees of the parallel traversal: a fixed number (not one per thread)
+/// keeps the result independent of the number of threads; 16 subtrees or more
+/// (level 2 of a full tree) balance two to a few dozen threads (64 was 12 % slower
+/// at N = 10⁶).
+const FRONTIER: usize = 16;
+
+/// The interactions of one target subtree.
+struct Work {
+    /// (target, source) cell pairs for M2L.
+    m2l: Vec<(usize, usize)>,
+    /// Source cells summed directly into each target leaf, one way.
+    direct: HashMap<usize, Vec<usize>, CellHash>,
+    /// Leaf pairs (A, B), A in the subtree, summed mutually.
+    mutual: Vec<(usize, usize)>,
+}
+
+/// The interactions of the target subtrees `frontier` with the whole tree (dual tree
+/// traversal). Pairs of distinct leaves listed both ways (A ← B and B ← A) are
+/// summed once, mutually, by the subtree holding the one with the smaller index.
+fn plan(tree: &Octree, frontier: &[usize], prm: &FmmParams) -> Vec<Work> {
+    let direct_below = (prm.order + 1).pow(4) / 8;
+    let lists: Vec<Lists> = frontier
+        .par_iter()
+        .map(|&f| {
+            let mut lists = Lists::default();
+            traverse(tree, f, 0, prm.theta, direct_below, &mut lists);
+            lists
+        })
+        .collect();
+    let leaf = |c: usize| tree.cells[c].is_leaf();
+    let mut both: Vec<(usize, usize)> = lists
+        .iter()
+        .flat_map(|l| l.p2p.iter().copied())
+        .filter(|&(a, b)| a != b && leaf(a) && leaf(b))
+        .collect();
+    both.par_sort_unstable();
+    let listed = |a: usize, b: usize| both.binary_search(&(a, b)).is_ok();
+    lists
+        .into_par_iter()
+        .map(|lists| {
+            let mut direct: HashMap<usize, Vec<usize>, CellHash> = HashMap::default();
+            let mut mutual = Vec::new();
+            for &(a, b) in &lists.p2p {
+                if a == b || !leaf(a) || !leaf(b) || !listed(b, a) {
+                    direct.entry(a).or_default().push(b);
+                } else if a < b {
+                    mutual.push((a, b));
+                }
+            }
+            Work {
+                m2l: lists.m2l,
+                direct,
+                mutual,
+            }
+        })
+        .collect()
+}
+
 /// Target subtrees for the parallel traversal: the cells of the first level with at
 /// least `want` cells (or the deepest), with the leaves above that level.
 fn frontier(tree: &Octree, want: usize) -> Vec<usize> {
@@ -261,8 +287,8 @@ fn frontier(tree: &Octree, want: usize) -> Vec<usize> {
 /// The downward pass of one target subtree.
 struct Down<'a> {
     tree: &'a Octree,
-    local: HashMap<usize, Vec<C>>,
-    direct: HashMap<usize, Vec<usize>>,
+    local: HashMap<usize, Vec<C>, CellHash>,
+    direct: HashMap<usize, Vec<usize>, CellHash>,
     xs: &'a [[f64; 3]],
     src: Sources<'a>,
     p: usize,
@@ -333,6 +359,10 @@ impl Down<'_> {
     }
 }
 
+/// From this requested accuracy on, [`FmmParams::for_accuracy`] asks for one Newton
+/// step in the direct sums.
+pub const NEWTON_ONCE_FROM: f64 = 1e-7;
+
 /// The N-swimmer field of the 3D model (state layout of
 /// [`crate::group::FreeSwimmers`], D = 3) with the induced velocities summed by the
 /// FMM; a swimmer's own pair is removed exactly after the sum.
@@ -399,18 +429,23 @@ impl VectorField for FmmSwimmers {
     }
 }
 
-/// Counts of one evaluation (for tuning): cells, M2L translations and direct pair
-/// interactions.
-pub fn census(pos: &[[f64; 3]], prm: &FmmParams) -> (usize, usize, usize) {
+/// Counts of one evaluation (for tuning): cells, M2L translations, direct pair
+/// interactions listed by the traversal, and those computed (a pair summed
+/// mutually counts once).
+pub fn census(pos: &[[f64; 3]], prm: &FmmParams) -> (usize, usize, usize, usize) {
     let tree = Octree::new(pos, prm.leaf.max(1));
-    let p = prm.order;
-    let direct_below = (p + 1).pow(4) / 8;
-    let mut lists = Lists::default();
-    traverse(&tree, 0, 0, prm.theta, direct_below, &mut lists);
-    let pairs = lists
-        .p2p
-        .iter()
-        .map(|&(a, b)| tree.cells[a].count() * tree.cells[b].count())
-        .sum();
-    (tree.cells.len(), lists.m2l.len(), pairs)
+    let work = plan(&tree, &frontier(&tree, FRONTIER), prm);
+    let size = |a: usize, b: usize| tree.cells[a].count() * tree.cells[b].count();
+    let (mut m2l, mut listed, mut computed) = (0, 0, 0);
+    for w in &work {
+        m2l += w.m2l.len();
+        let one: usize = w
+            .direct
+            .iter()
+            .map(|(&a, bs)| bs.iter().map(|&b| size(a, b)).sum::<usize>())
+            .sum();
+        let both: usize = w.mutual.iter().map(|&(a, b)| size(a, b)).sum();
+        (listed, computed) = (listed + one + 2 * both, computed + one + both);
+    }
+    (tree.cells.len(), m2l, listed, computed)
 }

@@ -8,6 +8,8 @@
 
 use std::ops::Range;
 
+use rayon::prelude::*;
+
 /// A cell of the octree.
 #[derive(Clone, Debug)]
 pub struct Cell {
@@ -70,7 +72,6 @@ impl Octree {
         let half0 =
             (0..3).map(|k| 0.5 * (hi[k] - lo[k])).fold(0.0, f64::max) * (1.0 + 1e-12) + 1e-300;
         let mut order: Vec<usize> = (0..n).collect();
-        let mut scratch = vec![0usize; n];
         let mut cells = vec![Cell {
             centre,
             radius: 0.0,
@@ -84,37 +85,29 @@ impl Octree {
         levels.push(0..1);
         loop {
             let level = levels.last().cloned().unwrap_or(0..0);
-            let first = cells.len();
-            for id in level {
-                let (c, half) = (cells[id].centre, halves[id]);
+            // The charges of the level's cells are disjoint, increasing ranges of
+            // `order`: sort each into octants in parallel.
+            let mut parts = Vec::with_capacity(level.len());
+            let (mut rest, mut offset) = (&mut order[..], 0);
+            for id in level.clone() {
                 let (s, e) = (cells[id].start, cells[id].end);
-                if e - s <= leaf || half < 1e-9 * half0 {
-                    continue;
-                }
-                let oct = |p: &[f64; 3]| {
-                    usize::from(p[0] > c[0])
-                        | usize::from(p[1] > c[1]) << 1
-                        | usize::from(p[2] > c[2]) << 2
-                };
-                let mut counts = [0usize; 8];
-                for &i in &order[s..e] {
-                    counts[oct(&pos[i])] += 1;
-                }
-                let mut offs = [0usize; 9];
-                for o in 0..8 {
-                    offs[o + 1] = offs[o] + counts[o];
-                }
-                let mut fill = offs;
-                for &i in &order[s..e] {
-                    let o = oct(&pos[i]);
-                    scratch[s + fill[o]] = i;
-                    fill[o] += 1;
-                }
-                order[s..e].copy_from_slice(&scratch[s..e]);
+                let (_, tail) = std::mem::take(&mut rest).split_at_mut(s - offset);
+                let (mine, tail) = tail.split_at_mut(e - s);
+                let split = e - s > leaf && halves[id] >= 1e-9 * half0;
+                parts.push((id, mine, split));
+                (rest, offset) = (tail, e);
+            }
+            let offsets: Vec<Option<[usize; 9]>> = parts
+                .into_par_iter()
+                .map(|(id, mine, split)| split.then(|| octants(pos, cells[id].centre, mine)))
+                .collect();
+            let first = cells.len();
+            for (id, offs) in level.zip(offsets) {
+                let Some(offs) = offs else { continue };
+                let (c, s, h) = (cells[id].centre, cells[id].start, 0.5 * halves[id]);
                 cells[id].child = cells.len();
-                let h = 0.5 * half;
                 for o in 0..8 {
-                    if counts[o] == 0 {
+                    if offs[o + 1] == offs[o] {
                         continue;
                     }
                     let sgn = |b: usize| if o & b != 0 { h } else { -h };
@@ -135,7 +128,7 @@ impl Octree {
             }
             levels.push(first..cells.len());
         }
-        for cell in &mut cells {
+        cells.par_iter_mut().for_each(|cell| {
             cell.radius = order[cell.start..cell.end]
                 .iter()
                 .map(|&i| {
@@ -148,7 +141,7 @@ impl Octree {
                     (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt()
                 })
                 .fold(0.0, f64::max);
-        }
+        });
         let quantum = halves.iter().copied().fold(half0, f64::min);
         Octree {
             cells,
@@ -157,4 +150,28 @@ impl Octree {
             quantum,
         }
     }
+}
+
+/// Sorts the charges `ids` into the octants about `c` (stable within an octant) and
+/// returns the octants' offsets (octant o holds `ids[offs[o]..offs[o + 1]]`).
+fn octants(pos: &[[f64; 3]], c: [f64; 3], ids: &mut [usize]) -> [usize; 9] {
+    let oct = |p: &[f64; 3]| {
+        usize::from(p[0] > c[0]) | usize::from(p[1] > c[1]) << 1 | usize::from(p[2] > c[2]) << 2
+    };
+    let mut offs = [0usize; 9];
+    for &i in ids.iter() {
+        offs[oct(&pos[i]) + 1] += 1;
+    }
+    for o in 0..8 {
+        offs[o + 1] += offs[o];
+    }
+    let mut fill = offs;
+    let mut sorted = vec![0usize; ids.len()];
+    for &i in ids.iter() {
+        let o = oct(&pos[i]);
+        sorted[fill[o]] = i;
+        fill[o] += 1;
+    }
+    ids.copy_from_slice(&sorted);
+    offs
 }

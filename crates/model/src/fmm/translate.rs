@@ -1,0 +1,110 @@
+//! The far field of one target subtree: its multipole-to-local translations.
+//!
+//! M2L (Greengard & Rokhlin 1987; complex solid harmonics as in W. Dehnen, "A fast
+//! multipole method for stellar dynamics", Comput. Astrophys. Cosmol. 1 (2014) 1,
+//! §2): `L_A[l, k] += (−1)^l Σ_{n ≤ p − l} Σ_m M_B[n, m] Θ_{n+l}^{m+k}(c_A − c_B)`.
+
+use std::collections::HashMap;
+
+use super::harmonics::{C, fill_negative, idx, irregular, len};
+use super::kernels::{self, BATCH, Batch, Lanes};
+use super::octree::Octree;
+use crate::hash::CellHash;
+
+/// The local expansions (full layout) of the targets of `m2l` pairs. The pairs are
+/// grouped by their displacement D = c_A − c_B (cell-centre differences are integer
+/// multiples of the smallest half-side, so they repeat: a few thousand distinct
+/// displacements serve hundreds of thousands of pairs); Θ(D) is computed once per
+/// group and shared by the [`BATCH`] translations of a batch, one per
+/// vector lane.
+pub fn translate(
+    tree: &Octree,
+    m2l: &[(usize, usize)],
+    mre: &[f64],
+    mim: &[f64],
+    p: usize,
+) -> HashMap<usize, Vec<C>, CellHash> {
+    let nc = len(p);
+    let half = (p + 1) * (p + 2) / 2;
+    let displacement =
+        |a: usize, b: usize| [0, 1, 2].map(|k| tree.cells[a].centre[k] - tree.cells[b].centre[k]);
+    let mut targets: Vec<usize> = m2l.iter().map(|&(a, _)| a).collect();
+    targets.sort_unstable();
+    targets.dedup();
+    let slot = |a: usize| targets.binary_search(&a).unwrap_or(0);
+    let mut keyed: Vec<([i64; 3], usize, usize)> = m2l
+        .iter()
+        .map(|&(a, b)| {
+            let key = displacement(a, b).map(|v| (v / tree.quantum).round() as i64);
+            (key, slot(a), b)
+        })
+        .collect();
+    keyed.sort_unstable();
+    let (mut sre, mut sim) = (
+        vec![0.0; targets.len() * half],
+        vec![0.0; targets.len() * half],
+    );
+    let mut theta = vec![C::new(0.0, 0.0); nc];
+    let (mut tr, mut ti) = (vec![0.0; nc], vec![0.0; nc]);
+    let (mut bmr, mut bmi) = (vec![[0.0; BATCH]; nc], vec![[0.0; BATCH]; nc]);
+    let (mut lre, mut lim): (Vec<Lanes>, Vec<Lanes>) =
+        (vec![[0.0; BATCH]; half], vec![[0.0; BATCH]; half]);
+    let zeros = vec![0.0; nc];
+    for group in keyed.chunk_by(|x, y| x.0 == y.0) {
+        let (_, a, b) = group[0];
+        irregular(displacement(targets[a], b), p, &mut theta);
+        for k in 0..nc {
+            (tr[k], ti[k]) = (theta[k].re, theta[k].im);
+        }
+        for batch in group.chunks(BATCH) {
+            for j in 0..BATCH {
+                // Unused lanes: a zero multipole.
+                let (mr, mi) = match batch.get(j) {
+                    Some(&(_, _, b)) => (&mre[b * nc..(b + 1) * nc], &mim[b * nc..(b + 1) * nc]),
+                    None => (&zeros[..], &zeros[..]),
+                };
+                for k in 0..nc {
+                    (bmr[k][j], bmi[k][j]) = (mr[k], mi[k]);
+                }
+            }
+            lre.iter_mut()
+                .chain(lim.iter_mut())
+                .for_each(|v| *v = [0.0; BATCH]);
+            kernels::m2l(
+                p,
+                Batch {
+                    mre: &bmr,
+                    mim: &bmi,
+                    tre: &tr,
+                    tim: &ti,
+                },
+                &mut lre,
+                &mut lim,
+            );
+            for (j, &(_, a, _)) in batch.iter().enumerate() {
+                let (or, oi) = (
+                    &mut sre[a * half..(a + 1) * half],
+                    &mut sim[a * half..(a + 1) * half],
+                );
+                for h in 0..half {
+                    or[h] += lre[h][j];
+                    oi[h] += lim[h][j];
+                }
+            }
+        }
+    }
+    let mut out = HashMap::default();
+    for (t, &a) in targets.iter().enumerate() {
+        let mut l = vec![C::new(0.0, 0.0); nc];
+        for j in 0..=p {
+            let s = if j.is_multiple_of(2) { 1.0 } else { -1.0 };
+            for k in 0..=j {
+                let h = j * (j + 1) / 2 + k;
+                l[idx(j, k as isize)] = C::new(sre[t * half + h], sim[t * half + h]) * s;
+            }
+        }
+        fill_negative(p, &mut l);
+        out.insert(a, l);
+    }
+    out
+}
