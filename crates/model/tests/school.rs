@@ -192,8 +192,14 @@ fn cell_list_contact_matches_all_pairs_in_dense_groups() {
         }
         let (g2, g3) = (c.gap::<2>(&x2), c.gap::<3>(&x3));
         let (b2, b3) = (brute::<2>(&c, &x2), brute::<3>(&c, &x3));
-        assert!((g2.value - b2.0).abs() < 1e-14, "2d trial {trial}: {g2:?} vs {b2:?}");
-        assert!((g3.value - b3.0).abs() < 1e-14, "3d trial {trial}: {g3:?} vs {b3:?}");
+        assert!(
+            (g2.value - b2.0).abs() < 1e-14,
+            "2d trial {trial}: {g2:?} vs {b2:?}"
+        );
+        assert!(
+            (g3.value - b3.0).abs() < 1e-14,
+            "3d trial {trial}: {g3:?} vs {b3:?}"
+        );
         assert_eq!((g2.i, g2.j), (b2.1, b2.2), "2d trial {trial}");
         assert_eq!((g3.i, g3.j), (b3.1, b3.2), "3d trial {trial}");
     }

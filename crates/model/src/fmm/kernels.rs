@@ -84,11 +84,7 @@ fn p2p_avx512(t: &[[f64; 3]; TARGETS], s: Sources<'_>) -> [[f64; 3]; TARGETS] {
             _mm512_set1_pd(t[2]),
         ]
     });
-    let (half, three_halves, zero) = (
-        _mm512_set1_pd(0.5),
-        _mm512_set1_pd(1.5),
-        _mm512_setzero_pd(),
-    );
+    let zero = _mm512_setzero_pd();
     let mut u = [[zero; 3]; TARGETS];
     let mut j = 0;
     while j < whole {
@@ -108,15 +104,7 @@ fn p2p_avx512(t: &[[f64; 3]; TARGETS], s: Sources<'_>) -> [[f64; 3]; TARGETS] {
                 _mm512_sub_pd(tv[2], z),
             );
             let r2 = _mm512_fmadd_pd(dz, dz, _mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dx, dx)));
-            let h = _mm512_mul_pd(half, r2);
-            let mut inv = _mm512_rsqrt14_pd(r2);
-            for _ in 0..2 {
-                inv = _mm512_mul_pd(
-                    inv,
-                    _mm512_fnmadd_pd(h, _mm512_mul_pd(inv, inv), three_halves),
-                );
-            }
-            let w = _mm512_mul_pd(q, _mm512_mul_pd(inv, _mm512_mul_pd(inv, inv)));
+            let w = _mm512_mul_pd(q, inv_cube_avx512::<2>(r2));
             let w = _mm512_maskz_mov_pd(_mm512_cmp_pd_mask::<_CMP_GT_OQ>(r2, zero), w);
             u[0] = _mm512_fmadd_pd(dx, w, u[0]);
             u[1] = _mm512_fmadd_pd(dy, w, u[1]);
@@ -132,6 +120,25 @@ fn p2p_avx512(t: &[[f64; 3]; TARGETS], s: Sources<'_>) -> [[f64; 3]; TARGETS] {
         }
     }
     out
+}
+
+/// 1/r³ from r² (r² > 0), eight lanes: the hardware estimate `vrsqrt14pd` of 1/r
+/// (relative error < 2⁻¹⁴) and `NEWTON` steps y ← y (3/2 − r² y²/2), each squaring
+/// the error (< 6.1e-5 → 5.6e-9 → round-off), cubed.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+#[inline]
+pub(super) fn inv_cube_avx512<const NEWTON: usize>(
+    r2: std::arch::x86_64::__m512d,
+) -> std::arch::x86_64::__m512d {
+    use std::arch::x86_64::*;
+    let h = _mm512_mul_pd(_mm512_set1_pd(0.5), r2);
+    let mut inv = _mm512_rsqrt14_pd(r2);
+    for _ in 0..NEWTON {
+        let e = _mm512_fnmadd_pd(h, _mm512_mul_pd(inv, inv), _mm512_set1_pd(1.5));
+        inv = _mm512_mul_pd(inv, e);
+    }
+    _mm512_mul_pd(inv, _mm512_mul_pd(inv, inv))
 }
 
 /// Targets per pass of the direct sum.

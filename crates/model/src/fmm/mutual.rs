@@ -10,13 +10,16 @@
 //! J. Comput. Phys. 179 (2002) 27–42, §3.2, mutual interactions). A pair at zero
 //! distance contributes nothing.
 //!
-//! As in [`super::kernels`], the AVX-512 version (1/r by `vrsqrt14pd` and two Newton
-//! steps, eight sources of B per vector, [`TARGETS`] charges of A at a time, the
-//! velocities of B read and written as vectors) is chosen at run time, and a
-//! portable loop serves other processors; the two agree to round-off.
+//! As in [`super::kernels`], the AVX-512 version (1/r by `vrsqrt14pd` and one or two
+//! Newton steps, eight sources of B per vector, [`TARGETS`] charges of A at a time,
+//! the velocities of B read and written as vectors) is chosen at run time, and a
+//! portable loop serves other processors; with two Newton steps the two agree to
+//! round-off.
 #![allow(unsafe_code)]
 
 use super::kernels::Sources;
+#[cfg(target_arch = "x86_64")]
+use super::kernels::inv_cube_avx512;
 
 /// Charges of A per pass of the AVX-512 loop (more spill registers).
 const TARGETS: usize = 4;
@@ -44,27 +47,19 @@ pub struct Acc<'a> {
 /// more round-off. Pairs closer than 1e-100 count as at that distance (exactly 0
 /// at zero distance).
 pub fn p2p_mutual(a: Sources<'_>, ua: Acc<'_>, b: Sources<'_>, ub: Acc<'_>, newton: usize) {
-    assert!(
+    let fits = |s: &Sources<'_>, u: &Acc<'_>| {
+        let n = s.x.len();
         [
-            a.y.len(),
-            a.z.len(),
-            a.q.len(),
-            ua.x.len(),
-            ua.y.len(),
-            ua.z.len()
-        ]
-        .iter()
-        .all(|&l| l == a.x.len())
-            && [
-                b.y.len(),
-                b.z.len(),
-                b.q.len(),
-                ub.x.len(),
-                ub.y.len(),
-                ub.z.len()
-            ]
-            .iter()
-            .all(|&l| l == b.x.len()),
+            s.y.len(),
+            s.z.len(),
+            s.q.len(),
+            u.x.len(),
+            u.y.len(),
+            u.z.len(),
+        ] == [n; 6]
+    };
+    assert!(
+        fits(&a, &ua) && fits(&b, &ub),
         "p2p_mutual: charges and accumulators of unequal length"
     );
     #[cfg(target_arch = "x86_64")]
@@ -90,16 +85,13 @@ fn mutual_portable(a: Sources<'_>, ua: Acc<'_>, b: Sources<'_>, ub: Acc<'_>) {
         let (mut sx, mut sy, mut sz) = (0.0, 0.0, 0.0);
         for j in 0..b.x.len() {
             let (dx, dy, dz) = (xi - b.x[j], yi - b.y[j], zi - b.z[j]);
-            let r2 = dx * dx + dy * dy + dz * dz;
-            {
-                let r2 = r2.max(TINY);
-                let w = 1.0 / (r2 * r2.sqrt());
-                let (wi, wj) = (b.q[j] * w, qi * w);
-                (sx, sy, sz) = (sx + dx * wi, sy + dy * wi, sz + dz * wi);
-                ub.x[j] -= dx * wj;
-                ub.y[j] -= dy * wj;
-                ub.z[j] -= dz * wj;
-            }
+            let r2 = (dx * dx + dy * dy + dz * dz).max(TINY);
+            let w = 1.0 / (r2 * r2.sqrt());
+            let (wi, wj) = (b.q[j] * w, qi * w);
+            (sx, sy, sz) = (sx + dx * wi, sy + dy * wi, sz + dz * wi);
+            ub.x[j] -= dx * wj;
+            ub.y[j] -= dy * wj;
+            ub.z[j] -= dz * wj;
         }
         ua.x[i] += sx;
         ua.y[i] += sy;
@@ -115,12 +107,7 @@ fn mutual_portable(a: Sources<'_>, ua: Acc<'_>, b: Sources<'_>, ub: Acc<'_>) {
 fn mutual_avx512<const NEWTON: usize>(a: Sources<'_>, ua: Acc<'_>, b: Sources<'_>, ub: Acc<'_>) {
     use std::arch::x86_64::*;
     let (na, nb) = (a.x.len(), b.x.len());
-    let (half, three_halves, zero, tiny) = (
-        _mm512_set1_pd(0.5),
-        _mm512_set1_pd(1.5),
-        _mm512_setzero_pd(),
-        _mm512_set1_pd(TINY),
-    );
+    let (zero, tiny) = (_mm512_setzero_pd(), _mm512_set1_pd(TINY));
     let mut i = 0;
     while i < na {
         let m = (na - i).min(TARGETS);
@@ -160,16 +147,7 @@ fn mutual_avx512<const NEWTON: usize>(a: Sources<'_>, ua: Acc<'_>, b: Sources<'_
                     _mm512_sub_pd(t[2], z),
                 );
                 let r2 = _mm512_fmadd_pd(dz, dz, _mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dx, dx)));
-                let r2 = _mm512_max_pd(r2, tiny);
-                let h = _mm512_mul_pd(half, r2);
-                let mut inv = _mm512_rsqrt14_pd(r2);
-                for _ in 0..NEWTON {
-                    inv = _mm512_mul_pd(
-                        inv,
-                        _mm512_fnmadd_pd(h, _mm512_mul_pd(inv, inv), three_halves),
-                    );
-                }
-                let w = _mm512_mul_pd(inv, _mm512_mul_pd(inv, inv));
+                let w = inv_cube_avx512::<NEWTON>(_mm512_max_pd(r2, tiny));
                 let (wi, wj) = (_mm512_mul_pd(q, w), _mm512_mul_pd(t[3], w));
                 u[0] = _mm512_fmadd_pd(dx, wi, u[0]);
                 u[1] = _mm512_fmadd_pd(dy, wi, u[1]);
