@@ -227,7 +227,7 @@ pub fn run(min_swimmers: usize, max_swimmers: usize, accuracy: f64) -> Result<()
             "benchmark": "school",
             "threads": rayon::current_num_threads(),
             "baseline_direct_eval_n100_seconds": b,
-            "fmm": {"accuracy": accuracy, "order": prm.order, "theta": prm.theta, "leaf": prm.leaf},
+            "fmm": {"accuracy": accuracy, "order": prm.order, "theta": prm.theta, "leaf": prm.leaf, "newton": prm.newton},
             "tree_theta": theta,
             "rows": rows,
         }))?
