@@ -11,7 +11,7 @@
 //!   one (each pair once, acting on both charges) with the plain formula both ways.
 
 use cohesion_model::fmm::kernels::{self, Sources};
-use cohesion_model::fmm::mutual::{Acc, p2p_mutual};
+use cohesion_model::fmm::mutual::{Acc, p2p_mutual, p2p_mutual_portable};
 use cohesion_model::fmm::{FmmParams, FmmSwimmers};
 use cohesion_model::nalgebra::Vector3;
 use cohesion_model::school::{SplitMix64, octahedron, sphere};
@@ -228,8 +228,9 @@ fn mutual_kernel_agrees_with_the_formula_both_ways() {
             z: &bz,
             q: &bq,
         };
-        // One Newton step: 1/r³ within 1.7e-8 per pair; two: round-off.
-        for (newton, tol) in [(2, 1e-12), (1, 5e-8)] {
+        // One Newton step: 1/r³ within 1.7e-8 per pair; two, and the portable loop
+        // (newton 0 here): round-off.
+        for (newton, tol) in [(2, 1e-12), (1, 5e-8), (0, 1e-12)] {
             let [mut uax, mut uay, mut uaz] = [0, 1, 2].map(|_| vec![0.0; na]);
             let [mut ubx, mut uby, mut ubz] = [0, 1, 2].map(|_| vec![0.0; nb]);
             let ua = Acc {
@@ -242,7 +243,11 @@ fn mutual_kernel_agrees_with_the_formula_both_ways() {
                 y: &mut uby,
                 z: &mut ubz,
             };
-            p2p_mutual(a, ua, b, ub, newton);
+            if newton == 0 {
+                p2p_mutual_portable(a, ua, b, ub);
+            } else {
+                p2p_mutual(a, ua, b, ub, newton);
+            }
             let check = |got: [f64; 3], t: [f64; 3], s: &Sources<'_>| {
                 let exact = plain(t, s);
                 // The scale: the sum of the magnitudes of the terms.

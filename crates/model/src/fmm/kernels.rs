@@ -257,7 +257,7 @@ fn m2l_avx2(p: usize, input: Batch<'_>, lre: &mut [Lanes], lim: &mut [Lanes]) {
     m2l_body::<true>(p, input, lre, lim)
 }
 
-/// See [`m2l_body`]: the M2L sums of a batch, without the (−1)^l factor.
+/// See `m2l_body`: the M2L sums of a batch, without the (−1)^l factor.
 pub fn m2l(p: usize, input: Batch<'_>, lre: &mut [Lanes], lim: &mut [Lanes]) {
     #[cfg(target_arch = "x86_64")]
     {

@@ -18,10 +18,15 @@
 //! interaction is O(θ^{p+1}); [`FmmParams::for_accuracy`] chooses p from a requested
 //! relative accuracy, and the tests measure the error against the direct sum.
 //!
+//! Pairs of leaves that the traversal lists both ways are summed once, acting on
+//! both charges ([`mutual`], `near.rs`); the M2L of a subtree are grouped by
+//! displacement (`translate.rs`).
+//!
 //! Work is split over the cores (rayon) level by level in the upward pass and by
 //! target subtrees in the traversal and downward pass (each subtree owns the local
-//! expansions of its cells and the velocities of its charges, so no locks are needed).
-//! The result does not depend on the number of threads.
+//! expansions of its cells and the velocities of its charges, and returns its mutual
+//! sums for other subtrees' charges, added afterwards in subtree order, so no locks
+//! are needed). The result does not depend on the number of threads.
 
 pub mod harmonics;
 pub mod kernels;

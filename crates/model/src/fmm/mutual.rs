@@ -11,7 +11,7 @@
 //! distance contributes nothing.
 //!
 //! As in [`super::kernels`], the AVX-512 version (1/r by `vrsqrt14pd` and one or two
-//! Newton steps, eight sources of B per vector, [`TARGETS`] charges of A at a time,
+//! Newton steps, eight sources of B per vector, four charges of A at a time,
 //! the velocities of B read and written as vectors) is chosen at run time, and a
 //! portable loop serves other processors; with two Newton steps the two agree to
 //! round-off.
@@ -75,11 +75,12 @@ pub fn p2p_mutual(a: Sources<'_>, ua: Acc<'_>, b: Sources<'_>, ub: Acc<'_>, newt
             }
         };
     }
-    mutual_portable(a, ua, b, ub)
+    p2p_mutual_portable(a, ua, b, ub)
 }
 
-/// The portable loop.
-fn mutual_portable(a: Sources<'_>, ua: Acc<'_>, b: Sources<'_>, ub: Acc<'_>) {
+/// The portable loop of [`p2p_mutual`] (exact 1/r³; public so that the tests check it
+/// on processors where the AVX-512 version is the one chosen).
+pub fn p2p_mutual_portable(a: Sources<'_>, ua: Acc<'_>, b: Sources<'_>, ub: Acc<'_>) {
     for i in 0..a.x.len() {
         let (xi, yi, zi, qi) = (a.x[i], a.y[i], a.z[i], a.q[i]);
         let (mut sx, mut sy, mut sz) = (0.0, 0.0, 0.0);

@@ -31,7 +31,7 @@ pub fn translate(
     let mut targets: Vec<usize> = m2l.iter().map(|&(a, _)| a).collect();
     targets.sort_unstable();
     targets.dedup();
-    let slot = |a: usize| targets.binary_search(&a).unwrap_or(0);
+    let slot = |a: usize| targets.binary_search(&a).expect("every target is listed");
     let mut keyed: Vec<([i64; 3], usize, usize)> = m2l
         .iter()
         .map(|&(a, b)| {
