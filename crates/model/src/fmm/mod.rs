@@ -70,6 +70,10 @@ pub const RULE_PREFACTOR: f64 = 0.05;
 /// The rate b of [`FmmParams::for_accuracy`]'s rule a · b^p ≤ ε.
 pub const RULE_RATE: f64 = 0.42;
 
+/// From this requested accuracy on, [`FmmParams::for_accuracy`] asks for one Newton
+/// step in the direct sums.
+pub const NEWTON_ONCE_FROM: f64 = 1e-7;
+
 impl FmmParams {
     /// The parameters for a requested relative accuracy `eps` (L2 norm over all
     /// charges) of the induced velocities: θ = 1/2, leaves of 256 charges, and the
@@ -363,10 +367,6 @@ impl Down<'_> {
         }
     }
 }
-
-/// From this requested accuracy on, [`FmmParams::for_accuracy`] asks for one Newton
-/// step in the direct sums.
-pub const NEWTON_ONCE_FROM: f64 = 1e-7;
 
 /// The N-swimmer field of the 3D model (state layout of
 /// [`crate::group::FreeSwimmers`], D = 3) with the induced velocities summed by the
