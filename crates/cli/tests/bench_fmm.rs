@@ -1,8 +1,9 @@
 //! `cohesion bench fmm`, the calibration of the FMM's accuracy rule: its errors come
 //! from comparing the FMM with the direct sum (an independent O(N²) computation), so
 //! the test checks what the rule promises — the rule's bound a · b^p lies above every
-//! measured error — and that the error falls at least 8× per four degrees (θ⁴ = 1/16
-//! at θ = 1/2, the truncation error O(θ^{p+1})). A bad θ is refused by name.
+//! measured error — and that the error falls at least 8× per four degrees (θ⁴ ≈ 1/11
+//! at the rule's θ = 0.55, the truncation error O(θ^{p+1})). A bad θ is refused by
+//! name.
 
 mod common;
 use common::cohesion;

@@ -91,6 +91,19 @@ static RECIPROCALS: [[f64; TABLE]; TABLE] = {
 
 /// The regular solid harmonics Υ_n^m(r) for n ≤ p.
 pub fn regular(r: [f64; 3], p: usize, out: &mut [C]) {
+    regular_orders(r, p, out, |n, m| idx(n, m as isize));
+    fill_negative(p, out);
+}
+
+/// The regular solid harmonics of orders m ≥ 0 for n ≤ p, in the half layout
+/// n(n + 1)/2 + m.
+pub fn regular_half(r: [f64; 3], p: usize, out: &mut [C]) {
+    regular_orders(r, p, out, |n, m| n * (n + 1) / 2 + m);
+}
+
+/// Υ_n^m(r) for n ≤ p and m ≥ 0, written to `out[at(n, m)]`.
+#[inline(always)]
+fn regular_orders(r: [f64; 3], p: usize, out: &mut [C], at: impl Fn(usize, usize) -> usize) {
     let [x, y, z] = r;
     let r2 = x * x + y * y + z * z;
     let w = C::new(x, y);
@@ -99,7 +112,7 @@ pub fn regular(r: [f64; 3], p: usize, out: &mut [C]) {
         if m > 0 {
             diag = -w * diag / (2 * m) as f64;
         }
-        out[idx(m, m as isize)] = diag;
+        out[at(m, m)] = diag;
         let (mut prev2, mut prev) = (C::new(0.0, 0.0), diag);
         for n in (m + 1)..=p {
             let c = if n < TABLE {
@@ -108,12 +121,11 @@ pub fn regular(r: [f64; 3], p: usize, out: &mut [C]) {
                 1.0 / ((n + m) * (n - m)) as f64
             };
             let cur = (prev * ((2 * n - 1) as f64 * z) - prev2 * r2) * c;
-            out[idx(n, m as isize)] = cur;
+            out[at(n, m)] = cur;
             prev2 = prev;
             prev = cur;
         }
     }
-    fill_negative(p, out);
 }
 
 /// The irregular solid harmonics Θ_n^m(r) for n ≤ p (r ≠ 0).
@@ -140,12 +152,19 @@ pub fn irregular(r: [f64; 3], p: usize, out: &mut [C]) {
     fill_negative(p, out);
 }
 
-/// Adds to `m` the multipole of charge `q` at offset `s` = y − c from the centre;
-/// `scratch` holds (p + 1)² coefficients.
+/// Adds to `m` the orders m ≥ 0 of the multipole of charge `q` at offset `s` = y − c
+/// from the centre (the negative orders follow with [`fill_negative`] once all charges
+/// are in); `scratch` holds (p + 1)(p + 2)/2 coefficients.
 pub fn p2m(s: [f64; 3], q: f64, p: usize, m: &mut [C], scratch: &mut [C]) {
-    regular(s, p, scratch);
-    for (mi, y) in m.iter_mut().zip(scratch.iter()) {
-        *mi += y.conj() * q;
+    regular_half(s, p, scratch);
+    for n in 0..=p {
+        let (full, half) = (
+            &mut m[n * n + n..=n * n + 2 * n],
+            &scratch[n * (n + 1) / 2..],
+        );
+        for (mi, y) in full.iter_mut().zip(half) {
+            *mi += y.conj() * q;
+        }
     }
 }
 
@@ -216,12 +235,41 @@ fn shifted(local: &[C], n: usize, m: isize, p: usize, y: &[C]) -> C {
     acc
 }
 
-/// The velocity u = −∇Φ at offset h from the centre of the local expansion.
+/// The velocity u = −∇Φ at offset h from the centre of the local expansion; `scratch`
+/// holds p(p + 1)/2 coefficients.
+///
+/// From ∂_z Υ_n^m = Υ_{n−1}^m and (∂_x − i∂_y) Υ_n^m = −Υ_{n−1}^{m−1} (the addition
+/// theorem to first order) and the symmetry X^{−m} = (−1)^m conj(X^m), with the orders
+/// m ≥ 0 of Υ up to degree p − 1 only:
+///
+/// ```text
+///   ∂_z Φ = Σ_{n≥1} [L_n^0 Υ_{n−1}^0 + 2 Σ_{m≥1} Re(L_n^m conj Υ_{n−1}^m)],
+///   (∂_x + i∂_y) Φ = −Σ_{n≥1} [Σ_{m≥1} L_n^m conj Υ_{n−1}^{m−1} − Σ_{m≥0} conj(L_n^m) Υ_{n−1}^{m+1}].
+/// ```
 pub fn l2p(local: &[C], h: [f64; 3], p: usize, scratch: &mut [C]) -> [f64; 3] {
-    regular(h, p, scratch);
-    let l10 = shifted(local, 1, 0, p, scratch);
-    let l11 = shifted(local, 1, 1, p, scratch);
-    [l11.re, l11.im, -l10.re]
+    if p == 0 {
+        return [0.0; 3];
+    }
+    regular_half(h, p - 1, scratch);
+    let (mut dz, mut g) = (0.0, C::new(0.0, 0.0));
+    for n in 1..=p {
+        let (l, y) = (
+            &local[n * n + n..=n * n + 2 * n],
+            &scratch[(n - 1) * n / 2..][..n],
+        );
+        let mut zsum = 0.0;
+        for m in 1..n {
+            zsum += (l[m] * y[m].conj()).re;
+        }
+        dz += l[0].re * y[0].re + 2.0 * zsum;
+        for m in 1..=n {
+            g += l[m] * y[m - 1].conj();
+        }
+        for m in 0..n.saturating_sub(1) {
+            g -= l[m].conj() * y[m + 1];
+        }
+    }
+    [g.re, g.im, -dz]
 }
 
 /// The potential Φ of a local expansion at offset h (for tests).
@@ -279,6 +327,7 @@ mod tests {
                 &mut s,
             );
         }
+        fill_negative(p, &mut m);
         m
     }
 

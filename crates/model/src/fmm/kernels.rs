@@ -1,14 +1,16 @@
 //! The two inner loops of the FMM, written for the vector units: the direct sum
-//! (P2P) and the multipole-to-local translation (M2L).
+//! (P2P) and the multipole-to-local translation (M2L, by rotation).
 //!
 //! Both are plain Rust over split (structure-of-arrays) data with independent lanes,
 //! so that the compiler vectorises them without reassociating any sum; they are
-//! compiled for the baseline target and with AVX2 + FMA (M2L with fused
-//! multiply–adds), and the direct sum also with AVX-512 intrinsics (1/r by the
-//! hardware estimate and Newton steps); the best version the processor has is
-//! chosen at run time. The versions agree to round-off, not bit for bit: a run is
+//! compiled for the baseline target and with AVX2 + FMA (fused multiply–adds), M2L
+//! also with AVX-512 (one vector of eight lanes), and the direct sum with AVX-512
+//! intrinsics (1/r by the hardware estimate and Newton steps); the best version the
+//! processor has is chosen at run time. The versions agree to round-off, not bit for bit: a run is
 //! reproducible on one kind of processor, and across kinds to ~1e-15 per evaluation.
 #![allow(unsafe_code)]
+
+use super::rotation::{Rotation, offset};
 
 /// Lanes of the direct sum.
 const LANES: usize = 4;
@@ -164,109 +166,255 @@ pub fn p2p(t: [f64; 3], s: Sources<'_>) -> [f64; 3] {
     p2p_body(t, s)
 }
 
-/// Number of M2L translations computed together, one per vector lane.
-pub const BATCH: usize = 4;
+/// Number of M2L translations computed together, one per lane (one AVX-512 vector,
+/// two AVX2 vectors; 4 lanes measured the same at N = 10⁶).
+pub const BATCH: usize = 8;
 
 /// A batch of coefficients, lane-interleaved: `[coefficient][lane]`.
 pub type Lanes = [f64; BATCH];
 
-/// The inputs of one M2L batch: multipoles M (one lane per translation) and the
-/// irregular harmonics Θ(D) of their common displacement D, split into real and
-/// imaginary parts, full layout n² + n + m.
-#[derive(Clone, Copy, Debug)]
-pub struct Batch<'a> {
-    /// Re M.
-    pub mre: &'a [Lanes],
-    /// Im M.
-    pub mim: &'a [Lanes],
-    /// Re Θ(D), shared by the lanes.
-    pub tre: &'a [f64],
-    /// Im Θ(D), shared by the lanes.
-    pub tim: &'a [f64],
+/// Outputs summed together in the matrix–vector loops of [`m2l_body`] (register
+/// blocking: independent sums hide the latency of the multiply–adds).
+const RB: usize = 4;
+
+/// `y[r] = Σ_{c ∈ cols} mat[r · stride + c] x[c]` for r < `rows`, lane by lane.
+#[inline(always)]
+fn rows_times<const FUSED: bool>(
+    mat: &[f64],
+    stride: usize,
+    rows: usize,
+    cols: std::ops::Range<usize>,
+    x: &[Lanes],
+    y: &mut [Lanes],
+) {
+    let madd = |a: f64, b: f64, c: f64| if FUSED { a.mul_add(b, c) } else { a * b + c };
+    let x = &x[cols.clone()];
+    let mut r = 0;
+    while r < rows {
+        // RB rows at a time; a short last block repeats its last row.
+        let m: [&[f64]; RB] = std::array::from_fn(|q| {
+            let row = (r + q).min(rows - 1) * stride + cols.start;
+            &mat[row..row + x.len()]
+        });
+        let mut acc = [[0.0; BATCH]; RB];
+        for (c, xc) in x.iter().enumerate() {
+            for q in 0..RB {
+                for b in 0..BATCH {
+                    acc[q][b] = madd(m[q][c], xc[b], acc[q][b]);
+                }
+            }
+        }
+        for (q, a) in acc.iter().enumerate().take(rows - r) {
+            y[r + q] = *a;
+        }
+        r += RB;
+    }
 }
 
-/// Target orders k summed together by [`m2l_body`] (register blocking).
-const KB: usize = 4;
-
-/// M2L for [`BATCH`] (source, displacement) pairs at once, lane by lane: for every
-/// source degree n ≤ p and target degree l ≤ p − n,
-/// `L[l, k] += Σ_m M[n, m] · Θ[n + l, m + k]`, m = −n … n, k = 0 … l (complex, split
-/// re/im), with `L` in the half layout l(l + 1)/2 + k and M, Θ in the full layout
-/// n² + n + m. Every lane follows the same index pattern, so the lane loop
-/// vectorises fully; [`KB`] consecutive orders k are summed at once in registers,
-/// so that each M[n, m] is loaded once for all of them and the sums are stored once
-/// per (n, l) instead of once per term.
+/// `y[c] = Σ_{r ∈ rows} mat[r · stride + c] x[r]` for c < `cols` (the transpose);
+/// `mat` holds RB − 1 readable entries past the last column.
 #[inline(always)]
-fn m2l_body<const FUSED: bool>(p: usize, input: Batch<'_>, lre: &mut [Lanes], lim: &mut [Lanes]) {
-    let Batch { mre, mim, tre, tim } = input;
-    // a·b + c, fused where the processor has FMA (one rounding instead of two).
+fn cols_times<const FUSED: bool>(
+    mat: &[f64],
+    stride: usize,
+    rows: std::ops::Range<usize>,
+    cols: usize,
+    x: &[Lanes],
+    y: &mut [Lanes],
+) {
     let madd = |a: f64, b: f64, c: f64| if FUSED { a.mul_add(b, c) } else { a * b + c };
-    for n in 0..=p {
-        let (mr, mi) = (
-            &mre[n * n..(n + 1) * (n + 1)],
-            &mim[n * n..(n + 1) * (n + 1)],
-        );
-        for l in 0..=(p - n) {
-            let h = l * (l + 1) / 2;
-            // Θ_{n+l}^{m+k} for m = −n … n, k = 0 … l: the slice of row n + l from
-            // order −n to n + l.
-            let row = (n + l) * (n + l) + l;
-            let (tr, ti) = (&tre[row..=row + 2 * n + l], &tim[row..=row + 2 * n + l]);
-            let mut k = 0;
-            while k + KB <= l + 1 {
-                let (mut sr, mut si) = ([[0.0; BATCH]; KB], [[0.0; BATCH]; KB]);
-                for j in 0..=2 * n {
-                    let (ar, ai) = (mr[j], mi[j]);
-                    let (yr, yi) = (&tr[j + k..j + k + KB], &ti[j + k..j + k + KB]);
-                    for q in 0..KB {
-                        for b in 0..BATCH {
-                            sr[q][b] = madd(ar[b], yr[q], madd(-ai[b], yi[q], sr[q][b]));
-                            si[q][b] = madd(ar[b], yi[q], madd(ai[b], yr[q], si[q][b]));
-                        }
-                    }
-                }
-                for q in 0..KB {
-                    for b in 0..BATCH {
-                        lre[h + k + q][b] += sr[q][b];
-                        lim[h + k + q][b] += si[q][b];
-                    }
-                }
-                k += KB;
-            }
-            for k in k..=l {
-                let (mut sr, mut si) = ([0.0; BATCH], [0.0; BATCH]);
-                for j in 0..=2 * n {
-                    let (ar, ai, yr, yi) = (mr[j], mi[j], tr[j + k], ti[j + k]);
-                    for b in 0..BATCH {
-                        sr[b] = madd(ar[b], yr, madd(-ai[b], yi, sr[b]));
-                        si[b] = madd(ar[b], yi, madd(ai[b], yr, si[b]));
-                    }
-                }
+    let mut c = 0;
+    while c < cols {
+        let mut acc = [[0.0; BATCH]; RB];
+        for r in rows.clone() {
+            let (xr, m) = (x[r], &mat[r * stride + c..r * stride + c + RB]);
+            for q in 0..RB {
                 for b in 0..BATCH {
-                    lre[h + k][b] += sr[b];
-                    lim[h + k][b] += si[b];
+                    acc[q][b] = madd(m[q], xr[b], acc[q][b]);
                 }
             }
+        }
+        for (q, a) in acc.iter().enumerate().take(cols - c) {
+            y[c + q] = *a;
+        }
+        c += RB;
+    }
+}
+
+/// Scratch of [`m2l`]: six expansions of (p + 1)(p + 2)/2 lanes.
+#[derive(Clone, Debug)]
+pub struct M2lScratch {
+    pr: Vec<Lanes>,
+    pi: Vec<Lanes>,
+    rr: Vec<Lanes>,
+    ri: Vec<Lanes>,
+    lr: Vec<Lanes>,
+    li: Vec<Lanes>,
+}
+
+impl M2lScratch {
+    /// Scratch for degree p.
+    pub fn new(p: usize) -> Self {
+        let v = vec![[0.0; BATCH]; (p + 1) * (p + 2) / 2];
+        M2lScratch {
+            pr: v.clone(),
+            pi: v.clone(),
+            rr: v.clone(),
+            ri: v.clone(),
+            lr: v.clone(),
+            li: v,
+        }
+    }
+}
+
+/// Index of (n, m ≥ 0) in the half layout.
+#[inline(always)]
+fn half(n: usize, m: usize) -> usize {
+    n * (n + 1) / 2 + m
+}
+
+/// M2L by rotation for [`BATCH`] translations sharing one displacement (one per
+/// lane; [`Rotation`] and the module doc of [`super::rotation`]): the multipoles
+/// `mre`, `mim` (orders m ≥ 0, half layout n(n + 1)/2 + m) are turned by the phase
+/// and the real matrices A, B, translated along the axis, turned back, and added to
+/// `lre`, `lim` (same layout). Only the orders the axial sum uses are rotated:
+/// m ≤ min(n, p − n) on the way in, k ≤ min(l, p − l) on the way out.
+#[inline(always)]
+fn m2l_body<const FUSED: bool>(
+    rot: &Rotation,
+    mre: &[Lanes],
+    mim: &[Lanes],
+    lre: &mut [Lanes],
+    lim: &mut [Lanes],
+    w: &mut M2lScratch,
+) {
+    let madd = |a: f64, b: f64, c: f64| if FUSED { a.mul_add(b, c) } else { a * b + c };
+    let p = rot.p;
+    let M2lScratch {
+        pr,
+        pi,
+        rr,
+        ri,
+        lr,
+        li,
+    } = w;
+    for n in 0..=p {
+        for j in 0..=n {
+            let (h, [c, s]) = (half(n, j), rot.phase[j]);
+            let (x, y) = (mre[h], mim[h]);
+            let (mut u, mut v) = ([0.0; BATCH], [0.0; BATCH]);
+            for b in 0..BATCH {
+                u[b] = madd(x[b], c, -y[b] * s);
+                v[b] = madd(x[b], s, y[b] * c);
+            }
+            (pr[h], pi[h]) = (u, v);
+        }
+        // A_{m0} = 2 T_{m0}.
+        pr[half(n, 0)].iter_mut().for_each(|v| *v *= 0.5);
+    }
+    for n in 0..=p {
+        let (h, rows, at) = (half(n, 0), n.min(p - n) + 1, offset(n));
+        rows_times::<FUSED>(&rot.a[at..], n + 1, rows, 0..n + 1, &pr[h..], &mut rr[h..]);
+        rows_times::<FUSED>(&rot.b[at..], n + 1, rows, 1..n + 1, &pi[h..], &mut ri[h..]);
+    }
+    // Along the axis, for each order k: L̃_l^k = Σ_n c_{n+l} M̃_n^k over k ≤ n ≤ p − l
+    // (c_j = 0 for j > p ends the sums), RB degrees l at a time.
+    for k in 0..=p / 2 {
+        let mut l0 = k;
+        while l0 <= p - k {
+            let (mut sr, mut si) = ([[0.0; BATCH]; RB], [[0.0; BATCH]; RB]);
+            for n in k..=p - l0 {
+                let (xr, xi, c) = (
+                    rr[half(n, k)],
+                    ri[half(n, k)],
+                    &rot.axial[n + l0..n + l0 + RB],
+                );
+                for q in 0..RB {
+                    for b in 0..BATCH {
+                        sr[q][b] = madd(c[q], xr[b], sr[q][b]);
+                        si[q][b] = madd(c[q], xi[b], si[q][b]);
+                    }
+                }
+            }
+            for q in 0..RB.min(p - k + 1 - l0) {
+                let l = l0 + q;
+                // (−1)^{l+k} conj(·); Re L̃^0 halved for the way back (A_{0j} = 2 T_{0j}).
+                let sign = if (l + k) % 2 == 0 { 1.0 } else { -1.0 };
+                let h = half(l, k);
+                let re = if k == 0 { 0.5 * sign } else { sign };
+                for b in 0..BATCH {
+                    lr[h][b] = re * sr[q][b];
+                    li[h][b] = -sign * si[q][b];
+                }
+            }
+            l0 += RB;
+        }
+    }
+    for l in 0..=p {
+        let (h, rows, at) = (half(l, 0), l.min(p - l) + 1, offset(l));
+        // Q = Aᵀ Re L̃ + i Bᵀ Im L̃, held in pr, pi.
+        cols_times::<FUSED>(&rot.a[at..], l + 1, 0..rows, l + 1, &lr[h..], &mut pr[h..]);
+        cols_times::<FUSED>(&rot.b[at..], l + 1, 1..rows, l + 1, &li[h..], &mut pi[h..]);
+        for j in 0..=l {
+            let (g, [c, s]) = (h + j, rot.phase[j]);
+            let (x, y, mut u, mut v) = (pr[g], pi[g], lre[g], lim[g]);
+            for b in 0..BATCH {
+                u[b] += madd(x[b], c, -y[b] * s);
+                v[b] += madd(x[b], s, y[b] * c);
+            }
+            (lre[g], lim[g]) = (u, v);
         }
     }
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-fn m2l_avx2(p: usize, input: Batch<'_>, lre: &mut [Lanes], lim: &mut [Lanes]) {
-    m2l_body::<true>(p, input, lre, lim)
+fn m2l_avx2(
+    rot: &Rotation,
+    mre: &[Lanes],
+    mim: &[Lanes],
+    lre: &mut [Lanes],
+    lim: &mut [Lanes],
+    w: &mut M2lScratch,
+) {
+    m2l_body::<true>(rot, mre, mim, lre, lim, w)
 }
 
-/// See `m2l_body`: the M2L sums of a batch, without the (−1)^l factor.
-pub fn m2l(p: usize, input: Batch<'_>, lre: &mut [Lanes], lim: &mut [Lanes]) {
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,fma")]
+fn m2l_avx512(
+    rot: &Rotation,
+    mre: &[Lanes],
+    mim: &[Lanes],
+    lre: &mut [Lanes],
+    lim: &mut [Lanes],
+    w: &mut M2lScratch,
+) {
+    m2l_body::<true>(rot, mre, mim, lre, lim, w)
+}
+
+/// See `m2l_body`: [`BATCH`] rotated M2L translations with one displacement, added
+/// to `lre`, `lim`.
+pub fn m2l(
+    rot: &Rotation,
+    mre: &[Lanes],
+    mim: &[Lanes],
+    lre: &mut [Lanes],
+    lim: &mut [Lanes],
+    w: &mut M2lScratch,
+) {
     #[cfg(target_arch = "x86_64")]
     {
+        if has_avx512() {
+            // SAFETY: the processor supports AVX-512F and FMA (checked at run time).
+            return unsafe { m2l_avx512(rot, mre, mim, lre, lim, w) };
+        }
         if has_avx2() {
             // SAFETY: the processor supports AVX2 and FMA (checked at run time).
-            return unsafe { m2l_avx2(p, input, lre, lim) };
+            return unsafe { m2l_avx2(rot, mre, mim, lre, lim, w) };
         }
     }
-    m2l_body::<false>(p, input, lre, lim)
+    m2l_body::<false>(rot, mre, mim, lre, lim, w)
 }
 
 #[cfg(target_arch = "x86_64")]

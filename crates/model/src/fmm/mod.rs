@@ -33,6 +33,7 @@ pub mod kernels;
 pub mod mutual;
 mod near;
 pub mod octree;
+pub mod rotation;
 mod translate;
 pub mod traverse;
 
@@ -43,7 +44,7 @@ use rayon::prelude::*;
 
 use crate::dynamics::VectorField;
 use crate::hash::CellHash;
-use harmonics::{C, len};
+use harmonics::{C, idx, len};
 use kernels::Sources;
 use octree::Octree;
 use traverse::{Lists, traverse};
@@ -64,11 +65,11 @@ pub struct FmmParams {
 }
 
 /// θ of [`FmmParams::for_accuracy`].
-pub const RULE_THETA: f64 = 0.5;
+pub const RULE_THETA: f64 = 0.55;
 /// The prefactor a of [`FmmParams::for_accuracy`]'s rule a · b^p ≤ ε.
-pub const RULE_PREFACTOR: f64 = 0.05;
+pub const RULE_PREFACTOR: f64 = 0.04;
 /// The rate b of [`FmmParams::for_accuracy`]'s rule a · b^p ≤ ε.
-pub const RULE_RATE: f64 = 0.42;
+pub const RULE_RATE: f64 = 0.48;
 
 /// From this requested accuracy on, [`FmmParams::for_accuracy`] asks for one Newton
 /// step in the direct sums.
@@ -76,19 +77,20 @@ pub const NEWTON_ONCE_FROM: f64 = 1e-7;
 
 impl FmmParams {
     /// The parameters for a requested relative accuracy `eps` (L2 norm over all
-    /// charges) of the induced velocities: θ = 1/2, leaves of 256 charges, and the
-    /// smallest degree p with 0.05 · 0.42^p ≤ eps (at least 2, at most 30).
+    /// charges) of the induced velocities: θ = 0.55, leaves of 256 charges, and the
+    /// smallest degree p with 0.04 · 0.48^p ≤ eps (at least 2, at most 30).
     ///
     /// The rule is a calibration, not a bound: the worst-case error of one accepted
     /// interaction is O(θ^{p+1}) (Dehnen 2002, §2), but the errors of the many
     /// interactions that add up at a charge partly cancel. `cohesion bench fmm`
     /// measures the error of two random spherical groups (N = 3 000, density 0.05)
-    /// for p = 2 … 20 and fits 0.0077 · 0.40^p (1.2e-3 at p = 2, 9.9e-7 at p = 10,
-    /// 3.3e-8 at p = 14, 6e-11 at p = 20); the error grows slowly with N, and at
-    /// N = 10⁶ (`cohesion bench school`) it is 1.6e-7 at p = 13 (ε = 1e-6: the rule's
-    /// margin there is about 6, against 11 at N = 3 000). `tests/fmm.rs` checks the
-    /// requested accuracy on other groups (denser, a lattice, an elongated cluster)
-    /// for 1e-3, 1e-6 and 1e-9.
+    /// for p = 2 … 20 and fits 0.0054 · 0.465^p (1.9e-3 at p = 2, 2.4e-6 at p = 10,
+    /// 1.2e-7 at p = 14, 1.5e-9 at p = 20; the rule is 5× above at p = 2 and 10–11.5×
+    /// from p = 8 on); the error grows slowly with N, and at N = 10⁶
+    /// (`cohesion bench school`) it is 1.5e-7 at p = 15 (ε = 1e-6). `tests/fmm.rs`
+    /// checks the requested accuracy on other groups (denser, a lattice, an elongated
+    /// cluster) for 1e-3, 1e-6 and 1e-9. θ = 0.55 balances the O(p³) rotated M2L
+    /// against the direct sums (`docs/methods.md`).
     pub fn for_accuracy(eps: f64) -> Self {
         let p = ((eps / RULE_PREFACTOR).ln() / RULE_RATE.ln())
             .ceil()
@@ -116,8 +118,15 @@ pub fn velocities(pos: &[[f64; 3]], q: &[f64], prm: &FmmParams) -> Vec<[f64; 3]>
     let p = prm.order;
     let nc = len(p);
     let mult = upward(&tree, &xs, &qs, p);
-    let mre: Vec<f64> = mult.iter().map(|c| c.re).collect();
-    let mim: Vec<f64> = mult.iter().map(|c| c.im).collect();
+    // The orders m ≥ 0 (the others follow by symmetry), half layout, split re/im.
+    let positive = |part: fn(&C) -> f64| -> Vec<f64> {
+        mult.par_chunks(nc)
+            .flat_map_iter(|m| {
+                (0..=p).flat_map(move |n| (0..=n).map(move |k| part(&m[idx(n, k as isize)])))
+            })
+            .collect()
+    };
+    let (mre, mim) = (positive(|c| c.re), positive(|c| c.im));
     drop(mult);
     let frontier = frontier(&tree, FRONTIER);
     let src = Sources {
@@ -207,6 +216,7 @@ fn upward(tree: &Octree, xs: &[[f64; 3]], qs: &[f64], p: usize) -> Vec<C> {
                             let s = [0, 1, 2].map(|j| xs[k][j] - cell.centre[j]);
                             harmonics::p2m(s, qs[k], p, m, scratch);
                         }
+                        harmonics::fill_negative(p, m);
                     } else {
                         for c in cell.kids() {
                             let d = [0, 1, 2].map(|j| tree.cells[c].centre[j] - cell.centre[j]);
@@ -240,6 +250,10 @@ struct Work {
 /// traversal). Pairs of distinct leaves listed both ways (A ← B and B ← A) are
 /// summed once, mutually, by the subtree holding the one with the smaller index.
 fn plan(tree: &Octree, frontier: &[usize], prm: &FmmParams) -> Vec<Work> {
+    // Small accepted pairs go direct (exact). With the O(p³) M2L a threshold of
+    // (p + 1)³ is cheaper in time but tripled the FMM/direct trajectory differences
+    // at N = 2 000 (tests/fmm.rs), and at N = 10⁶ leaf pairs (≈ 117² charges) lie above
+    // both thresholds: kept.
     let direct_below = (prm.order + 1).pow(4) / 8;
     let lists: Vec<Lists> = frontier
         .par_iter()

@@ -2,20 +2,24 @@
 //!
 //! M2L (Greengard & Rokhlin 1987; complex solid harmonics as in W. Dehnen, "A fast
 //! multipole method for stellar dynamics", Comput. Astrophys. Cosmol. 1 (2014) 1,
-//! §2): `L_A[l, k] += (−1)^l Σ_{n ≤ p − l} Σ_m M_B[n, m] Θ_{n+l}^{m+k}(c_A − c_B)`.
+//! §2): `L_A[l, k] += (−1)^l Σ_{n ≤ p − l} Σ_m M_B[n, m] Θ_{n+l}^{m+k}(c_A − c_B)`,
+//! computed by rotation to the axis of c_A − c_B, an axial translation and the
+//! rotation back ([`super::rotation`]), in O(p³) per translation.
 
 use std::collections::HashMap;
 
-use super::harmonics::{C, fill_negative, idx, irregular, len};
-use super::kernels::{self, BATCH, Batch, Lanes};
+use super::harmonics::{C, fill_negative, idx, len};
+use super::kernels::{self, BATCH, Lanes, M2lScratch};
 use super::octree::Octree;
+use super::rotation::Rotation;
 use crate::hash::CellHash;
 
-/// The local expansions (full layout) of the targets of `m2l` pairs. The pairs are
+/// The local expansions (full layout) of the targets of `m2l` pairs, from the
+/// multipoles `mre`, `mim` (orders m ≥ 0, half layout n(n + 1)/2 + m, cell by cell). The pairs are
 /// grouped by their displacement D = c_A − c_B (cell-centre differences are integer
 /// multiples of the smallest half-side, so they repeat: a few thousand distinct
-/// displacements serve hundreds of thousands of pairs); Θ(D) is computed once per
-/// group and shared by the [`BATCH`] translations of a batch, one per
+/// displacements serve hundreds of thousands of pairs); the rotation for D is computed
+/// once per group and shared by the [`BATCH`] translations of a batch, one per
 /// vector lane.
 pub fn translate(
     tree: &Octree,
@@ -44,43 +48,37 @@ pub fn translate(
         vec![0.0; targets.len() * half],
         vec![0.0; targets.len() * half],
     );
-    let mut theta = vec![C::new(0.0, 0.0); nc];
-    let (mut tr, mut ti) = (vec![0.0; nc], vec![0.0; nc]);
-    let (mut bmr, mut bmi) = (vec![[0.0; BATCH]; nc], vec![[0.0; BATCH]; nc]);
+    let (mut bmr, mut bmi) = (vec![[0.0; BATCH]; half], vec![[0.0; BATCH]; half]);
     let (mut lre, mut lim): (Vec<Lanes>, Vec<Lanes>) =
         (vec![[0.0; BATCH]; half], vec![[0.0; BATCH]; half]);
-    let zeros = vec![0.0; nc];
+    let mut scratch = M2lScratch::new(p);
     for group in keyed.chunk_by(|x, y| x.0 == y.0) {
         let (_, a, b) = group[0];
-        irregular(displacement(targets[a], b), p, &mut theta);
-        for k in 0..nc {
-            (tr[k], ti[k]) = (theta[k].re, theta[k].im);
-        }
+        let rot = Rotation::new(displacement(targets[a], b), p);
         for batch in group.chunks(BATCH) {
             for j in 0..BATCH {
                 // Unused lanes: a zero multipole.
-                let (mr, mi) = match batch.get(j) {
-                    Some(&(_, _, b)) => (&mre[b * nc..(b + 1) * nc], &mim[b * nc..(b + 1) * nc]),
-                    None => (&zeros[..], &zeros[..]),
-                };
-                for k in 0..nc {
-                    (bmr[k][j], bmi[k][j]) = (mr[k], mi[k]);
+                match batch.get(j) {
+                    Some(&(_, _, b)) => {
+                        let (r, i) = (
+                            &mre[b * half..(b + 1) * half],
+                            &mim[b * half..(b + 1) * half],
+                        );
+                        for h in 0..half {
+                            (bmr[h][j], bmi[h][j]) = (r[h], i[h]);
+                        }
+                    }
+                    None => {
+                        for h in 0..half {
+                            (bmr[h][j], bmi[h][j]) = (0.0, 0.0);
+                        }
+                    }
                 }
             }
             lre.iter_mut()
                 .chain(lim.iter_mut())
                 .for_each(|v| *v = [0.0; BATCH]);
-            kernels::m2l(
-                p,
-                Batch {
-                    mre: &bmr,
-                    mim: &bmi,
-                    tre: &tr,
-                    tim: &ti,
-                },
-                &mut lre,
-                &mut lim,
-            );
+            kernels::m2l(&rot, &bmr, &bmi, &mut lre, &mut lim, &mut scratch);
             for (j, &(_, a, _)) in batch.iter().enumerate() {
                 let (or, oi) = (
                     &mut sre[a * half..(a + 1) * half],
@@ -97,10 +95,9 @@ pub fn translate(
     for (t, &a) in targets.iter().enumerate() {
         let mut l = vec![C::new(0.0, 0.0); nc];
         for j in 0..=p {
-            let s = if j.is_multiple_of(2) { 1.0 } else { -1.0 };
             for k in 0..=j {
                 let h = j * (j + 1) / 2 + k;
-                l[idx(j, k as isize)] = C::new(sre[t * half + h], sim[t * half + h]) * s;
+                l[idx(j, k as isize)] = C::new(sre[t * half + h], sim[t * half + h]);
             }
         }
         fill_negative(p, &mut l);
