@@ -1,6 +1,6 @@
 //! Small dense linear algebra for the nonlinear solvers (nalgebra): solves with a
 //! singularity test, determinants and null vectors. Eigen-decompositions, which
-//! nalgebra lacks for non-symmetric matrices, are in [`crate::stability`] (faer).
+//! nalgebra lacks for non-symmetric matrices, are in [`crate::stability`](mod@crate::stability) (faer).
 
 use cohesion_model::Map;
 use nalgebra::{DMatrix, DVector};

@@ -1,5 +1,5 @@
 //! The interface every one-step integrator implements, so that one driver loop
-//! ([`crate::integrate`]) handles output, events and termination for all of them.
+//! ([`crate::integrate`](mod@crate::integrate)) handles output, events and termination for all of them.
 
 use cohesion_model::VectorField;
 

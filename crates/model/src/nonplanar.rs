@@ -448,7 +448,7 @@ impl Jacobian for ReducedChart {
 
 /// The non-planar field extended by swimmer 1's lab frame and centre: state
 /// `[d (3), n (3), R (9, column-major: the body axes e_x, e_y, e_z in lab
-/// coordinates), X₁ (3)]`, with dR/dt = R [Ω₁]× and dX₁/dt = R v₁ (the reconstruction
+/// coordinates), X₁ (3)]`, with dR/dt = R \[Ω₁\]× and dX₁/dt = R v₁ (the reconstruction
 /// equation for SE(3); cf. [`crate::reconstruction`]). Swimmer 2 is at X₁ + R d with
 /// orientation R n.
 #[derive(Clone, Copy, Debug, Default)]

@@ -8,7 +8,7 @@
 //!
 //! 1. an adaptive octree over the charges ([`octree`]);
 //! 2. upward pass: multipoles of the leaves (P2M), moved to the parents (M2M);
-//! 3. dual tree traversal ([`traverse`], Dehnen 2002) pairing cells either through
+//! 3. dual tree traversal ([`traverse`](mod@traverse), Dehnen 2002) pairing cells either through
 //!    a multipole-to-local translation (M2L) or directly (P2P);
 //! 4. downward pass: local expansions moved to the children (L2L) and evaluated with
 //!    their gradient at the charges (L2P), plus the direct sums.
