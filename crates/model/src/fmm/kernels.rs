@@ -393,6 +393,18 @@ fn m2l_avx512(
     m2l_body::<true>(rot, mre, mim, lre, lim, w)
 }
 
+/// [`m2l`] without the processor-specific versions (for tests on any processor).
+pub fn m2l_portable(
+    rot: &Rotation,
+    mre: &[Lanes],
+    mim: &[Lanes],
+    lre: &mut [Lanes],
+    lim: &mut [Lanes],
+    w: &mut M2lScratch,
+) {
+    m2l_body::<false>(rot, mre, mim, lre, lim, w)
+}
+
 /// See `m2l_body`: [`BATCH`] rotated M2L translations with one displacement, added
 /// to `lre`, `lim`.
 pub fn m2l(

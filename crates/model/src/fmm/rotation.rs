@@ -156,8 +156,8 @@ impl Rotation {
 #[cfg(test)]
 mod tests {
     //! The rotation against the harmonics evaluated at the rotated point, and the
-    //! rotated M2L against the direct one ([`super::super::harmonics::m2l`], itself
-    //! tested against exact potentials).
+    //! rotated M2L (the dispatched kernel and the portable one) against the direct one
+    //! ([`super::super::harmonics::m2l`], itself tested against exact potentials).
     use super::*;
     use crate::fmm::harmonics::{C, idx, len, m2l, regular};
     use crate::fmm::kernels::{self, BATCH, M2lScratch};
@@ -240,29 +240,33 @@ mod tests {
                         }
                     }
                 }
-                let (mut lre, mut lim) = (vec![[0.0; BATCH]; h], vec![[0.0; BATCH]; h]);
                 let rot = Rotation::new(dvec, p);
-                kernels::m2l(
-                    &rot,
-                    &mre,
-                    &mim,
-                    &mut lre,
-                    &mut lim,
-                    &mut M2lScratch::new(p),
-                );
-                for (b, m) in mults.iter().enumerate() {
-                    let mut want = vec![C::new(0.0, 0.0); len(p)];
-                    m2l(m, dvec, p, &mut want, &mut scratch);
-                    let size = want.iter().map(|c| c.norm()).fold(0.0, f64::max);
-                    for n in 0..=p {
-                        for o in 0..=n {
-                            let got =
-                                C::new(lre[n * (n + 1) / 2 + o][b], lim[n * (n + 1) / 2 + o][b]);
-                            let w = want[idx(n, o as isize)];
-                            assert!(
-                                (got - w).norm() <= 1e-12 * size,
-                                "p {p} D {dvec:?} lane {b} ({n}, {o}): {got} vs {w}"
-                            );
+                for kernel in [kernels::m2l, kernels::m2l_portable] {
+                    let (mut lre, mut lim) = (vec![[0.0; BATCH]; h], vec![[0.0; BATCH]; h]);
+                    kernel(
+                        &rot,
+                        &mre,
+                        &mim,
+                        &mut lre,
+                        &mut lim,
+                        &mut M2lScratch::new(p),
+                    );
+                    for (b, m) in mults.iter().enumerate() {
+                        let mut want = vec![C::new(0.0, 0.0); len(p)];
+                        m2l(m, dvec, p, &mut want, &mut scratch);
+                        let size = want.iter().map(|c| c.norm()).fold(0.0, f64::max);
+                        for n in 0..=p {
+                            for o in 0..=n {
+                                let got = C::new(
+                                    lre[n * (n + 1) / 2 + o][b],
+                                    lim[n * (n + 1) / 2 + o][b],
+                                );
+                                let w = want[idx(n, o as isize)];
+                                assert!(
+                                    (got - w).norm() <= 1e-12 * size,
+                                    "p {p} D {dvec:?} lane {b} ({n}, {o}): {got} vs {w}"
+                                );
+                            }
                         }
                     }
                 }
