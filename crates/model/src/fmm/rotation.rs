@@ -211,7 +211,7 @@ mod tests {
     #[test]
     fn rotated_m2l_equals_the_direct_m2l() {
         let mut k = 11;
-        for p in [1, 2, 5, 13, 20] {
+        for p in [1, 2, 5, 13, 20, 30] {
             for dvec in [
                 [2.5, -1.0, 3.0],
                 [0.0, 0.0, 4.0],
