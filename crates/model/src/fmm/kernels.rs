@@ -241,9 +241,19 @@ fn cols_times<const FUSED: bool>(
     }
 }
 
-/// Scratch of [`m2l`]: six expansions of (p + 1)(p + 2)/2 lanes.
+/// The lanes of one [`m2l`] batch, expansions of (p + 1)(p + 2)/2 coefficients in
+/// the half layout n(n + 1)/2 + m (orders m ≥ 0), split re/im: the multipoles in, the
+/// local expansions they are added to, and the kernel's work arrays.
 #[derive(Clone, Debug)]
-pub struct M2lScratch {
+pub struct M2lLanes {
+    /// Re M, one translation per lane.
+    pub mre: Vec<Lanes>,
+    /// Im M.
+    pub mim: Vec<Lanes>,
+    /// Re L, added to.
+    pub lre: Vec<Lanes>,
+    /// Im L, added to.
+    pub lim: Vec<Lanes>,
     pr: Vec<Lanes>,
     pi: Vec<Lanes>,
     rr: Vec<Lanes>,
@@ -252,11 +262,15 @@ pub struct M2lScratch {
     li: Vec<Lanes>,
 }
 
-impl M2lScratch {
-    /// Scratch for degree p.
+impl M2lLanes {
+    /// Zero lanes for degree p.
     pub fn new(p: usize) -> Self {
         let v = vec![[0.0; BATCH]; (p + 1) * (p + 2) / 2];
-        M2lScratch {
+        M2lLanes {
+            mre: v.clone(),
+            mim: v.clone(),
+            lre: v.clone(),
+            lim: v.clone(),
             pr: v.clone(),
             pi: v.clone(),
             rr: v.clone(),
@@ -275,22 +289,18 @@ fn half(n: usize, m: usize) -> usize {
 
 /// M2L by rotation for [`BATCH`] translations sharing one displacement (one per
 /// lane; [`Rotation`] and the module doc of [`super::rotation`]): the multipoles
-/// `mre`, `mim` (orders m ≥ 0, half layout n(n + 1)/2 + m) are turned by the phase
-/// and the real matrices A, B, translated along the axis, turned back, and added to
-/// `lre`, `lim` (same layout). Only the orders the axial sum uses are rotated:
+/// `w.mre`, `w.mim` are turned by the phase and the real matrices A, B, translated
+/// along the axis, turned back, and added to `w.lre`, `w.lim`. Only the orders the axial sum uses are rotated:
 /// m ≤ min(n, p − n) on the way in, k ≤ min(l, p − l) on the way out.
 #[inline(always)]
-fn m2l_body<const FUSED: bool>(
-    rot: &Rotation,
-    mre: &[Lanes],
-    mim: &[Lanes],
-    lre: &mut [Lanes],
-    lim: &mut [Lanes],
-    w: &mut M2lScratch,
-) {
+fn m2l_body<const FUSED: bool>(rot: &Rotation, w: &mut M2lLanes) {
     let madd = |a: f64, b: f64, c: f64| if FUSED { a.mul_add(b, c) } else { a * b + c };
     let p = rot.p;
-    let M2lScratch {
+    let M2lLanes {
+        mre,
+        mim,
+        lre,
+        lim,
         pr,
         pi,
         rr,
@@ -369,64 +379,36 @@ fn m2l_body<const FUSED: bool>(
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-fn m2l_avx2(
-    rot: &Rotation,
-    mre: &[Lanes],
-    mim: &[Lanes],
-    lre: &mut [Lanes],
-    lim: &mut [Lanes],
-    w: &mut M2lScratch,
-) {
-    m2l_body::<true>(rot, mre, mim, lre, lim, w)
+fn m2l_avx2(rot: &Rotation, w: &mut M2lLanes) {
+    m2l_body::<true>(rot, w)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f,fma")]
-fn m2l_avx512(
-    rot: &Rotation,
-    mre: &[Lanes],
-    mim: &[Lanes],
-    lre: &mut [Lanes],
-    lim: &mut [Lanes],
-    w: &mut M2lScratch,
-) {
-    m2l_body::<true>(rot, mre, mim, lre, lim, w)
+fn m2l_avx512(rot: &Rotation, w: &mut M2lLanes) {
+    m2l_body::<true>(rot, w)
 }
 
 /// [`m2l`] without the processor-specific versions (for tests on any processor).
-pub fn m2l_portable(
-    rot: &Rotation,
-    mre: &[Lanes],
-    mim: &[Lanes],
-    lre: &mut [Lanes],
-    lim: &mut [Lanes],
-    w: &mut M2lScratch,
-) {
-    m2l_body::<false>(rot, mre, mim, lre, lim, w)
+pub fn m2l_portable(rot: &Rotation, w: &mut M2lLanes) {
+    m2l_body::<false>(rot, w)
 }
 
-/// See `m2l_body`: [`BATCH`] rotated M2L translations with one displacement, added
-/// to `lre`, `lim`.
-pub fn m2l(
-    rot: &Rotation,
-    mre: &[Lanes],
-    mim: &[Lanes],
-    lre: &mut [Lanes],
-    lim: &mut [Lanes],
-    w: &mut M2lScratch,
-) {
+/// See `m2l_body`: [`BATCH`] rotated M2L translations with one displacement, from
+/// `w.mre`, `w.mim`, added to `w.lre`, `w.lim`.
+pub fn m2l(rot: &Rotation, w: &mut M2lLanes) {
     #[cfg(target_arch = "x86_64")]
     {
         if has_avx512() {
             // SAFETY: the processor supports AVX-512F and FMA (checked at run time).
-            return unsafe { m2l_avx512(rot, mre, mim, lre, lim, w) };
+            return unsafe { m2l_avx512(rot, w) };
         }
         if has_avx2() {
             // SAFETY: the processor supports AVX2 and FMA (checked at run time).
-            return unsafe { m2l_avx2(rot, mre, mim, lre, lim, w) };
+            return unsafe { m2l_avx2(rot, w) };
         }
     }
-    m2l_body::<false>(rot, mre, mim, lre, lim, w)
+    m2l_body::<false>(rot, w)
 }
 
 #[cfg(target_arch = "x86_64")]

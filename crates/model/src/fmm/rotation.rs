@@ -160,7 +160,7 @@ mod tests {
     //! ([`super::super::harmonics::m2l`], itself tested against exact potentials).
     use super::*;
     use crate::fmm::harmonics::{C, idx, len, m2l, regular};
-    use crate::fmm::kernels::{self, BATCH, M2lScratch};
+    use crate::fmm::kernels::{self, BATCH, M2lLanes};
 
     /// A deterministic pseudo-random number in [−1, 1).
     fn rnd(k: &mut u64) -> f64 {
@@ -229,28 +229,20 @@ mod tests {
                     }
                     crate::fmm::harmonics::fill_negative(p, m);
                 }
-                let h = (p + 1) * (p + 2) / 2;
-                let (mut mre, mut mim) = (vec![[0.0; BATCH]; h], vec![[0.0; BATCH]; h]);
-                for (b, m) in mults.iter().enumerate() {
-                    for n in 0..=p {
-                        for o in 0..=n {
-                            let c = m[idx(n, o as isize)];
-                            (mre[n * (n + 1) / 2 + o][b], mim[n * (n + 1) / 2 + o][b]) =
-                                (c.re, c.im);
-                        }
-                    }
-                }
                 let rot = Rotation::new(dvec, p);
                 for kernel in [kernels::m2l, kernels::m2l_portable] {
-                    let (mut lre, mut lim) = (vec![[0.0; BATCH]; h], vec![[0.0; BATCH]; h]);
-                    kernel(
-                        &rot,
-                        &mre,
-                        &mim,
-                        &mut lre,
-                        &mut lim,
-                        &mut M2lScratch::new(p),
-                    );
+                    let mut w = M2lLanes::new(p);
+                    for (b, m) in mults.iter().enumerate() {
+                        for n in 0..=p {
+                            for o in 0..=n {
+                                let c = m[idx(n, o as isize)];
+                                (w.mre[n * (n + 1) / 2 + o][b], w.mim[n * (n + 1) / 2 + o][b]) =
+                                    (c.re, c.im);
+                            }
+                        }
+                    }
+                    kernel(&rot, &mut w);
+                    let (lre, lim) = (&w.lre, &w.lim);
                     for (b, m) in mults.iter().enumerate() {
                         let mut want = vec![C::new(0.0, 0.0); len(p)];
                         m2l(m, dvec, p, &mut want, &mut scratch);

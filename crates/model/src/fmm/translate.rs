@@ -9,7 +9,7 @@
 use std::collections::HashMap;
 
 use super::harmonics::{C, fill_negative, idx, len};
-use super::kernels::{self, BATCH, Lanes, M2lScratch};
+use super::kernels::{self, BATCH, M2lLanes};
 use super::octree::Octree;
 use super::rotation::Rotation;
 use crate::hash::CellHash;
@@ -48,45 +48,36 @@ pub fn translate(
         vec![0.0; targets.len() * half],
         vec![0.0; targets.len() * half],
     );
-    let (mut bmr, mut bmi) = (vec![[0.0; BATCH]; half], vec![[0.0; BATCH]; half]);
-    let (mut lre, mut lim): (Vec<Lanes>, Vec<Lanes>) =
-        (vec![[0.0; BATCH]; half], vec![[0.0; BATCH]; half]);
-    let mut scratch = M2lScratch::new(p);
+    let mut lanes = M2lLanes::new(p);
+    let zeros = vec![0.0; half];
     for group in keyed.chunk_by(|x, y| x.0 == y.0) {
         let (_, a, b) = group[0];
         let rot = Rotation::new(displacement(targets[a], b), p);
         for batch in group.chunks(BATCH) {
+            let w = &mut lanes;
             for j in 0..BATCH {
                 // Unused lanes: a zero multipole.
-                match batch.get(j) {
-                    Some(&(_, _, b)) => {
-                        let (r, i) = (
-                            &mre[b * half..(b + 1) * half],
-                            &mim[b * half..(b + 1) * half],
-                        );
-                        for h in 0..half {
-                            (bmr[h][j], bmi[h][j]) = (r[h], i[h]);
-                        }
-                    }
-                    None => {
-                        for h in 0..half {
-                            (bmr[h][j], bmi[h][j]) = (0.0, 0.0);
-                        }
-                    }
+                let (r, i) = match batch.get(j) {
+                    Some(&(_, _, b)) => (&mre[b * half..][..half], &mim[b * half..][..half]),
+                    None => (&zeros[..], &zeros[..]),
+                };
+                for h in 0..half {
+                    (w.mre[h][j], w.mim[h][j]) = (r[h], i[h]);
                 }
             }
-            lre.iter_mut()
-                .chain(lim.iter_mut())
+            w.lre
+                .iter_mut()
+                .chain(w.lim.iter_mut())
                 .for_each(|v| *v = [0.0; BATCH]);
-            kernels::m2l(&rot, &bmr, &bmi, &mut lre, &mut lim, &mut scratch);
+            kernels::m2l(&rot, w);
             for (j, &(_, a, _)) in batch.iter().enumerate() {
                 let (or, oi) = (
                     &mut sre[a * half..(a + 1) * half],
                     &mut sim[a * half..(a + 1) * half],
                 );
                 for h in 0..half {
-                    or[h] += lre[h][j];
-                    oi[h] += lim[h][j];
+                    or[h] += w.lre[h][j];
+                    oi[h] += w.lim[h][j];
                 }
             }
         }
