@@ -188,7 +188,9 @@ pub fn m2m(child: &[C], d: [f64; 3], p: usize, parent: &mut [C], scratch: &mut [
 }
 
 /// Adds to `local` the expansion of multipole `mult` about a centre at offset
-/// D = c_target − c_source; `scratch` holds (p + 1)² coefficients.
+/// D = c_target − c_source; `scratch` holds (p + 1)² coefficients. This is the direct
+/// O(p⁴) sum, the reference for the rotated M2L that the FMM uses
+/// ([`super::rotation`], tested against it).
 pub fn m2l(mult: &[C], dvec: [f64; 3], p: usize, local: &mut [C], scratch: &mut [C]) {
     irregular(dvec, p, scratch);
     for l in 0..=p {

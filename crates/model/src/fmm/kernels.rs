@@ -243,16 +243,16 @@ fn cols_times<const FUSED: bool>(
 
 /// The lanes of one [`m2l`] batch, expansions of (p + 1)(p + 2)/2 coefficients in
 /// the half layout n(n + 1)/2 + m (orders m ≥ 0), split re/im: the multipoles in, the
-/// local expansions they are added to, and the kernel's work arrays.
+/// local expansions out, and the kernel's work arrays.
 #[derive(Clone, Debug)]
 pub struct M2lLanes {
     /// Re M, one translation per lane.
     pub mre: Vec<Lanes>,
     /// Im M.
     pub mim: Vec<Lanes>,
-    /// Re L, added to.
+    /// Re L, written.
     pub lre: Vec<Lanes>,
-    /// Im L, added to.
+    /// Im L, written.
     pub lim: Vec<Lanes>,
     pr: Vec<Lanes>,
     pi: Vec<Lanes>,
@@ -290,7 +290,7 @@ fn half(n: usize, m: usize) -> usize {
 /// M2L by rotation for [`BATCH`] translations sharing one displacement (one per
 /// lane; [`Rotation`] and the module doc of [`super::rotation`]): the multipoles
 /// `w.mre`, `w.mim` are turned by the phase and the real matrices A, B, translated
-/// along the axis, turned back, and added to `w.lre`, `w.lim`. Only the orders the axial sum uses are rotated:
+/// along the axis, turned back, and written to `w.lre`, `w.lim`. Only the orders the axial sum uses are rotated:
 /// m ≤ min(n, p − n) on the way in, k ≤ min(l, p − l) on the way out.
 #[inline(always)]
 fn m2l_body<const FUSED: bool>(rot: &Rotation, w: &mut M2lLanes) {
@@ -367,10 +367,11 @@ fn m2l_body<const FUSED: bool>(rot: &Rotation, w: &mut M2lLanes) {
         cols_times::<FUSED>(&rot.b[at..], l + 1, 1..rows, l + 1, &li[h..], &mut pi[h..]);
         for j in 0..=l {
             let (g, [c, s]) = (h + j, rot.phase[j]);
-            let (x, y, mut u, mut v) = (pr[g], pi[g], lre[g], lim[g]);
+            let (x, y) = (pr[g], pi[g]);
+            let (mut u, mut v) = ([0.0; BATCH], [0.0; BATCH]);
             for b in 0..BATCH {
-                u[b] += madd(x[b], c, -y[b] * s);
-                v[b] += madd(x[b], s, y[b] * c);
+                u[b] = madd(x[b], c, -y[b] * s);
+                v[b] = madd(x[b], s, y[b] * c);
             }
             (lre[g], lim[g]) = (u, v);
         }
@@ -395,7 +396,7 @@ pub fn m2l_portable(rot: &Rotation, w: &mut M2lLanes) {
 }
 
 /// See `m2l_body`: [`BATCH`] rotated M2L translations with one displacement, from
-/// `w.mre`, `w.mim`, added to `w.lre`, `w.lim`.
+/// `w.mre`, `w.mim`, written to `w.lre`, `w.lim`.
 pub fn m2l(rot: &Rotation, w: &mut M2lLanes) {
     #[cfg(target_arch = "x86_64")]
     {

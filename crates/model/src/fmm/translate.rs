@@ -15,8 +15,8 @@ use super::rotation::Rotation;
 use crate::hash::CellHash;
 
 /// The local expansions (full layout) of the targets of `m2l` pairs, from the
-/// multipoles `mre`, `mim` (orders m ≥ 0, half layout n(n + 1)/2 + m, cell by cell). The pairs are
-/// grouped by their displacement D = c_A − c_B (cell-centre differences are integer
+/// multipoles `mre`, `mim` (orders m ≥ 0, half layout n(n + 1)/2 + m, cell by cell).
+/// The pairs are grouped by their displacement D = c_A − c_B (cell-centre differences are integer
 /// multiples of the smallest half-side, so they repeat: a few thousand distinct
 /// displacements serve hundreds of thousands of pairs); the rotation for D is computed
 /// once per group and shared by the [`BATCH`] translations of a batch, one per
@@ -65,10 +65,6 @@ pub fn translate(
                     (w.mre[h][j], w.mim[h][j]) = (r[h], i[h]);
                 }
             }
-            w.lre
-                .iter_mut()
-                .chain(w.lim.iter_mut())
-                .for_each(|v| *v = [0.0; BATCH]);
             kernels::m2l(&rot, w);
             for (j, &(_, a, _)) in batch.iter().enumerate() {
                 let (or, oi) = (
