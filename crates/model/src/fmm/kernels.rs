@@ -281,6 +281,18 @@ impl M2lLanes {
     }
 }
 
+/// (x + iy) · (c + is) lane by lane: a coefficient turned by its phase e^{ijφ}.
+#[inline(always)]
+fn turn<const FUSED: bool>(x: Lanes, y: Lanes, [c, s]: [f64; 2]) -> (Lanes, Lanes) {
+    let madd = |a: f64, b: f64, c: f64| if FUSED { a.mul_add(b, c) } else { a * b + c };
+    let (mut u, mut v) = ([0.0; BATCH], [0.0; BATCH]);
+    for b in 0..BATCH {
+        u[b] = madd(x[b], c, -y[b] * s);
+        v[b] = madd(x[b], s, y[b] * c);
+    }
+    (u, v)
+}
+
 /// Index of (n, m ≥ 0) in the half layout.
 #[inline(always)]
 fn half(n: usize, m: usize) -> usize {
@@ -310,14 +322,8 @@ fn m2l_body<const FUSED: bool>(rot: &Rotation, w: &mut M2lLanes) {
     } = w;
     for n in 0..=p {
         for j in 0..=n {
-            let (h, [c, s]) = (half(n, j), rot.phase[j]);
-            let (x, y) = (mre[h], mim[h]);
-            let (mut u, mut v) = ([0.0; BATCH], [0.0; BATCH]);
-            for b in 0..BATCH {
-                u[b] = madd(x[b], c, -y[b] * s);
-                v[b] = madd(x[b], s, y[b] * c);
-            }
-            (pr[h], pi[h]) = (u, v);
+            let h = half(n, j);
+            (pr[h], pi[h]) = turn::<FUSED>(mre[h], mim[h], rot.phase[j]);
         }
         // A_{m0} = 2 T_{m0}.
         pr[half(n, 0)].iter_mut().for_each(|v| *v *= 0.5);
@@ -366,14 +372,8 @@ fn m2l_body<const FUSED: bool>(rot: &Rotation, w: &mut M2lLanes) {
         cols_times::<FUSED>(&rot.a[at..], l + 1, 0..rows, l + 1, &lr[h..], &mut pr[h..]);
         cols_times::<FUSED>(&rot.b[at..], l + 1, 1..rows, l + 1, &li[h..], &mut pi[h..]);
         for j in 0..=l {
-            let (g, [c, s]) = (h + j, rot.phase[j]);
-            let (x, y) = (pr[g], pi[g]);
-            let (mut u, mut v) = ([0.0; BATCH], [0.0; BATCH]);
-            for b in 0..BATCH {
-                u[b] = madd(x[b], c, -y[b] * s);
-                v[b] = madd(x[b], s, y[b] * c);
-            }
-            (lre[g], lim[g]) = (u, v);
+            let g = h + j;
+            (lre[g], lim[g]) = turn::<FUSED>(pr[g], pi[g], rot.phase[j]);
         }
     }
 }
