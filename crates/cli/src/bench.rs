@@ -14,7 +14,8 @@ use cohesion_model::{Kernel2d, Kernel3d, ModelKind, PlanarPair};
 use rayon::prelude::*;
 use serde_json::json;
 
-use crate::classify::{ClassifyOptions, classify_model};
+use cohesion_studies::ClassifyOptions;
+use cohesion_studies::classify::classify_model;
 
 /// Arguments of `cohesion bench`.
 #[derive(Clone, Debug, clap::Args)]
@@ -66,7 +67,7 @@ fn field_cost(model: ModelKind) -> f64 {
         acc += match model {
             ModelKind::ThreeD => PlanarPair::<Kernel3d>::new().field(black_box(&qq))[0],
             ModelKind::TwoD => PlanarPair::<Kernel2d>::new().field(black_box(&qq))[0],
-            ModelKind::Ring => crate::ring_pair().field(black_box(&qq))[0],
+            ModelKind::Ring => cohesion_studies::ring_pair().field(black_box(&qq))[0],
         };
     }
     black_box(acc);
@@ -94,7 +95,9 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         let (_, members) = match a.model {
             ModelKind::ThreeD => crate::orbit::family::<Kernel3d>(a.model, guess, &fa)?,
             ModelKind::TwoD => crate::orbit::family::<Kernel2d>(a.model, guess, &fa)?,
-            ModelKind::Ring => crate::orbit::family_pair(a.model, crate::ring_pair(), guess, &fa)?,
+            ModelKind::Ring => {
+                crate::orbit::family_pair(a.model, cohesion_studies::ring_pair(), guess, &fa)?
+            }
         };
         let fam = start.elapsed().as_secs_f64();
         println!(
@@ -160,7 +163,7 @@ pub fn run(a: &BenchArgs) -> Result<()> {
     let start = Instant::now();
     let evals: usize = points
         .par_iter()
-        .map(|&q| classify_model(a.model, q, &opts).evaluations)
+        .map(|&q| classify_model(a.model, q, &opts).map_or(0, |c| c.evaluations))
         .sum();
     let wall = start.elapsed().as_secs_f64();
     let threads = rayon::current_num_threads();
@@ -185,7 +188,7 @@ pub fn run(a: &BenchArgs) -> Result<()> {
 /// baseline is one evaluation of the non-planar field in this process.
 fn nonplanar(a: &BenchArgs, t_planar: f64) -> Result<()> {
     let reps = 2_000_000;
-    let x = crate::nonplanar::paper_state([1.5, 1.0, 0.0, -15.0, -15.0])?;
+    let x = cohesion_studies::classify::nonplanar::paper_state([1.5, 1.0, 0.0, -15.0, -15.0])?;
     let start = Instant::now();
     let mut acc = 0.0;
     for k in 0..reps {
@@ -207,9 +210,13 @@ fn nonplanar(a: &BenchArgs, t_planar: f64) -> Result<()> {
     let evals: usize = points
         .par_iter()
         .map(|&p| {
-            crate::nonplanar::paper_state(p)
-                .map(|x| crate::nonplanar::classify_nonplanar(x, &opts).evaluations)
-                .unwrap_or(0)
+            cohesion_studies::classify::nonplanar::paper_state(p)
+                .map_err(cohesion_studies::StudyError::from)
+                .and_then(|x| {
+                    cohesion_studies::classify::nonplanar::classify_nonplanar(x, &opts)
+                        .map(|c| c.evaluations)
+                })
+                .map_or(0, |e| e)
         })
         .sum();
     let wall = start.elapsed().as_secs_f64();

@@ -23,7 +23,7 @@ use cohesion_analysis::{
 use cohesion_model::{AlignedEquilibria, Jacobian, Map, ModelKind, PairModel};
 use plotters::style::RGBColor;
 
-use crate::chart::{Axes, Panel, Series, panels};
+use cohesion_plot::chart::{Axes, Panel, Series, panels};
 
 /// Arguments of `cohesion boundary`.
 #[derive(Clone, Debug, clap::Args)]
@@ -310,7 +310,7 @@ pub fn compute<P: PairModel + Jacobian>(
 
 /// The locus for a run-time model choice.
 pub fn boundary(model: ModelKind, max_separation: f64) -> Result<Boundary> {
-    crate::with_pair!(model, pair => compute(model, pair, max_separation))
+    cohesion_studies::with_pair!(model, pair => compute(model, pair, max_separation))
 }
 
 /// Writes the locus as CSV: `branch,dx,dy,dtheta,arclength,eig1_re,eig1_im,…,stability`.
@@ -412,30 +412,32 @@ pub fn plot(path: &std::path::Path, b: &Boundary) -> Result<()> {
         });
     }
     let labels = ("Δx / ℓ".to_string(), "Δy / ℓ".to_string());
-    panels(
+    crate::files::write_svg(
         path,
-        &format!(
-            "{} model: relative equilibria at Δθ = 0 (the cohesion boundary)",
-            b.model
+        panels(
+            &format!(
+                "{} model: relative equilibria at Δθ = 0 (the cohesion boundary)",
+                b.model
+            ),
+            &[
+                Panel {
+                    title: format!(
+                        "to |Δy| = max separation, with the asymptotes ({})",
+                        slope_source(b.model)
+                    ),
+                    labels: labels.clone(),
+                    series,
+                    axes: Axes::Linear(false),
+                },
+                Panel {
+                    title: format!("near the {seed_name} (equal scales)"),
+                    labels,
+                    series: zoom,
+                    axes: Axes::Linear(true),
+                },
+            ],
+            (1400, 620),
         ),
-        &[
-            Panel {
-                title: format!(
-                    "to |Δy| = max separation, with the asymptotes ({})",
-                    slope_source(b.model)
-                ),
-                labels: labels.clone(),
-                series,
-                axes: Axes::Linear(false),
-            },
-            Panel {
-                title: format!("near the {seed_name} (equal scales)"),
-                labels,
-                series: zoom,
-                axes: Axes::Linear(true),
-            },
-        ],
-        (1400, 620),
     )
 }
 

@@ -67,7 +67,7 @@ pub fn run(args: &DemoArgs) -> Result<()> {
         let eq = match model {
             ModelKind::ThreeD => crate::equilibria::find::<cohesion_model::Kernel3d>(model)?,
             ModelKind::TwoD => crate::equilibria::find::<cohesion_model::Kernel2d>(model)?,
-            ModelKind::Ring => crate::equilibria::find_pair(model, crate::ring_pair())?,
+            ModelKind::Ring => crate::equilibria::find_pair(model, cohesion_studies::ring_pair())?,
         };
         std::fs::write(
             args.out.join(format!("equilibria_{}.json", model.name())),
@@ -137,7 +137,7 @@ pub fn run(args: &DemoArgs) -> Result<()> {
             shard: None,
             threads: None,
             stop_after: None,
-            options: crate::classify::ClassifyOptions::default(),
+            options: crate::args::ClassifyFlags::default(),
         },
     })?;
     // The unstable manifolds of a locus equilibrium and its heteroclinic connection.

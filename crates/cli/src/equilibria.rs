@@ -209,7 +209,7 @@ pub fn run(a: &EquilibriaArgs) -> Result<()> {
     let list = match a.model {
         ModelKind::ThreeD => find::<Kernel3d>(a.model)?,
         ModelKind::TwoD => find::<Kernel2d>(a.model)?,
-        ModelKind::Ring => find_pair(a.model, crate::ring_pair())?,
+        ModelKind::Ring => find_pair(a.model, cohesion_studies::ring_pair())?,
     };
     if a.json {
         println!("{}", serde_json::to_string_pretty(&list)?);

@@ -14,8 +14,8 @@ use anyhow::{Context, Result, bail};
 use cohesion_model::ModelKind;
 use serde_json::json;
 
-use crate::classify::ClassifyOptions;
 use crate::simulate::{Initial, RunArgs, simulate};
+use cohesion_studies::ClassifyOptions;
 
 /// Arguments of `cohesion figure`.
 #[derive(Clone, Debug, clap::Args)]
@@ -385,7 +385,7 @@ fn sweep_args(out: PathBuf) -> crate::phase::SweepArgs {
         shard: None,
         threads: None,
         stop_after: None,
-        options: ClassifyOptions::default(),
+        options: crate::args::ClassifyFlags::default(),
     }
 }
 
@@ -394,15 +394,18 @@ pub fn trajectory_case(id: &str) -> Result<(Initial, String)> {
     use std::f64::consts::PI;
     let o = ClassifyOptions::default();
     let planar = |q: [f64; 3]| -> Result<(Initial, String)> {
-        let c = crate::classify::classify_model(ModelKind::ThreeD, q, &o);
+        let c = cohesion_studies::classify::classify_model(ModelKind::ThreeD, q, &o)?;
         Ok((Initial::planar(ModelKind::ThreeD, q)?, c.class.to_string()))
     };
     let nonplanar = |p: [f64; 5]| -> Result<(Initial, String)> {
-        let c = crate::nonplanar::classify_nonplanar(crate::nonplanar::paper_state(p)?, &o);
+        let c = cohesion_studies::classify::nonplanar::classify_nonplanar(
+            cohesion_studies::classify::nonplanar::paper_state(p)?,
+            &o,
+        )?;
         let class = if c.planar {
             format!("{} (a planar configuration)", c.class)
         } else {
-            c.class
+            c.class.to_string()
         };
         Ok((
             Initial::nonplanar(ModelKind::ThreeD, [p[0], p[1], p[2]], p[3], p[4])?,

@@ -33,7 +33,7 @@ use cohesion_model::{
 };
 use plotters::style::RGBColor;
 
-use crate::chart::{Axes, Panel, Series, panels};
+use cohesion_plot::chart::{Axes, Panel, Series, panels};
 
 /// Arguments of `cohesion heteroclinic`.
 #[derive(Clone, Debug, clap::Args)]
@@ -245,8 +245,8 @@ fn branch<P: PairModel + Jacobian>(
         min_distance: 0.02 * scale + 0.01,
         field,
     };
-    let ev_col = crate::classify::CollisionEv(Contact::default(), field);
-    let ev_far = crate::classify::DivergenceEv(3.0 * scale + 10.0, 2);
+    let ev_col = cohesion_studies::classify::planar::CollisionEv(Contact::default(), field);
+    let ev_far = cohesion_studies::classify::planar::DivergenceEv(3.0 * scale + 10.0, 2);
     let mut s = Dop853::with_tolerances(1e-12, 1e-14)?;
     let tmax = 200.0 / lambda.max(1e-3);
     let tr = integrate(
@@ -554,7 +554,7 @@ fn curve_start<P: PairModel + Jacobian>(
 
 /// `cohesion heteroclinic`.
 pub fn run(a: &HeteroclinicArgs) -> Result<()> {
-    crate::with_pair!(a.model, pair => run_pair(a, pair))
+    cohesion_studies::with_pair!(a.model, pair => run_pair(a, pair))
 }
 
 fn run_pair<P: PairModel + Jacobian>(a: &HeteroclinicArgs, pair: P) -> Result<()> {
@@ -667,24 +667,26 @@ fn plot_connections(
             markers: false,
         });
     }
-    panels(
+    crate::files::write_svg(
         path,
-        &format!("{model} model: unstable manifolds of a relative equilibrium of the locus"),
-        &[
-            Panel {
-                title: "projection on (Δx, Δy)".into(),
-                labels: ("Δx / ℓ".into(), "Δy / ℓ".into()),
-                series: xy,
-                axes: Axes::Linear(true),
-            },
-            Panel {
-                title: "projection on (Δx, Δθ)".into(),
-                labels: ("Δx / ℓ".into(), "Δθ / rad".into()),
-                series: xt,
-                axes: Axes::Linear(false),
-            },
-        ],
-        (1300, 580),
+        panels(
+            &format!("{model} model: unstable manifolds of a relative equilibrium of the locus"),
+            &[
+                Panel {
+                    title: "projection on (Δx, Δy)".into(),
+                    labels: ("Δx / ℓ".into(), "Δy / ℓ".into()),
+                    series: xy,
+                    axes: Axes::Linear(true),
+                },
+                Panel {
+                    title: "projection on (Δx, Δθ)".into(),
+                    labels: ("Δx / ℓ".into(), "Δθ / rad".into()),
+                    series: xt,
+                    axes: Axes::Linear(false),
+                },
+            ],
+            (1300, 580),
+        ),
     )
 }
 
@@ -711,7 +713,7 @@ pub struct StateSpaceArgs {
 /// locus of relative equilibria and a heteroclinic connection between two of its
 /// points, in an oblique projection of (Δx, Δy, Δθ) and on the (Δx, Δθ) plane.
 pub fn run_state_space(a: &StateSpaceArgs) -> Result<()> {
-    crate::with_pair!(a.model, pair => state_space(a, pair))
+    cohesion_studies::with_pair!(a.model, pair => state_space(a, pair))
 }
 
 fn state_space<P: PairModel + Jacobian>(a: &StateSpaceArgs, pair: P) -> Result<()> {
@@ -824,26 +826,28 @@ fn state_space<P: PairModel + Jacobian>(a: &StateSpaceArgs, pair: P) -> Result<(
             markers: true,
         });
     }
-    panels(
+    crate::files::write_svg(
         &a.plot,
-        &format!(
-            "{} model: state space of the pair (paper Fig. 11b)",
-            a.model
+        panels(
+            &format!(
+                "{} model: state space of the pair (paper Fig. 11b)",
+                a.model
+            ),
+            &[
+                Panel {
+                    title: "oblique projection (Δx + 0.45 Δθ, Δy + 0.3 Δθ)".into(),
+                    labels: ("Δx + 0.45 Δθ".into(), "Δy + 0.3 Δθ".into()),
+                    series: oblique,
+                    axes: Axes::Linear(true),
+                },
+                Panel {
+                    title: "projection on (Δx, Δθ)".into(),
+                    labels: ("Δx / ℓ".into(), "Δθ / rad".into()),
+                    series: xt,
+                    axes: Axes::Linear(false),
+                },
+            ],
+            (1400, 620),
         ),
-        &[
-            Panel {
-                title: "oblique projection (Δx + 0.45 Δθ, Δy + 0.3 Δθ)".into(),
-                labels: ("Δx + 0.45 Δθ".into(), "Δy + 0.3 Δθ".into()),
-                series: oblique,
-                axes: Axes::Linear(true),
-            },
-            Panel {
-                title: "projection on (Δx, Δθ)".into(),
-                labels: ("Δx / ℓ".into(), "Δθ / rad".into()),
-                series: xt,
-                axes: Axes::Linear(false),
-            },
-        ],
-        (1400, 620),
     )
 }

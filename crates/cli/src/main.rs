@@ -127,6 +127,11 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
+            // A study names the option at fault by its field name: say the flag.
+            let e = match e.downcast_ref::<cohesion_studies::StudyError>() {
+                Some(se) if e.chain().count() == 1 => cohesion_cli::flags::to_cli(se.clone()),
+                _ => e,
+            };
             eprintln!("error: {}", format!("{e:#}").replace('\n', " "));
             ExitCode::from(2)
         }

@@ -25,7 +25,7 @@ use cohesion_analysis::{NewtonOptions, newton, stability};
 use cohesion_model::{FreeSwimmers, Kernel, Kernel2d, Kernel3d, Map, ModelKind, VectorField};
 use plotters::style::RGBColor;
 
-use crate::chart::{Axes, Panel, Series, panels};
+use cohesion_plot::chart::{Axes, Panel, Series, panels};
 
 /// Arguments of `cohesion milling`.
 #[derive(Clone, Debug, clap::Args)]
@@ -363,11 +363,13 @@ pub fn run(a: &MillingArgs) -> Result<()> {
                 axes: Axes::Linear(false),
             });
         }
-        panels(
+        crate::files::write_svg(
             p,
-            &format!("{} model: hydrodynamic milling", a.model),
-            &ps,
-            (1300, 560),
+            panels(
+                &format!("{} model: hydrodynamic milling", a.model),
+                &ps,
+                (1300, 560),
+            ),
         )?;
     }
     Ok(())

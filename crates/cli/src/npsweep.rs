@@ -1,6 +1,6 @@
 //! Slices of the non-planar phase diagram: `cohesion phase --nonplanar`, two of the
 //! paper's four parameters (Δx, Δy, Δα, Δβ; Δz fixed) on a grid, every point
-//! classified by [`crate::nonplanar::classify_nonplanar`], with the resumable,
+//! classified by [`cohesion_studies::classify::nonplanar::classify_nonplanar`], with the resumable,
 //! shardable sweep runner of [`crate::sweep`].
 
 use std::path::Path;
@@ -9,10 +9,12 @@ use anyhow::{Result, bail};
 use plotters::style::RGBColor;
 use serde_json::json;
 
-use crate::chart::{Axes, Panel, Series, panels};
-use crate::nonplanar::{NonPlanarClassification, classify_nonplanar, paper_state};
 use crate::phase::{PhaseArgs, class_style};
 use crate::sweep::{Axis, NONPLANAR_HEADER, RunSweep, SweepSpec, parse_axis, run_sweep_with};
+use cohesion_plot::chart::{Axes, Panel, Series, panels};
+use cohesion_studies::classify::nonplanar::{
+    NonPlanarClassification, classify_nonplanar, paper_state,
+};
 
 /// The names of the four slice parameters, in the order of a point.
 const NAMES: [&str; 4] = ["dx", "dy", "dalpha", "dbeta"];
@@ -36,6 +38,15 @@ fn opt(v: Option<f64>) -> String {
 }
 
 /// One CSV row of [`NONPLANAR_HEADER`].
+/// The row of a point whose classification failed: the class `error`, no evidence.
+pub fn error_row(index: usize, p: &[f64; 5]) -> String {
+    format!(
+        "{index},{},{},{},{},{},error,,,,,,,",
+        p[0], p[1], p[2], p[3], p[4]
+    )
+}
+
+/// One CSV row of a non-planar sweep.
 pub fn row(index: usize, p: &[f64; 5], c: &NonPlanarClassification) -> String {
     format!(
         "{index},{},{},{},{},{},{},{},{},{},{},{},{},{}",
@@ -101,7 +112,7 @@ pub fn run(a: &PhaseArgs) -> Result<()> {
             "dx": axes[0], "dy": axes[1], "dz": a.dz, "dalpha": axes[2], "dbeta": axes[3],
             "convention": "paper §III.D: swimmer 1 along +x, n2 = Rz(dalpha) Ry(dbeta) n1, degrees",
         }),
-        options: s.options,
+        options: s.options.into(),
         version: env!("CARGO_PKG_VERSION").into(),
         header: NONPLANAR_HEADER.into(),
     };
@@ -112,13 +123,12 @@ pub fn run(a: &PhaseArgs) -> Result<()> {
         threads: s.threads,
         stop_after: s.stop_after,
     };
-    let o = s.options;
+    let o: cohesion_studies::ClassifyOptions = s.options.into();
     let (rows, stats) = run_sweep_with(&spec, &points, &run, |i, p| {
-        let c = match paper_state(*p) {
-            Ok(x0) => classify_nonplanar(x0, &o),
-            Err(e) => NonPlanarClassification::error(format!("{e:#}")),
-        };
-        (row(i, p, &c), c.evaluations)
+        match paper_state(*p).and_then(|x0| classify_nonplanar(x0, &o)) {
+            Ok(c) => (row(i, p, &c), c.evaluations),
+            Err(_) => (error_row(i, p), 0),
+        }
     })?;
     crate::phase::report(&stats, &rows, &s.out, 6);
     if let Some(path) = &a.plot {
@@ -174,18 +184,20 @@ fn plot(path: &Path, rows: &[([f64; 5], String)], uv: [usize; 2], axes: &[Axis; 
         .filter(|k| !uv.contains(k))
         .map(|k| format!("{} = {}", NAMES[k], axes[k].values[0]))
         .collect();
-    panels(
+    crate::files::write_svg(
         path,
-        &format!(
-            "3d model, non-planar pairs (paper §III.D convention): {}",
-            fixed.join(", ")
+        panels(
+            &format!(
+                "3d model, non-planar pairs (paper §III.D convention): {}",
+                fixed.join(", ")
+            ),
+            &[Panel {
+                title: format!("{} × {}", NAMES[uv[0]], NAMES[uv[1]]),
+                labels: (label(uv[0]), label(uv[1])),
+                series,
+                axes: Axes::Linear(false),
+            }],
+            (900, 800),
         ),
-        &[Panel {
-            title: format!("{} × {}", NAMES[uv[0]], NAMES[uv[1]]),
-            labels: (label(uv[0]), label(uv[1])),
-            series,
-            axes: Axes::Linear(false),
-        }],
-        (900, 800),
     )
 }

@@ -26,8 +26,9 @@ use cohesion_model::{
 };
 use plotters::style::RGBColor;
 
-use crate::chart::{Axes, Panel, Series, panels};
-use crate::classify::{ClassifyOptions, classify_pair};
+use cohesion_plot::chart::{Axes, Panel, Series, panels};
+use cohesion_studies::ClassifyOptions;
+use cohesion_studies::classify::classify_pair;
 
 /// Arguments of `cohesion orbit`.
 #[derive(Clone, Debug, clap::Args)]
@@ -58,7 +59,7 @@ pub struct OrbitArgs {
     pub periods: f64,
     /// Non-planar guess (paper §III.D convention, `docs/model.md`).
     #[command(flatten)]
-    pub nonplanar: crate::nonplanar::NonPlanarArgs,
+    pub nonplanar: crate::args::NonPlanarArgs,
     /// Also the stability of the (planar, 3d) orbit to out-of-plane tilts.
     #[arg(long)]
     pub transverse: bool,
@@ -183,7 +184,7 @@ pub fn refine_pair<P: PairModel + Jacobian>(
         rtol: 1e-8,
         ..ClassifyOptions::default()
     };
-    let c = classify_pair(&pair, guess, &copts);
+    let c = classify_pair(&pair, guess, &copts)?;
     if c.period.is_none() {
         bail!(
             "no periodic orbit through ({}, {}, {}): the motion is `{}` ({})",
@@ -352,7 +353,7 @@ pub fn refine_model(model: ModelKind, guess: [f64; 3], rtol: f64) -> Result<Orbi
     match model {
         ModelKind::ThreeD => refine::<Kernel3d>(model, guess, rtol),
         ModelKind::TwoD => refine::<Kernel2d>(model, guess, rtol),
-        ModelKind::Ring => refine_pair(model, crate::ring_pair(), guess, rtol),
+        ModelKind::Ring => refine_pair(model, cohesion_studies::ring_pair(), guess, rtol),
     }
 }
 
@@ -374,7 +375,9 @@ fn run_nonplanar(a: &OrbitArgs) -> Result<()> {
             bail!("--periods must be positive, got {}", a.periods);
         }
         let x: [f64; 6] = r.state.clone().try_into().expect("six components");
-        let lab = cohesion_model::nonplanar::lab_state(&crate::nonplanar::extended(x));
+        let lab = cohesion_model::nonplanar::lab_state(
+            &cohesion_studies::classify::nonplanar::extended(x),
+        );
         let init = crate::simulate::Initial {
             model: a.model,
             dim: 3,
@@ -588,8 +591,7 @@ pub fn family_pair<P: PairModel + Jacobian>(
             .map(|q| {
                 let state = [p[0] + q.x[0] * dir[0], p[1] + q.x[0] * dir[1], p[2]];
                 let kind = classify_pair(&pair, state, &ClassifyOptions::default())
-                    .class
-                    .to_string();
+                    .map_or_else(|_| "error".to_string(), |c| c.class.to_string());
                 Member {
                     u: q.x[0],
                     state,
@@ -635,7 +637,7 @@ pub fn run_family(a: &FamilyArgs) -> Result<()> {
     let (base, members) = match a.model {
         ModelKind::ThreeD => family::<Kernel3d>(a.model, from, a)?,
         ModelKind::TwoD => family::<Kernel2d>(a.model, from, a)?,
-        ModelKind::Ring => family_pair(a.model, crate::ring_pair(), from, a)?,
+        ModelKind::Ring => family_pair(a.model, cohesion_studies::ring_pair(), from, a)?,
     };
     if a.transverse && a.model != ModelKind::ThreeD {
         bail!(
@@ -764,7 +766,7 @@ fn plot_family(
         let pts = match model {
             ModelKind::ThreeD => orbit_points::<Kernel3d>(m.state, m.period)?,
             ModelKind::TwoD => orbit_points::<Kernel2d>(m.state, m.period)?,
-            ModelKind::Ring => orbit_points_pair(crate::ring_pair(), m.state, m.period)?,
+            ModelKind::Ring => orbit_points_pair(cohesion_studies::ring_pair(), m.state, m.period)?,
         };
         let shade = (40 + (k * 180) / members.len().max(1)) as u8;
         let colour = RGBColor(200 - shade / 2, 40, shade);
@@ -792,32 +794,34 @@ fn plot_family(
         Symmetry::R => "family coordinate u = Δx₀ − Δx₀(start), at fixed Δy₀ and Δθ₀",
         Symmetry::MR => "family coordinate u along Fix(M∘R)",
     };
-    panels(
+    crate::files::write_svg(
         path,
-        &format!(
-            "{model} model: family of relative periodic orbits through ({:.3}, {:.3}, {:.3})",
-            base.state[0], base.state[1], base.state[2]
+        panels(
+            &format!(
+                "{model} model: family of relative periodic orbits through ({:.3}, {:.3}, {:.3})",
+                base.state[0], base.state[1], base.state[2]
+            ),
+            &[
+                Panel {
+                    title: "period along the family".into(),
+                    labels: (label.into(), "T / (ℓ/U)".into()),
+                    series: period,
+                    axes: Axes::Linear(false),
+                },
+                Panel {
+                    title: "orbits, projection on (Δx, Δy)".into(),
+                    labels: ("Δx / ℓ".into(), "Δy / ℓ".into()),
+                    series: xy,
+                    axes: Axes::Linear(true),
+                },
+                Panel {
+                    title: "orbits, projection on (Δx, Δθ)".into(),
+                    labels: ("Δx / ℓ".into(), "Δθ / rad".into()),
+                    series: xt,
+                    axes: Axes::Linear(false),
+                },
+            ],
+            (1650, 560),
         ),
-        &[
-            Panel {
-                title: "period along the family".into(),
-                labels: (label.into(), "T / (ℓ/U)".into()),
-                series: period,
-                axes: Axes::Linear(false),
-            },
-            Panel {
-                title: "orbits, projection on (Δx, Δy)".into(),
-                labels: ("Δx / ℓ".into(), "Δy / ℓ".into()),
-                series: xy,
-                axes: Axes::Linear(true),
-            },
-            Panel {
-                title: "orbits, projection on (Δx, Δθ)".into(),
-                labels: ("Δx / ℓ".into(), "Δθ / rad".into()),
-                series: xt,
-                axes: Axes::Linear(false),
-            },
-        ],
-        (1650, 560),
     )
 }

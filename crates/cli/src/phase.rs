@@ -9,7 +9,6 @@ use cohesion_model::ModelKind;
 use plotters::prelude::*;
 use serde_json::json;
 
-use crate::classify::ClassifyOptions;
 use crate::sweep::{
     Axis, RunSweep, SweepSpec, grid_points, parse_axis, parse_shard, read_points, run_sweep,
 };
@@ -34,7 +33,7 @@ pub struct SweepArgs {
     pub stop_after: Option<usize>,
     /// Classifier thresholds.
     #[command(flatten)]
-    pub options: ClassifyOptions,
+    pub options: crate::args::ClassifyFlags,
 }
 
 /// Arguments of `cohesion phase`.
@@ -198,7 +197,7 @@ fn sweep(
         model,
         count: points.len(),
         points: desc,
-        options: a.options,
+        options: a.options.into(),
         version: env!("CARGO_PKG_VERSION").into(),
         header: crate::sweep::HEADER.into(),
     };

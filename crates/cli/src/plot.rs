@@ -47,27 +47,7 @@ struct Panel<'a> {
     labels: (&'static str, &'static str),
 }
 
-/// Data ranges padded by `pad` and widened so that one unit has the same length on
-/// both axes in a plotting area of `w × h` pixels.
-pub fn equal_aspect(
-    mut xr: (f64, f64),
-    mut yr: (f64, f64),
-    pad: f64,
-    w: f64,
-    h: f64,
-) -> ((f64, f64), (f64, f64)) {
-    xr = (xr.0 - pad, xr.1 + pad);
-    yr = (yr.0 - pad, yr.1 + pad);
-    let (dx, dy) = (xr.1 - xr.0, yr.1 - yr.0);
-    if dx / dy < w / h {
-        let grow = (dy * w / h - dx) / 2.0;
-        xr = (xr.0 - grow, xr.1 + grow);
-    } else {
-        let grow = (dx * h / w - dy) / 2.0;
-        yr = (yr.0 - grow, yr.1 + grow);
-    }
-    (xr, yr)
-}
+pub use cohesion_plot::chart::equal_aspect;
 
 impl Panel<'_> {
     fn draw(&self, area: &DrawingArea<SVGBackend<'_>, Shift>, caption: &str) -> Result<()> {

@@ -15,7 +15,8 @@ use cohesion_model::{Jacobian, ModelKind, PairModel};
 use rayon::prelude::*;
 use serde_json::{Value, json};
 
-use crate::classify::{ClassifyOptions, classify_model};
+use cohesion_studies::ClassifyOptions;
+use cohesion_studies::classify::classify_model;
 
 /// Arguments of `cohesion report`.
 #[derive(Clone, Debug, clap::Args)]
@@ -54,7 +55,7 @@ pub fn run(a: &ReportArgs) -> Result<()> {
             dir.display()
         );
     }
-    let (md, data) = crate::with_pair!(a.model, pair => build(a, pair))?;
+    let (md, data) = cohesion_studies::with_pair!(a.model, pair => build(a, pair))?;
     std::fs::write(&a.out, md).with_context(|| format!("cannot write {}", a.out.display()))?;
     if a.json {
         let mut p = a.out.as_os_str().to_owned();
@@ -252,7 +253,7 @@ fn build<P: PairModel + Jacobian>(a: &ReportArgs, pair: P) -> Result<(String, Va
         .collect();
     let classes: Vec<&str> = points
         .par_iter()
-        .map(|&q| classify_model(m, q, &opts).class)
+        .map(|&q| classify_model(m, q, &opts).map_or("error", |c| c.class.as_str()))
         .collect();
     let mut counts: BTreeMap<&str, usize> = BTreeMap::new();
     for k in &classes {

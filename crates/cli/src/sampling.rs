@@ -19,7 +19,7 @@ use cohesion_model::nalgebra::Vector3;
 use cohesion_model::{RingModel, Swimmer};
 use plotters::style::RGBColor;
 
-use crate::chart::{Axes, Panel, Series, panels};
+use cohesion_plot::chart::{Axes, Panel, Series, panels};
 
 /// A sample linear flow u(x).
 type Flow = fn(&Vector3<f64>) -> Vector3<f64>;
@@ -147,7 +147,10 @@ pub fn figure(dir: &Path, stem: &str, ring: bool) -> Result<Vec<(&'static str, f
     } else {
         "Fig. 4: a long, thin body (source–sink) turns with the crossflow along it"
     };
-    panels(&dir.join(format!("{stem}.svg")), title, &ps, (1500, 540))?;
+    crate::files::write_svg(
+        &dir.join(format!("{stem}.svg")),
+        panels(title, &ps, (1500, 540)),
+    )?;
     std::fs::write(dir.join(format!("{stem}.csv")), csv)
         .with_context(|| format!("cannot write {stem}.csv"))?;
     Ok(out)

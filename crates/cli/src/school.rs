@@ -26,8 +26,8 @@ use cohesion_model::{Contact, FreeSwimmers, Kernel, Kernel2d, Kernel3d, ModelKin
 use plotters::style::RGBColor;
 use serde_json::json;
 
-use crate::chart::{Axes, Panel, Series, panels};
 use crate::simulate::Scheme;
+use cohesion_plot::chart::{Axes, Panel, Series, panels};
 
 /// Arguments of `cohesion school` (also from a TOML file: `--config FILE`, see
 /// [`crate::config`]).
@@ -490,32 +490,34 @@ fn plot(dir: &Path, metrics_csv: &Path, x: &[f64], m: &GroupMetrics, d: usize) -
         dashed: false,
         markers: false,
     };
-    panels(
+    crate::files::write_svg(
         &dir.join("metrics.svg"),
-        "group metrics against time",
-        &[
-            Panel {
-                title: "order parameters and the diverged fraction".into(),
-                labels: ("t / (ℓ/U)".into(), "".into()),
-                series: vec![
-                    line(5, "polarisation", RGBColor(0, 114, 178)),
-                    line(6, "milling", RGBColor(0, 158, 115)),
-                    line(4, "diverged fraction", RGBColor(213, 60, 60)),
-                ],
-                axes: Axes::Linear(false),
-            },
-            Panel {
-                title: "subgroups".into(),
-                labels: ("t / (ℓ/U)".into(), "count / size".into()),
-                series: vec![
-                    line(2, "number of subgroups", RGBColor(90, 90, 90)),
-                    line(3, "largest subgroup", RGBColor(213, 94, 0)),
-                    line(1, "swimmers left", RGBColor(0, 114, 178)),
-                ],
-                axes: Axes::Linear(false),
-            },
-        ],
-        (1300, 520),
+        panels(
+            "group metrics against time",
+            &[
+                Panel {
+                    title: "order parameters and the diverged fraction".into(),
+                    labels: ("t / (ℓ/U)".into(), "".into()),
+                    series: vec![
+                        line(5, "polarisation", RGBColor(0, 114, 178)),
+                        line(6, "milling", RGBColor(0, 158, 115)),
+                        line(4, "diverged fraction", RGBColor(213, 60, 60)),
+                    ],
+                    axes: Axes::Linear(false),
+                },
+                Panel {
+                    title: "subgroups".into(),
+                    labels: ("t / (ℓ/U)".into(), "count / size".into()),
+                    series: vec![
+                        line(2, "number of subgroups", RGBColor(90, 90, 90)),
+                        line(3, "largest subgroup", RGBColor(213, 94, 0)),
+                        line(1, "swimmers left", RGBColor(0, 114, 178)),
+                    ],
+                    axes: Axes::Linear(false),
+                },
+            ],
+            (1300, 520),
+        ),
     )?;
     let palette = crate::plot::PALETTE;
     let groups = m.sizes.len().min(palette.len());
@@ -553,10 +555,12 @@ fn plot(dir: &Path, metrics_csv: &Path, x: &[f64], m: &GroupMetrics, d: usize) -
             axes: Axes::Linear(true),
         });
     }
-    panels(
+    crate::files::write_svg(
         &dir.join("snapshot.svg"),
-        "final positions by cohesive subgroup",
-        &ps,
-        (if d == 3 { 1300 } else { 700 }, 620),
+        panels(
+            "final positions by cohesive subgroup",
+            &ps,
+            (if d == 3 { 1300 } else { 700 }, 620),
+        ),
     )
 }

@@ -22,8 +22,8 @@ use cohesion_model::nalgebra::{Matrix3, Rotation3, Vector3};
 use cohesion_model::nonplanar::Invariants;
 use cohesion_model::{NonPlanarPair, ReconstructedNonPlanar};
 
-use crate::classify::ClassifyOptions;
-use crate::nonplanar::{SectionEv, classify_nonplanar, extended, paper_state};
+use cohesion_studies::ClassifyOptions;
+use cohesion_studies::classify::nonplanar::{SectionEv, classify_nonplanar, extended, paper_state};
 
 /// The screw motion of one period.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
@@ -163,7 +163,7 @@ pub fn refine_nonplanar(p: [f64; 5], rtol: f64) -> Result<NonPlanarOrbitReport> 
         rtol: rtol.max(1e-12),
         ..Default::default()
     };
-    let c = classify_nonplanar(x0, &o);
+    let c = classify_nonplanar(x0, &o)?;
     let k = match (c.class.as_str(), c.returns) {
         (_, Some(k)) => k,
         ("quasi-periodic", _) => bail!(
@@ -219,7 +219,7 @@ pub fn refine_nonplanar(p: [f64; 5], rtol: f64) -> Result<NonPlanarOrbitReport> 
     let sc = screw(x, orbit.period, orbit.shift, rtol)?;
     Ok(NonPlanarOrbitReport {
         paper_parameters: p,
-        guess_class: c.class,
+        guess_class: c.class.to_string(),
         returns: k,
         state: orbit.x0.clone(),
         invariants: Invariants::of(&x),

@@ -83,7 +83,7 @@ pub struct SimulateArgs {
     pub dtheta: Option<f64>,
     /// Non-planar pair (paper §III.D convention, `docs/model.md`).
     #[command(flatten)]
-    pub nonplanar: crate::nonplanar::NonPlanarArgs,
+    pub nonplanar: crate::args::NonPlanarArgs,
     /// A TOML or JSON file listing N swimmers (see docs/cli.md).
     #[arg(long, conflicts_with_all = ["dx", "dy", "dtheta", "dz", "dalpha", "dbeta"])]
     pub swimmers: Option<PathBuf>,

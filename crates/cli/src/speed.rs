@@ -14,7 +14,7 @@ use cohesion_model::{
 };
 use plotters::style::RGBColor;
 
-use crate::chart::{Axes, Series, line_chart};
+use cohesion_plot::chart::{Axes, Series, line_chart};
 
 /// Arguments of `cohesion speed`.
 #[derive(Clone, Debug, clap::Args)]
@@ -81,7 +81,7 @@ pub fn curve(model: ModelKind, min: f64, max: f64, points: usize) -> Result<Vec<
                 ModelKind::Ring => {
                     // Coaxial rings; far field of a dipole of moment Γπa² on its axis:
                     // u = 2m/(4π Δy³) = Γa²/(2Δy³). No near-contact asymptote.
-                    let ring = crate::ring_pair();
+                    let ring = cohesion_studies::ring_pair();
                     let a = ring.model.radius;
                     (
                         ring.kinematics(&[0.0, dy, 0.0]).v1.y,
@@ -156,19 +156,21 @@ pub fn run(a: &SpeedArgs) -> Result<()> {
         ];
         // No near-contact asymptote for rings.
         series.retain(|s| s.points.iter().all(|p| p.1.is_finite()));
-        line_chart(
+        crate::files::write_svg(
             p,
-            &format!(
-                "{} model: in-line speed of a co-linear pair (Δx = 0, Δθ = 0)",
-                a.model
+            line_chart(
+                &format!(
+                    "{} model: in-line speed of a co-linear pair (Δx = 0, Δθ = 0)",
+                    a.model
+                ),
+                (
+                    "gap between the bodies |Δy| − 1, in ℓ",
+                    "excess speed (v − U) / U",
+                ),
+                &series,
+                Axes::LogLog,
+                (820, 620),
             ),
-            (
-                "gap between the bodies |Δy| − 1, in ℓ",
-                "excess speed (v − U) / U",
-            ),
-            &series,
-            Axes::LogLog,
-            (820, 620),
         )?;
     }
     let near = c.first().expect("points ≥ 2");

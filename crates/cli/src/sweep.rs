@@ -25,7 +25,8 @@ use indicatif::{ParallelProgressIterator, ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 use serde_json::{Value, json};
 
-use crate::classify::{Classification, ClassifyOptions, classify_model};
+use cohesion_studies::ClassifyOptions;
+use cohesion_studies::classify::{Classification, classify_model};
 
 /// Column names of sweep files.
 pub const HEADER: &str = "index,dx,dy,dtheta,class,t_event,period,rotation,winding1,winding2,self_intersections1,self_intersections2,heading_reversals1,heading_reversals2,translation_x,translation_y,mutual_crossings";
@@ -211,6 +212,11 @@ pub fn row(index: usize, q: [f64; 3], c: &Classification) -> String {
     s
 }
 
+/// The row of a point whose classification failed: the class `error`, no evidence.
+pub fn error_row(index: usize, q: [f64; 3]) -> String {
+    format!("{index},{},{},{},error,,,,,,,,,,,,", q[0], q[1], q[2])
+}
+
 /// Class counts of a set of rows.
 /// The column of the class in rows with this header.
 pub fn class_column(header: &str) -> usize {
@@ -357,8 +363,10 @@ pub fn run_sweep(
     r: &RunSweep,
 ) -> Result<(BTreeMap<usize, String>, SweepStats)> {
     run_sweep_with(spec, points, r, |i, q| {
-        let c = classify_model(spec.model, *q, &spec.options);
-        (row(i, *q, &c), c.evaluations)
+        match classify_model(spec.model, *q, &spec.options) {
+            Ok(c) => (row(i, *q, &c), c.evaluations),
+            Err(_) => (error_row(i, *q), 0),
+        }
     })
 }
 

@@ -185,7 +185,7 @@ pub fn plot_map(
     members: &[crate::orbit::Member],
     t: &[TransverseOrbit],
 ) -> Result<()> {
-    use crate::chart::{Axes, Panel, Series, panels};
+    use cohesion_plot::chart::{Axes, Panel, Series, panels};
     use plotters::style::RGBColor;
     let series = |name: &str, f: &dyn Fn(&TransverseOrbit) -> f64, c: RGBColor| Series {
         name: name.into(),
@@ -194,31 +194,33 @@ pub fn plot_map(
         dashed: false,
         markers: true,
     };
-    panels(
+    crate::files::write_svg(
         path,
-        "stability of the planar family to out-of-plane tilts (S¹-lift of the 3D model)",
-        &[
-            Panel {
-                title: "transverse multiplier: |μ⊥| − 1 (0: neutral)".into(),
-                labels: ("family coordinate u".into(), "|μ⊥| − 1".into()),
-                series: vec![series(
-                    "|μ⊥| − 1",
-                    &|t| t.multiplier.abs() - 1.0,
-                    RGBColor(213, 94, 0),
-                )],
-                axes: Axes::Linear(false),
-            },
-            Panel {
-                title: "precession about swimmer 1's axis per period per unit tilt".into(),
-                labels: ("family coordinate u".into(), "s / rad".into()),
-                series: vec![series(
-                    "s",
-                    &|t| t.precession.unwrap_or(f64::NAN),
-                    RGBColor(0, 114, 178),
-                )],
-                axes: Axes::Linear(false),
-            },
-        ],
-        (1300, 560),
+        panels(
+            "stability of the planar family to out-of-plane tilts (S¹-lift of the 3D model)",
+            &[
+                Panel {
+                    title: "transverse multiplier: |μ⊥| − 1 (0: neutral)".into(),
+                    labels: ("family coordinate u".into(), "|μ⊥| − 1".into()),
+                    series: vec![series(
+                        "|μ⊥| − 1",
+                        &|t| t.multiplier.abs() - 1.0,
+                        RGBColor(213, 94, 0),
+                    )],
+                    axes: Axes::Linear(false),
+                },
+                Panel {
+                    title: "precession about swimmer 1's axis per period per unit tilt".into(),
+                    labels: ("family coordinate u".into(), "s / rad".into()),
+                    series: vec![series(
+                        "s",
+                        &|t| t.precession.unwrap_or(f64::NAN),
+                        RGBColor(0, 114, 178),
+                    )],
+                    axes: Axes::Linear(false),
+                },
+            ],
+            (1300, 560),
+        ),
     )
 }

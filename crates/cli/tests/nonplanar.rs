@@ -12,8 +12,6 @@
 
 mod common;
 
-use cohesion_cli::classify::ClassifyOptions;
-use cohesion_cli::nonplanar::{classify_nonplanar, extended, paper_state};
 use cohesion_cli::screw::refine_nonplanar;
 use cohesion_cli::transverse;
 use cohesion_model::nalgebra::{Matrix3, Rotation3, Vector3};
@@ -21,6 +19,8 @@ use cohesion_model::nonplanar::{extended_state, lab_state, lift};
 use cohesion_model::{
     FreeSwimmers, Kernel3d, NonPlanarPair, PlanarPair, ReconstructedNonPlanar, nonplanar_pair, pack,
 };
+use cohesion_studies::classify::ClassifyOptions;
+use cohesion_studies::classify::nonplanar::{classify_nonplanar, extended, paper_state};
 use common::flow as run;
 
 #[test]
@@ -115,15 +115,15 @@ fn planar_braid_is_neutral_to_tilt_and_its_odd_block_matches_differences() {
 fn fig15_classes_and_the_mirror() {
     let o = ClassifyOptions::default();
     // (a) is planar in a tilted plane, handed to the planar classifier.
-    let a = classify_nonplanar(paper_state([2.0, 0.0, 0.0, -30.0, -15.0]).unwrap(), &o);
+    let a = classify_nonplanar(paper_state([2.0, 0.0, 0.0, -30.0, -15.0]).unwrap(), &o).unwrap();
     assert!(a.planar && a.class == "braid", "{a:?}");
-    let b = classify_nonplanar(paper_state([1.5, 1.0, 0.0, -15.0, -15.0]).unwrap(), &o);
+    let b = classify_nonplanar(paper_state([1.5, 1.0, 0.0, -15.0, -15.0]).unwrap(), &o).unwrap();
     assert_eq!(b.class, "relative-periodic", "{b:?}");
-    let c = classify_nonplanar(paper_state([1.0, 0.5, 0.0, -18.0, -18.0]).unwrap(), &o);
+    let c = classify_nonplanar(paper_state([1.0, 0.5, 0.0, -18.0, -18.0]).unwrap(), &o).unwrap();
     assert_eq!(c.class, "complex-relative-periodic", "{c:?}");
     assert_eq!(c.returns, Some(2));
     // z → −z maps the configuration with Δβ to the one with −Δβ (and Δz → −Δz).
-    let bm = classify_nonplanar(paper_state([1.5, 1.0, 0.0, -15.0, 15.0]).unwrap(), &o);
+    let bm = classify_nonplanar(paper_state([1.5, 1.0, 0.0, -15.0, 15.0]).unwrap(), &o).unwrap();
     assert_eq!(bm.class, b.class);
     assert!((bm.period.unwrap() - b.period.unwrap()).abs() < 1e-6);
 }
@@ -139,7 +139,8 @@ fn fig15b_relative_periodic_orbit_and_its_screw() {
             rtol: 1e-12,
             ..Default::default()
         },
-    );
+    )
+    .unwrap();
     assert!(
         (c.period.unwrap() - r.period).abs() < 1e-6,
         "{} vs {}",

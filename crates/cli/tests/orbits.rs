@@ -8,9 +8,9 @@
 //! Δθ = 0 (their half-period point is the mirror image of the start); and the
 //! paper's classes for Figs. 8c, 8d and 10a.
 
-use cohesion_cli::classify::{ClassifyOptions, classify};
 use cohesion_cli::orbit::{FamilyArgs, Symmetry, family, refine};
 use cohesion_model::{Kernel3d, ModelKind};
+use cohesion_studies::classify::{ClassifyOptions, classify};
 
 #[test]
 fn braid_of_fig8c_is_periodic_with_unit_multipliers() {
@@ -65,7 +65,8 @@ fn period_matches_the_return_time_and_is_tolerance_independent() {
                 rtol: 1e-13,
                 ..ClassifyOptions::default()
             },
-        );
+        )
+        .unwrap();
         let t = c.period.unwrap();
         assert!(
             (b.period - t).abs() < 1e-9,
@@ -114,7 +115,8 @@ fn family_periods_agree_with_event_location() {
                 rtol: 1e-12,
                 ..ClassifyOptions::default()
             },
-        );
+        )
+        .unwrap();
         assert!(
             (c.period.unwrap() - m.period).abs() < 1e-7,
             "{:?}: {} vs {}",

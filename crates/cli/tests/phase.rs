@@ -11,8 +11,8 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use cohesion_cli::classify::{ClassifyOptions, classify};
 use cohesion_model::{Kernel3d, ModelKind};
+use cohesion_studies::classify::{ClassifyOptions, classify};
 
 fn bin() -> Command {
     Command::new(env!("CARGO_BIN_EXE_cohesion"))
@@ -25,7 +25,10 @@ fn tmp(name: &str) -> PathBuf {
 }
 
 fn class(q: [f64; 3]) -> &'static str {
-    classify::<Kernel3d>(q, &ClassifyOptions::default()).class
+    classify::<Kernel3d>(q, &ClassifyOptions::default())
+        .unwrap()
+        .class
+        .as_str()
 }
 
 #[test]
@@ -36,10 +39,10 @@ fn papers_configurations_are_classified_as_in_the_paper() {
     assert_eq!(class([1.0, 1.0, 0.0]), "braid", "Fig. 8c");
     assert_eq!(class([0.5, 1.0, 0.0]), "complex-braid", "Fig. 8d");
     assert_eq!(class([-0.5, 1.5, pi / 4.0]), "orbit", "Fig. 10a");
-    let c = classify::<Kernel3d>([1.0, 1.0, 0.0], &ClassifyOptions::default());
+    let c = classify::<Kernel3d>([1.0, 1.0, 0.0], &ClassifyOptions::default()).unwrap();
     assert!(c.period.unwrap() > 0.0 && c.rotation.unwrap().abs() < 1e-6);
     assert_eq!(c.self_intersections, Some([0, 0]));
-    let d = classify::<Kernel3d>([0.5, 1.0, 0.0], &ClassifyOptions::default());
+    let d = classify::<Kernel3d>([0.5, 1.0, 0.0], &ClassifyOptions::default()).unwrap();
     assert!(d.self_intersections.unwrap().iter().all(|&n| n > 0));
 }
 
@@ -85,13 +88,17 @@ fn just_inside_the_boundary_is_cohesive_and_just_outside_diverges() {
     );
     for dy in [4.0, 8.0] {
         let dx = paper_boundary_dx(dy);
-        let inside = classify::<Kernel3d>([0.9 * dx, dy, 0.0], &long).class;
+        let inside = classify::<Kernel3d>([0.9 * dx, dy, 0.0], &long)
+            .unwrap()
+            .class;
         assert!(
             inside == "braid" || inside == "complex-braid",
             "Δy = {dy}: inside {inside}"
         );
         assert_eq!(
-            classify::<Kernel3d>([1.1 * dx, dy, 0.0], &long).class,
+            classify::<Kernel3d>([1.1 * dx, dy, 0.0], &long)
+                .unwrap()
+                .class,
             "divergence",
             "Δy = {dy}"
         );
@@ -104,21 +111,21 @@ fn diagrams_have_the_mirror_symmetries() {
     let axis = [-3.7, -2.3, -1.1, 1.3, 2.6, 3.9];
     for &x in &axis {
         for &y in &axis {
-            let c = classify::<Kernel3d>([x, y, 0.0], &opts).class;
+            let c = classify::<Kernel3d>([x, y, 0.0], &opts).unwrap().class;
             assert_eq!(
                 c,
-                classify::<Kernel3d>([-x, y, 0.0], &opts).class,
+                classify::<Kernel3d>([-x, y, 0.0], &opts).unwrap().class,
                 "Δx mirror at ({x}, {y}, 0)"
             );
             assert_eq!(
                 c,
-                classify::<Kernel3d>([x, -y, 0.0], &opts).class,
+                classify::<Kernel3d>([x, -y, 0.0], &opts).unwrap().class,
                 "Δy mirror at ({x}, {y}, 0)"
             );
             let t = std::f64::consts::PI / 6.0;
             assert_eq!(
-                classify::<Kernel3d>([x, y, t], &opts).class,
-                classify::<Kernel3d>([-x, y, -t], &opts).class,
+                classify::<Kernel3d>([x, y, t], &opts).unwrap().class,
+                classify::<Kernel3d>([-x, y, -t], &opts).unwrap().class,
                 "Δθ < 0 is the mirror of Δθ > 0 at ({x}, {y})"
             );
         }

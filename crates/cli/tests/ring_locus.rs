@@ -12,8 +12,8 @@
 
 use cohesion_cli::boundary::{StartKind, boundary};
 use cohesion_cli::heteroclinic::{SourceCurve, connections};
-use cohesion_cli::ring_pair;
 use cohesion_model::ModelKind;
+use cohesion_studies::ring_pair;
 
 /// Distance from `p` to the polyline `line`.
 fn distance_to(line: &[[f64; 2]], p: [f64; 2]) -> f64 {

@@ -5,9 +5,9 @@
 //! paths do not cross). Also the convergence in M of the ring-pair field that
 //! justifies M = 64.
 
-use cohesion_cli::classify::{ClassifyOptions, classify, classify_pair};
-use cohesion_cli::ring_pair;
 use cohesion_model::{CoreModel, Kernel3d, RingModel, RingPair};
+use cohesion_studies::classify::{ClassifyOptions, classify, classify_pair};
+use cohesion_studies::ring_pair;
 
 #[test]
 fn ring_phase_diagram_has_the_papers_features() {
@@ -19,7 +19,7 @@ fn ring_phase_diagram_has_the_papers_features() {
     for &x in &axis {
         for &y in &axis {
             let q = [x, y, 0.0];
-            let c = classify_pair(&ring, q, &o).class;
+            let c = classify_pair(&ring, q, &o).unwrap().class.as_str();
             if matches!(
                 c,
                 "oscillatory" | "braid" | "complex-braid" | "orbit" | "complex-orbit"
@@ -30,7 +30,7 @@ fn ring_phase_diagram_has_the_papers_features() {
             if c == "collision" {
                 collisions.push(q);
             }
-            let s = classify::<Kernel3d>(q, &o).class;
+            let s = classify::<Kernel3d>(q, &o).unwrap().class.as_str();
             if matches!(s, "braid" | "complex-braid" | "orbit" | "complex-orbit") {
                 ss_cohesive.push(y.abs());
             }
@@ -114,7 +114,8 @@ fn ring_oscillatory_orbit_is_refined_with_its_multipliers() {
             rtol: 1e-12,
             ..ClassifyOptions::default()
         },
-    );
+    )
+    .unwrap();
     assert!(
         (r.period - c.period.unwrap()).abs() < 1e-8,
         "{} vs {}",

@@ -93,6 +93,51 @@ pub fn reversor(q: [f64; 3]) -> [f64; 3] {
     exchange(time_reversal(q))
 }
 
+/// The reversors of the reduced planar field whose fixed sets are two-dimensional,
+/// the sections on which symmetric periodic orbits are found.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub enum FixedSet {
+    /// R = E∘T ([`reversor`]): Fix(R) = {Δθ ∈ 2πℤ}.
+    R,
+    /// M∘R ([`mirror`] after R): Fix(M∘R) = {Δx cos(Δθ/2) + Δy sin(Δθ/2) = 0}.
+    MR,
+}
+
+impl FixedSet {
+    /// σ(q) with its gradient: the fixed set is {σ = 0}, σ = sin(Δθ/2) for R and
+    /// Δx cos(Δθ/2) + Δy sin(Δθ/2) for M∘R.
+    pub fn sigma(self, q: &[f64]) -> (f64, [f64; 3]) {
+        let (sn, cs) = (0.5 * q[2]).sin_cos();
+        match self {
+            FixedSet::R => (sn, [0.0, 0.0, 0.5 * cs]),
+            FixedSet::MR => (
+                q[0] * cs + q[1] * sn,
+                [cs, sn, 0.5 * (-q[0] * sn + q[1] * cs)],
+            ),
+        }
+    }
+
+    /// A unit tangent of the fixed set through q at fixed Δθ: Δx for R, along the line
+    /// Δx cos(Δθ/2) + Δy sin(Δθ/2) = 0 for M∘R.
+    pub fn tangent(self, q: &[f64]) -> [f64; 3] {
+        match self {
+            FixedSet::R => [1.0, 0.0, 0.0],
+            FixedSet::MR => {
+                let (sn, cs) = (0.5 * q[2]).sin_cos();
+                [-sn, cs, 0.0]
+            }
+        }
+    }
+
+    /// The reversor itself.
+    pub fn apply(self, q: [f64; 3]) -> [f64; 3] {
+        match self {
+            FixedSet::R => reversor(q),
+            FixedSet::MR => mirror(reversor(q)),
+        }
+    }
+}
+
 macro_rules! reduced_involution {
     ($(#[$doc:meta])* $name:ident, $f:ident) => {
         $(#[$doc])*
@@ -146,5 +191,39 @@ mod tests {
     fn reversor_fixes_the_aligned_plane() {
         let q = [0.7, -1.3, 0.0];
         assert_eq!(reversor(q), q);
+    }
+
+    #[test]
+    fn fixed_sets_are_fixed_by_their_reversors() {
+        // Points with σ = 0 are fixed; σ's gradient matches central differences.
+        for set in [FixedSet::R, FixedSet::MR] {
+            for (th, y) in [(0.0, -1.3), (0.9, 0.4), (-2.1, 2.0)] {
+                let q = match set {
+                    FixedSet::R => [0.7, y, 0.0],
+                    FixedSet::MR => {
+                        let t = set.tangent(&[0.0, 0.0, th]);
+                        [y * t[0], y * t[1], th]
+                    }
+                };
+                assert!(set.sigma(&q).0.abs() < 1e-15);
+                let r = set.apply(q);
+                for k in 0..3 {
+                    assert!((r[k] - q[k]).abs() < 1e-14, "{set:?} {q:?} -> {r:?}");
+                }
+                let (s0, g) = set.sigma(&[0.3, -0.8, th]);
+                for k in 0..3 {
+                    let mut p = [0.3, -0.8, th];
+                    p[k] += 1e-6;
+                    let mut m = [0.3, -0.8, th];
+                    m[k] -= 1e-6;
+                    let fd = (set.sigma(&p).0 - set.sigma(&m).0) / 2e-6;
+                    assert!(
+                        (fd - g[k]).abs() < 1e-8,
+                        "{set:?} d{k}: {fd} vs {} ({s0})",
+                        g[k]
+                    );
+                }
+            }
+        }
     }
 }

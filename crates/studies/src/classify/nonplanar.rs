@@ -30,7 +30,6 @@
 //!   reported as the mean rotation angle per return and per unit time (for a relative
 //!   periodic orbit with one return, the screw angle of `cohesion orbit`).
 
-use anyhow::{Result, bail};
 use cohesion_analysis::{Dop853, IntegrateOptions, Sampling, Termination, integrate, torus};
 use cohesion_model::nalgebra::{Matrix3, Rotation3, Vector3};
 use cohesion_model::nonplanar::{Invariants, body_state, rotate_about_axis};
@@ -39,45 +38,55 @@ use cohesion_model::{
     nonplanar_pair,
 };
 
-use crate::classify::{ClassifyOptions, DivergenceEv, classify};
+use super::planar::{DivergenceEv, classify};
+use super::{ClassifyOptions, MotionClass};
+use crate::error::{Result, StudyError};
 
-/// The non-planar options shared by `simulate`, `classify` and `orbit` (paper §III.D
-/// convention: swimmer 1 along +x, `--dx`/`--dy`/`--dz` swimmer 2's centre,
-/// n₂ = R_z(Δα) R_y(Δβ) n₁, degrees).
-#[derive(Clone, Debug, Default, clap::Args)]
-pub struct NonPlanarArgs {
-    /// Non-planar: swimmer 2's centre, z (the paper takes 0).
-    #[arg(long, allow_hyphen_values = true)]
-    pub dz: Option<f64>,
-    /// Non-planar: rotation of n₂ about z, degrees (n₂ = R_z(Δα) R_y(Δβ) e_x).
-    #[arg(long, allow_hyphen_values = true)]
-    pub dalpha: Option<f64>,
-    /// Non-planar: rotation of n₂ about y, degrees.
-    #[arg(long, allow_hyphen_values = true)]
-    pub dbeta: Option<f64>,
+/// The paper's parameters of a non-planar configuration (§III.D, Fig. 15): swimmer
+/// 1 at the origin along +x, swimmer 2's centre at (Δx, Δy, Δz) and
+/// n₂ = R_z(Δα) R_y(Δβ) n₁, the angles in degrees as the paper states them. The one
+/// shape of `paper_parameters` in every output.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct PaperParameters {
+    /// Swimmer 2's centre, x.
+    pub dx: f64,
+    /// Swimmer 2's centre, y.
+    pub dy: f64,
+    /// Swimmer 2's centre, z.
+    pub dz: f64,
+    /// Rotation of n₂ about z, degrees.
+    pub dalpha_deg: f64,
+    /// Rotation of n₂ about y, degrees.
+    pub dbeta_deg: f64,
 }
 
-impl NonPlanarArgs {
-    /// Whether any non-planar option was given.
-    pub fn given(&self) -> bool {
-        self.dz.is_some() || self.dalpha.is_some() || self.dbeta.is_some()
+impl From<[f64; 5]> for PaperParameters {
+    fn from(p: [f64; 5]) -> Self {
+        PaperParameters {
+            dx: p[0],
+            dy: p[1],
+            dz: p[2],
+            dalpha_deg: p[3],
+            dbeta_deg: p[4],
+        }
     }
+}
 
-    /// The paper parameters (Δx, Δy, Δz, Δα°, Δβ°) with these options (0 where absent).
-    pub fn paper(&self, dx: f64, dy: f64) -> [f64; 5] {
-        [
-            dx,
-            dy,
-            self.dz.unwrap_or(0.0),
-            self.dalpha.unwrap_or(0.0),
-            self.dbeta.unwrap_or(0.0),
-        ]
+impl From<PaperParameters> for [f64; 5] {
+    fn from(p: PaperParameters) -> Self {
+        [p.dx, p.dy, p.dz, p.dalpha_deg, p.dbeta_deg]
     }
 }
 
 /// The body-frame state of the paper's non-planar configuration
 /// (Δx, Δy, Δz, Δα°, Δβ°).
 pub fn paper_state(p: [f64; 5]) -> Result<[f64; 6]> {
+    for (name, v) in ["dx", "dy", "dz", "dalpha_deg", "dbeta_deg"]
+        .into_iter()
+        .zip(p)
+    {
+        crate::error::finite(name, v)?;
+    }
     let s = nonplanar_pair(p[0], p[1], p[2], p[3], p[4])?;
     Ok(body_state(
         &s[0].centre,
@@ -120,7 +129,8 @@ fn gap(contact: &Contact, x: &[f64]) -> f64 {
     contact.gap::<3>(&lab).value
 }
 
-pub(crate) struct CollisionEv(pub(crate) Contact);
+/// Collision of the non-planar pair: the contact function of the body-frame state.
+pub struct CollisionEv(pub Contact);
 impl EventFunction for CollisionEv {
     fn name(&self) -> &str {
         "collision"
@@ -134,7 +144,7 @@ impl EventFunction for CollisionEv {
 }
 
 /// Σ: d·ḋ = 0 with |d| at a maximum.
-pub(crate) struct SectionEv;
+pub struct SectionEv;
 impl EventFunction for SectionEv {
     fn name(&self) -> &str {
         "max separation"
@@ -152,10 +162,10 @@ impl EventFunction for SectionEv {
 }
 
 /// A non-planar classification with its evidence.
-#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct NonPlanarClassification {
     /// The class.
-    pub class: String,
+    pub class: MotionClass,
     /// Whether the configuration is planar (then the planar classifier decided).
     pub planar: bool,
     /// Time of the collision or divergence event.
@@ -185,14 +195,9 @@ pub struct NonPlanarClassification {
 }
 
 impl NonPlanarClassification {
-    /// An `error` classification with the reason.
-    pub fn error(reason: String) -> Self {
-        Self::new("error", reason)
-    }
-
-    fn new(class: &str, reason: String) -> Self {
+    fn new(class: MotionClass, reason: String) -> Self {
         NonPlanarClassification {
-            class: class.into(),
+            class,
             planar: false,
             t_event: None,
             returns: None,
@@ -222,26 +227,19 @@ pub const TORUS_TURNS: f64 = 2.0;
 pub const DRIFT_TOL: f64 = 1e-4;
 
 /// Classifies the body-frame state `x0` (see the module documentation).
-pub fn classify_nonplanar(x0: [f64; 6], o: &ClassifyOptions) -> NonPlanarClassification {
-    match classify_inner(x0, o) {
-        Ok(c) => c,
-        Err(e) => NonPlanarClassification::new("error", format!("{e:#}")),
-    }
-}
-
-fn classify_inner(x0: [f64; 6], o: &ClassifyOptions) -> Result<NonPlanarClassification> {
-    if x0.iter().any(|v| !v.is_finite()) {
-        bail!("non-finite state {x0:?}");
+pub fn classify_nonplanar(x0: [f64; 6], o: &ClassifyOptions) -> Result<NonPlanarClassification> {
+    if let Some(v) = x0.iter().find(|v| !v.is_finite()) {
+        return Err(StudyError::invalid("state", v, "finite"));
     }
     let contact = Contact::new(o.charge_contact, o.body_contact)?;
     if gap(&contact, &x0) <= 0.0 {
         return Ok(NonPlanarClassification::new(
-            "overlap",
+            MotionClass::Overlap,
             "the swimmers touch or overlap at the start".into(),
         ));
     }
     if let Some(q) = planar_of(&x0) {
-        let c = classify::<Kernel3d>(q, o);
+        let c = classify::<Kernel3d>(q, o)?;
         let mut out = NonPlanarClassification::new(
             c.class,
             format!("planar configuration, reduced to {q:?}: {}", c.reason),
@@ -255,7 +253,7 @@ fn classify_inner(x0: [f64; 6], o: &ClassifyOptions) -> Result<NonPlanarClassifi
     let f0 = NonPlanarPair.field(&x0);
     if f0.iter().map(|v| v * v).sum::<f64>().sqrt() <= o.equilibrium_tol {
         return Ok(NonPlanarClassification::new(
-            "following",
+            MotionClass::Following,
             "a relative equilibrium".into(),
         ));
     }
@@ -288,13 +286,14 @@ fn classify_inner(x0: [f64; 6], o: &ClassifyOptions) -> Result<NonPlanarClassifi
         sections.extend(tr.events.iter().filter(|e| e.index == 2).cloned());
         match tr.termination {
             Termination::Event(0) => {
-                let mut c = NonPlanarClassification::new("collision", "the bodies touch".into());
+                let mut c =
+                    NonPlanarClassification::new(MotionClass::Collision, "the bodies touch".into());
                 c.t_event = Some(tr.t_final());
                 break c;
             }
             Termination::Event(_) => {
                 let mut c = NonPlanarClassification::new(
-                    "divergence",
+                    MotionClass::Divergence,
                     format!("the separation passed {radius} and grows"),
                 );
                 c.t_event = Some(tr.t_final());
@@ -343,7 +342,7 @@ fn bounded(sections: &[&cohesion_analysis::EventRecord]) -> NonPlanarClassificat
     let n = sections.len();
     if n < 12 {
         return NonPlanarClassification::new(
-            "bounded",
+            MotionClass::Bounded,
             format!("bounded up to t_max with only {n} returns to the section"),
         );
     }
@@ -395,9 +394,9 @@ fn bounded(sections: &[&cohesion_analysis::EventRecord]) -> NonPlanarClassificat
         let period = (times[n - 1] - times[n - 1 - k * m]) / m as f64;
         let mut r = NonPlanarClassification::new(
             if k == 1 {
-                "relative-periodic"
+                MotionClass::RelativePeriodic
             } else {
-                "complex-relative-periodic"
+                MotionClass::ComplexRelativePeriodic
             },
             format!(
                 "the section point repeats after {k} return(s) to {err:.1e}{note}: a relative periodic orbit of the reduced space"
@@ -428,7 +427,7 @@ fn bounded(sections: &[&cohesion_analysis::EventRecord]) -> NonPlanarClassificat
                     && f.rotation_number * n as f64 >= TORUS_TURNS =>
             {
                 let mut r = NonPlanarClassification::new(
-                    "quasi-periodic",
+                    MotionClass::QuasiPeriodic,
                     format!(
                         "the section points lie on an invariant circle (roughness {:.1}, rotation number {:.6}, {:.1} turns): a 2-torus of the reduced flow",
                         f.roughness,
@@ -444,11 +443,11 @@ fn bounded(sections: &[&cohesion_analysis::EventRecord]) -> NonPlanarClassificat
             (_, Some((k, e))) => periodic(
                 k,
                 e,
-                " (a slow drift along the family at the integration tolerance; a smaller --classify-rtol sharpens it)",
+                " (a slow drift along the family at the integration tolerance; a smaller rtol sharpens it)",
             ),
             (fit, None) => {
                 let mut r = NonPlanarClassification::new(
-                    "bounded",
+                    MotionClass::Bounded,
                     format!(
                         "bounded, neither periodic nor on a smooth invariant circle after {n} returns"
                     ),

@@ -2,9 +2,6 @@
 //! linear axes (optionally with equal scales) or log–log axes. Used for the
 //! boundary locus and the in-line speed.
 
-use std::path::Path;
-
-use anyhow::{Result, anyhow};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -32,9 +29,7 @@ pub enum Axes {
     LogLog,
 }
 
-fn err<E: std::fmt::Debug>(e: E) -> anyhow::Error {
-    anyhow!("plotting failed: {e:?}")
-}
+use crate::error::{Result, draw as err};
 
 fn bounds(series: &[Series], log: bool) -> ((f64, f64), (f64, f64)) {
     let ok = |v: f64| v.is_finite() && (!log || v > 0.0);
@@ -92,20 +87,30 @@ macro_rules! draw_series {
     }};
 }
 
-/// Draws a line chart into `path`.
+/// Draws a line chart: the SVG document.
 pub fn line_chart(
-    path: &Path,
     title: &str,
     labels: (&str, &str),
     series: &[Series],
     axes: Axes,
     size: (u32, u32),
-) -> Result<()> {
-    let root = SVGBackend::new(path, size).into_drawing_area();
-    root.fill(&WHITE).map_err(err)?;
-    draw(&root, title, labels, series, axes)?;
-    root.present().map_err(err)?;
-    Ok(())
+) -> Result<String> {
+    svg(size, |root| draw(root, title, labels, series, axes))
+}
+
+/// Renders an SVG document of `size` pixels: a white page handed to `paint`.
+pub fn svg(
+    size: (u32, u32),
+    paint: impl FnOnce(&DrawingArea<SVGBackend<'_>, Shift>) -> Result<()>,
+) -> Result<String> {
+    let mut text = String::new();
+    {
+        let root = SVGBackend::with_string(&mut text, size).into_drawing_area();
+        root.fill(&WHITE).map_err(err)?;
+        paint(&root)?;
+        root.present().map_err(err)?;
+    }
+    Ok(text)
 }
 
 /// One panel of a multi-panel chart.
@@ -121,26 +126,26 @@ pub struct Panel {
     pub axes: Axes,
 }
 
-/// Draws panels side by side into `path`, under a common title.
-pub fn panels(path: &Path, title: &str, panels: &[Panel], size: (u32, u32)) -> Result<()> {
-    let root = SVGBackend::new(path, size).into_drawing_area();
-    root.fill(&WHITE).map_err(err)?;
-    let (top, body) = root.split_vertically(36);
-    top.titled(title, ("sans-serif", 18)).map_err(err)?;
-    for (area, p) in body.split_evenly((1, panels.len())).iter().zip(panels) {
-        draw(
-            area,
-            &p.title,
-            (&p.labels.0, &p.labels.1),
-            &p.series,
-            p.axes,
-        )?;
-    }
-    root.present().map_err(err)?;
-    Ok(())
+/// Draws panels side by side under a common title: the SVG document.
+pub fn panels(title: &str, panels: &[Panel], size: (u32, u32)) -> Result<String> {
+    svg(size, |root| {
+        let (top, body) = root.split_vertically(36);
+        top.titled(title, ("sans-serif", 18)).map_err(err)?;
+        for (area, p) in body.split_evenly((1, panels.len())).iter().zip(panels) {
+            draw(
+                area,
+                &p.title,
+                (&p.labels.0, &p.labels.1),
+                &p.series,
+                p.axes,
+            )?;
+        }
+        Ok(())
+    })
 }
 
-fn draw(
+/// Draws one chart into a drawing area (for composite figures).
+pub fn draw(
     area: &DrawingArea<SVGBackend<'_>, Shift>,
     title: &str,
     labels: (&str, &str),
@@ -176,7 +181,7 @@ fn draw(
             let (mut xr, mut yr) = bounds(series, false);
             if equal {
                 let (pw, ph) = area.dim_in_pixel();
-                (xr, yr) = crate::plot::equal_aspect(
+                (xr, yr) = equal_aspect(
                     xr,
                     yr,
                     0.05 * (xr.1 - xr.0).max(yr.1 - yr.0),
@@ -200,4 +205,26 @@ fn draw(
         }
     }
     Ok(())
+}
+
+/// Data ranges padded by `pad` and widened so that one unit has the same length on
+/// both axes in a plotting area of `w × h` pixels.
+pub fn equal_aspect(
+    mut xr: (f64, f64),
+    mut yr: (f64, f64),
+    pad: f64,
+    w: f64,
+    h: f64,
+) -> ((f64, f64), (f64, f64)) {
+    xr = (xr.0 - pad, xr.1 + pad);
+    yr = (yr.0 - pad, yr.1 + pad);
+    let (dx, dy) = (xr.1 - xr.0, yr.1 - yr.0);
+    if dx / dy < w / h {
+        let grow = (dy * w / h - dx) / 2.0;
+        xr = (xr.0 - grow, xr.1 + grow);
+    } else {
+        let grow = (dx * h / w - dy) / 2.0;
+        yr = (yr.0 - grow, yr.1 + grow);
+    }
+    (xr, yr)
 }

@@ -1,0 +1,52 @@
+//! The studies name options by their field names; the command line spells them as
+//! flags. This is the one map between the two, used for every error message.
+
+use cohesion_studies::StudyError;
+
+/// Field names whose flag is not `--` + the name in kebab case.
+const RENAMED: [(&str, &str); 6] = [
+    ("rtol", "--classify-rtol"),
+    ("dalpha_deg", "--dalpha"),
+    ("dbeta_deg", "--dbeta"),
+    ("max_separation", "--max-separation"),
+    ("state", "the configuration"),
+    ("class", "the class column"),
+];
+
+/// The flag of an option field (`equilibrium_tol` → `--equilibrium-tol`).
+pub fn flag(option: &str) -> String {
+    RENAMED
+        .iter()
+        .find(|(name, _)| *name == option)
+        .map_or_else(
+            || format!("--{}", option.replace('_', "-")),
+            |(_, f)| f.to_string(),
+        )
+}
+
+/// A study error as a CLI error: the option named by its flag.
+pub fn to_cli(e: StudyError) -> anyhow::Error {
+    let msg = e.to_string();
+    match e.option() {
+        Some(option) if msg.starts_with(option) => {
+            anyhow::anyhow!("{}{}", flag(option), &msg[option.len()..])
+        }
+        _ => anyhow::anyhow!(msg),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn options_become_flags() {
+        assert_eq!(flag("equilibrium_tol"), "--equilibrium-tol");
+        assert_eq!(flag("rtol"), "--classify-rtol");
+        let e = StudyError::invalid("t_max", -1.0, "positive and finite");
+        assert_eq!(
+            to_cli(e).to_string(),
+            "--t-max must be positive and finite, got -1"
+        );
+    }
+}

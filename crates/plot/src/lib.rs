@@ -1,0 +1,16 @@
+//! SVG figures of the studies of `cohesion`, drawn from their typed results.
+//!
+//! Every function returns the SVG document as a `String`: this crate writes no file
+//! (the caller decides where the text goes, and writes it safely). Only the SVG
+//! backend of plotters is used, without fonts (`../shared/facts.md`): text is laid out
+//! with an approximate width and rendered by the viewer's sans-serif font.
+//!
+//! The engine never depends on its viewer: `cohesion-studies` does not know this
+//! crate exists.
+#![warn(missing_docs)]
+
+pub mod chart;
+pub mod classes;
+mod error;
+
+pub use error::{PlotError, Result};

@@ -1,0 +1,34 @@
+//! The run-time model choice ([`ModelKind`]) made into a pair model type.
+
+use cohesion_model::{RingModel, RingPair};
+
+/// Evaluates `$body` with `$pair` bound to the pair model of `$model` (a
+/// `cohesion_model::ModelKind`): the source–sink `PlanarPair` with the 3D or 2D
+/// kernel, or the vortex-ring pair; the one place where a run-time model choice
+/// becomes a type.
+#[macro_export]
+macro_rules! with_pair {
+    ($model:expr, $pair:ident => $body:expr) => {
+        match $model {
+            cohesion_model::ModelKind::ThreeD => {
+                let $pair = cohesion_model::PlanarPair::<cohesion_model::Kernel3d>::new();
+                $body
+            }
+            cohesion_model::ModelKind::TwoD => {
+                let $pair = cohesion_model::PlanarPair::<cohesion_model::Kernel2d>::new();
+                $body
+            }
+            cohesion_model::ModelKind::Ring => {
+                let $pair = $crate::ring_pair();
+                $body
+            }
+        }
+    };
+}
+
+/// The vortex-ring pair of `ModelKind::Ring` (M = 64 points, core 0.1, uniform).
+pub fn ring_pair() -> RingPair {
+    RingPair {
+        model: RingModel::standard(),
+    }
+}
