@@ -20,6 +20,7 @@ pub mod heteroclinic;
 pub mod json;
 pub mod milling;
 pub mod npsweep;
+pub mod num;
 pub mod orbit;
 pub mod output;
 pub mod phase;
