@@ -128,7 +128,7 @@ pub struct SpecialPoint {
 }
 
 /// Why a continuation stopped.
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum ContinuationStop {
     /// The curve left the box (the last point is on its boundary).

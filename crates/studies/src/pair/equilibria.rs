@@ -1,0 +1,244 @@
+//! Relative equilibria of the reduced planar pair field F(Δx, Δy, Δθ) = 0.
+//!
+//! * The isolated ones by Newton's method from a grid of starting points
+//!   (Δx, Δy ∈ [−3, 3] step 0.5, Δθ ∈ (−π, π] step π/6; starts in contact are
+//!   skipped), deduplicated; each with the eigenvalues of the Jacobian ∂F/∂q.
+//! * The continua, which Newton's method cannot isolate (their Jacobian is singular):
+//!   the co-linear in-line family (Δx = 0, Δθ = 0, |Δy| > 1) and the boundary locus
+//!   at Δθ = 0 (see [`crate::pair::boundary`]), reported by representatives, with the
+//!   branch points of the locus (which lie where the bodies overlap).
+
+use cohesion_analysis::{Equilibria, NewtonOptions, NewtonStop, newton_report, stability};
+use cohesion_model::pair::wrap_angle;
+use cohesion_model::{Contact, Jacobian, Kernel, ModelKind, PairModel, PlanarPair};
+
+use crate::error::Result;
+use crate::pair::boundary::{BoundaryOptions, compute};
+
+/// What a relative equilibrium is (serialised in snake case, as `kind`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum EquilibriumKind {
+    /// Isolated, co-linear and facing.
+    Facing,
+    /// Its time-reversal image: co-linear, backs towards each other.
+    FacingAway,
+    /// A member of the co-linear in-line family.
+    Inline,
+    /// A member of the Δθ = 0 locus.
+    Boundary,
+    /// Where the locus crosses the co-linear line (a branch point).
+    BoundaryBranchPoint,
+    /// Where the locus crosses the side-by-side axis Δy = 0.
+    BoundaryAxisCrossing,
+    /// Any other isolated equilibrium.
+    Other,
+}
+
+impl EquilibriumKind {
+    /// The name as serialised.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            EquilibriumKind::Facing => "facing",
+            EquilibriumKind::FacingAway => "facing_away",
+            EquilibriumKind::Inline => "inline",
+            EquilibriumKind::Boundary => "boundary",
+            EquilibriumKind::BoundaryBranchPoint => "boundary_branch_point",
+            EquilibriumKind::BoundaryAxisCrossing => "boundary_axis_crossing",
+            EquilibriumKind::Other => "other",
+        }
+    }
+}
+
+impl std::fmt::Display for EquilibriumKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.pad(self.as_str())
+    }
+}
+
+impl PartialEq<&str> for EquilibriumKind {
+    fn eq(&self, other: &&str) -> bool {
+        self.as_str() == *other
+    }
+}
+
+/// One relative equilibrium.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Equilibrium {
+    /// What it is.
+    pub kind: EquilibriumKind,
+    /// (Δx, Δy, Δθ).
+    pub state: [f64; 3],
+    /// Eigenvalues of the Jacobian as `[re, im]`, by decreasing real part.
+    pub eigenvalues: Vec<[f64; 2]>,
+    /// Stability class of the non-zero eigenvalues (`cohesion_analysis::stability`).
+    pub stability: String,
+    /// Number of zero eigenvalues.
+    pub zero_eigenvalues: usize,
+    /// Whether it is isolated (non-singular Jacobian) or a member of a continuum.
+    pub isolated: bool,
+    /// Whether the bodies overlap there (unphysical, but part of the mathematics).
+    pub overlapping: bool,
+    /// |F| at the state.
+    pub residual: f64,
+    /// Where it comes from.
+    pub note: String,
+}
+
+fn describe<P: PairModel + Jacobian>(
+    pair: &P,
+    kind: EquilibriumKind,
+    q: [f64; 3],
+    isolated: bool,
+    note: &str,
+) -> Result<Equilibrium> {
+    let v = pair.field(&q);
+    let mut flat = vec![0.0; 9];
+    pair.jacobian(0.0, &q, &mut flat);
+    let st = stability(&flat, 3, 1e-9)?;
+    let overlapping = pair.gap(&Contact::new(1e-9, 1e-9)?, &q) <= 0.0;
+    Ok(Equilibrium {
+        kind,
+        state: q,
+        eigenvalues: st.eigenvalues,
+        stability: st.class,
+        zero_eigenvalues: st.zero,
+        isolated,
+        overlapping,
+        residual: v.iter().map(|c| c * c).sum::<f64>().sqrt(),
+        note: note.to_string(),
+    })
+}
+
+/// The starting points of [`isolated`]: Δx, Δy ∈ [−3, 3] step 0.5, Δθ ∈ (−π, π]
+/// step π/6.
+fn start_grid() -> impl Iterator<Item = [f64; 3]> {
+    (0..=12).flat_map(|i| {
+        (0..=12).flat_map(move |j| {
+            (0..12).map(move |k| {
+                [
+                    -3.0 + 0.5 * i as f64,
+                    -3.0 + 0.5 * j as f64,
+                    -std::f64::consts::PI + (k as f64 + 1.0) * std::f64::consts::PI / 6.0,
+                ]
+            })
+        })
+    })
+}
+
+/// Isolated equilibria found by Newton's method from the start grid, sorted by Δy
+/// then Δx.
+pub fn isolated<P: PairModel + Jacobian>(pair: P) -> Result<Vec<[f64; 3]>> {
+    let problem = Equilibria(pair);
+    let contact = Contact::default();
+    let mut found: Vec<[f64; 3]> = Vec::new();
+    let opts = NewtonOptions {
+        max_iter: 60,
+        ..NewtonOptions::default()
+    };
+    for q0 in start_grid() {
+        if pair.gap(&contact, &q0) <= 0.0 {
+            continue;
+        }
+        let Ok(r) = newton_report(&problem, &q0, opts) else {
+            continue;
+        };
+        if r.stop != NewtonStop::Converged && r.stop != NewtonStop::StepConverged {
+            continue;
+        }
+        let q = [r.x[0], r.x[1], wrap_angle(r.x[2])];
+        if !q.iter().all(|v| v.is_finite()) || q[0].abs() > 50.0 || q[1].abs() > 50.0 {
+            continue;
+        }
+        // Isolated: non-singular Jacobian (members of the continua are not).
+        let mut flat = [0.0; 9];
+        pair.jacobian(0.0, &q, &mut flat);
+        let jac: [[f64; 3]; 3] = std::array::from_fn(|r| std::array::from_fn(|c| flat[r + 3 * c]));
+        if det3(&jac).abs() < 1e-8 {
+            continue;
+        }
+        let d = |a: &[f64; 3]| {
+            (a[0] - q[0]).abs() + (a[1] - q[1]).abs() + wrap_angle(a[2] - q[2]).abs()
+        };
+        if !found.iter().any(|a| d(a) < 1e-7) {
+            found.push(q);
+        }
+    }
+    found.sort_by(|a, b| a[1].total_cmp(&b[1]).then(a[0].total_cmp(&b[0])));
+    Ok(found)
+}
+
+fn det3(j: &[[f64; 3]; 3]) -> f64 {
+    j[0][0] * (j[1][1] * j[2][2] - j[1][2] * j[2][1])
+        - j[0][1] * (j[1][0] * j[2][2] - j[1][2] * j[2][0])
+        + j[0][2] * (j[1][0] * j[2][1] - j[1][1] * j[2][0])
+}
+
+/// Every relative equilibrium found for the source–sink pair with kernel `K`.
+pub fn find<K: Kernel>(model: ModelKind) -> Result<Vec<Equilibrium>> {
+    find_pair(model, PlanarPair::<K>::new())
+}
+
+/// Every relative equilibrium found for a run-time model choice.
+pub fn equilibria(model: ModelKind) -> Result<Vec<Equilibrium>> {
+    crate::with_pair!(model, pair => find_pair(model, pair))
+}
+
+/// Every relative equilibrium found for a pair model: the isolated ones, two members
+/// of the in-line family, and representatives of the Δθ = 0 locus (its branch
+/// points, axis crossings and one member per branch at |Δy| ≥ 2, from
+/// [`crate::pair::boundary`] up to |Δy| = 5).
+pub fn find_pair<P: PairModel + Jacobian>(model: ModelKind, pair: P) -> Result<Vec<Equilibrium>> {
+    use EquilibriumKind as K;
+    let mut out = Vec::new();
+    for q in isolated(pair)? {
+        let colinear_opposed =
+            q[0].abs() < 1e-9 && (q[2].abs() - std::f64::consts::PI).abs() < 1e-9;
+        let kind = match (colinear_opposed, q[1] > 0.0) {
+            (true, true) => K::Facing,
+            (true, false) => K::FacingAway,
+            _ => K::Other,
+        };
+        out.push(describe(&pair, kind, q, true, "Newton from the start grid")?);
+    }
+    for dy in [2.0, -2.0] {
+        out.push(describe(
+            &pair,
+            K::Inline,
+            [0.0, dy, 0.0],
+            false,
+            "member of the co-linear family Δx = 0, Δθ = 0, |Δy| > 1",
+        )?);
+    }
+    let b = compute(model, pair, &BoundaryOptions { max_separation: 5.0 })?;
+    for bp in &b.branch_points {
+        out.push(describe(
+            &pair,
+            K::BoundaryBranchPoint,
+            [bp[0], bp[1], 0.0],
+            false,
+            "where the Δθ = 0 locus crosses the co-linear line",
+        )?);
+    }
+    for c in &b.axis_crossings {
+        out.push(describe(
+            &pair,
+            K::BoundaryAxisCrossing,
+            [c[0], c[1], 0.0],
+            false,
+            "where the Δθ = 0 locus crosses the side-by-side axis Δy = 0",
+        )?);
+    }
+    for br in &b.branches {
+        if let Some(p) = br.points.iter().find(|p| p.dy.abs() >= 2.0) {
+            out.push(describe(
+                &pair,
+                K::Boundary,
+                [p.dx, p.dy, 0.0],
+                false,
+                &format!("member of the Δθ = 0 locus, branch {}", br.name),
+            )?);
+        }
+    }
+    Ok(out)
+}
