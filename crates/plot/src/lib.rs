@@ -14,3 +14,5 @@ pub mod classes;
 mod error;
 
 pub use error::{PlotError, Result};
+pub mod flow;
+pub mod pair;
