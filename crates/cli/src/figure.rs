@@ -210,8 +210,9 @@ pub fn make(id: &str, dir: &Path, quick: bool) -> Result<FigureNote> {
                 plane: plane.into(),
                 extent: 1.5,
                 seeds: if quick { 8 } else { 14 },
-                plot: file("svg"),
+                plot: Some(file("svg")),
                 out: Some(file("csv")),
+                json: false,
             })?;
             files.push(format!("{stem}.csv"));
             (
@@ -239,6 +240,7 @@ pub fn make(id: &str, dir: &Path, quick: bool) -> Result<FigureNote> {
                 points: if quick { 60 } else { 200 },
                 out: Some(file("csv")),
                 plot: Some(file("svg")),
+                json: false,
             })?;
             files.push(format!("{stem}.csv"));
             (
@@ -352,9 +354,10 @@ pub fn make(id: &str, dir: &Path, quick: bool) -> Result<FigureNote> {
             })?;
             crate::heteroclinic::run_state_space(&crate::heteroclinic::StateSpaceArgs {
                 model: ModelKind::ThreeD,
-                plot: file("svg"),
+                plot: Some(file("svg")),
                 dy: 1.0,
                 from: None,
+                json: false,
             })?;
             files.push(format!("{stem}.csv"));
             (

@@ -9,7 +9,7 @@
 //! plain manifold integration's closest approach; and the refinement is insensitive
 //! to the start distance ε (error estimate).
 
-use cohesion_cli::heteroclinic::connections;
+use cohesion_studies::pair::heteroclinic::connections;
 use cohesion_model::ModelKind;
 use cohesion_model::{Kernel2d, Kernel3d, PlanarPair};
 

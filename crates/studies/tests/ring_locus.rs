@@ -5,13 +5,14 @@
 //! axis where G(Δx, 0) = F_θ(Δx, 0, 0) changes sign, located here by plain bisection of
 //! the ring field; far away the ring is the same 3D dipole as the source–sink swimmer
 //! and, the far flow being irrotational, ∂u_y/∂x = ∂u_x/∂y, so the locus tends to the
-//! swimmers' asymptote |Δy| = |Δx|/2 (derived in `cohesion_cli::boundary`); every
+//! swimmers' asymptote |Δy| = |Δx|/2 (derived in `cohesion_studies::pair::boundary`); every
 //! point is an equilibrium (|F| = 0); reversibility pairs the non-zero eigenvalues as
 //! ±λ, and the mirror M(Δx, Δy, Δθ) = (−Δx, Δy, −Δθ) maps the locus and the flow onto
 //! themselves.
 
-use cohesion_cli::boundary::{StartKind, boundary};
-use cohesion_cli::heteroclinic::{SourceCurve, connections};
+use cohesion_studies::pair::BoundaryOptions;
+use cohesion_studies::pair::boundary::{StartKind, boundary};
+use cohesion_studies::pair::heteroclinic::{SourceCurve, connections};
 use cohesion_model::ModelKind;
 use cohesion_studies::ring_pair;
 
@@ -43,7 +44,7 @@ fn ring_locus_crosses_the_side_by_side_axis_and_tends_to_the_dipole_slope() {
             hi = mid
         }
     }
-    let b = boundary(ModelKind::Ring, 50.0).unwrap();
+    let b = boundary(ModelKind::Ring, &BoundaryOptions { max_separation: 50.0 }).unwrap();
     assert!(b.branch_points.is_empty(), "{:?}", b.branch_points);
     assert_eq!(b.axis_crossings.len(), 2, "{:?}", b.axis_crossings);
     for c in &b.axis_crossings {

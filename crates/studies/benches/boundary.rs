@@ -2,13 +2,15 @@
 //! locus from near its branch point to |Δy| = 50 (the continuation alone), and the
 //! whole `cohesion boundary` study (line, branch points, four branches, eigenvalues).
 //!
-//! `cargo bench -p cohesion-cli --bench boundary`; the points per branch are printed
+//! `cargo bench -p cohesion-studies --bench boundary`; the points per branch are printed
 //! once so that points per second follow from the reported time.
 
 use std::hint::black_box;
 
 use cohesion_analysis::{ContinuationOptions, continue_curve};
 use cohesion_model::{AlignedEquilibria, Kernel3d, ModelKind, PlanarPair};
+use cohesion_studies::pair::BoundaryOptions;
+use cohesion_studies::pair::boundary::boundary;
 use criterion::{Criterion, criterion_group, criterion_main};
 
 fn one_branch() -> usize {
@@ -32,7 +34,10 @@ fn benches(c: &mut Criterion) {
     });
     c.bench_function("boundary_3d_study_four_branches", |b| {
         b.iter(|| {
-            cohesion_cli::boundary::boundary(black_box(ModelKind::ThreeD), 50.0).expect("boundary")
+            let options = BoundaryOptions {
+                max_separation: 50.0,
+            };
+            boundary(black_box(ModelKind::ThreeD), &options).expect("boundary")
         })
     });
 }
