@@ -7,7 +7,7 @@ use std::path::Path;
 use anyhow::{Context, Result};
 use serde_json::{Value, json};
 
-use crate::simulate::{RunArgs, SimOutput, reduced_series};
+use cohesion_studies::simulate::{RunOptions, SimOutput};
 
 /// Column names of the trajectory CSV: `t`, then for each swimmer i (1-based) its
 /// centre `x_i, y_i[, z_i]` and orientation `nx_i, ny_i[, nz_i]`; for planar pairs
@@ -23,7 +23,7 @@ pub fn csv_header(out: &SimOutput) -> String {
             write!(h, ",n{a}{i}").unwrap();
         }
     }
-    if reduced_series(out).is_some() {
+    if out.reduced_series().is_some() {
         h.push_str(",dx,dy,dtheta");
     }
     h
@@ -35,7 +35,7 @@ pub fn write_csv(path: &Path, out: &SimOutput) -> Result<()> {
         std::fs::File::create(path).with_context(|| format!("cannot create {}", path.display()))?;
     let mut w = std::io::BufWriter::new(file);
     writeln!(w, "{}", csv_header(out))?;
-    let reduced = reduced_series(out);
+    let reduced = out.reduced_series();
     let mut line = String::new();
     for k in 0..out.traj.len() {
         line.clear();
@@ -53,40 +53,11 @@ pub fn write_csv(path: &Path, out: &SimOutput) -> Result<()> {
     Ok(())
 }
 
-fn swimmers_json(x: &[f64], dim: usize) -> Value {
-    Value::Array(
-        x.chunks_exact(2 * dim)
-            .map(|c| json!({"centre": &c[..dim], "orientation": &c[dim..]}))
-            .collect(),
-    )
-}
-
-/// The JSON summary of a run.
-pub fn summary(out: &SimOutput, run: &RunArgs) -> Value {
-    let dim = out.initial.dim;
-    let mut v = json!({
-        "model": out.initial.model,
-        "configuration": out.initial.label,
-        "dimension": dim,
-        "swimmers": out.initial.count,
-        "integrator": out.integrator,
-        "t_end": out.traj.t_final(),
-        "t_requested": run.t_end,
-        "outcome": out.outcome(),
-        "events": out.events,
-        "initial_state": swimmers_json(&out.initial.x0, dim),
-        "final_state": swimmers_json(out.traj.final_state(), dim),
-        "samples": out.traj.len(),
-        "stats": out.traj.stats,
-        "max_unit_norm_error": out.unit_norm_error,
-        "options": run,
-        "version": env!("CARGO_PKG_VERSION"),
-    });
-    if let Some(r) = reduced_series(out) {
-        v["initial_reduced"] = json!(r[0]);
-        v["final_reduced"] = json!(r[r.len() - 1]);
-    }
-    v
+/// The JSON summary of a run (`SimSummary` with the tool's version).
+pub fn summary(out: &SimOutput, run: &RunOptions) -> Result<Value> {
+    let mut v = serde_json::to_value(out.summary(run))?;
+    v["version"] = json!(env!("CARGO_PKG_VERSION"));
+    Ok(v)
 }
 
 /// A one-line human summary (printed on stderr when `--json` is not given).
@@ -104,10 +75,8 @@ pub fn one_line(out: &SimOutput) -> String {
     {
         write!(
             s,
-            "; swimmers {} and {} at {} distance {:.4}",
-            i + 1,
-            j + 1,
-            e.contact.unwrap_or(""),
+            "; swimmers {i} and {j} at {} distance {:.4}",
+            e.contact.map_or("", |c| c.as_str()),
             e.distance
         )
         .unwrap();

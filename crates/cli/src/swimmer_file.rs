@@ -18,15 +18,8 @@ use std::path::Path;
 use anyhow::{Context, Result, bail};
 use cohesion_model::ModelKind;
 
-/// One swimmer as written in the file.
-#[derive(Debug, Clone, serde::Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct SwimmerSpec {
-    /// Centre position.
-    pub centre: Vec<f64>,
-    /// Orientation (from sink to source).
-    pub orientation: Vec<f64>,
-}
+/// One swimmer as written in the file (the studies' type).
+pub use cohesion_studies::simulate::SwimmerSpec;
 
 /// The file's contents.
 #[derive(Debug, Clone, serde::Deserialize)]
@@ -68,7 +61,8 @@ pub fn read(path: &Path) -> Result<SwimmerFile> {
     for (i, s) in file.swimmers.iter().enumerate() {
         if !(2..=3).contains(&s.centre.len()) || s.centre.len() != d || s.orientation.len() != d {
             bail!(
-                "swimmer {i} in {}: centre has {} and orientation {} components; every vector must have the same number, 2 or 3 (the first swimmer's centre has {d})",
+                "swimmer {} in {}: centre has {} and orientation {} components; every vector must have the same number, 2 or 3 (the first swimmer's centre has {d})",
+                i + 1,
                 path.display(),
                 s.centre.len(),
                 s.orientation.len()

@@ -268,7 +268,7 @@ fn bad_input_gets_a_clear_error_and_exit_code_2() {
     std::fs::write(&bad, "[[swimmer]]\ncentre = [0, 0]\norientation = [0, 0]\n[[swimmer]]\ncentre = [3, 0]\norientation = [0, 1]\n").unwrap();
     rejects(
         &["simulate", "--swimmers", bad.to_str().unwrap()],
-        "orientation of swimmer 0 has zero length",
+        "orientation of swimmer 1 has zero length",
     );
     std::fs::write(&bad, "[[swimmer]]\ncentre = [0, 0\n").unwrap();
     rejects(

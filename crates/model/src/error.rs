@@ -12,21 +12,24 @@ pub enum ModelError {
         value: f64,
     },
     /// An orientation vector has zero (or numerically zero) length.
-    #[error("orientation of swimmer {index} has zero length: {vector:?}")]
+    /// The message numbers the swimmer from 1 (`docs/data.md`).
+    #[error("orientation of swimmer {} has zero length: {vector:?}", .index + 1)]
     ZeroOrientation {
-        /// Index of the swimmer (0-based).
+        /// Position of the swimmer in its list (0-based; messages print it + 1).
         index: usize,
         /// The vector given.
         vector: Vec<f64>,
     },
-    /// Two swimmers start in contact.
+    /// Two swimmers start in contact. The message numbers the swimmers from 1.
     #[error(
-        "swimmers {i} and {j} overlap at the start: {what} distance {distance:.6} is below the contact distance {limit}"
+        "swimmers {} and {} overlap at the start: {what} distance {distance:.6} is below the contact distance {limit}",
+        .i + 1,
+        .j + 1
     )]
     Overlap {
-        /// First swimmer (0-based).
+        /// Position of the first swimmer in its list (0-based; messages print it + 1).
         i: usize,
-        /// Second swimmer (0-based).
+        /// Position of the second swimmer (0-based; messages print it + 1).
         j: usize,
         /// `"charge"` (source/sink to source/sink) or `"body"` (segment to segment).
         what: &'static str,

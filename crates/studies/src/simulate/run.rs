@@ -1,0 +1,175 @@
+//! The integration of a simulation: the field, the events and the scheme.
+
+use cohesion_analysis::{Dop853, EventRecord, IntegrateOptions, Rk4, Sampling, Trajectory, integrate};
+use cohesion_model::swimmer::unit_norm_error;
+use cohesion_model::{
+    Contact, Divergence, EventFunction, FreeSwimmers, Kernel, Kernel2d, Kernel3d, ModelKind,
+};
+
+use super::{ContactKind, EventKind, Initial, RunOptions, Scheme, SimEvent, SimOutput};
+use crate::error::{Result, StudyError};
+
+/// The run of `initial` sampled every `output_dt`, on the field of its model.
+pub(super) fn dispatch(initial: &Initial, run: &RunOptions, output_dt: f64) -> Result<SimOutput> {
+    let initial = initial.clone();
+    match (initial.model, initial.dim) {
+        (ModelKind::ThreeD, 2) => go::<Kernel3d, 2>(initial, run, output_dt),
+        (ModelKind::ThreeD, 3) => go::<Kernel3d, 3>(initial, run, output_dt),
+        (ModelKind::TwoD, 2) => go::<Kernel2d, 2>(initial, run, output_dt),
+        (ModelKind::Ring, 3) => go_rings(initial, run, output_dt),
+        (m, d) => Err(StudyError::invalid(
+            "model",
+            m,
+            format!("a model that runs in {d} dimensions"),
+        )),
+    }
+}
+
+fn go<K: Kernel, const D: usize>(
+    initial: Initial,
+    run: &RunOptions,
+    output_dt: f64,
+) -> Result<SimOutput> {
+    let contact = Contact::new(run.charge_contact, run.body_contact)?;
+    contact.check::<D>(&initial.x0)?;
+    let collision = contact.event::<D>();
+    let divergence = Divergence::<D>::new(run.divergence_radius)?;
+    let mut events: Vec<&dyn EventFunction> = vec![&collision];
+    if !run.no_divergence {
+        events.push(&divergence);
+    }
+    let field = FreeSwimmers::<K, D>::new(initial.count);
+    let traj = integrate_with(&field, &initial.x0, run, &events, output_dt)?;
+    let events = traj
+        .events
+        .iter()
+        .map(|e| describe::<D>(&contact, e))
+        .collect();
+    Ok(finish::<D>(initial, run.integrator, traj, events))
+}
+
+/// The simulation result, with the largest | |n| − 1 | over the samples.
+fn finish<const D: usize>(
+    initial: Initial,
+    integrator: Scheme,
+    traj: Trajectory,
+    events: Vec<SimEvent>,
+) -> SimOutput {
+    let unit_norm_error = (0..traj.len())
+        .map(|k| unit_norm_error::<D>(traj.state(k)))
+        .fold(0.0, f64::max);
+    SimOutput {
+        initial,
+        integrator,
+        traj,
+        events,
+        unit_norm_error,
+    }
+}
+
+/// Integrates `field` from `x0` with the scheme, tolerances and limits of `run`.
+fn integrate_with<F: cohesion_model::VectorField>(
+    field: &F,
+    x0: &[f64],
+    run: &RunOptions,
+    events: &[&dyn EventFunction],
+    output_dt: f64,
+) -> Result<Trajectory> {
+    let opts = IntegrateOptions {
+        max_steps: run.max_steps,
+        sampling: Sampling::Every(output_dt),
+    };
+    Ok(match run.integrator {
+        Scheme::Dop853 => {
+            let mut s = Dop853::with_tolerances(run.rtol, run.atol)?;
+            integrate(field, &mut s, 0.0, x0, run.t_end, events, opts)?
+        }
+        Scheme::Rk4 => integrate(
+            field,
+            &mut Rk4::new(run.dt)?,
+            0.0,
+            x0,
+            run.t_end,
+            events,
+            opts,
+        )?,
+    })
+}
+
+/// Vortex rings: the N-ring field, ring collision (core to core within the charge
+/// contact distance) and divergence.
+fn go_rings(initial: Initial, run: &RunOptions, output_dt: f64) -> Result<SimOutput> {
+    let model = cohesion_model::RingModel::standard();
+    let collision = cohesion_model::RingCollision {
+        model,
+        distance: run.charge_contact,
+    };
+    if collision.closest(&initial.x0) <= run.charge_contact {
+        return Err(StudyError::failed(
+            "the rings overlap at the start",
+            format!(
+                "their cores are closer than the contact distance {}",
+                run.charge_contact
+            ),
+        ));
+    }
+    let divergence = Divergence::<3>::new(run.divergence_radius)?;
+    let mut events: Vec<&dyn EventFunction> = vec![&collision];
+    if !run.no_divergence {
+        events.push(&divergence);
+    }
+    let field = cohesion_model::Rings {
+        model,
+        count: initial.count,
+    };
+    let traj = integrate_with(&field, &initial.x0, run, &events, output_dt)?;
+    let events = traj
+        .events
+        .iter()
+        .map(|e| {
+            let hit = e.kind == "collision";
+            SimEvent {
+                kind: kind_of(e),
+                t: e.t,
+                swimmers: None,
+                contact: hit.then_some(ContactKind::Core),
+                distance: if hit {
+                    collision.closest(&e.state)
+                } else {
+                    Divergence::<3>::diameter(&e.state)
+                },
+            }
+        })
+        .collect();
+    Ok(finish::<3>(initial, run.integrator, traj, events))
+}
+
+fn kind_of(e: &EventRecord) -> EventKind {
+    if e.kind == "collision" {
+        EventKind::Collision
+    } else {
+        EventKind::Divergence
+    }
+}
+
+/// The event with its details; the swimmers numbered from 1.
+fn describe<const D: usize>(contact: &Contact, e: &EventRecord) -> SimEvent {
+    if e.kind == "collision" {
+        let g = contact.gap::<D>(&e.state);
+        SimEvent {
+            kind: EventKind::Collision,
+            t: e.t,
+            swimmers: Some([g.i + 1, g.j + 1]),
+            contact: Some(ContactKind::of_gap(g.what)),
+            distance: g.distance,
+        }
+    } else {
+        SimEvent {
+            kind: kind_of(e),
+            t: e.t,
+            swimmers: None,
+            contact: None,
+            distance: Divergence::<D>::diameter(&e.state),
+        }
+    }
+}
