@@ -10,15 +10,17 @@
 //! with other options is refused. `ensemble-merge` reads the members from one or
 //! more such directories (e.g. copied back from each machine), checks that they
 //! belong to one ensemble and that none is missing, and writes one CSV row per
-//! member with the final group metrics, and a JSON file with their statistics.
+//! member with the final group metrics, and a JSON file with their statistics. The
+//! members, shards, rows and statistics are `cohesion_studies::school::ensemble`.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
+use cohesion_studies::school::ensemble::{Member, MemberRow, in_shard, members, statistics};
 use serde_json::{Value, json};
 
-use crate::school::SchoolArgs;
+use crate::school::{SchoolArgs, SummaryFile};
 use crate::sweep::parse_shard;
 
 /// Arguments of `cohesion ensemble`.
@@ -38,6 +40,9 @@ pub struct EnsembleArgs {
     pub shard: Option<(usize, usize)>,
 }
 
+// `--json` (one document on stdout: the members of this shard, how many ran and how
+// many were done) is the flattened school flag.
+
 /// Arguments of `cohesion ensemble-merge`.
 #[derive(Clone, Debug, clap::Args)]
 pub struct EnsembleMergeArgs {
@@ -47,6 +52,9 @@ pub struct EnsembleMergeArgs {
     /// The merged CSV (statistics beside it, with extension .json).
     #[arg(long, default_value = "ensemble.csv")]
     pub out: PathBuf,
+    /// Print the statistics and the rows as JSON on stdout.
+    #[arg(long)]
+    pub json: bool,
 }
 
 fn parse_list(what: &str, s: &str) -> Result<Vec<u64>> {
@@ -71,20 +79,17 @@ fn parse_list(what: &str, s: &str) -> Result<Vec<u64>> {
     Ok(v)
 }
 
-/// The members (size, seed) in index order.
-fn members(a: &EnsembleArgs) -> Result<Vec<(usize, u64)>> {
+/// The members in index order.
+fn list(a: &EnsembleArgs) -> Result<Vec<Member>> {
     let seeds = parse_list("--seeds", &a.seeds)?;
-    let sizes = match &a.sizes {
+    let sizes: Vec<usize> = match &a.sizes {
         Some(s) => parse_list("--sizes", s)?
             .into_iter()
             .map(|v| v as usize)
             .collect(),
         None => vec![a.school.n],
     };
-    Ok(sizes
-        .iter()
-        .flat_map(|&n| seeds.iter().map(move |&s| (n, s)))
-        .collect())
+    Ok(members(&sizes, &seeds))
 }
 
 fn member_dir(root: &Path, i: usize) -> PathBuf {
@@ -92,7 +97,7 @@ fn member_dir(root: &Path, i: usize) -> PathBuf {
 }
 
 /// The ensemble's description: members and the options they share.
-fn spec(a: &EnsembleArgs, list: &[(usize, u64)]) -> Result<Value> {
+fn spec(a: &EnsembleArgs, list: &[Member]) -> Result<Value> {
     let mut school = serde_json::to_value(&a.school)?;
     if let Some(o) = school.as_object_mut() {
         for k in ["out", "seed", "n"] {
@@ -102,13 +107,13 @@ fn spec(a: &EnsembleArgs, list: &[(usize, u64)]) -> Result<Value> {
     Ok(json!({
         "version": env!("CARGO_PKG_VERSION"),
         "school": school,
-        "members": list.iter().enumerate().map(|(i, &(n, s))| json!({"index": i, "n": n, "seed": s})).collect::<Vec<_>>(),
+        "members": list,
     }))
 }
 
 /// `cohesion ensemble`.
 pub fn run(a: &EnsembleArgs) -> Result<()> {
-    let list = members(a)?;
+    let list = list(a)?;
     let root = &a.school.out;
     std::fs::create_dir_all(root).with_context(|| format!("cannot create {}", root.display()))?;
     let spec = spec(a, &list)?;
@@ -123,31 +128,31 @@ pub fn run(a: &EnsembleArgs) -> Result<()> {
             );
         }
     } else {
-        std::fs::write(&spec_path, serde_json::to_string_pretty(&spec)? + "\n")?;
+        crate::files::write_text(&spec_path, &(serde_json::to_string_pretty(&spec)? + "\n"))?;
     }
-    let mine: Vec<usize> = (0..list.len())
-        .filter(|i| a.shard.is_none_or(|(k, n)| i % n == k - 1))
-        .collect();
+    let mine: Vec<&Member> = list.iter().filter(|m| in_shard(m.index, a.shard)).collect();
     let (mut done, mut ran) = (0, 0);
-    for &i in &mine {
-        let dir = member_dir(root, i);
+    for m in &mine {
+        let dir = member_dir(root, m.index);
         if dir.join("summary.json").exists() {
             done += 1;
             continue;
         }
-        let mut m = a.school.clone();
-        (m.n, m.seed) = list[i];
-        m.out = dir.clone();
-        m.resume = dir.join("checkpoint.json").exists();
+        let mut s = a.school.clone();
+        (s.n, s.seed) = (m.n, m.seed);
+        s.out = dir.clone();
+        s.resume = dir.join("checkpoint.json").exists();
+        s.json = false;
         eprintln!(
-            "ensemble: member {i} of {} (N = {}, seed {}){}",
+            "ensemble: member {} of {} (N = {}, seed {}){}",
+            m.index,
             list.len(),
             m.n,
             m.seed,
-            if m.resume { ", resumed" } else { "" }
+            if s.resume { ", resumed" } else { "" }
         );
-        crate::school::run(&m)
-            .with_context(|| format!("member {i} (N = {}, seed {})", m.n, m.seed))?;
+        crate::school::run(&s)
+            .with_context(|| format!("member {} (N = {}, seed {})", m.index, m.n, m.seed))?;
         ran += 1;
     }
     eprintln!(
@@ -156,27 +161,24 @@ pub fn run(a: &EnsembleArgs) -> Result<()> {
         list.len(),
         root.display()
     );
+    if a.school.json {
+        crate::json::print_json(&json!({
+            "out": root,
+            "members": list.len(),
+            "shard": a.shard.map(|(k, n)| json!({"k": k, "n": n})),
+            "in_shard": mine,
+            "ran": ran,
+            "done": done,
+        }))?;
+    }
     Ok(())
 }
 
-/// Mean, standard deviation, minimum and maximum.
-fn stats(v: &[f64]) -> Value {
-    let n = v.len() as f64;
-    let mean = v.iter().sum::<f64>() / n;
-    let var = v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0).max(1.0);
-    json!({
-        "mean": mean,
-        "std": var.sqrt(),
-        "min": v.iter().copied().fold(f64::INFINITY, f64::min),
-        "max": v.iter().copied().fold(f64::NEG_INFINITY, f64::max),
-    })
-}
-
-/// `cohesion ensemble-merge`.
-pub fn merge(a: &EnsembleMergeArgs) -> Result<()> {
+/// The spec and the finished members' summaries of the directories `dirs`.
+fn read(dirs: &[PathBuf]) -> Result<(Value, BTreeMap<usize, SummaryFile>)> {
     let mut spec: Option<Value> = None;
-    let mut found: BTreeMap<usize, Value> = BTreeMap::new();
-    for d in &a.dirs {
+    let mut found = BTreeMap::new();
+    for d in dirs {
         let p = d.join("ensemble.json");
         let s: Value = serde_json::from_str(
             &std::fs::read_to_string(&p).with_context(|| format!("cannot read {}", p.display()))?,
@@ -187,7 +189,7 @@ pub fn merge(a: &EnsembleMergeArgs) -> Result<()> {
             Some(first) if *first != s => bail!(
                 "{} belongs to a different ensemble than {}",
                 d.display(),
-                a.dirs[0].display()
+                dirs[0].display()
             ),
             _ => {}
         }
@@ -195,14 +197,20 @@ pub fn merge(a: &EnsembleMergeArgs) -> Result<()> {
         for i in 0..count {
             let sp = member_dir(d, i).join("summary.json");
             if let Ok(text) = std::fs::read_to_string(&sp) {
-                let v: Value = serde_json::from_str(&text)
+                let v: SummaryFile = serde_json::from_str(&text)
                     .with_context(|| format!("malformed {}", sp.display()))?;
                 found.insert(i, v);
             }
         }
     }
-    let spec = spec.expect("at least one directory (clap requires it)");
-    let members = spec["members"].as_array().cloned().unwrap_or_default();
+    Ok((spec.expect("at least one directory (clap requires it)"), found))
+}
+
+/// `cohesion ensemble-merge`.
+pub fn merge(a: &EnsembleMergeArgs) -> Result<()> {
+    let (spec, found) = read(&a.dirs)?;
+    let members: Vec<Member> = serde_json::from_value(spec["members"].clone())
+        .context("malformed ensemble.json: members")?;
     let missing: Vec<usize> = (0..members.len())
         .filter(|i| !found.contains_key(i))
         .collect();
@@ -214,47 +222,37 @@ pub fn merge(a: &EnsembleMergeArgs) -> Result<()> {
             missing[0]
         );
     }
+    let rows: Vec<MemberRow> = members
+        .iter()
+        .map(|m| MemberRow::new(m, &found[&m.index].summary))
+        .collect();
     let mut csv = String::from(
         "member,n,seed,alive,t_final,stopped,subgroups,largest,diverged_fraction,polarisation,milling\n",
     );
-    let mut cols: BTreeMap<&str, Vec<f64>> = BTreeMap::new();
-    for (i, m) in members.iter().enumerate() {
-        let s = &found[&i];
-        let sizes = s["final"]["subgroups"]
-            .as_array()
-            .cloned()
-            .unwrap_or_default();
-        let largest = sizes.first().and_then(Value::as_f64).unwrap_or(0.0);
-        let num = |v: &Value| v.as_f64().unwrap_or(f64::NAN);
-        let row = [
-            ("alive", num(&s["alive"])),
-            ("t_final", num(&s["t_final"])),
-            ("subgroups", sizes.len() as f64),
-            ("largest", largest),
-            ("diverged_fraction", num(&s["final"]["diverged_fraction"])),
-            ("polarisation", num(&s["final"]["polarisation"])),
-            ("milling", num(&s["final"]["milling"])),
-        ];
-        let stopped = s["stopped"].as_str().map_or("", |_| "collision");
-        csv.push_str(&format!("{i},{},{},", m["n"], m["seed"]));
-        csv.push_str(&format!("{},{},{stopped}", row[0].1, row[1].1));
-        for (k, v) in &row[2..] {
-            csv.push_str(&format!(",{v}"));
-            cols.entry(k).or_default().push(*v);
-        }
-        for (k, v) in &row[..2] {
-            cols.entry(k).or_default().push(*v);
-        }
-        csv.push('\n');
+    for r in &rows {
+        csv.push_str(&format!(
+            "{},{},{},{},{},{},{},{},{},{},{}\n",
+            r.member,
+            r.n,
+            r.seed,
+            r.alive,
+            r.t_final,
+            if r.stopped { "collision" } else { "" },
+            r.subgroups,
+            r.largest,
+            r.diverged_fraction,
+            r.polarisation,
+            r.milling
+        ));
     }
-    std::fs::write(&a.out, csv).with_context(|| format!("cannot write {}", a.out.display()))?;
-    let summary = json!({
+    crate::files::write_text(&a.out, &csv)?;
+    let mut summary = json!({
         "members": members.len(),
         "school": spec["school"],
-        "statistics": cols.iter().map(|(k, v)| (k.to_string(), stats(v))).collect::<serde_json::Map<_, _>>(),
+        "statistics": statistics(&rows)?,
     });
     let js = a.out.with_extension("json");
-    std::fs::write(&js, serde_json::to_string_pretty(&summary)? + "\n")?;
+    crate::files::write_text(&js, &(serde_json::to_string_pretty(&summary)? + "\n"))?;
     eprintln!(
         "merged {} members from {} director{} into {} and {}",
         members.len(),
@@ -263,5 +261,9 @@ pub fn merge(a: &EnsembleMergeArgs) -> Result<()> {
         a.out.display(),
         js.display()
     );
+    if a.json {
+        summary["rows"] = serde_json::to_value(&rows)?;
+        crate::json::print_json(&summary)?;
+    }
     Ok(())
 }

@@ -1,13 +1,9 @@
 //! `cohesion school`: a run interrupted at a checkpoint and resumed writes the same
-//! metrics as a run straight through (RK4 restarts exactly at the chunk ends); the
-//! ring of swimmers keeps its N-fold symmetry under RK4 to round-off (the symmetry
-//! of the physics); bad input is a one-line error.
+//! metrics as a run straight through (RK4 restarts exactly at the chunk ends); every
+//! swimmer number in the files and the JSON lies in 1..=N; bad input is a one-line
+//! error. (The ring's symmetry, a library test, is in `crates/studies/tests`.)
 
 use std::path::PathBuf;
-
-use cohesion_analysis::{IntegrateOptions, Rk4, Sampling, integrate};
-use cohesion_model::school::ring;
-use cohesion_model::{FreeSwimmers, Kernel2d, pack};
 
 mod common;
 use common::cohesion;
@@ -66,45 +62,6 @@ fn resumed_run_equals_straight_run() {
     let o = run(v);
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("other options"));
-}
-
-#[test]
-fn ring_keeps_its_symmetry() {
-    let n = 8;
-    let x0 = pack(&ring::<2>(n, 2.5).unwrap());
-    let f = FreeSwimmers::<Kernel2d, 2>::new(n);
-    let tr = integrate(
-        &f,
-        &mut Rk4::new(0.01).unwrap(),
-        0.0,
-        &x0,
-        3.0,
-        &[],
-        IntegrateOptions {
-            max_steps: 1_000_000,
-            sampling: Sampling::Ends,
-        },
-    )
-    .unwrap();
-    let x = tr.final_state();
-    // Rotating swimmer k by 2π/n gives swimmer k + 1.
-    let (s, c) = (std::f64::consts::TAU / n as f64).sin_cos();
-    for k in 0..n {
-        let a = &x[4 * k..4 * k + 4];
-        let b = &x[4 * ((k + 1) % n)..4 * ((k + 1) % n) + 4];
-        let rot = [
-            c * a[0] - s * a[1],
-            s * a[0] + c * a[1],
-            c * a[2] - s * a[3],
-            s * a[2] + c * a[3],
-        ];
-        for i in 0..4 {
-            assert!(
-                (rot[i] - b[i]).abs() < 1e-12,
-                "swimmer {k}: {rot:?} vs {b:?}"
-            );
-        }
-    }
 }
 
 #[test]
@@ -299,4 +256,78 @@ fn config_file_equals_flags() {
     ]);
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("unknown option \"speed\""));
+}
+
+/// Swimmers are numbered from 1 in `collisions.csv`, in every snapshot and in the
+/// JSON summary (`stopped_by`).
+#[test]
+fn every_swimmer_number_is_from_one_to_n() {
+    let n = 21;
+    let in_range = |v: &str| {
+        let i: usize = v.parse().unwrap();
+        assert!((1..=n).contains(&i), "swimmer {i} outside 1..={n}");
+        i
+    };
+    let d = dir("ids-remove");
+    let args = |policy: &'static str, out: &PathBuf| {
+        vec![
+            "school".to_string(),
+            "--arrangement".into(),
+            "triangle".into(),
+            "--rows".into(),
+            "6".into(),
+            "--spacing".into(),
+            "2".into(),
+            "--t-end".into(),
+            "20".into(),
+            "--snapshot-dt".into(),
+            "2".into(),
+            "--on-collision".into(),
+            policy.into(),
+            "--json".into(),
+            "--out".into(),
+            out.to_str().unwrap().into(),
+        ]
+    };
+    let run = |v: Vec<String>| cohesion(&v.iter().map(String::as_str).collect::<Vec<_>>());
+    let o = run(args("remove", &d));
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let col = std::fs::read_to_string(d.join("collisions.csv")).unwrap();
+    assert!(col.lines().count() > 1);
+    for l in col.lines().skip(1) {
+        let f: Vec<&str> = l.split(',').collect();
+        assert_ne!(in_range(f[1]), in_range(f[2]));
+    }
+    let mut snapshots = 0;
+    for e in std::fs::read_dir(d.join("snapshots")).unwrap() {
+        let text = std::fs::read_to_string(e.unwrap().path()).unwrap();
+        let ids: Vec<usize> = text
+            .lines()
+            .skip(1)
+            .map(|l| in_range(l.split(',').next().unwrap()))
+            .collect();
+        assert!(ids.windows(2).all(|w| w[0] < w[1]), "distinct: {ids:?}");
+        snapshots += 1;
+    }
+    assert!(snapshots > 2);
+    let first = std::fs::read_to_string(d.join("snapshots").join("t000000.000.csv")).unwrap();
+    assert_eq!(first.lines().nth(1).unwrap().split(',').next(), Some("1"));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["swimmers"], n);
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(d.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary, v);
+    // Stopped by a collision: the pair in the JSON.
+    let s = dir("ids-stop");
+    let o = run(args("stop", &s));
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let pair = v["stopped_by"]["swimmers"].as_array().unwrap();
+    for i in pair {
+        in_range(&i.to_string());
+    }
+    assert!(v["stopped"].as_str().unwrap().contains("collision of swimmers"));
+    for p in [d, s] {
+        let _ = std::fs::remove_dir_all(p);
+    }
 }

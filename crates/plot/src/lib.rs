@@ -15,3 +15,4 @@ mod error;
 
 pub use error::{PlotError, Result};
 pub mod trajectory;
+pub mod school;

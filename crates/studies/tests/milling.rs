@@ -5,7 +5,7 @@
 
 mod common;
 
-use cohesion_cli::milling::{ring_state, solve, stability_of};
+use cohesion_studies::school::milling::{ring_state, solve, stability_of};
 use cohesion_model::{FreeSwimmers, Kernel3d};
 
 fn run(x0: &[f64], n: usize, t: f64) -> Vec<f64> {

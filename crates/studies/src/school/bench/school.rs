@@ -1,0 +1,242 @@
+//! The school benchmark proper ([`bench_school`]).
+
+use std::hint::black_box;
+use std::time::Instant;
+
+use cohesion_model::fmm::{FmmParams, FmmSwimmers};
+use cohesion_model::tree::TreeSwimmers;
+use cohesion_model::{FreeSwimmers, Kernel3d, VectorField};
+
+use super::BenchObserver;
+use super::measure::{error, rk4_step, time, tree_induced};
+use crate::error::{Result, StudyError, at_least};
+
+/// The FMM's parameters of a benchmark.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct FmmSettings {
+    /// The requested relative accuracy.
+    pub accuracy: f64,
+    /// Expansion degree p.
+    pub order: usize,
+    /// Acceptance parameter θ.
+    pub theta: f64,
+    /// Largest number of charges in a leaf.
+    pub leaf: usize,
+    /// Newton steps of 1/r in the direct sums.
+    pub newton: usize,
+}
+
+/// The measurements at one group size.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct SchoolBenchRow {
+    /// Group size.
+    pub n: usize,
+    /// Seconds per direct evaluation (to N = 10⁵).
+    pub direct_eval_seconds: Option<f64>,
+    /// Beyond: the N² extrapolation from the largest measured N.
+    pub direct_eval_seconds_extrapolated_n2: Option<f64>,
+    /// Seconds per RK4 step on the direct sum (to N = 10⁴).
+    pub direct_rk4_step_seconds: Option<f64>,
+    /// Seconds per FMM evaluation.
+    pub fmm_eval_seconds: f64,
+    /// Seconds per RK4 step on the FMM.
+    pub fmm_rk4_step_seconds: f64,
+    /// Seconds for the start of an RK4 run on the FMM.
+    pub fmm_rk4_start_seconds: f64,
+    /// 60 / `fmm_rk4_step_seconds`.
+    pub fmm_rk4_steps_per_minute: f64,
+    /// RK4 steps timed.
+    pub rk4_steps_timed: usize,
+    /// Field evaluations per RK4 step.
+    pub rk4_evaluations_per_step: usize,
+    /// Relative L2 error of the FMM's induced velocities.
+    pub fmm_relative_error: f64,
+    /// Over which charges (`"all charges"` or `"1000 random charges"`).
+    pub fmm_error_over: String,
+    /// Cells of the FMM's octree.
+    pub fmm_cells: usize,
+    /// M2L translations.
+    pub fmm_m2l_translations: usize,
+    /// Direct pairs listed.
+    pub fmm_direct_pairs: usize,
+    /// Direct pairs computed (a pair summed mutually counts once).
+    pub fmm_direct_pairs_computed: usize,
+    /// Seconds per Barnes–Hut evaluation (to N = 10⁵).
+    pub tree_eval_seconds: Option<f64>,
+    /// Its relative error.
+    pub tree_relative_error: Option<f64>,
+    /// FMM time over direct time.
+    pub fmm_over_direct: Option<f64>,
+    /// Direct time over the direct time at N = 10².
+    pub direct_eval_over_n100: Option<f64>,
+    /// FMM time over the direct time at N = 10².
+    pub fmm_eval_over_n100_direct: f64,
+    /// Peak resident memory so far (KiB), from the observer.
+    pub peak_memory_kib: Option<u64>,
+}
+
+/// The school benchmark's result.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct SchoolBench {
+    /// `"school"`.
+    pub benchmark: String,
+    /// Worker threads.
+    pub threads: usize,
+    /// Seconds per direct evaluation at N = 10² (the baseline of the ratios).
+    pub baseline_direct_eval_n100_seconds: f64,
+    /// The FMM's parameters.
+    pub fmm: FmmSettings,
+    /// θ of Barnes–Hut.
+    pub tree_theta: f64,
+    /// One row per group size.
+    pub rows: Vec<SchoolBenchRow>,
+}
+
+/// The random ball of the benchmark.
+pub(super) fn group(n: usize, seed: u64) -> Result<Vec<f64>> {
+    Ok(cohesion_model::pack(&cohesion_model::school::sphere(
+        n, 0.05, 1.05, 0.2, seed,
+    )?))
+}
+
+/// Runs the school benchmark for the sizes 10², 10³, … 10⁶ within
+/// `min_swimmers..=max_swimmers` (`max_swimmers` at least 100) with the FMM at
+/// `accuracy` (in (0, 1)).
+pub fn bench_school(
+    min_swimmers: usize,
+    max_swimmers: usize,
+    accuracy: f64,
+    observer: &mut dyn BenchObserver,
+) -> Result<SchoolBench> {
+    if !(accuracy.is_finite() && accuracy > 0.0 && accuracy < 1.0) {
+        return Err(StudyError::invalid("accuracy", accuracy, "in (0, 1)"));
+    }
+    at_least("max_swimmers", max_swimmers, 100)?;
+    let prm = FmmParams::for_accuracy(accuracy);
+    let theta = 0.3;
+    let mut rows = Vec::new();
+    // The baseline: the direct sum at N = 10² (always measured).
+    let x100 = group(100, 1)?;
+    let f100 = FreeSwimmers::<Kernel3d, 3>::new(100);
+    let b = time(&|| {
+        let mut o = vec![0.0; x100.len()];
+        f100.eval(0.0, black_box(&x100), &mut o);
+    });
+    let sizes = [100usize, 1_000, 10_000, 100_000, 1_000_000];
+    let mut last_direct: Option<(usize, f64)> = None;
+    for &n in sizes
+        .iter()
+        .filter(|&&n| n >= min_swimmers && n <= max_swimmers)
+    {
+        observer.size(n);
+        let row = measure(n, prm, theta, b, &mut last_direct, observer)?;
+        observer.row(&row);
+        rows.push(row);
+    }
+    Ok(SchoolBench {
+        benchmark: "school".into(),
+        threads: rayon::current_num_threads(),
+        baseline_direct_eval_n100_seconds: b,
+        fmm: FmmSettings {
+            accuracy,
+            order: prm.order,
+            theta: prm.theta,
+            leaf: prm.leaf,
+            newton: prm.newton,
+        },
+        tree_theta: theta,
+        rows,
+    })
+}
+
+/// The measurements at size `n` (`b`: the baseline; `last_direct`: the largest
+/// direct evaluation measured so far, for the extrapolation). One long function:
+/// the measurements in the order of the row.
+fn measure(
+    n: usize,
+    prm: FmmParams,
+    theta: f64,
+    b: f64,
+    last_direct: &mut Option<(usize, f64)>,
+    observer: &dyn BenchObserver,
+) -> Result<SchoolBenchRow> {
+    let x = group(n, 1)?;
+    let sample = (n > 10_000).then_some(1_000);
+    // The direct sum: evaluations to 10⁵ (one takes ~40 s there), RK4 steps to
+    // 10⁴; beyond, its N² extrapolation from the largest measured N.
+    let direct = (n <= 100_000).then(|| FreeSwimmers::<Kernel3d, 3>::new(n));
+    let td = direct.as_ref().map(|f| {
+        time(&|| {
+            let mut o = vec![0.0; x.len()];
+            f.eval(0.0, black_box(&x), &mut o);
+        })
+    });
+    if let Some(t) = td {
+        *last_direct = Some((n, t));
+    }
+    let td_extrapolated = match (td, *last_direct) {
+        (None, Some((m, t))) => Some(t * (n as f64 / m as f64).powi(2)),
+        _ => None,
+    };
+    let steps = if n >= 1_000_000 { 2 } else { 3 };
+    let td_step = direct
+        .as_ref()
+        .filter(|_| n <= 10_000)
+        .map(|f| rk4_step(f, &x, steps))
+        .transpose()?
+        .map(|(_, step)| step);
+    let fmm = FmmSwimmers { n, params: prm };
+    let start = Instant::now();
+    let w = fmm.induced(&x);
+    let tf = start.elapsed().as_secs_f64();
+    let tf = if tf < 0.5 {
+        time(&|| {
+            black_box(fmm.induced(black_box(&x)));
+        })
+    } else {
+        tf
+    };
+    let (tf_start, tf_step) = rk4_step(&fmm, &x, steps)?;
+    let ef = error(&x, &w, sample);
+    let pos = cohesion_model::fmm::charges(&x).0;
+    let (cells, m2l, pairs, computed) = cohesion_model::fmm::census(&pos, &prm);
+    let (tt, et) = if n <= 100_000 {
+        let tf_tree = TreeSwimmers { n, theta };
+        let t = time(&|| {
+            let mut o = vec![0.0; x.len()];
+            tf_tree.eval(0.0, black_box(&x), &mut o);
+        });
+        (Some(t), Some(error(&x, &tree_induced(&x, theta), sample)))
+    } else {
+        (None, None)
+    };
+    Ok(SchoolBenchRow {
+        n,
+        direct_eval_seconds: td,
+        direct_eval_seconds_extrapolated_n2: td_extrapolated,
+        direct_rk4_step_seconds: td_step,
+        fmm_eval_seconds: tf,
+        fmm_rk4_step_seconds: tf_step,
+        fmm_rk4_start_seconds: tf_start,
+        fmm_rk4_steps_per_minute: 60.0 / tf_step,
+        rk4_steps_timed: steps,
+        rk4_evaluations_per_step: 4,
+        fmm_relative_error: ef,
+        fmm_error_over: if sample.is_some() {
+            "1000 random charges"
+        } else {
+            "all charges"
+        }
+        .into(),
+        fmm_cells: cells,
+        fmm_m2l_translations: m2l,
+        fmm_direct_pairs: pairs,
+        fmm_direct_pairs_computed: computed,
+        tree_eval_seconds: tt,
+        tree_relative_error: et,
+        fmm_over_direct: td.map(|d| tf / d),
+        direct_eval_over_n100: td.map(|d| d / b),
+        fmm_eval_over_n100_direct: tf / b,
+        peak_memory_kib: observer.peak_memory_kib(),
+    })
+}
