@@ -16,3 +16,5 @@ mod error;
 pub use error::{PlotError, Result};
 pub mod flow;
 pub mod pair;
+pub mod trajectory;
+pub mod school;

@@ -31,3 +31,5 @@ pub use pair_model::ring_pair;
 pub use progress::{Progress, Silent, with_threads};
 pub mod flow;
 pub mod pair;
+pub mod simulate;
+pub mod school;
