@@ -80,7 +80,7 @@ pub fn monodromy<F: Jacobian + Clone>(
 }
 
 /// Floquet analysis of a monodromy matrix.
-#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Floquet {
     /// The multipliers (eigenvalues of M), as (re, im), by decreasing modulus.
     pub multipliers: Vec<Complex>,

@@ -88,13 +88,13 @@ pub fn run(a: &BenchArgs) -> Result<()> {
             ModelKind::Ring => ([2.0, 0.3, 0.0], "2,0.3,0", 20),
             _ => ([1.0, 1.0, 0.0], "1,1,0", 100),
         };
-        let r = crate::orbit::refine_model(a.model, guess, 1e-12)?;
+        let r = cohesion_studies::orbit::refine_model(a.model, guess, &Default::default())?;
         let refine = start.elapsed().as_secs_f64();
         let fa = crate::orbit::FamilyArgs::new(a.model, from, points);
         let start = Instant::now();
         let (_, members) = match a.model {
-            ModelKind::ThreeD => crate::orbit::family::<Kernel3d>(a.model, guess, &fa)?,
-            ModelKind::TwoD => crate::orbit::family::<Kernel2d>(a.model, guess, &fa)?,
+            ModelKind::ThreeD => crate::orbit::family_pair(a.model, PlanarPair::<Kernel3d>::new(), guess, &fa)?,
+            ModelKind::TwoD => crate::orbit::family_pair(a.model, PlanarPair::<Kernel2d>::new(), guess, &fa)?,
             ModelKind::Ring => {
                 crate::orbit::family_pair(a.model, cohesion_studies::ring_pair(), guess, &fa)?
             }

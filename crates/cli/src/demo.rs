@@ -80,7 +80,7 @@ pub fn run(args: &DemoArgs) -> Result<()> {
         ("orbit_fig8c", [1.0, 1.0, 0.0]),
         ("orbit_fig10a", [-0.5, 1.5, std::f64::consts::FRAC_PI_4]),
     ] {
-        let r = crate::orbit::refine_model(ModelKind::ThreeD, q, 1e-12)?;
+        let r = cohesion_studies::orbit::refine_model(ModelKind::ThreeD, q, &Default::default())?;
         std::fs::write(
             args.out.join(format!("{name}.json")),
             serde_json::to_string_pretty(&r)?,
@@ -107,14 +107,14 @@ pub fn run(args: &DemoArgs) -> Result<()> {
         ("orbit_fig15b", [1.5, 1.0, 0.0, -15.0, -15.0]),
         ("orbit_fig15c", [1.0, 0.5, 0.0, -18.0, -18.0]),
     ] {
-        let r = crate::screw::refine_nonplanar(p, 1e-12)?;
+        let r = cohesion_studies::orbit::refine_nonplanar(p.into(), &Default::default())?;
         std::fs::write(
             args.out.join(format!("{name}.json")),
             serde_json::to_string_pretty(&r)?,
         )?;
         eprintln!(
             "{name}: relative periodic orbit, period {:.10}, screw {:.4}° per period, pitch {:.6}, {:.3} periods per helix turn",
-            r.period, r.screw_angle, r.pitch, r.screw.periods_per_turn
+            r.period, r.screw.angle_deg, r.screw.pitch, r.screw.periods_per_turn.unwrap_or(f64::INFINITY)
         );
     }
     let np_out = args.out.join("nonplanar_slice_alpha_beta.csv");

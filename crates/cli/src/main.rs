@@ -43,7 +43,7 @@ enum Command {
     Orbit(Box<orbit::OrbitArgs>),
     /// Continue a family of relative periodic orbits.
     #[command(allow_negative_numbers = true)]
-    OrbitFamily(Box<orbit::FamilyArgs>),
+    OrbitFamily(Box<orbit::FamilyCommand>),
     /// Heteroclinic connections from a relative equilibrium of the Δθ = 0 locus.
     Heteroclinic(heteroclinic::HeteroclinicArgs),
     /// The state space of the pair: orbits, the locus and a connection (paper Fig. 11b).
@@ -110,7 +110,7 @@ fn main() -> ExitCode {
         Command::Ensemble(a) => ensemble::run(a),
         Command::EnsembleMerge(a) => ensemble::merge(a),
         Command::Orbit(a) => orbit::run(a),
-        Command::OrbitFamily(a) => orbit::run_family(a),
+        Command::OrbitFamily(a) => orbit::run_family_command(a),
         Command::Heteroclinic(a) => heteroclinic::run(a),
         Command::StateSpace(a) => heteroclinic::run_state_space(a),
         Command::Equilibria(a) => equilibria::run(a),

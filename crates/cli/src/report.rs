@@ -160,7 +160,7 @@ fn build<P: PairModel + Jacobian>(a: &ReportArgs, pair: P) -> Result<(String, Va
     } else {
         ([1.0, 1.0, 0.0], "1,1,0")
     };
-    let r = crate::orbit::refine_pair(m, pair, guess, 1e-12)?;
+    let r = cohesion_studies::orbit::refine_pair(m, pair, guess, &Default::default())?;
     let points = match (m, a.quick) {
         (ModelKind::Ring, _) => 8,
         (_, true) => 30,
@@ -195,17 +195,14 @@ fn build<P: PairModel + Jacobian>(a: &ReportArgs, pair: P) -> Result<(String, Va
     )?;
     let mut orbits = json!({"representative": r, "family": members});
     if m == ModelKind::ThreeD {
-        let t: Vec<crate::transverse::TransverseOrbit> = members
-            .iter()
-            .map(|mm| crate::transverse::orbit(mm.state, mm.period, 1e-11))
-            .collect::<Result<_>>()?;
-        let sm = crate::transverse::summary(&t);
+        let t = cohesion_studies::orbit::transverse_family(&members, 1e-11)?;
+        let sm = cohesion_studies::orbit::transverse_summary(&t);
         writeln!(
             md,
             "Out-of-plane tilts: max ||μ⊥| − 1| = {:.1e} over the family (reversibility requires μ⊥ = ±1), verdicts {:?}; a tilt makes the orbit precess about swimmer 1's axis by s ∈ [{:.3}, {:.3}] rad per period per unit tilt.\n",
             sm.worst, sm.verdicts, sm.precession[0], sm.precession[1]
         )?;
-        let np = crate::screw::refine_nonplanar([1.5, 1.0, 0.0, -15.0, -15.0], 1e-12)?;
+        let np = cohesion_studies::orbit::refine_nonplanar([1.5, 1.0, 0.0, -15.0, -15.0].into(), &Default::default())?;
         writeln!(
             md,
             "Non-planar (Fig. 15b, (1.5, 1, 0, −15°, −15°)): a relative periodic orbit of the 4D reduced space, {}.\n",

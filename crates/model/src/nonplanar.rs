@@ -292,7 +292,7 @@ pub fn reversor(x: &[f64]) -> [f64; 6] {
 }
 
 /// The S¹-invariant coordinates of the 4D reduced space.
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Invariants {
     /// Distance of swimmer 2's centre from swimmer 1's axis, ρ = |d − (d·e_y) e_y|.
     pub rho: f64,
