@@ -18,3 +18,4 @@ pub mod flow;
 pub mod pair;
 pub mod trajectory;
 pub mod school;
+pub mod orbit;

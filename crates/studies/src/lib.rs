@@ -33,3 +33,4 @@ pub mod flow;
 pub mod pair;
 pub mod simulate;
 pub mod school;
+pub mod orbit;
