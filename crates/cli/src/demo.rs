@@ -137,6 +137,7 @@ pub fn run(args: &DemoArgs) -> Result<()> {
             shard: None,
             threads: None,
             stop_after: None,
+            json: false,
             options: crate::args::ClassifyFlags::default(),
         },
     })?;

@@ -301,8 +301,11 @@ pub fn make(id: &str, dir: &Path, quick: bool) -> Result<FigureNote> {
             })?;
             files.push(format!("{stem}.csv"));
             files.push(format!("{stem}.csv.json"));
-            let rows = crate::sweep::read_rows(&out)?;
-            let cohesive = rows.iter().filter(|r| crate::phase::cohesive(&r.1)).count() as f64
+            let rows = crate::sweep_files::read_rows(&out)?;
+            let cohesive = rows
+                .iter()
+                .filter(|r| r.1.is_some_and(|c| c.is_cohesive()))
+                .count() as f64
                 / rows.len() as f64;
             (
                 format!(
@@ -329,8 +332,11 @@ pub fn make(id: &str, dir: &Path, quick: bool) -> Result<FigureNote> {
                 sweep: sweep_args(out.clone()),
             })?;
             files.push(format!("{stem}.csv"));
-            let rows = crate::sweep::read_rows(&out)?;
-            let cohesive = rows.iter().filter(|r| crate::phase::cohesive(&r.1)).count() as f64
+            let rows = crate::sweep_files::read_rows(&out)?;
+            let cohesive = rows
+                .iter()
+                .filter(|r| r.1.is_some_and(|c| c.is_cohesive()))
+                .count() as f64
                 / rows.len() as f64;
             (
                 format!("cohesive volume fraction {cohesive:.4}"),
@@ -385,6 +391,7 @@ fn sweep_args(out: PathBuf) -> crate::phase::SweepArgs {
         shard: None,
         threads: None,
         stop_after: None,
+        json: false,
         options: crate::args::ClassifyFlags::default(),
     }
 }

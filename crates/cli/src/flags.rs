@@ -4,13 +4,14 @@
 use cohesion_studies::StudyError;
 
 /// Field names whose flag is not `--` + the name in kebab case.
-const RENAMED: [(&str, &str); 6] = [
+const RENAMED: [(&str, &str); 7] = [
     ("rtol", "--classify-rtol"),
     ("dalpha_deg", "--dalpha"),
     ("dbeta_deg", "--dbeta"),
     ("max_separation", "--max-separation"),
     ("state", "the configuration"),
     ("class", "the class column"),
+    ("slice", "the non-planar slice"),
 ];
 
 /// The flag of an option field (`equilibrium_tol` → `--equilibrium-tol`).

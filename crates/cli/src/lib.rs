@@ -33,5 +33,6 @@ pub mod simulate;
 pub mod speed;
 pub mod streamlines;
 pub mod sweep;
+pub mod sweep_files;
 pub mod swimmer_file;
 pub mod transverse;

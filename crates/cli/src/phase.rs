@@ -1,17 +1,21 @@
 //! `cohesion phase`, `cohesion volume` and `cohesion merge`: phase diagrams of the
-//! planar pair (paper Figs. 9, 13, 16, 17) and the cohesive volume (Fig. 11a).
+//! planar pair (paper Figs. 9, 13, 16, 17) and the cohesive volume (Fig. 11a). The
+//! sweeps are `cohesion_studies::sweep`, their files [`crate::sweep_files`], the
+//! figures `cohesion_plot::phase`.
 
-use std::collections::BTreeMap;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
-use anyhow::{Result, anyhow, bail};
+use anyhow::Result;
 use cohesion_model::ModelKind;
-use plotters::prelude::*;
-use serde_json::json;
-
-use crate::sweep::{
-    Axis, RunSweep, SweepSpec, grid_points, parse_axis, parse_shard, read_points, run_sweep,
+use cohesion_plot::phase::{locus_extent, plot_phase, plot_volume};
+use cohesion_studies::ClassifyOptions;
+use cohesion_studies::sweep::{
+    DthetaDescription, GridDescription, ListDescription, PlanarGrid, PointsDescription,
+    SweepDescription, dtheta_slices, sweep_planar,
 };
+
+use crate::sweep::{parse_axis, parse_shard, read_points};
+use crate::sweep_files::{self, HEADER, Outcome, RunSweep, Summary, planar_row};
 
 /// Options shared by the sweep commands.
 #[derive(Clone, Debug, clap::Args)]
@@ -31,9 +35,58 @@ pub struct SweepArgs {
     /// Stop after this many new points, as if killed (for testing --resume).
     #[arg(long, hide = true)]
     pub stop_after: Option<usize>,
+    /// Print a JSON summary (output, points, computed, resumed, class counts and
+    /// fractions) on stdout.
+    #[arg(long)]
+    pub json: bool,
     /// Classifier thresholds.
     #[command(flatten)]
     pub options: crate::args::ClassifyFlags,
+}
+
+impl SweepArgs {
+    /// The run options of the file layer.
+    pub fn run(&self) -> RunSweep {
+        RunSweep {
+            out: self.out.clone(),
+            resume: self.resume,
+            shard: self.shard,
+            threads: self.threads,
+            stop_after: self.stop_after,
+        }
+    }
+
+    /// The description of a sweep of `count` points with these options.
+    pub fn describe(
+        &self,
+        model: ModelKind,
+        points: PointsDescription,
+        options: ClassifyOptions,
+        count: usize,
+    ) -> SweepDescription {
+        SweepDescription {
+            model,
+            points,
+            options,
+            version: env!("CARGO_PKG_VERSION").into(),
+            count,
+        }
+    }
+
+    /// Prints the `--json` summary of a run, if asked.
+    pub fn summary<P>(
+        &self,
+        spec: &SweepDescription,
+        o: &Outcome<P>,
+        plot: Option<&PathBuf>,
+    ) -> Result<()> {
+        if self.json {
+            let mut s = Summary::of(&self.out, spec.model, spec.count, self.shard, o);
+            s.plot = plot.cloned();
+            crate::json::print_json(&s)?;
+        }
+        Ok(())
+    }
 }
 
 /// Arguments of `cohesion phase`.
@@ -111,106 +164,30 @@ pub struct MergeArgs {
     /// The merged CSV.
     #[arg(long)]
     pub out: PathBuf,
+    /// Print a JSON summary (output, points, class counts and fractions) on stdout.
+    #[arg(long)]
+    pub json: bool,
 }
 
-/// Colour and marker of each class.
-pub fn class_style(class: &str) -> (RGBColor, &'static str) {
-    match class {
-        "collision" => (RGBColor(0, 0, 0), "collision"),
-        "divergence" => (RGBColor(213, 60, 60), "divergence"),
-        "following" => (RGBColor(240, 180, 0), "following"),
-        "braid" => (RGBColor(0, 114, 178), "braid"),
-        "complex-braid" => (RGBColor(86, 180, 233), "complex braid"),
-        "oscillatory" => (RGBColor(0, 80, 140), "oscillatory"),
-        "orbit" => (RGBColor(0, 158, 115), "orbit"),
-        "complex-orbit" => (RGBColor(150, 210, 120), "complex orbit"),
-        "overlap" => (RGBColor(200, 200, 200), "overlap (excluded)"),
-        "undetermined" => (RGBColor(204, 121, 167), "undetermined"),
-        "relative-periodic" => (RGBColor(117, 112, 179), "relative periodic (3D braid)"),
-        "complex-relative-periodic" => (RGBColor(188, 150, 220), "complex relative periodic"),
-        "quasi-periodic" => (RGBColor(102, 166, 30), "quasi-periodic (torus)"),
-        "bounded" => (RGBColor(166, 86, 40), "bounded, irregular"),
-        _ => (RGBColor(120, 0, 120), "error"),
-    }
-}
-
-/// Cohesive classes (bounded motion).
-pub fn cohesive(class: &str) -> bool {
-    matches!(
-        class,
-        "following"
-            | "braid"
-            | "complex-braid"
-            | "oscillatory"
-            | "orbit"
-            | "complex-orbit"
-            | "relative-periodic"
-            | "complex-relative-periodic"
-            | "quasi-periodic"
-            | "bounded"
-    )
-}
-
-fn err<E: std::fmt::Debug>(e: E) -> anyhow::Error {
-    anyhow!("plotting failed: {e:?}")
-}
-
-/// Prints where a sweep went, its speed and its class fractions (the class in CSV
-/// column `column`).
-pub(crate) fn report(
-    stats: &crate::sweep::SweepStats,
-    rows: &BTreeMap<usize, String>,
-    out: &Path,
-    column: usize,
-) {
-    let mut counts: BTreeMap<&str, usize> = BTreeMap::new();
-    for r in rows.values() {
-        *counts
-            .entry(r.split(',').nth(column).unwrap_or(""))
-            .or_insert(0) += 1;
-    }
-    let total = rows.len().max(1) as f64;
-    let fractions: Vec<String> = counts
-        .iter()
-        .map(|(k, v)| format!("{k} {:.4}", *v as f64 / total))
-        .collect();
-    eprintln!(
-        "wrote {}: {} points ({} computed in {:.2} s, {:.0} per second; {} resumed); fractions: {}",
-        out.display(),
-        rows.len(),
-        stats.computed,
-        stats.seconds,
-        stats.computed as f64 / stats.seconds.max(1e-9),
-        stats.resumed,
-        fractions.join(", ")
-    );
-}
-
-/// Runs a sweep with the shared options and reports it; returns the rows.
+/// Runs a planar sweep with the shared options and reports it.
 fn sweep(
     model: ModelKind,
     points: &[[f64; 3]],
-    desc: serde_json::Value,
+    desc: PointsDescription,
     a: &SweepArgs,
-) -> Result<BTreeMap<usize, String>> {
-    let spec = SweepSpec {
-        model,
-        count: points.len(),
-        points: desc,
-        options: a.options.into(),
-        version: env!("CARGO_PKG_VERSION").into(),
-        header: crate::sweep::HEADER.into(),
-    };
-    let run = RunSweep {
-        out: a.out.clone(),
-        resume: a.resume,
-        shard: a.shard,
-        threads: a.threads,
-        stop_after: a.stop_after,
-    };
-    let (rows, stats) = run_sweep(&spec, points, &run)?;
-    report(&stats, &rows, &a.out, 4);
-    Ok(rows)
+) -> Result<(SweepDescription, Outcome<[f64; 3]>)> {
+    let o = a.options.options()?;
+    let spec = a.describe(model, desc, o, points.len());
+    let outcome = sweep_files::run(
+        &spec,
+        HEADER,
+        points,
+        &a.run(),
+        planar_row,
+        |options, progress, sink| sweep_planar(model, points, &o, options, progress, sink),
+    )?;
+    sweep_files::report(&outcome, &a.out);
+    Ok((spec, outcome))
 }
 
 /// `cohesion phase`.
@@ -219,254 +196,85 @@ pub fn run_phase(a: &PhaseArgs) -> Result<()> {
         return crate::npsweep::run(a);
     }
     let (points, desc) = if let Some(p) = &a.points {
-        let pts = read_points(p)?;
-        (pts, json!({"file": p.display().to_string()}))
+        let file = p.display().to_string();
+        (
+            read_points(p)?,
+            PointsDescription::List(ListDescription { file }),
+        )
     } else {
-        let (dx, dy) = (parse_axis("--dx", &a.dx)?, parse_axis("--dy", &a.dy)?);
-        cohesion_model::finite("dtheta", a.dtheta)?;
-        let thetas: Vec<f64> = match a.dtheta_slices {
-            Some(0) => bail!("--dtheta-slices must be at least 1"),
-            Some(n) => (1..=n)
-                .map(|k| k as f64 * std::f64::consts::PI / n as f64)
-                .collect(),
+        let ((lx, dx), (ly, dy)) = (parse_axis("dx", &a.dx)?, parse_axis("dy", &a.dy)?);
+        let dtheta = match a.dtheta_slices {
+            Some(n) => dtheta_slices(n)?,
             None => vec![a.dtheta],
         };
-        (
-            grid_points(&dx, &dy, &thetas),
-            json!({"dx": dx, "dy": dy, "dtheta": thetas}),
-        )
+        let grid = PlanarGrid { dx, dy, dtheta };
+        let desc = GridDescription {
+            dx: lx,
+            dy: ly,
+            dtheta: DthetaDescription::Values(grid.dtheta.clone()),
+        };
+        (grid.points()?, PointsDescription::Grid(desc))
     };
-    sweep(a.model, &points, desc, &a.sweep)?;
+    let (spec, outcome) = sweep(a.model, &points, desc, &a.sweep)?;
     if let Some(p) = &a.plot {
-        plot_phase(p, a.model, &crate::sweep::read_rows(&a.sweep.out)?)?;
-    }
-    Ok(())
-}
-
-/// Small multiples of phase diagrams, one per Δθ, one colour per class; the Δθ = 0
-/// locus of relative equilibria drawn over the Δθ = 0 diagram.
-pub fn plot_phase(path: &Path, model: ModelKind, rows: &[([f64; 3], String)]) -> Result<()> {
-    let mut slices: Vec<f64> = rows.iter().map(|r| r.0[2]).collect();
-    slices.sort_by(f64::total_cmp);
-    slices.dedup();
-    let n = slices.len();
-    let cols = n.min(4);
-    let nrows = n.div_ceil(cols);
-    let root =
-        SVGBackend::new(path, (430 * cols as u32, 440 * nrows as u32 + 40)).into_drawing_area();
-    root.fill(&WHITE).map_err(err)?;
-    let (top, body) = root.split_vertically(40);
-    top.titled(
-        &format!(
-            "{model} model: phase diagram{}",
-            if n > 1 { "s" } else { "" }
-        ),
-        ("sans-serif", 18),
-    )
-    .map_err(err)?;
-    let (xr, yr) = rows.iter().fold(
-        (
-            (f64::INFINITY, f64::NEG_INFINITY),
-            (f64::INFINITY, f64::NEG_INFINITY),
-        ),
-        |(x, y), r| {
-            (
-                (x.0.min(r.0[0]), x.1.max(r.0[0])),
-                (y.0.min(r.0[1]), y.1.max(r.0[1])),
-            )
-        },
-    );
-    let pad = 0.02 * (xr.1 - xr.0).max(yr.1 - yr.0).max(1e-9);
-    let boundary = if slices.contains(&0.0) {
-        Some(crate::boundary::boundary(
-            model,
-            (yr.0.abs().max(yr.1.abs()) + 1.0).max(2.0),
-        )?)
-    } else {
-        None
-    };
-    let mut present: Vec<&str> = rows.iter().map(|r| r.1.as_str()).collect();
-    present.sort();
-    present.dedup();
-    for (k, area) in body.split_evenly((nrows, cols)).iter().enumerate().take(n) {
-        let theta = slices[k];
-        let mut chart = ChartBuilder::on(area)
-            .caption(
-                format!("Δθ = {:.4} ({:.3}π)", theta, theta / std::f64::consts::PI),
-                ("sans-serif", 15),
-            )
-            .margin(10)
-            .x_label_area_size(35)
-            .y_label_area_size(45)
-            .build_cartesian_2d((xr.0 - pad)..(xr.1 + pad), (yr.0 - pad)..(yr.1 + pad))
-            .map_err(err)?;
-        chart
-            .configure_mesh()
-            .disable_mesh()
-            .x_desc("Δx / ℓ")
-            .y_desc("Δy / ℓ")
-            .label_style(("sans-serif", 12))
-            .draw()
-            .map_err(err)?;
-        for class in &present {
-            let (c, label) = class_style(class);
-            let pts: Vec<(f64, f64)> = rows
+        // The Δθ = 0 locus of relative equilibria (the boundary study), drawn over
+        // the Δθ = 0 diagram.
+        let locus: Vec<Vec<(f64, f64)>> = match locus_extent(&outcome.classes) {
+            Some(extent) => crate::boundary::boundary(a.model, extent)?
+                .branches
                 .iter()
-                .filter(|r| r.0[2] == theta && r.1 == *class)
-                .map(|r| (r.0[0], r.0[1]))
-                .collect();
-            let s = chart
-                .draw_series(pts.into_iter().map(move |p| Circle::new(p, 2, c.filled())))
-                .map_err(err)?;
-            if k == 0 {
-                s.label(label)
-                    .legend(move |(x, y)| Circle::new((x + 6, y), 4, c.filled()));
-            }
-        }
-        if theta == 0.0
-            && let Some(b) = &boundary
-        {
-            for (i, br) in b.branches.iter().enumerate() {
-                let pts: Vec<(f64, f64)> = br
-                    .points
-                    .iter()
-                    .map(|p| (p.dx, p.dy))
-                    .filter(|p| p.0 >= xr.0 && p.0 <= xr.1 && p.1 >= yr.0 && p.1 <= yr.1)
-                    .collect();
-                let s = chart
-                    .draw_series(LineSeries::new(pts, BLACK.stroke_width(2)))
-                    .map_err(err)?;
-                if i == 0 && k == 0 {
-                    s.label("relative equilibria (boundary)").legend(|(x, y)| {
-                        PathElement::new(vec![(x, y), (x + 14, y)], BLACK.stroke_width(2))
-                    });
-                }
-            }
-        }
-        if k == 0 {
-            chart
-                .configure_series_labels()
-                .background_style(WHITE.mix(0.85))
-                .border_style(RGBColor(180, 180, 180))
-                .label_font(("sans-serif", 12))
-                .position(SeriesLabelPosition::UpperRight)
-                .draw()
-                .map_err(err)?;
-        }
+                .map(|b| b.points.iter().map(|q| (q.dx, q.dy)).collect())
+                .collect(),
+            None => Vec::new(),
+        };
+        crate::files::write_svg(p, plot_phase(a.model, &outcome.classes, &locus))?;
     }
-    root.present().map_err(err)?;
-    Ok(())
+    a.sweep.summary(&spec, &outcome, a.plot.as_ref())
 }
 
 /// `cohesion volume`.
 pub fn run_volume(a: &VolumeArgs) -> Result<()> {
-    let (dx, dy, dt): (Axis, Axis, Axis) = (
-        parse_axis("--dx", &a.dx)?,
-        parse_axis("--dy", &a.dy)?,
-        parse_axis("--dtheta", &a.dtheta)?,
-    );
-    let points = grid_points(&dx, &dy, &dt.values);
-    let rows = sweep(
-        a.model,
-        &points,
-        json!({"dx": dx, "dy": dy, "dtheta": dt}),
-        &a.sweep,
-    )?;
-    let cohesive_n = rows
-        .values()
-        .filter(|r| cohesive(r.split(',').nth(4).unwrap_or("")))
-        .count();
+    let (lx, dx) = parse_axis("dx", &a.dx)?;
+    let (ly, dy) = parse_axis("dy", &a.dy)?;
+    let (lt, dt) = parse_axis("dtheta", &a.dtheta)?;
+    let grid = PlanarGrid {
+        dx,
+        dy,
+        dtheta: dt.values(),
+    };
+    let desc = PointsDescription::Grid(GridDescription {
+        dx: lx,
+        dy: ly,
+        dtheta: DthetaDescription::Axis(lt),
+    });
+    let (spec, outcome) = sweep(a.model, &grid.points()?, desc, &a.sweep)?;
     eprintln!(
         "cohesive volume fraction: {:.4} of {} voxels",
-        cohesive_n as f64 / rows.len() as f64,
-        rows.len()
+        outcome.counts.cohesive() as f64 / outcome.counts.total as f64,
+        outcome.counts.total
     );
     if let Some(p) = &a.plot {
-        plot_volume(
-            p,
-            a.model,
-            &dx,
-            &dy,
-            &crate::sweep::read_rows(&a.sweep.out)?,
-        )?;
+        crate::files::write_svg(p, plot_volume(a.model, &dx, &dy, &outcome.classes))?;
     }
-    Ok(())
-}
-
-/// The cohesive volume projected on (Δx, Δy): the fraction of the Δθ grid that is
-/// cohesive at each point, as shaded cells.
-pub fn plot_volume(
-    path: &Path,
-    model: ModelKind,
-    dx: &Axis,
-    dy: &Axis,
-    rows: &[([f64; 3], String)],
-) -> Result<()> {
-    let mut frac: BTreeMap<(u64, u64), (usize, usize)> = BTreeMap::new();
-    for (q, class) in rows {
-        let e = frac
-            .entry((q[0].to_bits(), q[1].to_bits()))
-            .or_insert((0, 0));
-        e.1 += 1;
-        if cohesive(class) {
-            e.0 += 1;
-        }
-    }
-    let hx = if dx.values.len() > 1 {
-        dx.values[1] - dx.values[0]
-    } else {
-        1.0
-    };
-    let hy = if dy.values.len() > 1 {
-        dy.values[1] - dy.values[0]
-    } else {
-        1.0
-    };
-    let root = SVGBackend::new(path, (760, 700)).into_drawing_area();
-    root.fill(&WHITE).map_err(err)?;
-    let (x0, x1) = (
-        dx.values[0] - hx / 2.0,
-        dx.values[dx.values.len() - 1] + hx / 2.0,
-    );
-    let (y0, y1) = (
-        dy.values[0] - hy / 2.0,
-        dy.values[dy.values.len() - 1] + hy / 2.0,
-    );
-    let mut chart = ChartBuilder::on(&root)
-        .caption(
-            format!("{model} model: cohesive volume, fraction of Δθ cohesive at each (Δx, Δy)"),
-            ("sans-serif", 16),
-        )
-        .margin(15)
-        .x_label_area_size(40)
-        .y_label_area_size(50)
-        .build_cartesian_2d(x0..x1, y0..y1)
-        .map_err(err)?;
-    chart
-        .configure_mesh()
-        .disable_mesh()
-        .x_desc("Δx / ℓ")
-        .y_desc("Δy / ℓ")
-        .draw()
-        .map_err(err)?;
-    chart
-        .draw_series(frac.iter().map(|(&(bx, by), &(c, t))| {
-            let (x, y) = (f64::from_bits(bx), f64::from_bits(by));
-            let f = c as f64 / t as f64;
-            let shade = |v: u8| (255.0 - (255.0 - v as f64) * f).round() as u8;
-            Rectangle::new(
-                [(x - hx / 2.0, y - hy / 2.0), (x + hx / 2.0, y + hy / 2.0)],
-                RGBColor(shade(0), shade(80), shade(160)).filled(),
-            )
-        }))
-        .map_err(err)?;
-    root.present().map_err(err)?;
-    Ok(())
+    a.sweep.summary(&spec, &outcome, a.plot.as_ref())
 }
 
 /// `cohesion merge`.
 pub fn run_merge(a: &MergeArgs) -> Result<()> {
-    crate::sweep::merge(&a.parts, &a.out)?;
+    let m = sweep_files::merge(&a.parts, &a.out)?;
     eprintln!("merged {} parts into {}", a.parts.len(), a.out.display());
+    if a.json {
+        /// The summary of the merged file, with its parts.
+        #[derive(serde::Serialize)]
+        struct Merge<'a> {
+            #[serde(flatten)]
+            summary: Summary,
+            parts: &'a [PathBuf],
+        }
+        crate::json::print_json(&Merge {
+            summary: Summary::counts(&a.out, m.spec.model, m.spec.count, &m.counts),
+            parts: &a.parts,
+        })?;
+    }
     Ok(())
 }

@@ -14,3 +14,4 @@ pub mod classes;
 mod error;
 
 pub use error::{PlotError, Result};
+pub mod phase;

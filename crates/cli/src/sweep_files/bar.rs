@@ -1,0 +1,34 @@
+//! The progress bar of a sweep (indicatif), as the studies' [`Progress`] observer.
+
+use cohesion_studies::Progress;
+use indicatif::{ProgressBar, ProgressStyle};
+
+/// A progress bar on stderr over the points still to compute.
+pub struct Bar(ProgressBar);
+
+impl Bar {
+    /// A bar counting `what` (e.g. `configurations`).
+    pub fn new(what: &str) -> Bar {
+        let bar = ProgressBar::new(0);
+        bar.set_style(
+            ProgressStyle::with_template(&format!(
+                "{{bar:40}} {{pos}}/{{len}} {what}, {{per_sec}}, {{eta}} left"
+            ))
+            .expect("template"),
+        );
+        Bar(bar)
+    }
+}
+
+impl Progress for Bar {
+    fn start(&self, total: usize, done: usize) {
+        self.0.set_length(total.saturating_sub(done) as u64);
+        self.0.reset();
+    }
+    fn advance(&self, n: usize) {
+        self.0.inc(n as u64);
+    }
+    fn finish(&self) {
+        self.0.finish_and_clear();
+    }
+}

@@ -1,0 +1,271 @@
+//! The files of resumable, shardable sweeps (`cohesion phase`, `volume`, `merge`);
+//! the sweeps themselves are `cohesion_studies::sweep`.
+//!
+//! * Points are numbered in a deterministic order (the grid's, or the file's);
+//!   every result is a pure function of its point, so the output does not depend on
+//!   the number of threads.
+//! * While running, finished rows are appended (and flushed) to `<out>.partial` by
+//!   a [`Sink`] of the study, with the sweep's description in `<out>.partial.json`.
+//!   A sweep killed at any point and run again with `--resume` skips the rows
+//!   already there (a torn last line is recomputed) and writes the same final file
+//!   as an uninterrupted run; the final CSV and its JSON sidecar `<out>.json` are
+//!   written through a temporary file and a rename, and the partial files are then
+//!   removed.
+//! * `--shard K/N` computes the points whose index is K − 1 modulo N; `cohesion
+//!   merge` ([`merge()`]) joins the parts into the file a single run gives.
+
+mod bar;
+mod merge;
+mod report;
+mod rows;
+
+pub use bar::Bar;
+pub use merge::{Merged, merge};
+pub use report::{Summary, fractions_line, report};
+pub use rows::{
+    FAILED, HEADER, NONPLANAR_HEADER, by_name, class_column, class_of, nonplanar_row, planar_row,
+    read_rows,
+};
+
+use std::collections::BTreeMap;
+use std::io::Write as _;
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+
+use anyhow::{Context, Result, bail};
+use cohesion_studies::sweep::{
+    ClassCounts, Classified, Shard, Sink, SweepDescription, SweepOptions, SweepResult,
+};
+use cohesion_studies::{MotionClass, Progress, StudyError};
+
+/// How a sweep runs and where it writes.
+#[derive(Clone, Debug)]
+pub struct RunSweep {
+    /// Output CSV.
+    pub out: PathBuf,
+    /// Continue an interrupted run.
+    pub resume: bool,
+    /// Compute only part K of N (1-based K).
+    pub shard: Option<(usize, usize)>,
+    /// Worker threads (default: all cores).
+    pub threads: Option<usize>,
+    /// Stop after computing this many new points, leaving the partial file as a kill
+    /// would (for testing `--resume`).
+    pub stop_after: Option<usize>,
+}
+
+/// A finished sweep run: its rows, and every point with its class, in index order.
+#[derive(Clone, Debug)]
+pub struct Outcome<P> {
+    /// The CSV rows of this run (resumed and computed), by index.
+    pub rows: BTreeMap<usize, String>,
+    /// The points of the rows with their classes (`None`: failed), in index order.
+    pub classes: Vec<(P, Option<MotionClass>)>,
+    /// Class counts of the rows.
+    pub counts: ClassCounts,
+    /// Points computed in this run.
+    pub computed: usize,
+    /// Points taken from the partial file.
+    pub resumed: usize,
+    /// Wall time of the computation, seconds.
+    pub seconds: f64,
+}
+
+/// `<out>` + `ext`.
+pub fn beside(out: &Path, ext: &str) -> PathBuf {
+    let mut s = out.as_os_str().to_owned();
+    s.push(ext);
+    PathBuf::from(s)
+}
+
+#[derive(serde::Serialize)]
+struct PartialSpec<'a> {
+    spec: &'a SweepDescription,
+    shard: Option<Shard>,
+}
+
+#[derive(serde::Serialize)]
+struct Sidecar<'a> {
+    spec: &'a SweepDescription,
+    shard: Option<Shard>,
+    rows: usize,
+    class_counts: BTreeMap<&'static str, usize>,
+}
+
+/// Writes the final CSV and its sidecar `<out>.json`.
+pub fn write_final(
+    out: &Path,
+    header: &str,
+    spec: &SweepDescription,
+    rows: &BTreeMap<usize, String>,
+    counts: &ClassCounts,
+    shard: Option<Shard>,
+) -> Result<()> {
+    let mut text = String::with_capacity(rows.len() * 120 + header.len() + 1);
+    for line in std::iter::once(header).chain(rows.values().map(String::as_str)) {
+        text.push_str(line);
+        text.push('\n');
+    }
+    crate::files::write_text(out, &text)?;
+    let side = Sidecar {
+        spec,
+        shard,
+        rows: rows.len(),
+        class_counts: by_name(counts),
+    };
+    crate::files::write_text(
+        &beside(out, ".json"),
+        &(serde_json::to_string_pretty(&side)? + "\n"),
+    )
+}
+
+/// Finished rows of a partial file: complete lines with the right number of fields,
+/// an index and a class (a torn last line is dropped).
+fn read_partial(path: &Path, header: &str) -> BTreeMap<usize, String> {
+    let Ok(text) = std::fs::read_to_string(path) else {
+        return BTreeMap::new();
+    };
+    let complete = match text.rsplit_once('\n') {
+        _ if text.ends_with('\n') => text.as_str(),
+        Some((whole, _)) => whole,
+        None => "",
+    };
+    let (fields, column) = (header.split(',').count(), class_column(header));
+    complete
+        .lines()
+        .filter(|l| l.split(',').count() == fields && class_of(l, column).is_some())
+        .filter_map(|l| Some((l.split(',').next()?.parse().ok()?, l.to_string())))
+        .collect()
+}
+
+/// Appends each finished row to the partial file, flushed (a kill loses at most the
+/// rows in flight).
+struct FileSink<'a, F> {
+    file: Mutex<std::io::BufWriter<std::fs::File>>,
+    path: &'a Path,
+    row: &'a F,
+}
+
+impl<P, R, F> Sink<P, R> for FileSink<'_, F>
+where
+    F: Fn(usize, &P, &Result<R, StudyError>) -> String + Sync,
+{
+    fn accept(
+        &self,
+        index: usize,
+        point: &P,
+        result: &Result<R, StudyError>,
+    ) -> Result<(), StudyError> {
+        let line = (self.row)(index, point, result);
+        let mut w = self
+            .file
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        writeln!(w, "{line}")
+            .and_then(|_| w.flush())
+            .map_err(|e| StudyError::Sink(format!("cannot write {}: {e}", self.path.display())))
+    }
+}
+
+/// Runs (or resumes) a sweep of `points` described by `spec` and writes the final
+/// CSV (rows by `row`, under `header`) and its sidecar. `compute` is the study's
+/// sweep, called with the options, the observer and the sink.
+pub fn run<P, R, F>(
+    spec: &SweepDescription,
+    header: &str,
+    points: &[P],
+    r: &RunSweep,
+    row: F,
+    compute: impl FnOnce(
+        &SweepOptions,
+        &dyn Progress,
+        &dyn Sink<P, R>,
+    ) -> Result<SweepResult<P, R>, StudyError>,
+) -> Result<Outcome<P>>
+where
+    P: Clone,
+    R: Classified,
+    F: Fn(usize, &P, &Result<R, StudyError>) -> String + Sync,
+{
+    let shard = r.shard.map(|(k, n)| Shard { k, n });
+    let mut options = SweepOptions {
+        threads: r.threads,
+        shard,
+        limit: r.stop_after,
+        ..SweepOptions::default()
+    };
+    options.validate()?;
+    cohesion_studies::at_least("points", points.len(), 1)?;
+    let (partial, partial_spec) = (beside(&r.out, ".partial"), beside(&r.out, ".partial.json"));
+    let spec_text = serde_json::to_string_pretty(&PartialSpec { spec, shard })?;
+    let mut rows = BTreeMap::new();
+    if partial.exists() || partial_spec.exists() {
+        if !r.resume {
+            bail!(
+                "an interrupted run of this sweep exists ({}): pass --resume to continue it, or delete it",
+                partial.display()
+            );
+        }
+        let old = std::fs::read_to_string(&partial_spec).unwrap_or_default();
+        if old.trim() != spec_text.trim() {
+            bail!(
+                "{} describes a different sweep (model, grid, options, shard or version differ): delete it or run the same sweep",
+                partial_spec.display()
+            );
+        }
+        rows = read_partial(&partial, header);
+        rows.retain(|&i, _| i < points.len() && shard.is_none_or(|s| s.contains(i)));
+    } else {
+        std::fs::write(&partial_spec, &spec_text)
+            .with_context(|| format!("cannot write {}", partial_spec.display()))?;
+    }
+    // Rewrite the partial file without any torn line before appending.
+    let clean: String = rows.values().map(|v| format!("{v}\n")).collect();
+    std::fs::write(&partial, clean)
+        .with_context(|| format!("cannot write {}", partial.display()))?;
+    let file = std::fs::OpenOptions::new()
+        .append(true)
+        .open(&partial)
+        .with_context(|| format!("cannot open {}", partial.display()))?;
+    let sink = FileSink {
+        file: Mutex::new(std::io::BufWriter::new(file)),
+        path: &partial,
+        row: &row,
+    };
+    options.skip = rows.keys().copied().collect();
+    let start = std::time::Instant::now();
+    let result = compute(&options, &Bar::new("configurations"), &sink);
+    let seconds = start.elapsed().as_secs_f64();
+    drop(sink);
+    let result = result?;
+    if result.remaining > 0 {
+        bail!(
+            "stopped after {} points as asked (--stop-after); continue with --resume",
+            result.items.len()
+        );
+    }
+    let column = class_column(header);
+    let mut classes: BTreeMap<usize, Option<MotionClass>> = rows
+        .iter()
+        .map(|(&i, l)| (i, class_of(l, column).flatten()))
+        .collect();
+    for it in &result.items {
+        rows.insert(it.index, row(it.index, &it.point, &it.result));
+        classes.insert(it.index, it.result.as_ref().ok().map(R::class));
+    }
+    let counts = ClassCounts::from_classes(classes.values().copied());
+    write_final(&r.out, header, spec, &rows, &counts, shard)?;
+    let _ = std::fs::remove_file(&partial);
+    let _ = std::fs::remove_file(&partial_spec);
+    Ok(Outcome {
+        classes: classes
+            .into_iter()
+            .map(|(i, c)| (points[i].clone(), c))
+            .collect(),
+        rows,
+        counts,
+        computed: result.items.len(),
+        resumed: result.skipped,
+        seconds,
+    })
+}

@@ -1,0 +1,100 @@
+//! What a sweep command tells its user: the report line on stderr and, with
+//! `--json`, one JSON document on stdout.
+
+use std::path::{Path, PathBuf};
+
+use cohesion_model::ModelKind;
+use cohesion_studies::sweep::{ClassCounts, ClassFractions, Shard};
+
+use super::{Outcome, beside, by_name};
+
+/// The `--json` document of `cohesion phase`, `volume` and `merge`.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct Summary {
+    /// The output CSV.
+    pub out: PathBuf,
+    /// Its sidecar.
+    pub sidecar: PathBuf,
+    /// The SVG written, if any.
+    pub plot: Option<PathBuf>,
+    /// Model.
+    pub model: ModelKind,
+    /// Points in the output (this shard's).
+    pub points: usize,
+    /// Points of the whole sweep (all shards).
+    pub count: usize,
+    /// The shard computed (`null`: all points).
+    pub shard: Option<Shard>,
+    /// Points computed by this run.
+    pub computed: usize,
+    /// Points taken from an interrupted run (`--resume`).
+    pub resumed: usize,
+    /// Wall time of the computation, seconds.
+    pub seconds: f64,
+    /// Class counts (and failed points).
+    pub class_counts: ClassCounts,
+    /// Class fractions (and the failed and cohesive fractions).
+    pub fractions: ClassFractions,
+    /// Fraction of the points whose motion is cohesive.
+    pub cohesive_fraction: f64,
+}
+
+impl Summary {
+    /// The summary of a sweep run.
+    pub fn of<P>(
+        out: &Path,
+        model: ModelKind,
+        count: usize,
+        shard: Option<(usize, usize)>,
+        o: &Outcome<P>,
+    ) -> Summary {
+        let mut s = Summary::counts(out, model, count, &o.counts);
+        s.shard = shard.map(|(k, n)| Shard { k, n });
+        (s.computed, s.resumed, s.seconds) = (o.computed, o.resumed, o.seconds);
+        s
+    }
+
+    /// The summary of a file with these counts (a merge: nothing computed).
+    pub fn counts(out: &Path, model: ModelKind, count: usize, counts: &ClassCounts) -> Summary {
+        let fractions = counts.fractions();
+        Summary {
+            out: out.to_path_buf(),
+            sidecar: beside(out, ".json"),
+            plot: None,
+            model,
+            points: counts.total,
+            count,
+            shard: None,
+            computed: 0,
+            resumed: 0,
+            seconds: 0.0,
+            class_counts: counts.clone(),
+            cohesive_fraction: fractions.cohesive,
+            fractions,
+        }
+    }
+}
+
+/// The class fractions as `name 0.1234, ...`, in name order (`error` for failed).
+pub fn fractions_line(counts: &ClassCounts) -> String {
+    let total = counts.total.max(1) as f64;
+    by_name(counts)
+        .iter()
+        .map(|(k, v)| format!("{k} {:.4}", *v as f64 / total))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// Prints where a sweep went, its speed and its class fractions (stderr).
+pub fn report<P>(o: &Outcome<P>, out: &Path) {
+    eprintln!(
+        "wrote {}: {} points ({} computed in {:.2} s, {:.0} per second; {} resumed); fractions: {}",
+        out.display(),
+        o.rows.len(),
+        o.computed,
+        o.seconds,
+        o.computed as f64 / o.seconds.max(1e-9),
+        o.resumed,
+        fractions_line(&o.counts)
+    );
+}

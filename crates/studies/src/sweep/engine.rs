@@ -1,0 +1,228 @@
+//! The sweep engine: a job over a list of points, in parallel, with a shard
+//! selection, a skip list (resume), a budget, cancellation and a sink that sees
+//! every result as it finishes.
+//!
+//! Every result is a pure function of its point, and the results are returned in
+//! index order, so nothing depends on the number of threads. The sink is called from
+//! the worker threads, once per computed point, in no particular order.
+
+use std::collections::BTreeSet;
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+use rayon::prelude::*;
+
+use crate::error::{Result, StudyError, at_least};
+use crate::progress::{Progress, max_threads, with_threads};
+
+/// Part `k` of `n` (1 ≤ k ≤ n) of a sweep: the points whose index is k − 1 modulo n.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub struct Shard {
+    /// Which part, from 1.
+    pub k: usize,
+    /// Number of parts.
+    pub n: usize,
+}
+
+impl Shard {
+    /// Checks 1 ≤ k ≤ n.
+    pub fn validate(&self) -> Result<()> {
+        if self.n == 0 || self.k == 0 || self.k > self.n {
+            return Err(StudyError::invalid(
+                "shard",
+                format!("{}/{}", self.k, self.n),
+                "K/N with 1 ≤ K ≤ N",
+            ));
+        }
+        Ok(())
+    }
+
+    /// Whether point `index` belongs to this part.
+    pub fn contains(&self, index: usize) -> bool {
+        index % self.n == self.k - 1
+    }
+}
+
+/// How a sweep runs.
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SweepOptions {
+    /// Worker threads (`None`: one per core).
+    pub threads: Option<usize>,
+    /// Compute only this part of the points.
+    pub shard: Option<Shard>,
+    /// Indices already done (by an interrupted run): not computed again.
+    pub skip: BTreeSet<usize>,
+    /// Compute at most this many points (the first in index order of those still to
+    /// do); the others are left for a later call ([`SweepResult::remaining`]).
+    pub limit: Option<usize>,
+}
+
+impl SweepOptions {
+    /// Checks the thread count and the shard.
+    pub fn validate(&self) -> Result<()> {
+        if let Some(n) = self.threads {
+            at_least("threads", n, 1)?;
+            if n > max_threads() {
+                return Err(StudyError::invalid(
+                    "threads",
+                    n,
+                    format!("at most {} (64 per core)", max_threads()),
+                ));
+            }
+        }
+        self.shard.as_ref().map_or(Ok(()), Shard::validate)
+    }
+
+    /// The indices of this shard among `count` points.
+    pub fn selected(&self, count: usize) -> impl Iterator<Item = usize> + '_ {
+        (0..count).filter(|&i| self.shard.is_none_or(|s| s.contains(i)))
+    }
+}
+
+/// Receives each result as it is computed (to write it to a file, say, so that an
+/// interrupted sweep can resume). Called from worker threads.
+pub trait Sink<P, R>: Sync {
+    /// Point `index` (`point`) finished with `result`. An error stops the sweep.
+    fn accept(&self, index: usize, point: &P, result: &Result<R>) -> Result<()>;
+}
+
+/// The sink that keeps nothing.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Discard;
+
+impl<P, R> Sink<P, R> for Discard {
+    fn accept(&self, _: usize, _: &P, _: &Result<R>) -> Result<()> {
+        Ok(())
+    }
+}
+
+impl<P, R, F> Sink<P, R> for F
+where
+    F: Fn(usize, &P, &Result<R>) -> Result<()> + Sync,
+{
+    fn accept(&self, index: usize, point: &P, result: &Result<R>) -> Result<()> {
+        self(index, point, result)
+    }
+}
+
+/// One computed point.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+#[serde(bound(serialize = "P: serde::Serialize, R: serde::Serialize"))]
+pub struct SweepItem<P, R> {
+    /// Index of the point in the sweep.
+    pub index: usize,
+    /// The point.
+    pub point: P,
+    /// Its result (serialised as the result, or as `{"error": message}`).
+    #[serde(serialize_with = "ok_or_error")]
+    pub result: Result<R>,
+}
+
+fn ok_or_error<R: serde::Serialize, S: serde::Serializer>(
+    r: &Result<R>,
+    s: S,
+) -> std::result::Result<S::Ok, S::Error> {
+    use serde::ser::SerializeStruct;
+    match r {
+        Ok(v) => v.serialize(s),
+        Err(e) => {
+            let mut m = s.serialize_struct("Failure", 1)?;
+            m.serialize_field("error", &e.to_string())?;
+            m.end()
+        }
+    }
+}
+
+/// The results of a sweep call.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+#[serde(bound(serialize = "P: serde::Serialize, R: serde::Serialize"))]
+pub struct SweepResult<P, R> {
+    /// The points computed by this call, in index order.
+    pub items: Vec<SweepItem<P, R>>,
+    /// Points of the shard skipped as already done.
+    pub skipped: usize,
+    /// Points of the shard left undone by [`SweepOptions::limit`].
+    pub remaining: usize,
+}
+
+/// Runs `job` on the points selected by `options` (the shard, minus the skip list,
+/// up to the limit), on `options.threads` workers, telling `progress` and `sink`
+/// about each finished point.
+///
+/// Errors: invalid options or no points; the first error of the sink; or
+/// [`StudyError::Cancelled`] when `progress` cancels (the points finished before
+/// were given to the sink). A failed point is not an error of the sweep: its
+/// result is an `Err`.
+pub fn sweep<P, R>(
+    points: &[P],
+    job: impl Fn(&P) -> Result<R> + Sync,
+    options: &SweepOptions,
+    progress: &dyn Progress,
+    sink: &dyn Sink<P, R>,
+) -> Result<SweepResult<P, R>>
+where
+    P: Clone + Send + Sync,
+    R: Send,
+{
+    options.validate()?;
+    at_least("points", points.len(), 1)?;
+    let selected: Vec<usize> = options.selected(points.len()).collect();
+    let mut todo: Vec<usize> = selected
+        .iter()
+        .copied()
+        .filter(|i| !options.skip.contains(i))
+        .collect();
+    let skipped = selected.len() - todo.len();
+    let remaining = options.limit.map_or(0, |n| todo.len().saturating_sub(n));
+    todo.truncate(todo.len() - remaining);
+    progress.start(skipped + todo.len(), skipped);
+    let stop = AtomicBool::new(false);
+    let failure: Mutex<Option<StudyError>> = Mutex::new(None);
+    let run = || {
+        todo.par_iter()
+            .map(|&i| {
+                if stop.load(Ordering::Relaxed) || progress.cancelled() {
+                    return None;
+                }
+                let result = job(&points[i]);
+                if let Err(e) = sink.accept(i, &points[i], &result) {
+                    stop.store(true, Ordering::Relaxed);
+                    failure
+                        .lock()
+                        .unwrap_or_else(std::sync::PoisonError::into_inner)
+                        .get_or_insert(e);
+                    return None;
+                }
+                progress.advance(1);
+                Some(SweepItem {
+                    index: i,
+                    point: points[i].clone(),
+                    result,
+                })
+            })
+            .collect::<Vec<_>>()
+    };
+    let done = with_threads(options.threads, run);
+    progress.finish();
+    let done = done?;
+    if let Some(e) = failure
+        .into_inner()
+        .unwrap_or_else(std::sync::PoisonError::into_inner)
+    {
+        return Err(e);
+    }
+    let total = done.len();
+    let items: Vec<SweepItem<P, R>> = done.into_iter().flatten().collect();
+    if items.len() < total {
+        return Err(StudyError::Cancelled {
+            done: items.len(),
+            total,
+        });
+    }
+    Ok(SweepResult {
+        items,
+        skipped,
+        remaining,
+    })
+}

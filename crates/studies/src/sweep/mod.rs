@@ -1,0 +1,80 @@
+//! Sweeps of the classifier over grids and lists of configurations (the phase
+//! diagrams of the paper, Figs. 9, 11a, 13, 16, 17, and the non-planar slices of
+//! §III.D).
+//!
+//! * The points: [`PlanarGrid`] (Δθ outermost, then Δx, then Δy), a list of planar
+//!   points, or a [`NonPlanarSlice`] in the paper's parameters; [`Axis`] is a grid
+//!   axis `start:stop:count`.
+//! * The engine [`sweep`] runs a job over the points in parallel (rayon, on a pool
+//!   of [`SweepOptions::threads`]), with a shard selection ([`Shard`]: the points
+//!   with index ≡ k − 1 mod n), a skip list of points already done (resume) and a
+//!   budget; it returns the typed results in index order and hands each one, as it
+//!   finishes, to a caller's [`Sink`] (a file, for a resumable run). Every result is
+//!   a pure function of its point: nothing depends on the number of threads.
+//! * [`sweep_planar`] and [`sweep_nonplanar`] are the engine with the classifier
+//!   ([`crate::classify`]); [`ClassCounts`] counts the classes of a result set.
+//! * [`SweepDescription`] describes a sweep (model, points, options, version,
+//!   count): the identity of a sweep for resuming and merging.
+
+mod axis;
+mod counts;
+mod description;
+mod engine;
+mod grid;
+
+pub use axis::{Axis, MAX_POINTS, product};
+pub use counts::{ClassCounts, ClassFractions, Classified};
+pub use description::{
+    AxisLabel, DthetaDescription, GridDescription, ListDescription, NONPLANAR_CONVENTION,
+    NonPlanarDescription, PointsDescription, SweepDescription,
+};
+pub use engine::{Discard, Shard, Sink, SweepItem, SweepOptions, SweepResult, sweep};
+pub use grid::{NonPlanarSlice, PlanarGrid, SliceParameter, dtheta_slices};
+
+use cohesion_model::ModelKind;
+
+use crate::classify::{
+    Classification, ClassifyOptions, NonPlanarClassification, PaperParameters, classify_model,
+    classify_nonplanar, paper_state,
+};
+use crate::error::Result;
+use crate::progress::Progress;
+
+/// Classifies planar points [Δx, Δy, Δθ] of `model` ([`classify_model`]) with
+/// [`sweep`].
+pub fn sweep_planar(
+    model: ModelKind,
+    points: &[[f64; 3]],
+    classify: &ClassifyOptions,
+    options: &SweepOptions,
+    progress: &dyn Progress,
+    sink: &dyn Sink<[f64; 3], Classification>,
+) -> Result<SweepResult<[f64; 3], Classification>> {
+    classify.validate()?;
+    sweep(
+        points,
+        |q| classify_model(model, *q, classify),
+        options,
+        progress,
+        sink,
+    )
+}
+
+/// Classifies non-planar points of the 3D model, in the paper's parameters
+/// ([`paper_state`], [`classify_nonplanar`]), with [`sweep`].
+pub fn sweep_nonplanar(
+    points: &[PaperParameters],
+    classify: &ClassifyOptions,
+    options: &SweepOptions,
+    progress: &dyn Progress,
+    sink: &dyn Sink<PaperParameters, NonPlanarClassification>,
+) -> Result<SweepResult<PaperParameters, NonPlanarClassification>> {
+    classify.validate()?;
+    sweep(
+        points,
+        |p| paper_state((*p).into()).and_then(|x0| classify_nonplanar(x0, classify)),
+        options,
+        progress,
+        sink,
+    )
+}
