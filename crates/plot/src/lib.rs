@@ -19,3 +19,4 @@ pub mod pair;
 pub mod trajectory;
 pub mod school;
 pub mod orbit;
+pub mod phase;

@@ -34,3 +34,4 @@ pub mod pair;
 pub mod simulate;
 pub mod school;
 pub mod orbit;
+pub mod sweep;
