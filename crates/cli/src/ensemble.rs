@@ -203,7 +203,10 @@ fn read(dirs: &[PathBuf]) -> Result<(Value, BTreeMap<usize, SummaryFile>)> {
             }
         }
     }
-    Ok((spec.expect("at least one directory (clap requires it)"), found))
+    Ok((
+        spec.expect("at least one directory (clap requires it)"),
+        found,
+    ))
 }
 
 /// `cohesion ensemble-merge`.

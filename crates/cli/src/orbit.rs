@@ -282,10 +282,14 @@ fn family_command(a: &FamilyArgs, json: bool) -> Result<()> {
         Vec::new()
     };
     if let Some(path) = &a.out {
-        crate::files::write_text(path, &family_csv(members, a.transverse.then_some(&transverse)))?;
+        crate::files::write_text(
+            path,
+            &family_csv(members, a.transverse.then_some(&transverse)),
+        )?;
     }
     if let Some(path) = &a.plot {
-        let orbits = cohesion_studies::with_pair!(a.model, pair => sample_members(pair, members, 8))?;
+        let orbits =
+            cohesion_studies::with_pair!(a.model, pair => sample_members(pair, members, 8))?;
         crate::files::write_svg(path, cohesion_plot::orbit::family(a.model, &f, &orbits))?;
         if a.transverse {
             crate::files::write_svg(

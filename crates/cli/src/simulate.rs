@@ -17,7 +17,8 @@ use crate::swimmer_file;
 
 /// Parses `--integrator` (`dop853` or `rk4`).
 pub fn parse_scheme(s: &str) -> Result<Scheme, String> {
-    s.parse().map_err(|e: cohesion_studies::StudyError| e.to_string())
+    s.parse()
+        .map_err(|e: cohesion_studies::StudyError| e.to_string())
 }
 
 /// Options shared by every command that integrates swimmers (the flags of
@@ -97,7 +98,6 @@ pub struct SimulateArgs {
     pub json: bool,
 }
 
-
 impl RunArgs {
     /// Settings for drawing a known bounded motion: DOP853 at rtol 1e-10, no
     /// divergence stop, the default contact distances ([`RunOptions::for_plots`]).
@@ -144,7 +144,10 @@ impl From<&RunOptions> for RunArgs {
 /// Runs a simulation ([`cohesion_studies::simulate::simulate`] with the options of
 /// `run`): the name orbit, figure and demo call.
 pub fn simulate(initial: Initial, run: &RunArgs) -> Result<SimOutput> {
-    Ok(cohesion_studies::simulate::simulate(initial, &run.options())?)
+    Ok(cohesion_studies::simulate::simulate(
+        initial,
+        &run.options(),
+    )?)
 }
 
 /// The reduced planar coordinates of every sample of a planar pair.
@@ -180,7 +183,6 @@ pub fn initial(a: &SimulateArgs) -> Result<Initial> {
         Ok(Initial::planar(model, [dx, dy, a.dtheta.unwrap_or(0.0)])?)
     }
 }
-
 
 /// `cohesion simulate`.
 pub fn run(args: &SimulateArgs) -> Result<()> {

@@ -15,8 +15,8 @@ mod error;
 
 pub use error::{PlotError, Result};
 pub mod flow;
-pub mod pair;
-pub mod trajectory;
-pub mod school;
 pub mod orbit;
+pub mod pair;
 pub mod phase;
+pub mod school;
+pub mod trajectory;

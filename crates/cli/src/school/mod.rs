@@ -214,7 +214,9 @@ fn one_line(s: &SchoolSummary, a: &SchoolArgs) -> String {
         s.swimmers,
         s.alive,
         s.t_final,
-        s.stopped.as_ref().map_or(String::new(), |r| format!(" ({r})")),
+        s.stopped
+            .as_ref()
+            .map_or(String::new(), |r| format!(" ({r})")),
         m.subgroups.len(),
         &m.subgroups[..m.subgroups.len().min(8)],
         m.diverged_fraction,

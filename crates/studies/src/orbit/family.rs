@@ -14,9 +14,9 @@ use cohesion_model::{Jacobian, Kernel, ModelKind, PairModel, PlanarPair};
 
 use super::options::FamilyOptions;
 use super::refine::{OrbitReport, fixed_set_line, refine_pair, section};
+use crate::MotionClass;
 use crate::classify::{ClassifyOptions, classify_pair};
 use crate::error::{Result, StudyError};
-use crate::MotionClass;
 
 /// One member of a family.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]

@@ -36,7 +36,9 @@ pub use drift::{Drift, drift, mirror_defect};
 pub use family::{Family, FamilySummary, Member, family, family_model, family_pair};
 pub use nonplanar::{NonPlanarOrbitReport, refine_nonplanar};
 pub use options::{FamilyOptions, RefineOptions};
-pub use points::{SAMPLES_PER_PERIOD, SampledOrbit, orbit_points, orbit_points_pair, sample_members};
+pub use points::{
+    SAMPLES_PER_PERIOD, SampledOrbit, orbit_points, orbit_points_pair, sample_members,
+};
 pub use refine::{OrbitReport, OrbitStability, refine, refine_model, refine_pair};
 pub use screw::{Screw, screw, screw_of};
 pub use transverse::{

@@ -153,7 +153,13 @@ pub fn refine_pair<P: PairModel + Jacobian>(
     };
     let period_shear = period_shear(&pair, &p, symmetry, tau, rtol);
     let state = [p[0], p[1], p[2]];
-    let drift = drift(pair, state, period, rtol, ClassifyOptions::default().rotation_tol)?;
+    let drift = drift(
+        pair,
+        state,
+        period,
+        rtol,
+        ClassifyOptions::default().rotation_tol,
+    )?;
     let half = integrate(&pair, &mut stepper(rtol)?, 0.0, &p, tau, &[], ENDS)?;
     let h = half.final_state();
     let half_period_state = [h[0], h[1], h[2]];

@@ -37,10 +37,7 @@ pub fn simulate(initial: Initial, options: &RunOptions) -> Result<SimOutput> {
         options,
         options.output_dt.unwrap_or(DEFAULT_OUTPUT_DT),
     )?;
-    if options.output_dt.is_none()
-        && first.traj.len() < MIN_SAMPLES
-        && first.traj.t_final() > 0.0
-    {
+    if options.output_dt.is_none() && first.traj.len() < MIN_SAMPLES && first.traj.t_final() > 0.0 {
         return run::dispatch(&initial, options, first.traj.t_final() / MIN_SAMPLES as f64);
     }
     Ok(first)

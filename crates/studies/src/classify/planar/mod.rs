@@ -1,0 +1,195 @@
+//! The motion classifier of a planar pair (paper §III): `collision`, `divergence`,
+//! `following`, `braid`, `complex-braid`, `orbit`, `complex-orbit`, `overlap` (the
+//! configuration starts in contact) or `undetermined`.
+//!
+//! # Criteria (thresholds are [`ClassifyOptions`], documented in `docs/classifier.md`)
+//! 1. **overlap**: the start is in contact (`Contact`), no motion is computed.
+//! 2. **following**: |F(q₀)| ≤ `equilibrium_tol` (a relative equilibrium: the co-linear
+//!    line or the Δθ = 0 locus). On the invariant line Δx = 0, Δθ = π (fixed by the
+//!    mirror) the motion is one-dimensional and is integrated as such; converging to
+//!    the facing equilibrium (|F| ≤ `equilibrium_tol`) is `following`.
+//! 3. The reduced field is integrated (DOP853) with three events: **collision**
+//!    (contact), **divergence** (separation above max(`divergence_radius`,
+//!    `divergence_factor` · |d₀|) and growing) and crossings of the fixed set
+//!    of the reversors' fixed sets (below).
+//! 4. **Periodicity by reversibility**: an orbit meeting the fixed set of a reversor
+//!    twice, at t_a and t_b, is a symmetric periodic orbit of period
+//!    T = 2(t_b − t_a) (t_a = 0 when q₀ lies on it). Two reversors have
+//!    two-dimensional fixed sets: R = E∘T (Δθ ∈ 2πℤ) and M∘R
+//!    (Δx cos(Δθ/2) + Δy sin(Δθ/2) = 0); braids are R-symmetric, the rotating orbits
+//!    of the Δθ ≠ 0 slices M∘R-symmetric. This is a proof, up to the integration
+//!    tolerance, not a guess.
+//! 5. For a periodic orbit, the lab-frame motion over [0, 2T] is reconstructed
+//!    (`ReconstructedPair`): the heading change per period φ decides translating
+//!    (|φ mod 2π| ≤ `rotation_tol`: **braid**) from rotating (**orbit**); a braid
+//!    whose swimmer path intersects itself is a **complex-braid**; an orbit in which
+//!    dθ/dt changes sign for each swimmer is a **complex-orbit**.
+//! 6. Anything else within `t_max` is **undetermined**.
+
+mod events;
+mod evidence;
+mod line;
+mod returns;
+
+pub use events::{CollisionEv, DivergenceEv};
+
+use super::{ClassifyOptions, MotionClass};
+use crate::error::Result;
+use cohesion_model::pair::wrap_angle;
+use cohesion_model::{Contact, Kernel, PairModel, PlanarPair};
+
+/// A classification with its evidence.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Classification {
+    /// The class.
+    pub class: MotionClass,
+    /// Time of the deciding event: collision, divergence, the second crossing of
+    /// Fix(R), or convergence to an equilibrium.
+    pub t_event: Option<f64>,
+    /// Period of the relative periodic orbit.
+    pub period: Option<f64>,
+    /// Times of the crossings of Fix(R) used as proof of periodicity.
+    pub crossings: Vec<f64>,
+    /// Heading change of each swimmer over one period, in turns (winding numbers).
+    pub windings: Option<[f64; 2]>,
+    /// Heading change per period, wrapped to (−π, π]: 0 for braids.
+    pub rotation: Option<f64>,
+    /// Displacement of swimmer 1 over one period (lab frame, in its initial body frame).
+    pub translation: Option<[f64; 2]>,
+    /// Self-intersections of each swimmer's path over two periods.
+    pub self_intersections: Option<[usize; 2]>,
+    /// Sign changes of dθ/dt of each swimmer over one period.
+    pub heading_reversals: Option<[usize; 2]>,
+    /// Crossings of one swimmer's path with the other's over two periods.
+    pub mutual_crossings: Option<usize>,
+    /// |F(q₀)|.
+    pub residual: f64,
+    /// Right-hand-side evaluations spent (reduced and reconstruction fields).
+    pub evaluations: usize,
+    /// A one-line explanation.
+    pub reason: String,
+}
+
+impl Classification {
+    pub(super) fn simple(
+        class: MotionClass,
+        t_event: Option<f64>,
+        residual: f64,
+        reason: String,
+    ) -> Self {
+        Classification {
+            class,
+            t_event,
+            period: None,
+            crossings: Vec::new(),
+            windings: None,
+            rotation: None,
+            translation: None,
+            self_intersections: None,
+            heading_reversals: None,
+            mutual_crossings: None,
+            residual,
+            evaluations: 0,
+            reason,
+        }
+    }
+}
+
+/// Classifies the motion from the reduced planar state `q0` for kernel `K`.
+pub fn classify<K: Kernel>(q0: [f64; 3], o: &ClassifyOptions) -> Result<Classification> {
+    classify_pair(&PlanarPair::<K>::new(), q0, o)
+}
+
+/// Classifies the motion from `q0` for any pair model (source–sink or vortex ring).
+///
+/// ```
+/// use cohesion_model::{Kernel3d, PlanarPair};
+/// use cohesion_studies::classify::{ClassifyOptions, MotionClass, classify_pair};
+/// // The paper's Fig. 8c start: a braid, with its period as evidence.
+/// let c = classify_pair(&PlanarPair::<Kernel3d>::new(), [1.0, 1.0, 0.0], &ClassifyOptions::default())?;
+/// assert_eq!(c.class, MotionClass::Braid);
+/// assert!(c.period.unwrap() > 0.0);
+/// # Ok::<(), cohesion_studies::StudyError>(())
+/// ```
+/// Classifies the motion from `q0` for any pair model (source–sink or vortex ring).
+///
+/// ```
+/// use cohesion_model::{Kernel3d, PlanarPair};
+/// use cohesion_studies::classify::{ClassifyOptions, MotionClass, classify_pair};
+/// // The paper's Fig. 8c start: a braid, with its period as evidence.
+/// let c = classify_pair(&PlanarPair::<Kernel3d>::new(), [1.0, 1.0, 0.0], &ClassifyOptions::default())?;
+/// assert_eq!(c.class, MotionClass::Braid);
+/// assert!(c.period.unwrap() > 0.0);
+/// # Ok::<(), cohesion_studies::StudyError>(())
+/// ```
+pub fn classify_pair<P: PairModel>(
+    model: &P,
+    q0: [f64; 3],
+    o: &ClassifyOptions,
+) -> Result<Classification> {
+    for (name, v) in [("dx", q0[0]), ("dy", q0[1]), ("dtheta", q0[2])] {
+        crate::error::finite(name, v)?;
+    }
+    let contact = Contact::new(o.charge_contact, o.body_contact)?;
+    let field = *model;
+    let f0 = field.field(&q0);
+    let residual = f0.iter().map(|v| v * v).sum::<f64>().sqrt();
+    let g0 = field.gap(&contact, &q0);
+    if g0 <= 0.0 {
+        return Ok(Classification::simple(
+            MotionClass::Overlap,
+            None,
+            residual,
+            "the swimmers are in contact at the start".into(),
+        ));
+    }
+    if residual <= o.equilibrium_tol {
+        return Ok(Classification::simple(
+            MotionClass::Following,
+            Some(0.0),
+            residual,
+            "a relative equilibrium".into(),
+        ));
+    }
+    let radius = o
+        .divergence_radius
+        .max(o.divergence_factor * q0[0].hypot(q0[1]));
+    // The invariant line Δx = 0, Δθ = π (the mirror's fixed set): one-dimensional motion.
+    if q0[0] == 0.0 && wrap_angle(q0[2]).abs() == std::f64::consts::PI {
+        return line::classify(field, contact, q0[1], radius, residual, o);
+    }
+    let (crossings, evals) = match returns::two_returns(field, contact, q0, radius, residual, o)? {
+        returns::Outcome::Decided(c) => return Ok(c),
+        returns::Outcome::Periodic {
+            crossings,
+            evaluations,
+        } => (crossings, evaluations),
+    };
+    let period = 2.0 * (crossings[1] - crossings[0]);
+    let mut c = evidence::evidence(field, q0, period, crossings, residual, o)?;
+    c.evaluations += evals;
+    // The paper's name for the rings' braid-like motion whose paths do not cross
+    // (§III.E): `oscillatory`.
+    if field.name() == "ring" && c.class == MotionClass::Braid && c.mutual_crossings == Some(0) {
+        c.class = MotionClass::Oscillatory;
+        c.reason = "periodic (two returns to a reversor's fixed set), translating, the paths do not cross (oscillatory)".into();
+    }
+    Ok(c)
+}
+
+/// The integrator of every classification: DOP853 at `rtol` (absolute 1e-2 of it).
+fn solver(o: &ClassifyOptions) -> Result<cohesion_analysis::Dop853> {
+    Ok(cohesion_analysis::Dop853::with_tolerances(
+        o.rtol,
+        o.rtol * 1e-2,
+    )?)
+}
+
+/// Classifies for a run-time model choice.
+pub fn classify_model(
+    model: cohesion_model::ModelKind,
+    q: [f64; 3],
+    o: &ClassifyOptions,
+) -> Result<Classification> {
+    crate::with_pair!(model, pair => classify_pair(&pair, q, o))
+}
