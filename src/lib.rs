@@ -5,9 +5,11 @@
 //! downstream users have one crate to depend on.
 //!
 //! * [`model`]: the swimmer model (`cohesion-model`);
-//! * [`analysis`]: integrators and, later, root finding, continuation and shooting
-//!   (`cohesion-analysis`).
+//! * [`analysis`]: integrators, root finding, continuation, shooting, stability
+//!   (`cohesion-analysis`);
+//! * [`studies`]: every study with typed options and results (`cohesion-studies`).
 #![warn(missing_docs)]
 
 pub use cohesion_analysis as analysis;
 pub use cohesion_model as model;
+pub use cohesion_studies as studies;
