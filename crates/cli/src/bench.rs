@@ -93,8 +93,12 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         let fa = crate::orbit::FamilyArgs::new(a.model, from, points);
         let start = Instant::now();
         let (_, members) = match a.model {
-            ModelKind::ThreeD => crate::orbit::family_pair(a.model, PlanarPair::<Kernel3d>::new(), guess, &fa)?,
-            ModelKind::TwoD => crate::orbit::family_pair(a.model, PlanarPair::<Kernel2d>::new(), guess, &fa)?,
+            ModelKind::ThreeD => {
+                crate::orbit::family_pair(a.model, PlanarPair::<Kernel3d>::new(), guess, &fa)?
+            }
+            ModelKind::TwoD => {
+                crate::orbit::family_pair(a.model, PlanarPair::<Kernel2d>::new(), guess, &fa)?
+            }
             ModelKind::Ring => {
                 crate::orbit::family_pair(a.model, cohesion_studies::ring_pair(), guess, &fa)?
             }

@@ -114,7 +114,10 @@ pub fn run(args: &DemoArgs) -> Result<()> {
         )?;
         eprintln!(
             "{name}: relative periodic orbit, period {:.10}, screw {:.4}° per period, pitch {:.6}, {:.3} periods per helix turn",
-            r.period, r.screw.angle_deg, r.screw.pitch, r.screw.periods_per_turn.unwrap_or(f64::INFINITY)
+            r.period,
+            r.screw.angle_deg,
+            r.screw.pitch,
+            r.screw.periods_per_turn.unwrap_or(f64::INFINITY)
         );
     }
     let np_out = args.out.join("nonplanar_slice_alpha_beta.csv");

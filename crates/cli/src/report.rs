@@ -202,7 +202,10 @@ fn build<P: PairModel + Jacobian>(a: &ReportArgs, pair: P) -> Result<(String, Va
             "Out-of-plane tilts: max ||μ⊥| − 1| = {:.1e} over the family (reversibility requires μ⊥ = ±1), verdicts {:?}; a tilt makes the orbit precess about swimmer 1's axis by s ∈ [{:.3}, {:.3}] rad per period per unit tilt.\n",
             sm.worst, sm.verdicts, sm.precession[0], sm.precession[1]
         )?;
-        let np = cohesion_studies::orbit::refine_nonplanar([1.5, 1.0, 0.0, -15.0, -15.0].into(), &Default::default())?;
+        let np = cohesion_studies::orbit::refine_nonplanar(
+            [1.5, 1.0, 0.0, -15.0, -15.0].into(),
+            &Default::default(),
+        )?;
         writeln!(
             md,
             "Non-planar (Fig. 15b, (1.5, 1, 0, −15°, −15°)): a relative periodic orbit of the 4D reduced space, {}.\n",

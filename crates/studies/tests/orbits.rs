@@ -11,7 +11,9 @@
 
 use cohesion_model::{Kernel3d, ModelKind};
 use cohesion_studies::classify::{ClassifyOptions, classify, classify_pair};
-use cohesion_studies::orbit::{FamilyOptions, FixedSet, RefineOptions, family, refine, refine_pair};
+use cohesion_studies::orbit::{
+    FamilyOptions, FixedSet, RefineOptions, family, refine, refine_pair,
+};
 use cohesion_studies::ring_pair;
 
 fn rtol(r: f64) -> RefineOptions {
@@ -197,13 +199,10 @@ fn reports_round_trip_through_json() {
         o
     );
     assert!(
-        FamilyOptions {
-            points: 1,
-            ..o
-        }
-        .validate()
-        .unwrap_err()
-        .option()
+        FamilyOptions { points: 1, ..o }
+            .validate()
+            .unwrap_err()
+            .option()
             == Some("points")
     );
 }

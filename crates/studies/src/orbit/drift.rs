@@ -10,7 +10,7 @@
 use cohesion_analysis::integrate;
 use cohesion_model::{PairModel, ReconstructedPair};
 
-use super::refine::{ENDS, stepper};
+use super::shooting::{ENDS, stepper};
 use crate::error::Result;
 
 /// The drift of a relative periodic orbit over one period: the rigid motion of the

@@ -13,10 +13,12 @@ use cohesion_model::symmetry::FixedSet;
 use cohesion_model::{Jacobian, Kernel, ModelKind, PairModel, PlanarPair};
 
 use super::options::FamilyOptions;
-use super::refine::{OrbitReport, fixed_set_line, refine_pair, section};
+use super::refine::refine_pair;
+use super::report::OrbitReport;
+use super::shooting::{fixed_set_line, section};
+use crate::MotionClass;
 use crate::classify::{ClassifyOptions, classify_pair};
 use crate::error::{Result, StudyError};
-use crate::MotionClass;
 
 /// One member of a family.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]

@@ -28,7 +28,9 @@ mod nonplanar;
 mod options;
 mod points;
 mod refine;
+mod report;
 pub mod screw;
+mod shooting;
 pub mod transverse;
 
 pub use cohesion_model::symmetry::FixedSet;
@@ -36,8 +38,11 @@ pub use drift::{Drift, drift, mirror_defect};
 pub use family::{Family, FamilySummary, Member, family, family_model, family_pair};
 pub use nonplanar::{NonPlanarOrbitReport, refine_nonplanar};
 pub use options::{FamilyOptions, RefineOptions};
-pub use points::{SAMPLES_PER_PERIOD, SampledOrbit, orbit_points, orbit_points_pair, sample_members};
-pub use refine::{OrbitReport, OrbitStability, refine, refine_model, refine_pair};
+pub use points::{
+    SAMPLES_PER_PERIOD, SampledOrbit, orbit_points, orbit_points_pair, sample_members,
+};
+pub use refine::{refine, refine_model, refine_pair};
+pub use report::{OrbitReport, OrbitStability};
 pub use screw::{Screw, screw, screw_of};
 pub use transverse::{
     TiltVerdict, TransverseEquilibrium, TransverseOrbit, TransverseSummary, transverse_equilibrium,

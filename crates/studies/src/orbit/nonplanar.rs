@@ -13,10 +13,10 @@ use cohesion_model::nonplanar::Invariants;
 use super::options::RefineOptions;
 use super::screw::{Screw, screw};
 use crate::MotionClass;
+use crate::classify::ClassifyOptions;
 use crate::classify::nonplanar::{
     NonPlanarClassification, PaperParameters, SectionEv, classify_nonplanar, paper_state,
 };
-use crate::classify::ClassifyOptions;
 use crate::error::{Result, StudyError};
 
 /// A refined non-planar relative periodic orbit.
@@ -91,7 +91,10 @@ fn returns_of(p: &PaperParameters, c: &NonPlanarClassification) -> Result<usize>
         )),
         (class, _) => Err(StudyError::failed(
             "non-planar orbit refinement",
-            format!("{at:?} is {class} ({}): no periodic motion to refine", c.reason),
+            format!(
+                "{at:?} is {class} ({}): no periodic motion to refine",
+                c.reason
+            ),
         )),
     }
 }
@@ -108,7 +111,7 @@ pub fn refine_nonplanar(p: PaperParameters, o: &RefineOptions) -> Result<NonPlan
     let c = classify_nonplanar(x0, &copts)?;
     let k = returns_of(&p, &c)?;
     // The guess: the first section point and its k-th return.
-    let mut s = super::refine::stepper(copts.rtol)?;
+    let mut s = super::shooting::stepper(copts.rtol)?;
     let horizon = c.period.unwrap_or(10.0) * (k as f64 + 3.0) + 50.0;
     let tr = integrate(
         &NonPlanarPair,
@@ -123,8 +126,14 @@ pub fn refine_nonplanar(p: PaperParameters, o: &RefineOptions) -> Result<NonPlan
         },
     )?;
     let missing = |why: &str| StudyError::failed("non-planar orbit refinement", why);
-    let a = tr.events.first().ok_or_else(|| missing("no return to the section"))?;
-    let b = tr.events.get(k).ok_or_else(|| missing("too few returns to the section"))?;
+    let a = tr
+        .events
+        .first()
+        .ok_or_else(|| missing("no return to the section"))?;
+    let b = tr
+        .events
+        .get(k)
+        .ok_or_else(|| missing("too few returns to the section"))?;
     let (xa, xb) = (&a.state, &b.state);
     // R_y(φ) maps (x, z) to (x cos φ + z sin φ, −x sin φ + z cos φ): align d⊥ and n⊥.
     let (mut num, mut den) = (0.0, 0.0);
@@ -141,7 +150,11 @@ pub fn refine_nonplanar(p: PaperParameters, o: &RefineOptions) -> Result<NonPlan
     };
     let orbit = cohesion_analysis::shoot_relative(&NonPlanarPair, xa, b.t - a.t, phi, shooting)
         .map_err(|e| StudyError::failed("refining the relative periodic orbit", e))?;
-    let x: [f64; 6] = orbit.x0.clone().try_into().map_err(|_| missing("not six components"))?;
+    let x: [f64; 6] = orbit
+        .x0
+        .clone()
+        .try_into()
+        .map_err(|_| missing("not six components"))?;
     let screw = screw(x, orbit.period, orbit.shift, rtol)?;
     Ok(NonPlanarOrbitReport {
         paper_parameters: p,

@@ -22,7 +22,6 @@
 //!   about swimmer 1's axis (the S¹ phase grows by s ε per period: a screw drift in
 //!   the lab), while in the reduced space the tilt returns.
 
-
 use std::collections::BTreeMap;
 
 use cohesion_analysis::periodic::flow_with_derivative;
@@ -34,7 +33,9 @@ use crate::error::{Result, positive};
 
 /// The response of a planar motion to a small tilt (ordered by name, as counted in
 /// [`TransverseSummary::verdicts`]).
-#[derive(Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize, serde::Deserialize)]
+#[derive(
+    Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize, serde::Deserialize,
+)]
 #[serde(rename_all = "lowercase")]
 pub enum TiltVerdict {
     /// The tilt neither grows nor decays at linear order.

@@ -1,0 +1,162 @@
+//! The clap arguments of `cohesion orbit` and `cohesion orbit-family` and their
+//! conversion into the studies' options.
+
+use std::path::PathBuf;
+
+use anyhow::{Result, bail};
+use cohesion_model::ModelKind;
+use cohesion_studies::StudyError;
+use cohesion_studies::orbit::{FamilyOptions, RefineOptions};
+
+/// Arguments of `cohesion orbit`.
+#[derive(Clone, Debug, clap::Args)]
+pub struct OrbitArgs {
+    /// Model: 3d or 2d.
+    #[arg(long, default_value = "3d")]
+    pub model: ModelKind,
+    /// Guess: Δx.
+    #[arg(long, allow_hyphen_values = true)]
+    pub dx: f64,
+    /// Guess: Δy.
+    #[arg(long, allow_hyphen_values = true)]
+    pub dy: f64,
+    /// Guess: Δθ (radians; pi/4 accepted).
+    #[arg(long, allow_hyphen_values = true, value_parser = crate::angle::parse_angle, default_value = "0")]
+    pub dtheta: f64,
+    /// Integration tolerance of the shooting and the monodromy matrix.
+    #[arg(long, default_value_t = 1e-12)]
+    pub rtol: f64,
+    /// Print the report as JSON.
+    #[arg(long)]
+    pub json: bool,
+    /// Plot the lab-frame paths over `--periods` periods.
+    #[arg(long)]
+    pub plot: Option<PathBuf>,
+    /// Periods to plot.
+    #[arg(long, default_value_t = 3.0)]
+    pub periods: f64,
+    /// Non-planar guess (paper §III.D convention, `docs/model.md`).
+    #[command(flatten)]
+    pub nonplanar: crate::args::NonPlanarArgs,
+    /// Also the stability of the (planar, 3d) orbit to out-of-plane tilts.
+    #[arg(long)]
+    pub transverse: bool,
+}
+
+/// A study error of the orbit commands with the option named by its flag. Their
+/// tolerance is `--rtol` (`crate::flags` maps the field `rtol` to the classifier's
+/// `--classify-rtol`).
+pub fn to_cli(e: StudyError) -> anyhow::Error {
+    match e.option() {
+        Some("rtol") => anyhow::anyhow!("--{e}"),
+        _ => crate::flags::to_cli(e),
+    }
+}
+
+impl OrbitArgs {
+    /// The refinement options, validated.
+    pub fn options(&self) -> Result<RefineOptions> {
+        let o = RefineOptions { rtol: self.rtol };
+        o.validate().map_err(to_cli)?;
+        Ok(o)
+    }
+
+    /// The number of periods to plot, checked.
+    pub fn plot_periods(&self) -> Result<f64> {
+        if !(self.periods.is_finite() && self.periods > 0.0) {
+            bail!("--periods must be positive, got {}", self.periods);
+        }
+        Ok(self.periods)
+    }
+}
+
+/// The family options of `cohesion orbit-family` (shared with the commands that
+/// continue a family: `state-space`, `figure`, `demo`, `report`, `bench`).
+#[derive(Clone, Debug, clap::Args)]
+pub struct FamilyArgs {
+    /// Model: 3d or 2d.
+    #[arg(long, default_value = "3d")]
+    pub model: ModelKind,
+    /// Start of the family: DX,DY,DTHETA (a guess, refined first).
+    #[arg(long, allow_hyphen_values = true)]
+    pub from: String,
+    /// Members to compute (in both directions from the start together).
+    #[arg(long, default_value_t = 100)]
+    pub points: usize,
+    /// Continuation step along the family.
+    #[arg(long, default_value_t = 0.02)]
+    pub step: f64,
+    /// Stop when the half period exceeds this.
+    #[arg(long, default_value_t = 500.0)]
+    pub max_half_period: f64,
+    /// Integration tolerance.
+    #[arg(long, default_value_t = 1e-11)]
+    pub rtol: f64,
+    /// Write the family as CSV.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Plot period against the family coordinate and the orbits in the reduced space.
+    #[arg(long)]
+    pub plot: Option<PathBuf>,
+    /// Also the transverse (tilt) multiplier and precession of every member (3d), in
+    /// the CSV and as a map (`<plot>` with `-transverse` before the extension).
+    #[arg(long)]
+    pub transverse: bool,
+}
+
+impl FamilyArgs {
+    /// A family of `points` members through `from` with the default step (0.02),
+    /// half-period limit (500) and tolerance (1e-11), without files.
+    pub fn new(model: ModelKind, from: &str, points: usize) -> Self {
+        let o = FamilyOptions::with_points(points);
+        FamilyArgs {
+            model,
+            from: from.into(),
+            points,
+            step: o.step,
+            max_half_period: o.max_half_period,
+            rtol: o.rtol,
+            out: None,
+            plot: None,
+            transverse: false,
+        }
+    }
+
+    /// The family options, validated.
+    pub fn options(&self) -> Result<FamilyOptions> {
+        let o = FamilyOptions {
+            points: self.points,
+            step: self.step,
+            max_half_period: self.max_half_period,
+            rtol: self.rtol,
+            multipliers: false,
+        };
+        o.validate().map_err(to_cli)?;
+        Ok(o)
+    }
+}
+
+/// Arguments of `cohesion orbit-family`: the family options and `--json`.
+#[derive(Clone, Debug, clap::Args)]
+pub struct FamilyCommand {
+    /// The family.
+    #[command(flatten)]
+    pub family: FamilyArgs,
+    /// Print the family as JSON (members with their period, multipliers and class,
+    /// and the summary).
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Parses a reduced state "Δx,Δy,Δθ" (angles in the units `crate::angle` accepts)
+/// given to option `name`.
+pub fn parse_state(text: &str, name: &str) -> Result<[f64; 3]> {
+    let v: Vec<f64> = text
+        .split(',')
+        .map(|s| crate::angle::parse_angle(s.trim()).map_err(|e| anyhow::anyhow!("{name}: {e}")))
+        .collect::<Result<_>>()?;
+    if v.len() != 3 {
+        bail!("{name} needs three values DX,DY,DTHETA, got {text:?}");
+    }
+    Ok([v[0], v[1], v[2]])
+}

@@ -1,0 +1,135 @@
+//! `cohesion orbit-family`: the family through a start, as CSV, SVG and JSON.
+
+use anyhow::Result;
+use cohesion_model::{Jacobian, ModelKind, PairModel};
+use cohesion_studies::orbit::{
+    Family, FamilyOptions, FamilySummary, Member, OrbitReport, TransverseOrbit, TransverseSummary,
+    sample_members, transverse_family, transverse_summary,
+};
+
+use super::args::{FamilyArgs, FamilyCommand, parse_state};
+
+/// Continues the family through `from` for any pair model with a Jacobian: the
+/// refined start and the members.
+pub fn family_pair<P: PairModel + Jacobian>(
+    model: ModelKind,
+    pair: P,
+    from: [f64; 3],
+    a: &FamilyArgs,
+) -> Result<(OrbitReport, Vec<Member>)> {
+    let f = cohesion_studies::orbit::family_pair(model, pair, from, &a.options()?)?;
+    Ok((f.base, f.members))
+}
+
+/// The JSON document of `cohesion orbit-family --json`.
+#[derive(serde::Serialize)]
+struct FamilyJson<'a> {
+    model: ModelKind,
+    summary: FamilySummary,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    transverse_summary: Option<TransverseSummary>,
+    base: &'a OrbitReport,
+    members: &'a [Member],
+    /// The tilt stability of `members[k]` (with `--transverse`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    transverse: Option<&'a [TransverseOrbit]>,
+}
+
+/// `cohesion orbit-family`.
+pub fn run_family_command(c: &FamilyCommand) -> Result<()> {
+    family_command(&c.family, c.json)
+}
+
+/// `cohesion orbit-family` without `--json` (as `figure` and `demo` run it).
+pub fn run_family(a: &FamilyArgs) -> Result<()> {
+    family_command(a, false)
+}
+
+fn family_command(a: &FamilyArgs, json: bool) -> Result<()> {
+    let from = parse_state(&a.from, "--from")?;
+    if a.transverse {
+        crate::transverse::require_3d(a.model)?;
+    }
+    let o = FamilyOptions {
+        multipliers: json,
+        ..a.options()?
+    };
+    let f = cohesion_studies::orbit::family_model(a.model, from, &o)?;
+    let members = &f.members;
+    let transverse = if a.transverse {
+        transverse_family(members, a.rtol)?
+    } else {
+        Vec::new()
+    };
+    if let Some(path) = &a.out {
+        crate::files::write_text(
+            path,
+            &family_csv(members, a.transverse.then_some(&transverse)),
+        )?;
+    }
+    if let Some(path) = &a.plot {
+        let orbits =
+            cohesion_studies::with_pair!(a.model, pair => sample_members(pair, members, 8))?;
+        crate::files::write_svg(path, cohesion_plot::orbit::family(a.model, &f, &orbits))?;
+        if a.transverse {
+            crate::files::write_svg(
+                &crate::transverse::map_path(path),
+                cohesion_plot::orbit::transverse_map(members, &transverse),
+            )?;
+        }
+    }
+    let tsum = a.transverse.then(|| transverse_summary(&transverse));
+    if let Some(sm) = &tsum {
+        eprintln!("{}", crate::transverse::describe_summary(sm, members.len()));
+    }
+    eprintln!("{}", describe_family(&f));
+    if json {
+        crate::json::print_json(&FamilyJson {
+            model: a.model,
+            summary: f.summary(),
+            transverse_summary: tsum,
+            base: &f.base,
+            members,
+            transverse: a.transverse.then_some(&transverse[..]),
+        })?;
+    }
+    Ok(())
+}
+
+/// The family as CSV: `member,u,dx,dy,dtheta,period,kind` (members from 0), and the
+/// tilt columns of [`crate::transverse::CSV_COLUMNS`] with `--transverse`.
+fn family_csv(members: &[Member], transverse: Option<&Vec<TransverseOrbit>>) -> String {
+    let mut s = String::from("member,u,dx,dy,dtheta,period,kind");
+    if transverse.is_some() {
+        s.push(',');
+        s.push_str(crate::transverse::CSV_COLUMNS);
+    }
+    s.push('\n');
+    for (k, m) in members.iter().enumerate() {
+        s.push_str(&format!(
+            "{k},{},{},{},{},{},{}",
+            m.u, m.state[0], m.state[1], m.state[2], m.period, m.kind
+        ));
+        if let Some(t) = transverse.and_then(|t| t.get(k)) {
+            s.push(',');
+            s.push_str(&crate::transverse::csv_row(t));
+        }
+        s.push('\n');
+    }
+    s
+}
+
+/// One line on the family: members, symmetry, start, periods.
+fn describe_family(f: &Family) -> String {
+    let (b, m) = (&f.base, &f.members);
+    format!(
+        "{} members of the {:?}-symmetric family through ({:.6}, {:.6}, {:.6}): periods {:.4}..{:.4}",
+        m.len(),
+        b.symmetry,
+        b.state[0],
+        b.state[1],
+        b.state[2],
+        m.iter().map(|m| m.period).fold(f64::INFINITY, f64::min),
+        m.iter().map(|m| m.period).fold(0.0, f64::max)
+    )
+}

@@ -1,0 +1,74 @@
+//! `cohesion orbit` and `cohesion orbit-family`: relative periodic orbits and their
+//! families (the studies are `cohesion_studies::orbit`; the non-planar command is in
+//! [`crate::screw`], the tilt-stability output in [`crate::transverse`]).
+
+mod args;
+mod family;
+
+use anyhow::Result;
+use cohesion_studies::orbit::{OrbitReport, TransverseOrbit, refine_model, transverse_orbit};
+
+pub use args::{FamilyArgs, FamilyCommand, OrbitArgs, parse_state, to_cli};
+pub use cohesion_studies::orbit::orbit_points_pair;
+pub use family::{family_pair, run_family, run_family_command};
+
+/// The JSON document of `cohesion orbit` (planar): the report, and the tilt
+/// stability with `--transverse`.
+#[derive(serde::Serialize)]
+struct OrbitJson<'a> {
+    #[serde(flatten)]
+    report: &'a OrbitReport,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    transverse: Option<&'a TransverseOrbit>,
+}
+
+/// `cohesion orbit`.
+pub fn run(a: &OrbitArgs) -> Result<()> {
+    if a.nonplanar.given() {
+        return crate::screw::run(a);
+    }
+    if a.transverse {
+        crate::transverse::require_3d(a.model)?;
+    }
+    let o = a.options()?;
+    let r = refine_model(a.model, [a.dx, a.dy, a.dtheta], &o)?;
+    let transverse = if a.transverse {
+        Some(transverse_orbit(r.state, r.period, a.rtol)?)
+    } else {
+        None
+    };
+    if let Some(path) = &a.plot {
+        let run = crate::simulate::RunArgs {
+            t_end: a.plot_periods()? * r.period,
+            output_dt: Some(r.period / 200.0),
+            ..crate::simulate::RunArgs::for_plots()
+        };
+        let out =
+            crate::simulate::simulate(crate::simulate::Initial::planar(a.model, r.state)?, &run)?;
+        crate::plot::trajectory(path, &out)?;
+    }
+    if a.json {
+        return crate::json::print_json(&OrbitJson {
+            report: &r,
+            transverse: transverse.as_ref(),
+        });
+    }
+    if let Some(t) = &transverse {
+        println!("{}", crate::transverse::describe(t));
+    }
+    println!(
+        "{} ({:?}-symmetric) through ({:.12}, {:.12}, {:.12}): period {:.12}, residual {:.2e}, multipliers {:?}, drift rotation {:.3e}, translation ({:.6}, {:.6})",
+        r.kind,
+        r.symmetry,
+        r.state[0],
+        r.state[1],
+        r.state[2],
+        r.period,
+        r.residual,
+        r.multipliers,
+        r.drift.rotation,
+        r.drift.translation[0],
+        r.drift.translation[1]
+    );
+    Ok(())
+}
