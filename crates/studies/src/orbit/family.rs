@@ -13,7 +13,9 @@ use cohesion_model::symmetry::FixedSet;
 use cohesion_model::{Jacobian, Kernel, ModelKind, PairModel, PlanarPair};
 
 use super::options::FamilyOptions;
-use super::refine::{OrbitReport, fixed_set_line, refine_pair, section};
+use super::refine::refine_pair;
+use super::report::OrbitReport;
+use super::shooting::{fixed_set_line, section};
 use crate::MotionClass;
 use crate::classify::{ClassifyOptions, classify_pair};
 use crate::error::{Result, StudyError};

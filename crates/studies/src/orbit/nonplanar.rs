@@ -111,7 +111,7 @@ pub fn refine_nonplanar(p: PaperParameters, o: &RefineOptions) -> Result<NonPlan
     let c = classify_nonplanar(x0, &copts)?;
     let k = returns_of(&p, &c)?;
     // The guess: the first section point and its k-th return.
-    let mut s = super::refine::stepper(copts.rtol)?;
+    let mut s = super::shooting::stepper(copts.rtol)?;
     let horizon = c.period.unwrap_or(10.0) * (k as f64 + 3.0) + 50.0;
     let tr = integrate(
         &NonPlanarPair,
