@@ -82,9 +82,9 @@ fn print_text(h: &Heteroclinic, dy: f64) {
         }
         let connected = h.branches.iter().any(|c| c.outcome == "connection");
         match h.family_ends_at_source_dy {
-            Some(end) => println!(
-                "the family ends (the connecting branch collides) at source Δy = {end:.6}"
-            ),
+            Some(end) => {
+                println!("the family ends (the connecting branch collides) at source Δy = {end:.6}")
+            }
             None if connected => println!("the family reaches the start of the branch"),
             None => println!("no connection at the top of the family (Δy = {dy})"),
         }

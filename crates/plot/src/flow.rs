@@ -17,7 +17,9 @@ fn streamline_title(model: ModelKind, plane: Plane) -> String {
         (ModelKind::Ring, Plane::Side) => {
             "vortex ring: streamlines in a plane containing its axis".to_string()
         }
-        (m, Plane::Side) => format!("{m} source–sink swimmer: streamlines in a plane containing it"),
+        (m, Plane::Side) => {
+            format!("{m} source–sink swimmer: streamlines in a plane containing it")
+        }
         (m, Plane::Cross { z }) => {
             format!("{m} swimmer: in-plane streamlines of the cross-section z = {z}")
         }

@@ -9,9 +9,9 @@
 //! plain manifold integration's closest approach; and the refinement is insensitive
 //! to the start distance ε (error estimate).
 
-use cohesion_studies::pair::heteroclinic::connections;
 use cohesion_model::ModelKind;
 use cohesion_model::{Kernel2d, Kernel3d, PlanarPair};
+use cohesion_studies::pair::heteroclinic::connections;
 
 fn check<K: cohesion_model::Kernel>(dy: f64) {
     let (_, cs) = connections(ModelKind::ThreeD, PlanarPair::<K>::new(), dy, None).unwrap();

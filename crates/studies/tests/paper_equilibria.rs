@@ -12,10 +12,10 @@
 //! * reversibility pairs the eigenvalues at symmetric equilibria as ±λ, and a curve of
 //!   equilibria has a zero eigenvalue.
 
+use cohesion_model::{Kernel2d, Kernel3d, ModelKind};
 use cohesion_studies::pair::BoundaryOptions;
 use cohesion_studies::pair::boundary::boundary;
 use cohesion_studies::pair::equilibria::find;
-use cohesion_model::{Kernel2d, Kernel3d, ModelKind};
 
 fn bisect(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
     assert!(f(a) * f(b) < 0.0);
@@ -92,7 +92,13 @@ fn paper_residual(p: i32, dx: f64, dy: f64) -> (f64, f64) {
 }
 
 fn check_boundary(model: ModelKind, p: i32, slope: f64, y_star: f64) {
-    let b = boundary(model, &BoundaryOptions { max_separation: 50.0 }).unwrap();
+    let b = boundary(
+        model,
+        &BoundaryOptions {
+            max_separation: 50.0,
+        },
+    )
+    .unwrap();
     assert_eq!(b.branches.len(), 4);
     let names: Vec<&str> = b.branches.iter().map(|x| x.name.as_str()).collect();
     assert_eq!(names, ["I", "II", "III", "IV"]);

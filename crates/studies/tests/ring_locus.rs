@@ -10,10 +10,10 @@
 //! ±λ, and the mirror M(Δx, Δy, Δθ) = (−Δx, Δy, −Δθ) maps the locus and the flow onto
 //! themselves.
 
+use cohesion_model::ModelKind;
 use cohesion_studies::pair::BoundaryOptions;
 use cohesion_studies::pair::boundary::{StartKind, boundary};
 use cohesion_studies::pair::heteroclinic::{SourceCurve, connections};
-use cohesion_model::ModelKind;
 use cohesion_studies::ring_pair;
 
 /// Distance from `p` to the polyline `line`.
@@ -44,7 +44,13 @@ fn ring_locus_crosses_the_side_by_side_axis_and_tends_to_the_dipole_slope() {
             hi = mid
         }
     }
-    let b = boundary(ModelKind::Ring, &BoundaryOptions { max_separation: 50.0 }).unwrap();
+    let b = boundary(
+        ModelKind::Ring,
+        &BoundaryOptions {
+            max_separation: 50.0,
+        },
+    )
+    .unwrap();
     assert!(b.branch_points.is_empty(), "{:?}", b.branch_points);
     assert_eq!(b.axis_crossings.len(), 2, "{:?}", b.axis_crossings);
     for c in &b.axis_crossings {

@@ -35,8 +35,18 @@ pub fn connections(model: ModelKind, branches: &[Connection], b: &Boundary) -> R
             if c.side > 0.0 { "+" } else { "−" },
             c.outcome
         );
-        xy.push(curve(&name, c.path.iter().map(|q| (q[0], q[1])).collect(), colour, false));
-        xt.push(curve(&name, c.path.iter().map(|q| (q[0], q[2])).collect(), colour, false));
+        xy.push(curve(
+            &name,
+            c.path.iter().map(|q| (q[0], q[1])).collect(),
+            colour,
+            false,
+        ));
+        xt.push(curve(
+            &name,
+            c.path.iter().map(|q| (q[0], q[2])).collect(),
+            colour,
+            false,
+        ));
     }
     for br in &b.branches {
         let name = if br.name == "I" {
@@ -87,11 +97,20 @@ pub fn state_space(s: &StateSpace) -> Result<String> {
     let mut ob = Vec::new();
     let mut xt = Vec::new();
     let mut add = |name: &str, pts: &[[f64; 3]], colour: RGBColor, dashed: bool| {
-        ob.push(curve(name, pts.iter().map(oblique).collect(), colour, dashed));
+        ob.push(curve(
+            name,
+            pts.iter().map(oblique).collect(),
+            colour,
+            dashed,
+        ));
         xt.push(curve(name, pts.iter().map(on_xt).collect(), colour, dashed));
     };
     for (k, o) in s.orbits.iter().enumerate() {
-        let name = if k == 0 { "relative periodic orbits" } else { "" };
+        let name = if k == 0 {
+            "relative periodic orbits"
+        } else {
+            ""
+        };
         add(name, &o.points, RED, false);
     }
     for l in &s.locus {
@@ -116,7 +135,10 @@ pub fn state_space(s: &StateSpace) -> Result<String> {
             dashed: false,
             markers: true,
         };
-        ob.push(mark("connected equilibria", ends.iter().map(oblique).collect()));
+        ob.push(mark(
+            "connected equilibria",
+            ends.iter().map(oblique).collect(),
+        ));
         xt.push(mark("", ends.iter().map(on_xt).collect()));
     }
     panels(

@@ -7,8 +7,8 @@ mod manifolds;
 pub use manifolds::{connections, state_space};
 
 use cohesion_model::ModelKind;
-use cohesion_studies::pair::boundary::{Boundary, slope_source};
 use cohesion_studies::pair::SpeedCurve;
+use cohesion_studies::pair::boundary::{Boundary, slope_source};
 use plotters::style::RGBColor;
 
 use crate::chart::{Axes, Panel, Series, line_chart, panels};

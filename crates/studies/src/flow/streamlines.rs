@@ -6,9 +6,10 @@
 //! y = 0, which contains the body and, for the ring, its axis of symmetry: Figs. 1a
 //! and 2), or [`Plane::Cross`] at z (a cross-section normal to the body: Figs. 1b, 1c
 //! at z = ±0.5). Streamlines are traced from a grid of seeds, both ways, by the
-//! classical RK4 (Runge–Kutta 1901) in arclength on the normalised in-plane velocity
-//! (step h = 0.01 of the window), and stop on leaving the window, at a stagnation
-//! point, or within 0.02 of a singularity.
+//! classical fourth-order Runge–Kutta method (Hairer, Nørsett & Wanner, *Solving
+//! Ordinary Differential Equations I*, 1993, §II.1) in arclength on the normalised
+//! in-plane velocity (step h = 0.01 of the window), and stop on leaving the window, at
+//! a stagnation point, or within 0.02 of a singularity.
 
 use cohesion_model::nalgebra::{Vector2, Vector3};
 use cohesion_model::{Kernel2d, Kernel3d, ModelKind, RingModel, Swimmer, flow_velocity};

@@ -199,7 +199,13 @@ pub fn find_pair<P: PairModel + Jacobian>(model: ModelKind, pair: P) -> Result<V
             (true, false) => K::FacingAway,
             _ => K::Other,
         };
-        out.push(describe(&pair, kind, q, true, "Newton from the start grid")?);
+        out.push(describe(
+            &pair,
+            kind,
+            q,
+            true,
+            "Newton from the start grid",
+        )?);
     }
     for dy in [2.0, -2.0] {
         out.push(describe(
@@ -210,7 +216,13 @@ pub fn find_pair<P: PairModel + Jacobian>(model: ModelKind, pair: P) -> Result<V
             "member of the co-linear family Δx = 0, Δθ = 0, |Δy| > 1",
         )?);
     }
-    let b = compute(model, pair, &BoundaryOptions { max_separation: 5.0 })?;
+    let b = compute(
+        model,
+        pair,
+        &BoundaryOptions {
+            max_separation: 5.0,
+        },
+    )?;
     for bp in &b.branch_points {
         out.push(describe(
             &pair,

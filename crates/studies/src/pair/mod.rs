@@ -17,12 +17,13 @@
 pub mod boundary;
 pub mod equilibria;
 pub mod heteroclinic;
-mod seeds;
 pub mod speed;
 pub mod state_space;
 
 pub use boundary::{Boundary, BoundaryOptions, Branch, LocusPoint, StartKind};
 pub use equilibria::{Equilibrium, EquilibriumKind};
-pub use heteroclinic::{Connection, ConnectionOutcome, Heteroclinic, HeteroclinicOptions, SourceCurve};
+pub use heteroclinic::{
+    Connection, ConnectionOutcome, Heteroclinic, HeteroclinicOptions, SourceCurve,
+};
 pub use speed::{SpeedCurve, SpeedOptions, SpeedSample};
 pub use state_space::{OrbitCurve, StateSpace, StateSpaceOptions};

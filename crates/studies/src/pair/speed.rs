@@ -42,7 +42,11 @@ impl SpeedOptions {
     pub fn validate(&self) -> Result<()> {
         let (min, max) = (self.min_separation, self.max_separation);
         if !(min.is_finite() && min > 1.0) {
-            return Err(StudyError::invalid("min_separation", min, "finite and above 1"));
+            return Err(StudyError::invalid(
+                "min_separation",
+                min,
+                "finite and above 1",
+            ));
         }
         if !(max.is_finite() && max > min) {
             return Err(StudyError::invalid(

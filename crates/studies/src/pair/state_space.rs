@@ -101,7 +101,13 @@ pub fn state_space_pair<P: PairModel + Jacobian>(
 ) -> Result<StateSpace> {
     options.validate()?;
     let (_, conns) = connections(model, pair, options.dy, None)?;
-    let b = compute(model, pair, &BoundaryOptions { max_separation: 3.0 })?;
+    let b = compute(
+        model,
+        pair,
+        &BoundaryOptions {
+            max_separation: 3.0,
+        },
+    )?;
     let locus = b
         .branches
         .iter()

@@ -4,8 +4,8 @@
 //! (Beyn 1990, `cohesion_analysis::heteroclinic`).
 
 use cohesion_analysis::{
-    ConnectionProblem, Dop853, IntegrateOptions, NewtonOptions, Sampling, Termination,
-    Trajectory, integrate, newton, real_eigenpairs,
+    ConnectionProblem, Dop853, IntegrateOptions, NewtonOptions, Sampling, Termination, Trajectory,
+    integrate, newton, real_eigenpairs,
 };
 use cohesion_model::nalgebra::DVector;
 use cohesion_model::{Contact, Direction, EventFunction, Jacobian, PairModel};

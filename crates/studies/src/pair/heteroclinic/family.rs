@@ -50,7 +50,10 @@ pub fn family_end<P: PairModel + Jacobian>(
 ) -> Result<Option<f64>> {
     let connects = |dy: f64| -> bool {
         connections(model, pair, dy, Some(curve))
-            .map(|(_, cs)| cs.iter().any(|c| c.outcome == ConnectionOutcome::Connection))
+            .map(|(_, cs)| {
+                cs.iter()
+                    .any(|c| c.outcome == ConnectionOutcome::Connection)
+            })
             .unwrap_or(false)
     };
     let (mut lo, mut hi) = (curve_start(model, pair, curve, dy_hi)? + 1e-6, dy_hi);

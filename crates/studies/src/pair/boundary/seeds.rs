@@ -1,7 +1,7 @@
 //! Where the continuation of the Δθ = 0 locus starts: sign changes on the symmetry
 //! axes, and whether a seed already lies on a traced branch.
 
-use crate::pair::boundary::Branch;
+use super::types::Branch;
 
 /// The sign changes of `f` on the grid `ts`, refined by Brent's method
 /// (`cohesion_analysis::brent`, Brent 1973); a sign change across a pole (where |f|
