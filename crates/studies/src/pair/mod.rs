@@ -17,7 +17,6 @@
 pub mod boundary;
 pub mod equilibria;
 pub mod heteroclinic;
-mod seeds;
 pub mod speed;
 pub mod state_space;
 
