@@ -215,7 +215,6 @@ fn nonplanar(a: &BenchArgs, t_planar: f64) -> Result<()> {
         .par_iter()
         .map(|&p| {
             cohesion_studies::classify::nonplanar::paper_state(p)
-                .map_err(cohesion_studies::StudyError::from)
                 .and_then(|x| {
                     cohesion_studies::classify::nonplanar::classify_nonplanar(x, &opts)
                         .map(|c| c.evaluations)

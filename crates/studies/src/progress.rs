@@ -36,14 +36,14 @@ pub fn max_threads() -> usize {
 /// Runs `f` on a pool of `threads` workers (`None`: one per core), so that one call
 /// can use fewer (or more) threads than the global pool.
 pub fn with_threads<T: Send>(threads: Option<usize>, f: impl FnOnce() -> T + Send) -> Result<T> {
-    if let Some(n) = threads {
-        if n == 0 || n > max_threads() {
-            return Err(StudyError::invalid(
-                "threads",
-                n,
-                format!("between 1 and {} (64 per core)", max_threads()),
-            ));
-        }
+    if let Some(n) = threads
+        && (n == 0 || n > max_threads())
+    {
+        return Err(StudyError::invalid(
+            "threads",
+            n,
+            format!("between 1 and {} (64 per core)", max_threads()),
+        ));
     }
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads.unwrap_or(0))
