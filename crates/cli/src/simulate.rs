@@ -17,7 +17,8 @@ use crate::swimmer_file;
 
 /// Parses `--integrator` (`dop853` or `rk4`).
 pub fn parse_scheme(s: &str) -> Result<Scheme, String> {
-    s.parse().map_err(|e: cohesion_studies::StudyError| e.to_string())
+    s.parse()
+        .map_err(|e: cohesion_studies::StudyError| e.to_string())
 }
 
 /// Options shared by every command that integrates swimmers (the flags of
@@ -97,7 +98,6 @@ pub struct SimulateArgs {
     pub json: bool,
 }
 
-
 impl RunArgs {
     /// Settings for drawing a known bounded motion: DOP853 at rtol 1e-10, no
     /// divergence stop, the default contact distances ([`RunOptions::for_plots`]).
@@ -141,10 +141,20 @@ impl From<&RunOptions> for RunArgs {
     }
 }
 
+/// A study error of an integrating command as a CLI error: the field `rtol` is the
+/// flag `--rtol` here (the shared map says `--classify-rtol`, the classifier's).
+pub fn to_cli(e: cohesion_studies::StudyError) -> anyhow::Error {
+    let msg = e.to_string();
+    match (e.option(), msg.strip_prefix("rtol ")) {
+        (Some("rtol"), Some(rest)) => anyhow::anyhow!("--rtol {rest}"),
+        _ => crate::flags::to_cli(e),
+    }
+}
+
 /// Runs a simulation ([`cohesion_studies::simulate::simulate`] with the options of
 /// `run`): the name orbit, figure and demo call.
 pub fn simulate(initial: Initial, run: &RunArgs) -> Result<SimOutput> {
-    Ok(cohesion_studies::simulate::simulate(initial, &run.options())?)
+    cohesion_studies::simulate::simulate(initial, &run.options()).map_err(to_cli)
 }
 
 /// The reduced planar coordinates of every sample of a planar pair.
@@ -181,11 +191,10 @@ pub fn initial(a: &SimulateArgs) -> Result<Initial> {
     }
 }
 
-
 /// `cohesion simulate`.
 pub fn run(args: &SimulateArgs) -> Result<()> {
     let options = args.run.options();
-    let out = cohesion_studies::simulate::simulate(initial(args)?, &options)?;
+    let out = cohesion_studies::simulate::simulate(initial(args)?, &options).map_err(to_cli)?;
     if let Some(path) = &args.out {
         crate::output::write_csv(path, &out)?;
     }

@@ -326,7 +326,12 @@ fn every_swimmer_number_is_from_one_to_n() {
     for i in pair {
         in_range(&i.to_string());
     }
-    assert!(v["stopped"].as_str().unwrap().contains("collision of swimmers"));
+    assert!(
+        v["stopped"]
+            .as_str()
+            .unwrap()
+            .contains("collision of swimmers")
+    );
     for p in [d, s] {
         let _ = std::fs::remove_dir_all(p);
     }

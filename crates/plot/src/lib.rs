@@ -14,5 +14,5 @@ pub mod classes;
 mod error;
 
 pub use error::{PlotError, Result};
-pub mod trajectory;
 pub mod school;
+pub mod trajectory;

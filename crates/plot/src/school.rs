@@ -31,7 +31,12 @@ pub fn metrics_chart(rows: &[MetricsRow]) -> Result<String> {
                 title: "order parameters and the diverged fraction".into(),
                 labels: ("t / (ℓ/U)".into(), "".into()),
                 series: vec![
-                    line(rows, "polarisation", |r| r.polarisation, RGBColor(0, 114, 178)),
+                    line(
+                        rows,
+                        "polarisation",
+                        |r| r.polarisation,
+                        RGBColor(0, 114, 178),
+                    ),
                     line(rows, "milling", |r| r.milling, RGBColor(0, 158, 115)),
                     line(
                         rows,
@@ -76,7 +81,12 @@ pub fn metrics_chart(rows: &[MetricsRow]) -> Result<String> {
 /// subgroup (`subgroups[i]`: the subgroup of swimmer i, 0 = the largest; `sizes`:
 /// the subgroup sizes, largest first), projected on x–y (and x–z in 3D). Returns the
 /// SVG document.
-pub fn snapshot_chart(x: &[f64], dim: usize, subgroups: &[usize], sizes: &[usize]) -> Result<String> {
+pub fn snapshot_chart(
+    x: &[f64],
+    dim: usize,
+    subgroups: &[usize],
+    sizes: &[usize],
+) -> Result<String> {
     let groups = sizes.len().min(PALETTE.len());
     let proj = |pa: usize, pb: usize| -> Vec<Series> {
         (0..groups)

@@ -29,5 +29,5 @@ pub use classify::{ClassifyOptions, MotionClass};
 pub use error::{Result, StudyError, at_least, finite, positive};
 pub use pair_model::ring_pair;
 pub use progress::{Progress, Silent, with_threads};
-pub mod simulate;
 pub mod school;
+pub mod simulate;

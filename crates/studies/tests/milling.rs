@@ -5,8 +5,8 @@
 
 mod common;
 
-use cohesion_studies::school::milling::{ring_state, solve, stability_of};
 use cohesion_model::{FreeSwimmers, Kernel3d};
+use cohesion_studies::school::milling::{ring_state, solve, stability_of};
 
 fn run(x0: &[f64], n: usize, t: f64) -> Vec<f64> {
     common::flow(&FreeSwimmers::<Kernel3d, 2>::new(n), x0, t)

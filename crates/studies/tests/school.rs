@@ -111,7 +111,10 @@ fn swimmers_are_numbered_from_one() {
     for (s, groups, _) in &rec.snapshots {
         assert_eq!(s.swimmers.len(), groups.len());
         assert!(s.swimmers.iter().all(|i| (1..=n).contains(i)));
-        assert!(s.swimmers.windows(2).all(|w| w[0] < w[1]), "distinct, in order");
+        assert!(
+            s.swimmers.windows(2).all(|w| w[0] < w[1]),
+            "distinct, in order"
+        );
     }
     assert_eq!(end.summary.alive, n - 2 * rec.collisions.len());
 }
@@ -130,7 +133,13 @@ fn bad_options_are_named() {
     }
     .validate()
     .unwrap_err();
-    assert!(matches!(e, StudyError::InvalidOption { option: "t_end", .. }));
+    assert!(matches!(
+        e,
+        StudyError::InvalidOption {
+            option: "t_end",
+            ..
+        }
+    ));
     let e = initial_group(
         ModelKind::TwoD,
         &Arrangement::Octahedron {

@@ -12,6 +12,7 @@
 //! from 1 in every file and in the JSON.
 
 mod files;
+mod run;
 
 use std::path::PathBuf;
 
@@ -141,7 +142,7 @@ impl SchoolArgs {
             on_collision: self.on_collision.parse()?,
             cohesion_distance: self.cohesion_distance,
         };
-        o.validate()?;
+        o.validate().map_err(crate::simulate::to_cli)?;
         Ok(o)
     }
 
@@ -189,7 +190,7 @@ impl SchoolArgs {
 /// `cohesion school`.
 pub fn run(a: &SchoolArgs) -> Result<()> {
     let options = a.options()?;
-    let summary = files::run(a, &options)?;
+    let summary = run::run(a, &options)?;
     let file = SummaryFile {
         summary,
         peak_memory_kib: peak_memory_kib(),
@@ -214,7 +215,9 @@ fn one_line(s: &SchoolSummary, a: &SchoolArgs) -> String {
         s.swimmers,
         s.alive,
         s.t_final,
-        s.stopped.as_ref().map_or(String::new(), |r| format!(" ({r})")),
+        s.stopped
+            .as_ref()
+            .map_or(String::new(), |r| format!(" ({r})")),
         m.subgroups.len(),
         &m.subgroups[..m.subgroups.len().min(8)],
         m.diverged_fraction,

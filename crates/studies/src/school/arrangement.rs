@@ -110,7 +110,10 @@ fn swimmers<const D: usize>(model: ModelKind, a: &Arrangement) -> Result<Vec<Swi
             return Err(StudyError::invalid(
                 "arrangement",
                 a.name(),
-                format!("planar for the {model} model (the {} arrangement is three-dimensional)", a.name()),
+                format!(
+                    "planar for the {model} model (the {} arrangement is three-dimensional)",
+                    a.name()
+                ),
             ));
         }
         Ok(v?

@@ -9,7 +9,9 @@
 
 use std::collections::BTreeMap;
 
-use super::{Arrangement, SchoolOptions, SchoolSink, SchoolSummary, Start, initial_group, run_school};
+use super::{
+    Arrangement, SchoolOptions, SchoolSink, SchoolSummary, Start, initial_group, run_school,
+};
 use crate::error::{Result, StudyError};
 use crate::progress::Progress;
 
@@ -153,7 +155,10 @@ pub fn statistics(rows: &[MemberRow]) -> Result<BTreeMap<String, Statistics>> {
             cols.entry(k.to_string()).or_default().push(v);
         }
     }
-    Ok(cols.into_iter().map(|(k, v)| (k, Statistics::of(&v))).collect())
+    Ok(cols
+        .into_iter()
+        .map(|(k, v)| (k, Statistics::of(&v)))
+        .collect())
 }
 
 /// Runs member `m` of an ensemble from the start: the arrangement `base` with the

@@ -3,13 +3,19 @@
 //! on from the collision time within the chunk. RK4 restarts exactly at the chunk
 //! ends, so a resumed run repeats the steps of a run straight through.
 
-use cohesion_analysis::{Dop853, IntegrateOptions, Rk4, Sampling, Termination, Trajectory, integrate};
+use cohesion_analysis::{
+    Dop853, IntegrateOptions, Rk4, Sampling, Termination, Trajectory, integrate,
+};
 use cohesion_model::fmm::{FmmParams, FmmSwimmers};
 use cohesion_model::metrics::metrics;
 use cohesion_model::tree::TreeSwimmers;
-use cohesion_model::{Contact, EventFunction, FreeSwimmers, Kernel, Kernel2d, Kernel3d, ModelKind, VectorField};
+use cohesion_model::{
+    Contact, EventFunction, FreeSwimmers, Kernel, Kernel2d, Kernel3d, ModelKind, VectorField,
+};
 
-use super::state::{Collision, FinalMetrics, MetricsRow, SchoolRun, SchoolSink, SchoolState, SchoolSummary, Start};
+use super::state::{
+    Collision, FinalMetrics, MetricsRow, SchoolRun, SchoolSink, SchoolState, SchoolSummary, Start,
+};
 use super::{CollisionPolicy, SchoolOptions, Summation};
 use crate::error::{Result, StudyError};
 use crate::progress::Progress;
@@ -159,7 +165,14 @@ fn chunk<K: Kernel, const D: usize>(
             };
             step(a, &field, s.t, &s.state, t1, contact)
         }
-        Summation::Direct => step(a, &FreeSwimmers::<K, D>::new(count), s.t, &s.state, t1, contact),
+        Summation::Direct => step(
+            a,
+            &FreeSwimmers::<K, D>::new(count),
+            s.t,
+            &s.state,
+            t1,
+            contact,
+        ),
     }
 }
 

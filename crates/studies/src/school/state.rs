@@ -149,7 +149,12 @@ pub trait SchoolSink {
     /// A snapshot: the state and each swimmer's subgroup (0 = the largest). At t = 0
     /// of a fresh run, every `snapshot_dt` and at the end time with `checkpoint`
     /// (the run can resume from `state`), and at a stopping collision without.
-    fn snapshot(&mut self, state: &SchoolState, subgroups: &[usize], checkpoint: bool) -> Result<()>;
+    fn snapshot(
+        &mut self,
+        state: &SchoolState,
+        subgroups: &[usize],
+        checkpoint: bool,
+    ) -> Result<()>;
 }
 
 /// A sink that keeps everything in memory.
@@ -172,7 +177,12 @@ impl SchoolSink for Recorder {
         self.collisions.push(collision.clone());
         Ok(())
     }
-    fn snapshot(&mut self, state: &SchoolState, subgroups: &[usize], checkpoint: bool) -> Result<()> {
+    fn snapshot(
+        &mut self,
+        state: &SchoolState,
+        subgroups: &[usize],
+        checkpoint: bool,
+    ) -> Result<()> {
         self.snapshots
             .push((state.clone(), subgroups.to_vec(), checkpoint));
         Ok(())

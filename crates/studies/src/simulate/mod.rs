@@ -15,13 +15,12 @@ mod initial;
 mod options;
 mod output;
 mod run;
+mod summary;
 
 pub use initial::{Initial, SwimmerSpec};
 pub use options::{DEFAULT_OUTPUT_DT, MIN_SAMPLES, RunOptions, Scheme};
-pub use output::{
-    ContactKind, EventKind, Outcome, SimEvent, SimOutput, SimSummary, StepStats, SwimmerState,
-    swimmer_states,
-};
+pub use output::{ContactKind, EventKind, Outcome, SimEvent, SimOutput};
+pub use summary::{SimSummary, StepStats, SwimmerState, swimmer_states};
 
 use crate::error::Result;
 
@@ -37,10 +36,7 @@ pub fn simulate(initial: Initial, options: &RunOptions) -> Result<SimOutput> {
         options,
         options.output_dt.unwrap_or(DEFAULT_OUTPUT_DT),
     )?;
-    if options.output_dt.is_none()
-        && first.traj.len() < MIN_SAMPLES
-        && first.traj.t_final() > 0.0
-    {
+    if options.output_dt.is_none() && first.traj.len() < MIN_SAMPLES && first.traj.t_final() > 0.0 {
         return run::dispatch(&initial, options, first.traj.t_final() / MIN_SAMPLES as f64);
     }
     Ok(first)

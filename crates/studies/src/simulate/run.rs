@@ -1,6 +1,8 @@
 //! The integration of a simulation: the field, the events and the scheme.
 
-use cohesion_analysis::{Dop853, EventRecord, IntegrateOptions, Rk4, Sampling, Trajectory, integrate};
+use cohesion_analysis::{
+    Dop853, EventRecord, IntegrateOptions, Rk4, Sampling, Trajectory, integrate,
+};
 use cohesion_model::swimmer::unit_norm_error;
 use cohesion_model::{
     Contact, Divergence, EventFunction, FreeSwimmers, Kernel, Kernel2d, Kernel3d, ModelKind,

@@ -52,7 +52,10 @@ pub struct FmmCalibration {
 /// 3 000 swimmers (density 0.05, alignment noise 0.2, seeds 1 and 2); with the
 /// least-squares fit err ≈ a · b^p over both, and the rule's own bound at each p.
 /// The fit is the calibration behind the rule.
-pub fn calibrate_fmm(theta: Option<f64>, observer: &mut dyn BenchObserver) -> Result<FmmCalibration> {
+pub fn calibrate_fmm(
+    theta: Option<f64>,
+    observer: &mut dyn BenchObserver,
+) -> Result<FmmCalibration> {
     let rule = FmmParams::for_accuracy(1e-6);
     let theta = theta.unwrap_or(rule.theta);
     if !(theta.is_finite() && theta > 0.0 && theta < 1.0) {

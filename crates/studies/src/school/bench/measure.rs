@@ -28,7 +28,11 @@ pub(super) fn time(f: &dyn Fn()) -> f64 {
 /// evaluations, the projection and the contact event at its end (the event is
 /// only located within a step when it changes sign, which a benchmark run avoids).
 /// Returns (seconds for the start, seconds per step).
-pub(super) fn rk4_step(f: &(dyn VectorField + Sync), x: &[f64], steps: usize) -> Result<(f64, f64)> {
+pub(super) fn rk4_step(
+    f: &(dyn VectorField + Sync),
+    x: &[f64],
+    steps: usize,
+) -> Result<(f64, f64)> {
     let contact = Contact::default().event::<3>();
     let mut rk = Rk4::new(0.01)?;
     let t_end = 0.01 * (steps + 1) as f64;
@@ -106,4 +110,3 @@ pub(super) fn tree_induced(x: &[f64], theta: f64) -> Vec<Vector3<f64>> {
         .map(|k| tree.velocity(&q[k].0, k / 2, &q[k ^ 1].0, theta))
         .collect()
 }
-

@@ -13,10 +13,12 @@
 
 mod calibrate;
 mod measure;
+mod rows;
 mod school;
 
 pub use calibrate::{CalibrationRow, ErrorFit, FmmCalibration, calibrate_fmm};
-pub use school::{FmmSettings, SchoolBench, SchoolBenchRow, bench_school};
+pub use rows::{FmmSettings, SchoolBench, SchoolBenchRow};
+pub use school::bench_school;
 
 /// What a benchmark tells its caller as it goes (the benchmarks take minutes).
 pub trait BenchObserver {

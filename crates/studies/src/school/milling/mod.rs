@@ -20,7 +20,6 @@
 //! The rotation of the whole ring gives λ = 0 (m = 0), the translations λ = ±iΩ
 //! (m = ±1), and each swimmer's |n| a zero (conserved).
 
-
 use cohesion_analysis::{NewtonOptions, newton};
 use cohesion_model::{FreeSwimmers, Kernel, Map, VectorField};
 
@@ -160,4 +159,3 @@ pub fn solve<K: Kernel>(n: usize) -> Result<Milling> {
         ),
     ))
 }
-

@@ -73,4 +73,3 @@ pub fn stability_of<K: Kernel>(m: &mut Milling) -> Result<()> {
     m.fastest_mode = fastest.map(|f| f.1);
     Ok(())
 }
-

@@ -13,15 +13,17 @@
 //! member with the final group metrics, and a JSON file with their statistics. The
 //! members, shards, rows and statistics are `cohesion_studies::school::ensemble`.
 
-use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
-use cohesion_studies::school::ensemble::{Member, MemberRow, in_shard, members, statistics};
+use cohesion_studies::school::ensemble::{Member, in_shard, members};
 use serde_json::{Value, json};
 
-use crate::school::{SchoolArgs, SummaryFile};
+use crate::school::SchoolArgs;
 use crate::sweep::parse_shard;
+
+mod merge;
+pub use merge::merge;
 
 /// Arguments of `cohesion ensemble`.
 #[derive(Clone, Debug, clap::Args)]
@@ -92,7 +94,7 @@ fn list(a: &EnsembleArgs) -> Result<Vec<Member>> {
     Ok(members(&sizes, &seeds))
 }
 
-fn member_dir(root: &Path, i: usize) -> PathBuf {
+pub(crate) fn member_dir(root: &Path, i: usize) -> PathBuf {
     root.join(format!("member-{i:05}"))
 }
 
@@ -170,100 +172,6 @@ pub fn run(a: &EnsembleArgs) -> Result<()> {
             "ran": ran,
             "done": done,
         }))?;
-    }
-    Ok(())
-}
-
-/// The spec and the finished members' summaries of the directories `dirs`.
-fn read(dirs: &[PathBuf]) -> Result<(Value, BTreeMap<usize, SummaryFile>)> {
-    let mut spec: Option<Value> = None;
-    let mut found = BTreeMap::new();
-    for d in dirs {
-        let p = d.join("ensemble.json");
-        let s: Value = serde_json::from_str(
-            &std::fs::read_to_string(&p).with_context(|| format!("cannot read {}", p.display()))?,
-        )
-        .with_context(|| format!("malformed {}", p.display()))?;
-        match &spec {
-            None => spec = Some(s.clone()),
-            Some(first) if *first != s => bail!(
-                "{} belongs to a different ensemble than {}",
-                d.display(),
-                dirs[0].display()
-            ),
-            _ => {}
-        }
-        let count = s["members"].as_array().map_or(0, Vec::len);
-        for i in 0..count {
-            let sp = member_dir(d, i).join("summary.json");
-            if let Ok(text) = std::fs::read_to_string(&sp) {
-                let v: SummaryFile = serde_json::from_str(&text)
-                    .with_context(|| format!("malformed {}", sp.display()))?;
-                found.insert(i, v);
-            }
-        }
-    }
-    Ok((spec.expect("at least one directory (clap requires it)"), found))
-}
-
-/// `cohesion ensemble-merge`.
-pub fn merge(a: &EnsembleMergeArgs) -> Result<()> {
-    let (spec, found) = read(&a.dirs)?;
-    let members: Vec<Member> = serde_json::from_value(spec["members"].clone())
-        .context("malformed ensemble.json: members")?;
-    let missing: Vec<usize> = (0..members.len())
-        .filter(|i| !found.contains_key(i))
-        .collect();
-    if !missing.is_empty() {
-        bail!(
-            "{} of {} members are finished; missing e.g. member {} (run its shard, or rerun to resume it)",
-            found.len(),
-            members.len(),
-            missing[0]
-        );
-    }
-    let rows: Vec<MemberRow> = members
-        .iter()
-        .map(|m| MemberRow::new(m, &found[&m.index].summary))
-        .collect();
-    let mut csv = String::from(
-        "member,n,seed,alive,t_final,stopped,subgroups,largest,diverged_fraction,polarisation,milling\n",
-    );
-    for r in &rows {
-        csv.push_str(&format!(
-            "{},{},{},{},{},{},{},{},{},{},{}\n",
-            r.member,
-            r.n,
-            r.seed,
-            r.alive,
-            r.t_final,
-            if r.stopped { "collision" } else { "" },
-            r.subgroups,
-            r.largest,
-            r.diverged_fraction,
-            r.polarisation,
-            r.milling
-        ));
-    }
-    crate::files::write_text(&a.out, &csv)?;
-    let mut summary = json!({
-        "members": members.len(),
-        "school": spec["school"],
-        "statistics": statistics(&rows)?,
-    });
-    let js = a.out.with_extension("json");
-    crate::files::write_text(&js, &(serde_json::to_string_pretty(&summary)? + "\n"))?;
-    eprintln!(
-        "merged {} members from {} director{} into {} and {}",
-        members.len(),
-        a.dirs.len(),
-        if a.dirs.len() == 1 { "y" } else { "ies" },
-        a.out.display(),
-        js.display()
-    );
-    if a.json {
-        summary["rows"] = serde_json::to_value(&rows)?;
-        crate::json::print_json(&summary)?;
     }
     Ok(())
 }

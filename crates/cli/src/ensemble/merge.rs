@@ -1,0 +1,110 @@
+//! `cohesion ensemble-merge`: the shard directories of an ensemble joined into one
+//! CSV row per member (`cohesion_studies::school::ensemble::MemberRow`) and the
+//! statistics of each column.
+
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+
+use anyhow::{Context, Result, bail};
+use cohesion_studies::school::ensemble::{Member, MemberRow, statistics};
+use serde_json::{Value, json};
+
+use super::{EnsembleMergeArgs, member_dir};
+use crate::school::SummaryFile;
+
+/// The spec and the finished members' summaries of the directories `dirs`.
+fn read(dirs: &[PathBuf]) -> Result<(Value, BTreeMap<usize, SummaryFile>)> {
+    let mut spec: Option<Value> = None;
+    let mut found = BTreeMap::new();
+    for d in dirs {
+        let p = d.join("ensemble.json");
+        let s: Value = serde_json::from_str(
+            &std::fs::read_to_string(&p).with_context(|| format!("cannot read {}", p.display()))?,
+        )
+        .with_context(|| format!("malformed {}", p.display()))?;
+        match &spec {
+            None => spec = Some(s.clone()),
+            Some(first) if *first != s => bail!(
+                "{} belongs to a different ensemble than {}",
+                d.display(),
+                dirs[0].display()
+            ),
+            _ => {}
+        }
+        let count = s["members"].as_array().map_or(0, Vec::len);
+        for i in 0..count {
+            let sp = member_dir(d, i).join("summary.json");
+            if let Ok(text) = std::fs::read_to_string(&sp) {
+                let v: SummaryFile = serde_json::from_str(&text)
+                    .with_context(|| format!("malformed {}", sp.display()))?;
+                found.insert(i, v);
+            }
+        }
+    }
+    Ok((
+        spec.expect("at least one directory (clap requires it)"),
+        found,
+    ))
+}
+
+/// `cohesion ensemble-merge`.
+pub fn merge(a: &EnsembleMergeArgs) -> Result<()> {
+    let (spec, found) = read(&a.dirs)?;
+    let members: Vec<Member> = serde_json::from_value(spec["members"].clone())
+        .context("malformed ensemble.json: members")?;
+    let missing: Vec<usize> = (0..members.len())
+        .filter(|i| !found.contains_key(i))
+        .collect();
+    if !missing.is_empty() {
+        bail!(
+            "{} of {} members are finished; missing e.g. member {} (run its shard, or rerun to resume it)",
+            found.len(),
+            members.len(),
+            missing[0]
+        );
+    }
+    let rows: Vec<MemberRow> = members
+        .iter()
+        .map(|m| MemberRow::new(m, &found[&m.index].summary))
+        .collect();
+    let mut csv = String::from(
+        "member,n,seed,alive,t_final,stopped,subgroups,largest,diverged_fraction,polarisation,milling\n",
+    );
+    for r in &rows {
+        csv.push_str(&format!(
+            "{},{},{},{},{},{},{},{},{},{},{}\n",
+            r.member,
+            r.n,
+            r.seed,
+            r.alive,
+            r.t_final,
+            if r.stopped { "collision" } else { "" },
+            r.subgroups,
+            r.largest,
+            r.diverged_fraction,
+            r.polarisation,
+            r.milling
+        ));
+    }
+    crate::files::write_text(&a.out, &csv)?;
+    let mut summary = json!({
+        "members": members.len(),
+        "school": spec["school"],
+        "statistics": statistics(&rows)?,
+    });
+    let js = a.out.with_extension("json");
+    crate::files::write_text(&js, &(serde_json::to_string_pretty(&summary)? + "\n"))?;
+    eprintln!(
+        "merged {} members from {} director{} into {} and {}",
+        members.len(),
+        a.dirs.len(),
+        if a.dirs.len() == 1 { "y" } else { "ies" },
+        a.out.display(),
+        js.display()
+    );
+    if a.json {
+        summary["rows"] = serde_json::to_value(&rows)?;
+        crate::json::print_json(&summary)?;
+    }
+    Ok(())
+}
