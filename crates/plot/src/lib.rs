@@ -12,11 +12,11 @@
 pub mod chart;
 pub mod classes;
 mod error;
-
-pub use error::{PlotError, Result};
 pub mod flow;
 pub mod orbit;
 pub mod pair;
 pub mod phase;
 pub mod school;
 pub mod trajectory;
+
+pub use error::{PlotError, Result};

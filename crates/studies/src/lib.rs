@@ -22,16 +22,16 @@
 
 pub mod classify;
 mod error;
+pub mod flow;
+pub mod orbit;
+pub mod pair;
 mod pair_model;
 pub mod progress;
+pub mod school;
+pub mod simulate;
+pub mod sweep;
 
 pub use classify::{ClassifyOptions, MotionClass};
 pub use error::{Result, StudyError, at_least, finite, positive};
 pub use pair_model::ring_pair;
 pub use progress::{Progress, Silent, with_threads};
-pub mod flow;
-pub mod orbit;
-pub mod pair;
-pub mod school;
-pub mod simulate;
-pub mod sweep;

@@ -15,13 +15,12 @@ mod initial;
 mod options;
 mod output;
 mod run;
+mod summary;
 
 pub use initial::{Initial, SwimmerSpec};
 pub use options::{DEFAULT_OUTPUT_DT, MIN_SAMPLES, RunOptions, Scheme};
-pub use output::{
-    ContactKind, EventKind, Outcome, SimEvent, SimOutput, SimSummary, StepStats, SwimmerState,
-    swimmer_states,
-};
+pub use output::{ContactKind, EventKind, Outcome, SimEvent, SimOutput};
+pub use summary::{SimSummary, StepStats, SwimmerState, swimmer_states};
 
 use crate::error::Result;
 
