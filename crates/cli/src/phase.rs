@@ -8,86 +8,14 @@ use std::path::PathBuf;
 use anyhow::Result;
 use cohesion_model::ModelKind;
 use cohesion_plot::phase::{locus_extent, plot_phase, plot_volume};
-use cohesion_studies::ClassifyOptions;
 use cohesion_studies::sweep::{
     DthetaDescription, GridDescription, ListDescription, PlanarGrid, PointsDescription,
     SweepDescription, dtheta_slices, sweep_planar,
 };
 
-use crate::sweep::{parse_axis, parse_shard, read_points};
-use crate::sweep_files::{self, HEADER, Outcome, RunSweep, Summary, planar_row};
-
-/// Options shared by the sweep commands.
-#[derive(Clone, Debug, clap::Args)]
-pub struct SweepArgs {
-    /// Output CSV (a JSON sidecar `<out>.json` is written beside it).
-    #[arg(long)]
-    pub out: PathBuf,
-    /// Continue an interrupted run of the same sweep.
-    #[arg(long)]
-    pub resume: bool,
-    /// Compute only part K of N (deterministic: the points with index ≡ K − 1 mod N).
-    #[arg(long, value_parser = parse_shard)]
-    pub shard: Option<(usize, usize)>,
-    /// Worker threads (default: all cores).
-    #[arg(long)]
-    pub threads: Option<usize>,
-    /// Stop after this many new points, as if killed (for testing --resume).
-    #[arg(long, hide = true)]
-    pub stop_after: Option<usize>,
-    /// Print a JSON summary (output, points, computed, resumed, class counts and
-    /// fractions) on stdout.
-    #[arg(long)]
-    pub json: bool,
-    /// Classifier thresholds.
-    #[command(flatten)]
-    pub options: crate::args::ClassifyFlags,
-}
-
-impl SweepArgs {
-    /// The run options of the file layer.
-    pub fn run(&self) -> RunSweep {
-        RunSweep {
-            out: self.out.clone(),
-            resume: self.resume,
-            shard: self.shard,
-            threads: self.threads,
-            stop_after: self.stop_after,
-        }
-    }
-
-    /// The description of a sweep of `count` points with these options.
-    pub fn describe(
-        &self,
-        model: ModelKind,
-        points: PointsDescription,
-        options: ClassifyOptions,
-        count: usize,
-    ) -> SweepDescription {
-        SweepDescription {
-            model,
-            points,
-            options,
-            version: env!("CARGO_PKG_VERSION").into(),
-            count,
-        }
-    }
-
-    /// Prints the `--json` summary of a run, if asked.
-    pub fn summary<P>(
-        &self,
-        spec: &SweepDescription,
-        o: &Outcome<P>,
-        plot: Option<&PathBuf>,
-    ) -> Result<()> {
-        if self.json {
-            let mut s = Summary::of(&self.out, spec.model, spec.count, self.shard, o);
-            s.plot = plot.cloned();
-            crate::json::print_json(&s)?;
-        }
-        Ok(())
-    }
-}
+pub use crate::sweep::SweepArgs;
+use crate::sweep::{parse_axis, read_points};
+use crate::sweep_files::{self, HEADER, Outcome, Summary, planar_row};
 
 /// Arguments of `cohesion phase`.
 #[derive(Clone, Debug, clap::Args)]

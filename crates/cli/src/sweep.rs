@@ -1,13 +1,19 @@
 //! The argument syntax of sweeps: grid axes `start:stop:count`, the parameters of a
 //! non-planar slice (a value or an axis), shards `K/N`, and points files. The sweeps
 //! themselves are `cohesion_studies::sweep`; their files are [`crate::sweep_files`].
+//! Also the flags shared by the sweep commands ([`SweepArgs`]).
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
-use cohesion_studies::sweep::{Axis, AxisLabel, SliceParameter};
+use cohesion_model::ModelKind;
+use cohesion_studies::ClassifyOptions;
+use cohesion_studies::sweep::{
+    Axis, AxisLabel, PointsDescription, SliceParameter, SweepDescription,
+};
 
 use crate::flags::{flag, to_cli};
+use crate::sweep_files::{Outcome, RunSweep, Summary};
 
 /// Parses the axis `start:stop:count` of the option field `name` (angles may use
 /// `pi`, e.g. `-pi:pi:25`) and validates it; returns it with its text as written.
@@ -100,4 +106,76 @@ pub fn read_points(path: &Path) -> Result<Vec<[f64; 3]>> {
         bail!("points file {} lists no points", path.display());
     }
     Ok(pts)
+}
+
+/// Options shared by the sweep commands.
+#[derive(Clone, Debug, clap::Args)]
+pub struct SweepArgs {
+    /// Output CSV (a JSON sidecar `<out>.json` is written beside it).
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Continue an interrupted run of the same sweep.
+    #[arg(long)]
+    pub resume: bool,
+    /// Compute only part K of N (deterministic: the points with index ≡ K − 1 mod N).
+    #[arg(long, value_parser = parse_shard)]
+    pub shard: Option<(usize, usize)>,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Stop after this many new points, as if killed (for testing --resume).
+    #[arg(long, hide = true)]
+    pub stop_after: Option<usize>,
+    /// Print a JSON summary (output, points, computed, resumed, class counts and
+    /// fractions) on stdout.
+    #[arg(long)]
+    pub json: bool,
+    /// Classifier thresholds.
+    #[command(flatten)]
+    pub options: crate::args::ClassifyFlags,
+}
+
+impl SweepArgs {
+    /// The run options of the file layer.
+    pub fn run(&self) -> RunSweep {
+        RunSweep {
+            out: self.out.clone(),
+            resume: self.resume,
+            shard: self.shard,
+            threads: self.threads,
+            stop_after: self.stop_after,
+        }
+    }
+
+    /// The description of a sweep of `count` points with these options.
+    pub fn describe(
+        &self,
+        model: ModelKind,
+        points: PointsDescription,
+        options: ClassifyOptions,
+        count: usize,
+    ) -> SweepDescription {
+        SweepDescription {
+            model,
+            points,
+            options,
+            version: env!("CARGO_PKG_VERSION").into(),
+            count,
+        }
+    }
+
+    /// Prints the `--json` summary of a run, if asked.
+    pub fn summary<P>(
+        &self,
+        spec: &SweepDescription,
+        o: &Outcome<P>,
+        plot: Option<&PathBuf>,
+    ) -> Result<()> {
+        if self.json {
+            let mut s = Summary::of(&self.out, spec.model, spec.count, self.shard, o);
+            s.plot = plot.cloned();
+            crate::json::print_json(&s)?;
+        }
+        Ok(())
+    }
 }

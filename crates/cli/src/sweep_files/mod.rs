@@ -16,6 +16,7 @@
 
 mod bar;
 mod merge;
+mod partial;
 mod report;
 mod rows;
 
@@ -28,9 +29,10 @@ pub use rows::{
 };
 
 use std::collections::BTreeMap;
-use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
+
+use partial::{FileSink, PartialSpec, read_partial};
 
 use anyhow::{Context, Result, bail};
 use cohesion_studies::sweep::{
@@ -79,12 +81,6 @@ pub fn beside(out: &Path, ext: &str) -> PathBuf {
 }
 
 #[derive(serde::Serialize)]
-struct PartialSpec<'a> {
-    spec: &'a SweepDescription,
-    shard: Option<Shard>,
-}
-
-#[derive(serde::Serialize)]
 struct Sidecar<'a> {
     spec: &'a SweepDescription,
     shard: Option<Shard>,
@@ -117,54 +113,6 @@ pub fn write_final(
         &beside(out, ".json"),
         &(serde_json::to_string_pretty(&side)? + "\n"),
     )
-}
-
-/// Finished rows of a partial file: complete lines with the right number of fields,
-/// an index and a class (a torn last line is dropped).
-fn read_partial(path: &Path, header: &str) -> BTreeMap<usize, String> {
-    let Ok(text) = std::fs::read_to_string(path) else {
-        return BTreeMap::new();
-    };
-    let complete = match text.rsplit_once('\n') {
-        _ if text.ends_with('\n') => text.as_str(),
-        Some((whole, _)) => whole,
-        None => "",
-    };
-    let (fields, column) = (header.split(',').count(), class_column(header));
-    complete
-        .lines()
-        .filter(|l| l.split(',').count() == fields && class_of(l, column).is_some())
-        .filter_map(|l| Some((l.split(',').next()?.parse().ok()?, l.to_string())))
-        .collect()
-}
-
-/// Appends each finished row to the partial file, flushed (a kill loses at most the
-/// rows in flight).
-struct FileSink<'a, F> {
-    file: Mutex<std::io::BufWriter<std::fs::File>>,
-    path: &'a Path,
-    row: &'a F,
-}
-
-impl<P, R, F> Sink<P, R> for FileSink<'_, F>
-where
-    F: Fn(usize, &P, &Result<R, StudyError>) -> String + Sync,
-{
-    fn accept(
-        &self,
-        index: usize,
-        point: &P,
-        result: &Result<R, StudyError>,
-    ) -> Result<(), StudyError> {
-        let line = (self.row)(index, point, result);
-        let mut w = self
-            .file
-            .lock()
-            .unwrap_or_else(std::sync::PoisonError::into_inner);
-        writeln!(w, "{line}")
-            .and_then(|_| w.flush())
-            .map_err(|e| StudyError::Sink(format!("cannot write {}: {e}", self.path.display())))
-    }
 }
 
 /// Runs (or resumes) a sweep of `points` described by `spec` and writes the final

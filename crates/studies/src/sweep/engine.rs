@@ -12,6 +12,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 
 use rayon::prelude::*;
 
+use super::sink::Sink;
 use crate::error::{Result, StudyError, at_least};
 use crate::progress::{Progress, max_threads, with_threads};
 
@@ -77,32 +78,6 @@ impl SweepOptions {
     /// The indices of this shard among `count` points.
     pub fn selected(&self, count: usize) -> impl Iterator<Item = usize> + '_ {
         (0..count).filter(|&i| self.shard.is_none_or(|s| s.contains(i)))
-    }
-}
-
-/// Receives each result as it is computed (to write it to a file, say, so that an
-/// interrupted sweep can resume). Called from worker threads.
-pub trait Sink<P, R>: Sync {
-    /// Point `index` (`point`) finished with `result`. An error stops the sweep.
-    fn accept(&self, index: usize, point: &P, result: &Result<R>) -> Result<()>;
-}
-
-/// The sink that keeps nothing.
-#[derive(Clone, Copy, Debug, Default)]
-pub struct Discard;
-
-impl<P, R> Sink<P, R> for Discard {
-    fn accept(&self, _: usize, _: &P, _: &Result<R>) -> Result<()> {
-        Ok(())
-    }
-}
-
-impl<P, R, F> Sink<P, R> for F
-where
-    F: Fn(usize, &P, &Result<R>) -> Result<()> + Sync,
-{
-    fn accept(&self, index: usize, point: &P, result: &Result<R>) -> Result<()> {
-        self(index, point, result)
     }
 }
 

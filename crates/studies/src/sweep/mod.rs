@@ -21,6 +21,7 @@ mod counts;
 mod description;
 mod engine;
 mod grid;
+mod sink;
 
 pub use axis::{Axis, MAX_POINTS, product};
 pub use counts::{ClassCounts, ClassFractions, Classified};
@@ -28,8 +29,9 @@ pub use description::{
     AxisLabel, DthetaDescription, GridDescription, ListDescription, NONPLANAR_CONVENTION,
     NonPlanarDescription, PointsDescription, SweepDescription,
 };
-pub use engine::{Discard, Shard, Sink, SweepItem, SweepOptions, SweepResult, sweep};
+pub use engine::{Shard, SweepItem, SweepOptions, SweepResult, sweep};
 pub use grid::{NonPlanarSlice, PlanarGrid, SliceParameter, dtheta_slices};
+pub use sink::{Discard, Sink};
 
 use cohesion_model::ModelKind;
 

@@ -6,13 +6,16 @@
 //! Points are given with their class (`None` for a failed point, drawn in the
 //! error style).
 
+mod slice;
+
+pub use slice::plot_nonplanar_slice;
+
 use cohesion_model::ModelKind;
 use cohesion_studies::MotionClass;
-use cohesion_studies::classify::PaperParameters;
-use cohesion_studies::sweep::{Axis, NonPlanarSlice};
+use cohesion_studies::sweep::Axis;
 use plotters::prelude::*;
 
-use crate::chart::{Axes, Panel, Series, panels, svg};
+use crate::chart::svg;
 use crate::classes::style_of;
 use crate::error::{PlotError, Result, draw as err};
 
@@ -20,7 +23,9 @@ use crate::error::{PlotError, Result, draw as err};
 pub type PlanarPoint = ([f64; 3], Option<MotionClass>);
 
 /// The classes present, in the order of their names (the legend's order).
-fn present<'a>(classes: impl Iterator<Item = &'a Option<MotionClass>>) -> Vec<Option<MotionClass>> {
+pub(crate) fn present<'a>(
+    classes: impl Iterator<Item = &'a Option<MotionClass>>,
+) -> Vec<Option<MotionClass>> {
     let mut v: Vec<Option<MotionClass>> = classes.copied().collect();
     v.sort_by_key(|c| c.map_or("error", MotionClass::as_str));
     v.dedup();
@@ -187,53 +192,4 @@ pub fn plot_volume(
             .map_err(err)?;
         Ok(())
     })
-}
-
-/// A slice of the non-planar phase space: the two varied parameters of `slice` as
-/// axes, one colour per class; the fixed ones in the title.
-pub fn plot_nonplanar_slice(
-    slice: &NonPlanarSlice,
-    points: &[(PaperParameters, Option<MotionClass>)],
-) -> Result<String> {
-    let uv = slice
-        .varied()
-        .map_err(|e| PlotError::NoData(e.to_string()))?;
-    let coordinate = |p: &PaperParameters, k: usize| [p.dx, p.dy, p.dalpha_deg, p.dbeta_deg][k];
-    let series: Vec<Series> = present(points.iter().map(|p| &p.1))
-        .into_iter()
-        .map(|class| {
-            let (colour, name) = style_of(class);
-            Series {
-                name: name.into(),
-                points: points
-                    .iter()
-                    .filter(|r| r.1 == class)
-                    .map(|r| (coordinate(&r.0, uv[0]), coordinate(&r.0, uv[1])))
-                    .collect(),
-                colour,
-                dashed: false,
-                markers: true,
-            }
-        })
-        .collect();
-    let names = ["dx", "dy", "dalpha", "dbeta"];
-    let label = |k: usize| ["Δx / ℓ", "Δy / ℓ", "Δα / °", "Δβ / °"][k].to_string();
-    let params = slice.parameters();
-    let fixed: Vec<String> = (0..4)
-        .filter(|k| !uv.contains(k))
-        .map(|k| format!("{} = {}", names[k], params[k].first()))
-        .collect();
-    panels(
-        &format!(
-            "3d model, non-planar pairs (paper §III.D convention): {}",
-            fixed.join(", ")
-        ),
-        &[Panel {
-            title: format!("{} × {}", names[uv[0]], names[uv[1]]),
-            labels: (label(uv[0]), label(uv[1])),
-            series,
-            axes: Axes::Linear(false),
-        }],
-        (900, 800),
-    )
 }
