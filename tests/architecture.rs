@@ -30,11 +30,14 @@ fn module_of(src: &Path, file: &Path) -> Vec<String> {
 }
 
 /// The modules a file refers to through `crate::…` and `super::…` paths, resolved to
-/// the longest module path that is a file of the crate.
+/// the longest module path that is a file of the crate. The file's unit tests (from
+/// its `#[cfg(test)]` line on) are a child module of their own, which may use its
+/// siblings: they are left out.
 fn references(text: &str, me: &[String], modules: &BTreeSet<Vec<String>>) -> BTreeSet<Vec<String>> {
     let mut out = BTreeSet::new();
     let code: String = text
         .lines()
+        .take_while(|l| l.trim() != "#[cfg(test)]")
         .filter(|l| !l.trim_start().starts_with("//"))
         .collect::<Vec<_>>()
         .join("\n");

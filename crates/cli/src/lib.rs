@@ -29,7 +29,6 @@ pub mod report;
 pub mod sampling;
 pub mod school;
 pub mod schoolbench;
-pub mod screw;
 pub mod simulate;
 pub mod speed;
 pub mod streamlines;

@@ -1,8 +1,9 @@
 //! `cohesion orbit` and `cohesion orbit-family`: relative periodic orbits and their
 //! families (the studies are `cohesion_studies::orbit`; the non-planar command is in
-//! [`crate::screw`], the tilt-stability output in [`crate::transverse`]).
+//! [`nonplanar`], the tilt-stability output in [`crate::transverse`]).
 
 mod args;
+mod nonplanar;
 mod family;
 
 use anyhow::Result;
@@ -25,7 +26,7 @@ struct OrbitJson<'a> {
 /// `cohesion orbit`.
 pub fn run(a: &OrbitArgs) -> Result<()> {
     if a.nonplanar.given() {
-        return crate::screw::run(a);
+        return nonplanar::run(a);
     }
     if a.transverse {
         crate::transverse::require_3d(a.model)?;
