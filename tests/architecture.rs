@@ -22,8 +22,14 @@ fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
 /// The module path of a source file (`a/b/mod.rs` and `a/b.rs` are `a::b`).
 fn module_of(src: &Path, file: &Path) -> Vec<String> {
     let rel = file.strip_prefix(src).unwrap().with_extension("");
-    let mut parts: Vec<String> = rel.iter().map(|c| c.to_string_lossy().into_owned()).collect();
-    if matches!(parts.last().map(String::as_str), Some("mod" | "lib" | "main")) {
+    let mut parts: Vec<String> = rel
+        .iter()
+        .map(|c| c.to_string_lossy().into_owned())
+        .collect();
+    if matches!(
+        parts.last().map(String::as_str),
+        Some("mod" | "lib" | "main")
+    ) {
         parts.pop();
     }
     parts
@@ -41,11 +47,17 @@ fn references(text: &str, me: &[String], modules: &BTreeSet<Vec<String>>) -> BTr
         .filter(|l| !l.trim_start().starts_with("//"))
         .collect::<Vec<_>>()
         .join("\n");
-    let is_mod_file = modules.iter().any(|m| m.len() > me.len() && m.starts_with(me));
-    for (start, prefix) in code.match_indices("crate::").map(|(i, _)| (i, "crate"))
+    let is_mod_file = modules
+        .iter()
+        .any(|m| m.len() > me.len() && m.starts_with(me));
+    for (start, prefix) in code
+        .match_indices("crate::")
+        .map(|(i, _)| (i, "crate"))
         .chain(code.match_indices("super::").map(|(i, _)| (i, "super")))
     {
-        if start > 0 && code[..start].ends_with(|c: char| c.is_alphanumeric() || c == '_' || c == '$') {
+        if start > 0
+            && code[..start].ends_with(|c: char| c.is_alphanumeric() || c == '_' || c == '$')
+        {
             continue;
         }
         let rest = &code[start..];
@@ -123,7 +135,10 @@ fn find_cycle(graph: &BTreeMap<Vec<String>, BTreeSet<Vec<String>>>) -> Option<Ve
 }
 
 fn crate_src(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("crates").join(name).join("src")
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("crates")
+        .join(name)
+        .join("src")
 }
 
 #[test]
@@ -149,11 +164,18 @@ fn no_import_cycle_between_the_files_of_a_crate() {
 
 #[test]
 fn the_cycle_finder_finds_a_cycle() {
-    let modules: BTreeSet<Vec<String>> =
-        [vec!["a".to_string()], vec!["b".to_string()]].into_iter().collect();
+    let modules: BTreeSet<Vec<String>> = [vec!["a".to_string()], vec!["b".to_string()]]
+        .into_iter()
+        .collect();
     let mut g = BTreeMap::new();
-    g.insert(vec!["a".to_string()], references("use crate::b::X;", &["a".into()], &modules));
-    g.insert(vec!["b".to_string()], references("fn f() { crate::a::g() }", &["b".into()], &modules));
+    g.insert(
+        vec!["a".to_string()],
+        references("use crate::b::X;", &["a".into()], &modules),
+    );
+    g.insert(
+        vec!["b".to_string()],
+        references("fn f() { crate::a::g() }", &["b".into()], &modules),
+    );
     assert!(find_cycle(&g).is_some());
     g.insert(vec!["b".to_string()], BTreeSet::new());
     assert!(find_cycle(&g).is_none());
@@ -166,9 +188,16 @@ fn long_functions(text: &str) -> Vec<(String, usize, usize)> {
     let mut out = Vec::new();
     for (k, l) in lines.iter().enumerate() {
         let t = l.trim_start();
-        let is_fn = ["fn ", "pub fn ", "pub(crate) fn ", "pub(super) fn ", "const fn ", "pub const fn "]
-            .iter()
-            .any(|p| t.starts_with(p));
+        let is_fn = [
+            "fn ",
+            "pub fn ",
+            "pub(crate) fn ",
+            "pub(super) fn ",
+            "const fn ",
+            "pub const fn ",
+        ]
+        .iter()
+        .any(|p| t.starts_with(p));
         if !is_fn || t.ends_with(';') {
             continue;
         }
@@ -176,10 +205,14 @@ fn long_functions(text: &str) -> Vec<(String, usize, usize)> {
         // The body ends at the first later line with a closing brace at this indent.
         let end = lines[k + 1..]
             .iter()
-            .position(|m| m.len() > indent && m[..indent].trim().is_empty() && m[indent..].starts_with('}'))
+            .position(|m| {
+                m.len() > indent && m[..indent].trim().is_empty() && m[indent..].starts_with('}')
+            })
             .map_or(lines.len(), |p| k + 1 + p);
         let len = end - k + 1;
-        let excused = lines[k.saturating_sub(3)..k].iter().any(|m| m.contains("// Long:"));
+        let excused = lines[k.saturating_sub(3)..k]
+            .iter()
+            .any(|m| m.contains("// Long:"));
         if len > MAX_FUNCTION_LINES && !excused {
             let name = t.split('(').next().unwrap_or(t).to_string();
             out.push((name, k + 1, len));

@@ -274,6 +274,8 @@ impl<M: Map + ?Sized> Solver<M> for PseudoArclength {
     type State = CurveState;
     type Stop = ContinuationStop;
 
+    // Long: predictor, corrector loop and step control of one pseudo-arclength step
+    // (Keller), kept together so the step-size decisions read in order.
     fn next_iter(
         &mut self,
         map: &M,

@@ -170,6 +170,8 @@ impl Dop853 {
 
     /// The twelve stages of a step of size `h` from `(t, x)`; writes the new point
     /// into `tmp` and returns the error measure.
+    // Long: the twelve stages of the Dormand–Prince 8(5,3) tableau, written out as in
+    // Hairer, Nørsett & Wanner; a loop over the tableau would hide the structure.
     fn attempt<F: VectorField + ?Sized>(&mut self, f: &F, h: f64) -> f64 {
         let (n, t) = (self.n, self.t);
         let x = &self.x;

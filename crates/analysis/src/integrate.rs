@@ -115,6 +115,8 @@ impl Trajectory {
 
 /// Integrates `f` from `(t0, x0)` to `t_end` (forwards or backwards) with `stepper`,
 /// stopping early at the first terminal event.
+// Long: the one driver loop (step, sample the dense output, locate events, stop);
+// its phases share the interpolant borrowed from the stepper.
 pub fn integrate<F, S>(
     f: &F,
     stepper: &mut S,

@@ -186,6 +186,8 @@ pub struct PeriodicOrbit {
 }
 
 /// Full-period shooting from the guess (`x0`, `t0`) (see the module documentation).
+// Long: one Newton loop on (x₀, T) with the bordered monodromy system and its
+// convergence checks, in the order of the module documentation.
 pub fn shoot<F: Jacobian + Clone>(
     field: &F,
     x0: &[f64],

@@ -52,6 +52,8 @@ pub struct RelativePeriodicOrbit {
 
 /// Shoots from the guess (`x0`, `t0`, `phi0`); `opts.fixed` holds coordinates of x₀
 /// at the guess (family coordinates).
+// Long: one Newton iteration on (x₀, T, φ) with its bordered Jacobian assembled in
+// place; split, the shared monodromy and phase derivatives would be passed around.
 pub fn shoot_relative<F: Jacobian + OneParameterSymmetry + Clone>(
     field: &F,
     x0: &[f64],

@@ -49,6 +49,9 @@ pub struct BenchArgs {
     /// `fmm`: the acceptance parameter θ (default: the accuracy rule's).
     #[arg(long)]
     pub theta: Option<f64>,
+    /// JSON on stdout: what every benchmark prints anyway (accepted for uniformity).
+    #[arg(long)]
+    pub json: bool,
 }
 
 fn field_cost(model: ModelKind) -> f64 {
@@ -74,67 +77,64 @@ fn field_cost(model: ModelKind) -> f64 {
     start.elapsed().as_secs_f64() / reps as f64
 }
 
-/// `cohesion bench`.
+/// `cohesion bench`: the measurements are printed as one JSON document on stdout
+/// (with or without `--json`: a benchmark's output is its data).
 pub fn run(a: &BenchArgs) -> Result<()> {
     if a.n < 2 || a.m < 1 {
         anyhow::bail!("--n must be at least 2 and --m at least 1");
     }
-    let t_eval = field_cost(a.model);
-    if a.what == "orbit" {
-        let start = Instant::now();
-        // The Fig. 8c braid for swimmers; an oscillation for rings (whose family is
-        // benchmarked over fewer members: a ring orbit costs ~1 s).
-        let (guess, from, points) = match a.model {
-            ModelKind::Ring => ([2.0, 0.3, 0.0], "2,0.3,0", 20),
-            _ => ([1.0, 1.0, 0.0], "1,1,0", 100),
-        };
-        let r = cohesion_studies::orbit::refine_model(a.model, guess, &Default::default())?;
-        let refine = start.elapsed().as_secs_f64();
-        let fa = crate::orbit::FamilyArgs::new(a.model, from, points);
-        let start = Instant::now();
-        let (_, members) = match a.model {
-            ModelKind::ThreeD => {
-                crate::orbit::family_pair(a.model, PlanarPair::<Kernel3d>::new(), guess, &fa)?
-            }
-            ModelKind::TwoD => {
-                crate::orbit::family_pair(a.model, PlanarPair::<Kernel2d>::new(), guess, &fa)?
-            }
-            ModelKind::Ring => {
-                crate::orbit::family_pair(a.model, cohesion_studies::ring_pair(), guess, &fa)?
-            }
-        };
-        let fam = start.elapsed().as_secs_f64();
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&json!({
-                "benchmark": "orbit",
-                "model": a.model,
-                "field_evaluation_ns": t_eval * 1e9,
-                "refine_seconds": refine,
-                "refine_over_field_evaluation": refine / t_eval,
-                "newton_residual_history": r.residual_history,
-                "family_members": members.len(),
-                "family_seconds": fam,
-                "family_seconds_per_member": fam / members.len().max(1) as f64,
-            }))?
-        );
-        return Ok(());
+    match a.what.as_str() {
+        "school" => crate::schoolbench::run(a.min_swimmers, a.max_swimmers, a.accuracy),
+        "fmm" => crate::schoolbench::calibrate(a.theta),
+        "orbit" => orbit(a, field_cost(a.model)),
+        "nonplanar" => nonplanar(a, field_cost(a.model)),
+        "phase" | "volume" => grid(a, field_cost(a.model)),
+        other => anyhow::bail!(
+            "unknown benchmark {other:?} (phase, volume, orbit, nonplanar, school or fmm)"
+        ),
     }
-    if a.what == "nonplanar" {
-        return nonplanar(a, t_eval);
-    }
-    if a.what == "school" {
-        return crate::schoolbench::run(a.min_swimmers, a.max_swimmers, a.accuracy);
-    }
-    if a.what == "fmm" {
-        return crate::schoolbench::calibrate(a.theta);
-    }
+}
+
+/// `cohesion bench orbit`: refine the Fig. 8c braid (an oscillation for rings, whose
+/// family is benchmarked over fewer members: a ring orbit costs ~1 s), then continue
+/// its family; the baseline is one reduced-field evaluation.
+fn orbit(a: &BenchArgs, t_eval: f64) -> Result<()> {
+    let (guess, points) = match a.model {
+        ModelKind::Ring => ([2.0, 0.3, 0.0], 20),
+        _ => ([1.0, 1.0, 0.0], 100),
+    };
+    let start = Instant::now();
+    let r = cohesion_studies::orbit::refine_model(a.model, guess, &Default::default())?;
+    let refine = start.elapsed().as_secs_f64();
+    let start = Instant::now();
+    let fo = cohesion_studies::orbit::FamilyOptions::with_points(points);
+    let members = cohesion_studies::orbit::family_model(a.model, guess, &fo)?.members;
+    let fam = start.elapsed().as_secs_f64();
+    crate::json::print_json(&json!({
+        "benchmark": "orbit",
+        "model": a.model,
+        "field_evaluation_ns": t_eval * 1e9,
+        "refine_seconds": refine,
+        "refine_over_field_evaluation": refine / t_eval,
+        "newton_residual_history": r.residual_history,
+        "family_members": members.len(),
+        "family_seconds": fam,
+        "family_seconds_per_member": fam / members.len().max(1) as f64,
+    }))
+}
+
+/// `cohesion bench phase|volume`: the Δθ = 0 diagram on an n × n grid over [−5, 5]²,
+/// or n × n × m voxels over [−3, 3]² × [−π/2, π/2], classified in memory on all
+/// cores.
+fn grid(a: &BenchArgs, t_eval: f64) -> Result<()> {
+    let scale = if a.what == "volume" { 0.6 } else { 1.0 };
     let axis: Vec<f64> = (0..a.n)
-        .map(|k| -5.0 + 10.0 * k as f64 / (a.n - 1) as f64)
+        .map(|k| scale * (-5.0 + 10.0 * k as f64 / (a.n - 1) as f64))
         .collect();
-    let thetas: Vec<f64> = match a.what.as_str() {
-        "phase" => vec![0.0],
-        "volume" => (0..a.m)
+    let thetas: Vec<f64> = if a.what == "phase" {
+        vec![0.0]
+    } else {
+        (0..a.m)
             .map(|k| {
                 if a.m == 1 {
                     0.0
@@ -143,17 +143,7 @@ pub fn run(a: &BenchArgs) -> Result<()> {
                         + std::f64::consts::PI * k as f64 / (a.m - 1) as f64
                 }
             })
-            .collect(),
-        other => {
-            anyhow::bail!(
-                "unknown benchmark {other:?} (phase, volume, orbit, nonplanar, school or fmm)"
-            )
-        }
-    };
-    let axis = if a.what == "volume" {
-        axis.iter().map(|v| 0.6 * v).collect()
-    } else {
-        axis
+            .collect()
     };
     let mut points: Vec<[f64; 3]> = Vec::with_capacity(thetas.len() * axis.len() * axis.len());
     for &t in &thetas {
@@ -171,7 +161,7 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         .sum();
     let wall = start.elapsed().as_secs_f64();
     let threads = rayon::current_num_threads();
-    let out = json!({
+    crate::json::print_json(&json!({
         "benchmark": a.what,
         "model": a.model,
         "configurations": points.len(),
@@ -182,9 +172,7 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         "field_evaluations": evals,
         "field_share_of_cpu_time": evals as f64 * t_eval / (wall * threads as f64),
         "seconds_per_configuration_over_field_evaluation": (wall * threads as f64 / points.len() as f64) / t_eval,
-    });
-    println!("{}", serde_json::to_string_pretty(&out)?);
-    Ok(())
+    }))
 }
 
 /// `cohesion bench nonplanar`: the (Δx, Δy) ∈ [−3, 3]² slice at Δz = 0,

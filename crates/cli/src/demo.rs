@@ -12,9 +12,15 @@
 
 use std::path::PathBuf;
 
+use std::path::Path;
+
 use anyhow::{Context, Result};
 use cohesion_model::ModelKind;
+use cohesion_studies::ClassifyOptions;
+use cohesion_studies::orbit::{FamilyOptions, RefineOptions};
 use serde_json::json;
+
+use crate::figure::FigureNote;
 
 /// Arguments of `cohesion demo`.
 #[derive(Clone, Debug, clap::Args)]
@@ -25,36 +31,55 @@ pub struct DemoArgs {
     /// Every figure on its coarse grid (`cohesion figure all --quick`).
     #[arg(long)]
     pub quick: bool,
+    /// Print the demo's summary (the figures' notes and the files) as JSON on stdout.
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// `cohesion demo`.
 pub fn run(args: &DemoArgs) -> Result<()> {
-    std::fs::create_dir_all(&args.out)
-        .with_context(|| format!("cannot create {}", args.out.display()))?;
+    let out = &args.out;
+    std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
+    let notes = figures(out, args.quick)?;
+    boundaries(out)?;
+    orbits(out)?;
+    nonplanar(out)?;
+    heteroclinic(out)?;
+    let summary = json!({"out": out, "figures": notes});
+    crate::files::write_text(
+        &out.join("summary.json"),
+        &serde_json::to_string_pretty(&summary)?,
+    )?;
+    eprintln!(
+        "wrote {} (fig*.svg with their CSV data, index.md, summary.json, orbits, boundaries)",
+        out.display()
+    );
+    if args.json {
+        crate::json::print_json(&summary)?;
+    }
+    Ok(())
+}
+
+/// Every figure of the paper (`cohesion figure all`; Fig. 14 on its coarse grid).
+fn figures(out: &Path, quick: bool) -> Result<Vec<FigureNote>> {
     let mut notes = Vec::new();
     for (id, _, _) in crate::figure::FIGURES {
-        let quick = args.quick || id == "14";
-        let n =
-            crate::figure::make(id, &args.out, quick).with_context(|| format!("figure {id}"))?;
-        eprintln!(
-            "fig{:<4} {:>7.2} s  {}{}",
-            n.id,
-            n.seconds,
-            n.model,
-            if n.agrees == Some(false) {
-                "  [differs from the paper]"
-            } else {
-                ""
-            }
-        );
+        let n = crate::figure::make(id, out, quick || id == "14")
+            .with_context(|| format!("figure {id}"))?;
+        crate::figure::report(&n);
         notes.push(n);
     }
-    crate::figure::write_index(&args.out, &notes)?;
+    crate::figure::write_index(out, &notes)?;
+    Ok(notes)
+}
+
+/// The cohesion boundary (to |Δy| = 50) and the relative equilibria of each model.
+fn boundaries(out: &Path) -> Result<()> {
     for model in [ModelKind::ThreeD, ModelKind::TwoD, ModelKind::Ring] {
         let b = crate::boundary::boundary(model, 50.0)?;
         let stem = format!("boundary_{}", model.name());
-        crate::boundary::write_csv(&args.out.join(format!("{stem}.csv")), &b)?;
-        crate::boundary::plot(&args.out.join(format!("{stem}.svg")), &b)?;
+        crate::boundary::write_csv(&out.join(format!("{stem}.csv")), &b)?;
+        crate::boundary::plot(&out.join(format!("{stem}.svg")), &b)?;
         let seed = b.branches[0].start;
         eprintln!(
             "{stem}: starts at ({:.12}, {:.12}); slope |Δy|/|Δx| at |Δy| = 50: {:.6} ({} {:.6})",
@@ -64,54 +89,47 @@ pub fn run(args: &DemoArgs) -> Result<()> {
             crate::boundary::slope_source(model),
             b.paper_slope
         );
-        let eq = match model {
-            ModelKind::ThreeD => crate::equilibria::find::<cohesion_model::Kernel3d>(model)?,
-            ModelKind::TwoD => crate::equilibria::find::<cohesion_model::Kernel2d>(model)?,
-            ModelKind::Ring => crate::equilibria::find_pair(model, cohesion_studies::ring_pair())?,
-        };
-        std::fs::write(
-            args.out.join(format!("equilibria_{}.json", model.name())),
-            serde_json::to_string_pretty(&eq)?,
-        )?;
+        let eq = cohesion_studies::pair::equilibria::equilibria(model)?;
+        let path = out.join(format!("equilibria_{}.json", model.name()));
+        crate::files::write_text(&path, &serde_json::to_string_pretty(&eq)?)?;
     }
-    // Relative periodic orbits: the Fig. 8c braid and the Fig. 10a orbit refined, and
-    // the family through the braid (the orbits of Fig. 11b).
+    Ok(())
+}
+
+/// The Fig. 8c braid and the Fig. 10a orbit refined, and the family through the
+/// braid (the orbits of Fig. 11b) with its stability to tilts.
+fn orbits(out: &Path) -> Result<()> {
     for (name, q) in [
         ("orbit_fig8c", [1.0, 1.0, 0.0]),
         ("orbit_fig10a", [-0.5, 1.5, std::f64::consts::FRAC_PI_4]),
     ] {
-        let r = cohesion_studies::orbit::refine_model(ModelKind::ThreeD, q, &Default::default())?;
-        std::fs::write(
-            args.out.join(format!("{name}.json")),
-            serde_json::to_string_pretty(&r)?,
-        )?;
+        let r =
+            cohesion_studies::orbit::refine_model(ModelKind::ThreeD, q, &RefineOptions::default())?;
+        let path = out.join(format!("{name}.json"));
+        crate::files::write_text(&path, &serde_json::to_string_pretty(&r)?)?;
         eprintln!(
             "{name}: {} with period {:.10}, residual {:.1e}, multipliers within {:.1e} of 1",
             r.kind, r.period, r.residual, r.floquet.unit_multiplier_tolerance
         );
     }
-    crate::orbit::run_family(&crate::orbit::FamilyArgs {
-        model: ModelKind::ThreeD,
-        from: "1,1,0".into(),
-        points: 100,
-        step: 0.02,
-        max_half_period: 500.0,
-        rtol: 1e-11,
-        out: Some(args.out.join("family_3d.csv")),
-        plot: Some(args.out.join("family_3d.svg")),
-        transverse: true,
-    })?;
-    // Non-planar pairs: the Fig. 15b and 15c relative periodic orbits with their screw
-    // drift, and a (Δα, Δβ) slice of the non-planar phase diagram at (Δx, Δy) = (1.5, 1).
+    let m = ModelKind::ThreeD;
+    let fo = FamilyOptions::default();
+    let f = cohesion_studies::orbit::family_model(m, [1.0, 1.0, 0.0], &fo)?;
+    let t = cohesion_studies::orbit::transverse_family(&f.members, fo.rtol)?;
+    let (csv, svg) = (out.join("family_3d.csv"), out.join("family_3d.svg"));
+    crate::orbit::write_family(m, &f, Some(&t), Some(&csv), Some(&svg))
+}
+
+/// The Fig. 15b and 15c relative periodic orbits with their screw drift, and a
+/// (Δα, Δβ) slice of the non-planar phase diagram at (Δx, Δy) = (1.5, 1).
+fn nonplanar(out: &Path) -> Result<()> {
     for (name, p) in [
         ("orbit_fig15b", [1.5, 1.0, 0.0, -15.0, -15.0]),
         ("orbit_fig15c", [1.0, 0.5, 0.0, -18.0, -18.0]),
     ] {
-        let r = cohesion_studies::orbit::refine_nonplanar(p.into(), &Default::default())?;
-        std::fs::write(
-            args.out.join(format!("{name}.json")),
-            serde_json::to_string_pretty(&r)?,
-        )?;
+        let r = cohesion_studies::orbit::refine_nonplanar(p.into(), &RefineOptions::default())?;
+        let path = out.join(format!("{name}.json"));
+        crate::files::write_text(&path, &serde_json::to_string_pretty(&r)?)?;
         eprintln!(
             "{name}: relative periodic orbit, period {:.10}, screw {:.4}° per period, pitch {:.6}, {:.3} periods per helix turn",
             r.period,
@@ -120,56 +138,41 @@ pub fn run(args: &DemoArgs) -> Result<()> {
             r.screw.periods_per_turn.unwrap_or(f64::INFINITY)
         );
     }
-    let np_out = args.out.join("nonplanar_slice_alpha_beta.csv");
-    remove_partials(&np_out);
-    crate::phase::run_phase(&crate::phase::PhaseArgs {
-        model: ModelKind::ThreeD,
-        dx: "1.5".into(),
-        dy: "1".into(),
-        dtheta: 0.0,
-        dtheta_slices: None,
-        points: None,
-        plot: Some(args.out.join("nonplanar_slice_alpha_beta.svg")),
-        nonplanar: true,
+    let csv = out.join("nonplanar_slice_alpha_beta.csv");
+    crate::sweep_files::remove_partials(&csv);
+    let run = crate::sweep_files::RunSweep {
+        out: csv,
+        resume: false,
+        shard: None,
+        threads: None,
+        stop_after: None,
+    };
+    let spec = crate::npsweep::SliceSpec {
+        dx: "1.5",
+        dy: "1",
+        dalpha: "-90:90:61",
+        dbeta: "-90:90:61",
         dz: 0.0,
-        dalpha: "-90:90:61".into(),
-        dbeta: "-90:90:61".into(),
-        sweep: crate::phase::SweepArgs {
-            out: np_out,
-            resume: false,
-            shard: None,
-            threads: None,
-            stop_after: None,
-            json: false,
-            options: crate::args::ClassifyFlags::default(),
-        },
-    })?;
-    // The unstable manifolds of a locus equilibrium and its heteroclinic connection.
-    crate::heteroclinic::run(&crate::heteroclinic::HeteroclinicArgs {
-        model: ModelKind::ThreeD,
-        dy: 1.0,
-        curve: None,
-        family: None,
-        json: false,
-        plot: Some(args.out.join("heteroclinic_3d.svg")),
-    })?;
-    std::fs::write(
-        args.out.join("summary.json"),
-        serde_json::to_string_pretty(&json!({"figures": notes}))?,
-    )?;
-    eprintln!(
-        "wrote {} (fig*.svg with their CSV data, index.md, summary.json, orbits, boundaries)",
-        args.out.display()
-    );
-    Ok(())
+    };
+    let (_, outcome, slice) = crate::npsweep::slice(&spec, &run, &ClassifyOptions::default())?;
+    crate::files::write_svg(
+        &out.join("nonplanar_slice_alpha_beta.svg"),
+        cohesion_plot::phase::plot_nonplanar_slice(&slice, &outcome.classes),
+    )
 }
 
-/// Removes the partial files of an earlier interrupted sweep writing `out` (the demo
-/// and the figures always recompute).
-pub(crate) fn remove_partials(out: &std::path::Path) {
-    for stale in [".partial", ".partial.json"] {
-        let mut p = out.as_os_str().to_owned();
-        p.push(stale);
-        let _ = std::fs::remove_file(std::path::PathBuf::from(p));
-    }
+/// The unstable manifolds of a locus equilibrium and its heteroclinic connection.
+fn heteroclinic(out: &Path) -> Result<()> {
+    let m = ModelKind::ThreeD;
+    let o = cohesion_studies::pair::heteroclinic::HeteroclinicOptions {
+        dy: 1.0,
+        ..Default::default()
+    };
+    let h = cohesion_studies::pair::heteroclinic::heteroclinic(m, &o)?;
+    crate::heteroclinic::print_text(&h, o.dy);
+    let b = crate::boundary::boundary(m, 6.0)?;
+    crate::files::write_svg(
+        &out.join("heteroclinic_3d.svg"),
+        cohesion_plot::pair::connections(m, &h.branches, &b),
+    )
 }

@@ -5,9 +5,9 @@
 use std::path::PathBuf;
 
 use anyhow::Result;
-use cohesion_model::{Jacobian, ModelKind, PairModel};
+use cohesion_model::ModelKind;
 use cohesion_studies::pair::heteroclinic::{Heteroclinic, HeteroclinicOptions};
-use cohesion_studies::pair::state_space::{OrbitCurve, StateSpace, StateSpaceOptions};
+use cohesion_studies::pair::state_space::{StateSpaceOptions, state_space};
 
 pub use cohesion_studies::pair::heteroclinic::{
     Connection, SourceCurve, connections, family, family_end,
@@ -67,7 +67,8 @@ pub fn run(a: &HeteroclinicArgs) -> Result<()> {
     Ok(())
 }
 
-fn print_text(h: &Heteroclinic, dy: f64) {
+/// Prints the connections (and the family) in words on stdout.
+pub fn print_text(h: &Heteroclinic, dy: f64) {
     if let Some(f) = &h.family {
         for step in f {
             let to = step.sides.iter().find_map(|s| s.to);
@@ -126,7 +127,7 @@ pub struct StateSpaceArgs {
 /// locus of relative equilibria and a heteroclinic connection between two of its
 /// points, in an oblique projection of (Δx, Δy, Δθ) and on the (Δx, Δθ) plane.
 pub fn run_state_space(a: &StateSpaceArgs) -> Result<()> {
-    let s = cohesion_studies::with_pair!(a.model, pair => state_space(a, pair))?;
+    let s = state_space(a.model, &state_space_options(a)?)?;
     if let Some(path) = &a.plot {
         crate::files::write_svg(path, cohesion_plot::pair::state_space(&s))?;
     }
@@ -148,47 +149,15 @@ pub fn run_state_space(a: &StateSpaceArgs) -> Result<()> {
     Ok(())
 }
 
-/// The family through `--from` (by the orbit commands) and the state space around it.
-// The family and its orbit paths come from `crate::orbit` (the orbit slice); the
-// lead reconnects them to the orbit studies.
-fn state_space<P: PairModel + Jacobian>(a: &StateSpaceArgs, pair: P) -> Result<StateSpace> {
-    let default = StateSpaceOptions::default_from(a.model);
-    let from_text = a
-        .from
-        .clone()
-        .unwrap_or_else(|| format!("{},{},{}", default[0], default[1], default[2]));
-    let from = crate::orbit::parse_state(&from_text, "--from")?;
-    let options = StateSpaceOptions {
+/// The study's options from the arguments.
+fn state_space_options(a: &StateSpaceArgs) -> Result<StateSpaceOptions> {
+    let from = match &a.from {
+        Some(text) => Some(crate::orbit::parse_state(text, "--from")?),
+        None => None,
+    };
+    Ok(StateSpaceOptions {
         dy: a.dy,
-        from: Some(from),
+        from,
         ..StateSpaceOptions::default()
-    };
-    options.validate()?;
-    let fa = crate::orbit::FamilyArgs {
-        model: a.model,
-        from: from_text,
-        points: 40,
-        step: 0.03,
-        max_half_period: 200.0,
-        rtol: 1e-10,
-        out: None,
-        plot: None,
-        transverse: false,
-    };
-    let members = crate::orbit::family_pair(a.model, pair, from, &fa)?.1;
-    let stride = options.stride(members.len());
-    let orbits = members
-        .iter()
-        .step_by(stride)
-        .map(|m| {
-            Ok(OrbitCurve {
-                state: m.state,
-                period: m.period,
-                points: crate::orbit::orbit_points_pair(pair, m.state, m.period)?,
-            })
-        })
-        .collect::<Result<Vec<_>>>()?;
-    Ok(cohesion_studies::pair::state_space::state_space_pair(
-        a.model, pair, orbits, &options,
-    )?)
+    })
 }

@@ -5,51 +5,94 @@
 //! of [`crate::sweep_files`].
 
 use anyhow::{Result, bail};
+use cohesion_model::ModelKind;
 use cohesion_plot::phase::plot_nonplanar_slice;
+use cohesion_studies::ClassifyOptions;
+use cohesion_studies::classify::PaperParameters;
 use cohesion_studies::sweep::{
-    NonPlanarDescription, NonPlanarSlice, PointsDescription, sweep_nonplanar,
+    NonPlanarDescription, NonPlanarSlice, PointsDescription, SweepDescription, sweep_nonplanar,
 };
 
-use crate::phase::PhaseArgs;
-use crate::sweep::parse_parameter;
-use crate::sweep_files::{self, NONPLANAR_HEADER, nonplanar_row};
+use std::path::PathBuf;
 
-/// `cohesion phase --nonplanar`.
-pub fn run(a: &PhaseArgs) -> Result<()> {
-    if a.model != cohesion_model::ModelKind::ThreeD {
-        bail!("--nonplanar needs --model 3d, got --model {}", a.model);
-    }
-    if a.dtheta != 0.0 {
-        bail!("--dtheta is planar; a non-planar slice takes --dalpha and --dbeta (degrees)");
-    }
-    cohesion_model::finite("dz", a.dz)?;
-    let (lx, dx) = parse_parameter("dx", &a.dx)?;
-    let (ly, dy) = parse_parameter("dy", &a.dy)?;
-    let (la, dalpha_deg) = parse_parameter("dalpha_deg", &a.dalpha)?;
-    let (lb, dbeta_deg) = parse_parameter("dbeta_deg", &a.dbeta)?;
+use crate::sweep::SweepArgs;
+use crate::sweep::parse_parameter;
+use crate::sweep_files::{self, NONPLANAR_HEADER, Outcome, RunSweep, nonplanar_row};
+
+/// The specs of a non-planar slice: Δx, Δy, Δα°, Δβ° (each a value or a grid
+/// `start:stop:count`, exactly two grids) and Δz.
+pub struct SliceSpec<'a> {
+    /// Δx.
+    pub dx: &'a str,
+    /// Δy.
+    pub dy: &'a str,
+    /// Δα, degrees.
+    pub dalpha: &'a str,
+    /// Δβ, degrees.
+    pub dbeta: &'a str,
+    /// Δz.
+    pub dz: f64,
+}
+
+/// Runs (or resumes) the sweep of a non-planar slice into the files of `run` and
+/// reports it on stderr.
+pub fn slice(
+    spec: &SliceSpec,
+    run: &RunSweep,
+    o: &ClassifyOptions,
+) -> Result<(SweepDescription, Outcome<PaperParameters>, NonPlanarSlice)> {
+    o.validate()?;
+    cohesion_model::finite("dz", spec.dz)?;
+    let (lx, dx) = parse_parameter("dx", spec.dx)?;
+    let (ly, dy) = parse_parameter("dy", spec.dy)?;
+    let (la, dalpha_deg) = parse_parameter("dalpha_deg", spec.dalpha)?;
+    let (lb, dbeta_deg) = parse_parameter("dbeta_deg", spec.dbeta)?;
     let slice = NonPlanarSlice {
         dx,
         dy,
-        dz: a.dz,
+        dz: spec.dz,
         dalpha_deg,
         dbeta_deg,
     };
     let points = slice.points()?;
-    let s = &a.sweep;
-    let o = s.options.options()?;
-    let desc = PointsDescription::NonPlanar(NonPlanarDescription::new([lx, ly, la, lb], a.dz));
-    let spec = s.describe(a.model, desc, o, points.len());
+    let desc = PointsDescription::NonPlanar(NonPlanarDescription::new([lx, ly, la, lb], spec.dz));
+    let description = SweepDescription {
+        model: ModelKind::ThreeD,
+        points: desc,
+        options: *o,
+        version: env!("CARGO_PKG_VERSION").into(),
+        count: points.len(),
+    };
     let outcome = sweep_files::run(
-        &spec,
+        &description,
         NONPLANAR_HEADER,
         &points,
-        &s.run(),
+        run,
         nonplanar_row,
-        |options, progress, sink| sweep_nonplanar(&points, &o, options, progress, sink),
+        |options, progress, sink| sweep_nonplanar(&points, o, options, progress, sink),
     )?;
-    sweep_files::report(&outcome, &s.out);
-    if let Some(path) = &a.plot {
+    sweep_files::report(&outcome, &run.out);
+    Ok((description, outcome, slice))
+}
+
+/// `cohesion phase --nonplanar`: the slice `spec` of `model` (which must be 3d; a
+/// planar `dtheta` is refused) with the sweep options `s`, plotted to `plot`.
+pub fn run(
+    model: ModelKind,
+    dtheta: f64,
+    spec: &SliceSpec,
+    s: &SweepArgs,
+    plot: Option<&PathBuf>,
+) -> Result<()> {
+    if model != ModelKind::ThreeD {
+        bail!("--nonplanar needs --model 3d, got --model {model}");
+    }
+    if dtheta != 0.0 {
+        bail!("--dtheta is planar; a non-planar slice takes --dalpha and --dbeta (degrees)");
+    }
+    let (description, outcome, slice) = slice(spec, &s.run(), &s.options.options()?)?;
+    if let Some(path) = plot {
         crate::files::write_svg(path, plot_nonplanar_slice(&slice, &outcome.classes))?;
     }
-    s.summary(&spec, &outcome, a.plot.as_ref())
+    s.summary(&description, &outcome, plot)
 }

@@ -3,7 +3,7 @@
 //! sweeps are `cohesion_studies::sweep`, their files [`crate::sweep_files`], the
 //! figures `cohesion_plot::phase`.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use anyhow::Result;
 use cohesion_model::ModelKind;
@@ -15,7 +15,8 @@ use cohesion_studies::sweep::{
 
 pub use crate::sweep::SweepArgs;
 use crate::sweep::{parse_axis, read_points};
-use crate::sweep_files::{self, HEADER, Outcome, Summary, planar_row};
+use crate::sweep_files::{self, HEADER, Outcome, RunSweep, Summary, planar_row};
+use cohesion_studies::ClassifyOptions;
 
 /// Arguments of `cohesion phase`.
 #[derive(Clone, Debug, clap::Args)]
@@ -97,92 +98,136 @@ pub struct MergeArgs {
     pub json: bool,
 }
 
-/// Runs a planar sweep with the shared options and reports it.
-fn sweep(
+/// Runs (or resumes) the planar sweep of `points` described by `desc` into the files of
+/// `run`, and reports it on stderr: the description and the outcome.
+pub fn planar(
     model: ModelKind,
     points: &[[f64; 3]],
     desc: PointsDescription,
-    a: &SweepArgs,
+    run: &RunSweep,
+    o: &ClassifyOptions,
 ) -> Result<(SweepDescription, Outcome<[f64; 3]>)> {
-    let o = a.options.options()?;
-    let spec = a.describe(model, desc, o, points.len());
+    o.validate()?;
+    let spec = SweepDescription {
+        model,
+        points: desc,
+        options: *o,
+        version: env!("CARGO_PKG_VERSION").into(),
+        count: points.len(),
+    };
     let outcome = sweep_files::run(
         &spec,
         HEADER,
         points,
-        &a.run(),
+        run,
         planar_row,
-        |options, progress, sink| sweep_planar(model, points, &o, options, progress, sink),
+        |options, progress, sink| sweep_planar(model, points, o, options, progress, sink),
     )?;
-    sweep_files::report(&outcome, &a.out);
+    sweep_files::report(&outcome, &run.out);
     Ok((spec, outcome))
+}
+
+/// The planar sweep of a grid: `dx`, `dy` as `start:stop:count`, at the Δθ values.
+pub fn grid(
+    model: ModelKind,
+    (dx, dy): (&str, &str),
+    dtheta: DthetaDescription,
+    run: &RunSweep,
+    o: &ClassifyOptions,
+) -> Result<(SweepDescription, Outcome<[f64; 3]>, PlanarGrid)> {
+    let ((lx, dx), (ly, dy)) = (parse_axis("dx", dx)?, parse_axis("dy", dy)?);
+    let dtheta_values = match &dtheta {
+        DthetaDescription::Values(v) => v.clone(),
+        DthetaDescription::Axis(l) => parse_axis("dtheta", &l.spec)?.1.values(),
+    };
+    let grid = PlanarGrid {
+        dx,
+        dy,
+        dtheta: dtheta_values,
+    };
+    let desc = PointsDescription::Grid(GridDescription {
+        dx: lx,
+        dy: ly,
+        dtheta,
+    });
+    let (spec, outcome) = planar(model, &grid.points()?, desc, run, o)?;
+    Ok((spec, outcome, grid))
+}
+
+/// Writes the phase diagram of a planar sweep to `path`, with the Δθ = 0 locus of
+/// relative equilibria (the boundary study) over the Δθ = 0 slice.
+pub fn plot_diagram(path: &Path, model: ModelKind, outcome: &Outcome<[f64; 3]>) -> Result<()> {
+    let locus: Vec<Vec<(f64, f64)>> = match locus_extent(&outcome.classes) {
+        Some(extent) => crate::boundary::boundary(model, extent)?
+            .branches
+            .iter()
+            .map(|b| b.points.iter().map(|q| (q.dx, q.dy)).collect())
+            .collect(),
+        None => Vec::new(),
+    };
+    crate::files::write_svg(path, plot_phase(model, &outcome.classes, &locus))
 }
 
 /// `cohesion phase`.
 pub fn run_phase(a: &PhaseArgs) -> Result<()> {
     if a.nonplanar {
-        return crate::npsweep::run(a);
+        let spec = crate::npsweep::SliceSpec {
+            dx: &a.dx,
+            dy: &a.dy,
+            dalpha: &a.dalpha,
+            dbeta: &a.dbeta,
+            dz: a.dz,
+        };
+        return crate::npsweep::run(a.model, a.dtheta, &spec, &a.sweep, a.plot.as_ref());
     }
-    let (points, desc) = if let Some(p) = &a.points {
+    let o = a.sweep.options.options()?;
+    let (spec, outcome) = if let Some(p) = &a.points {
         let file = p.display().to_string();
-        (
-            read_points(p)?,
-            PointsDescription::List(ListDescription { file }),
-        )
+        let desc = PointsDescription::List(ListDescription { file });
+        planar(a.model, &read_points(p)?, desc, &a.sweep.run(), &o)?
     } else {
-        let ((lx, dx), (ly, dy)) = (parse_axis("dx", &a.dx)?, parse_axis("dy", &a.dy)?);
         let dtheta = match a.dtheta_slices {
             Some(n) => dtheta_slices(n)?,
-            None => vec![a.dtheta],
+            None => vec![cohesion_studies::finite("dtheta", a.dtheta)?],
         };
-        let grid = PlanarGrid { dx, dy, dtheta };
-        let desc = GridDescription {
-            dx: lx,
-            dy: ly,
-            dtheta: DthetaDescription::Values(grid.dtheta.clone()),
-        };
-        (grid.points()?, PointsDescription::Grid(desc))
+        let axes = (a.dx.as_str(), a.dy.as_str());
+        let (spec, outcome, _) = grid(
+            a.model,
+            axes,
+            DthetaDescription::Values(dtheta),
+            &a.sweep.run(),
+            &o,
+        )?;
+        (spec, outcome)
     };
-    let (spec, outcome) = sweep(a.model, &points, desc, &a.sweep)?;
     if let Some(p) = &a.plot {
-        // The Δθ = 0 locus of relative equilibria (the boundary study), drawn over
-        // the Δθ = 0 diagram.
-        let locus: Vec<Vec<(f64, f64)>> = match locus_extent(&outcome.classes) {
-            Some(extent) => crate::boundary::boundary(a.model, extent)?
-                .branches
-                .iter()
-                .map(|b| b.points.iter().map(|q| (q.dx, q.dy)).collect())
-                .collect(),
-            None => Vec::new(),
-        };
-        crate::files::write_svg(p, plot_phase(a.model, &outcome.classes, &locus))?;
+        plot_diagram(p, a.model, &outcome)?;
     }
     a.sweep.summary(&spec, &outcome, a.plot.as_ref())
 }
 
 /// `cohesion volume`.
 pub fn run_volume(a: &VolumeArgs) -> Result<()> {
-    let (lx, dx) = parse_axis("dx", &a.dx)?;
-    let (ly, dy) = parse_axis("dy", &a.dy)?;
-    let (lt, dt) = parse_axis("dtheta", &a.dtheta)?;
-    let grid = PlanarGrid {
-        dx,
-        dy,
-        dtheta: dt.values(),
-    };
-    let desc = PointsDescription::Grid(GridDescription {
-        dx: lx,
-        dy: ly,
-        dtheta: DthetaDescription::Axis(lt),
-    });
-    let (spec, outcome) = sweep(a.model, &grid.points()?, desc, &a.sweep)?;
+    let (lt, _) = parse_axis("dtheta", &a.dtheta)?;
+    let o = a.sweep.options.options()?;
+    let axes = (a.dx.as_str(), a.dy.as_str());
+    let (spec, outcome, grid) = grid(
+        a.model,
+        axes,
+        DthetaDescription::Axis(lt),
+        &a.sweep.run(),
+        &o,
+    )?;
     eprintln!(
         "cohesive volume fraction: {:.4} of {} voxels",
         outcome.counts.cohesive() as f64 / outcome.counts.total as f64,
         outcome.counts.total
     );
     if let Some(p) = &a.plot {
-        crate::files::write_svg(p, plot_volume(a.model, &dx, &dy, &outcome.classes))?;
+        crate::files::write_svg(
+            p,
+            plot_volume(a.model, &grid.dx, &grid.dy, &outcome.classes),
+        )?;
     }
     a.sweep.summary(&spec, &outcome, a.plot.as_ref())
 }

@@ -10,13 +10,9 @@ use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
-use anyhow::{Context, Result};
-use cohesion_model::{Jacobian, ModelKind, PairModel};
-use rayon::prelude::*;
-use serde_json::{Value, json};
-
-use cohesion_studies::ClassifyOptions;
-use cohesion_studies::classify::classify_model;
+use anyhow::Result;
+use cohesion_model::ModelKind;
+use cohesion_studies::report::{ReportOptions, StabilityReport, report};
 
 /// Arguments of `cohesion report`.
 #[derive(Clone, Debug, clap::Args)]
@@ -27,7 +23,7 @@ pub struct ReportArgs {
     /// Output Markdown file.
     #[arg(long, default_value = "report.md")]
     pub out: PathBuf,
-    /// Also write the report's data as JSON (`<out>.json`).
+    /// Also print the report's data as one JSON document on stdout.
     #[arg(long)]
     pub json: bool,
     /// Coarser volume grid and shorter families (seconds instead of a minute).
@@ -55,27 +51,38 @@ pub fn run(a: &ReportArgs) -> Result<()> {
             dir.display()
         );
     }
-    let (md, data) = cohesion_studies::with_pair!(a.model, pair => build(a, pair))?;
-    std::fs::write(&a.out, md).with_context(|| format!("cannot write {}", a.out.display()))?;
-    if a.json {
-        let mut p = a.out.as_os_str().to_owned();
-        p.push(".json");
-        std::fs::write(PathBuf::from(p), serde_json::to_string_pretty(&data)?)?;
-    }
+    let r = report(a.model, &ReportOptions { quick: a.quick })?;
+    crate::files::write_text(&a.out, &markdown(&r)?)?;
     eprintln!("wrote {}", a.out.display());
+    if a.json {
+        crate::json::print_json(&r)?;
+    }
     Ok(())
 }
 
-fn build<P: PairModel + Jacobian>(a: &ReportArgs, pair: P) -> Result<(String, Value)> {
-    let m = a.model;
-    let opts = ClassifyOptions::default();
+/// The report as Markdown.
+pub fn markdown(r: &StabilityReport) -> Result<String> {
     let mut md = String::new();
-    let mut data = serde_json::Map::new();
+    settings(&mut md, r)?;
+    equilibria(&mut md, r)?;
+    locus(&mut md, r)?;
+    orbits(&mut md, r)?;
+    connections(&mut md, r)?;
+    volume(&mut md, r)?;
+    writeln!(
+        md,
+        "\nMethods, tolerances and their checks: `docs/methods.md`; conventions: `docs/model.md`."
+    )?;
+    Ok(md)
+}
+
+fn settings(md: &mut String, r: &StabilityReport) -> Result<()> {
+    let (m, opts) = (r.settings.model, &r.settings.options);
     writeln!(md, "# Stability report: the {m} model\n")?;
     writeln!(
         md,
         "cohesion {} · model `{m}` · classifier options: equilibrium tol {:e}, divergence radius {} (factor {}), t_max {}, rtol {:e}, contact {} (charges) / {} (bodies){}\n",
-        env!("CARGO_PKG_VERSION"),
+        r.settings.version,
         opts.equilibrium_tol,
         opts.divergence_radius,
         opts.divergence_factor,
@@ -83,21 +90,22 @@ fn build<P: PairModel + Jacobian>(a: &ReportArgs, pair: P) -> Result<(String, Va
         opts.rtol,
         opts.charge_contact,
         opts.body_contact,
-        if a.quick { " · quick grids" } else { "" }
+        if r.settings.quick {
+            " · quick grids"
+        } else {
+            ""
+        }
     )?;
-    data.insert(
-        "settings".into(),
-        json!({"version": env!("CARGO_PKG_VERSION"), "model": m, "options": opts, "quick": a.quick}),
-    );
+    Ok(())
+}
 
-    // 1. Relative equilibria.
-    let eq = crate::equilibria::find_pair(m, pair)?;
+fn equilibria(md: &mut String, r: &StabilityReport) -> Result<()> {
     writeln!(md, "## 1. Relative equilibria\n")?;
     writeln!(
         md,
         "| kind | (Δx, Δy, Δθ) | eigenvalues | stability |\n|---|---|---|---|"
     )?;
-    for e in &eq {
+    for e in &r.equilibria {
         let ev: Vec<String> = e.eigenvalues.iter().map(c).collect();
         writeln!(
             md,
@@ -115,10 +123,11 @@ fn build<P: PairModel + Jacobian>(a: &ReportArgs, pair: P) -> Result<(String, Va
             }
         )?;
     }
-    data.insert("equilibria".into(), serde_json::to_value(&eq)?);
+    Ok(())
+}
 
-    // 2. The locus.
-    let b = crate::boundary::compute(m, pair, 50.0)?;
+fn locus(md: &mut String, r: &StabilityReport) -> Result<()> {
+    let b = &r.locus;
     writeln!(
         md,
         "\n## 2. The Δθ = 0 locus of relative equilibria (cohesion boundary)\n"
@@ -129,7 +138,7 @@ fn build<P: PairModel + Jacobian>(a: &ReportArgs, pair: P) -> Result<(String, Va
         b.branch_points,
         b.axis_crossings,
         b.paper_slope,
-        crate::boundary::slope_source(m)
+        crate::boundary::slope_source(r.settings.model)
     )?;
     writeln!(
         md,
@@ -152,22 +161,11 @@ fn build<P: PairModel + Jacobian>(a: &ReportArgs, pair: P) -> Result<(String, Va
             kinds
         )?;
     }
-    data.insert("locus".into(), serde_json::to_value(&b)?);
+    Ok(())
+}
 
-    // 3. Relative periodic orbits.
-    let (guess, from) = if m == ModelKind::Ring {
-        ([2.0, 0.3, 0.0], "2,0.3,0")
-    } else {
-        ([1.0, 1.0, 0.0], "1,1,0")
-    };
-    let r = cohesion_studies::orbit::refine_pair(m, pair, guess, &Default::default())?;
-    let points = match (m, a.quick) {
-        (ModelKind::Ring, _) => 8,
-        (_, true) => 30,
-        _ => 100,
-    };
-    let fa = crate::orbit::FamilyArgs::new(m, from, points);
-    let (_, members) = crate::orbit::family_pair(m, pair, guess, &fa)?;
+fn orbits(md: &mut String, rep: &StabilityReport) -> Result<()> {
+    let (r, members) = (&rep.orbits.representative, &rep.orbits.family);
     writeln!(md, "\n## 3. Relative periodic orbits\n")?;
     writeln!(
         md,
@@ -193,87 +191,47 @@ fn build<P: PairModel + Jacobian>(a: &ReportArgs, pair: P) -> Result<(String, Va
         "Family through it: {} members, periods {tmin:.4} to {tmax:.4}.\n",
         members.len()
     )?;
-    let mut orbits = json!({"representative": r, "family": members});
-    if m == ModelKind::ThreeD {
-        let t = cohesion_studies::orbit::transverse_family(&members, 1e-11)?;
-        let sm = cohesion_studies::orbit::transverse_summary(&t);
+    if let (Some(sm), Some(np)) = (&rep.orbits.transverse_summary, &rep.orbits.nonplanar_fig15b) {
         writeln!(
             md,
             "Out-of-plane tilts: max ||μ⊥| − 1| = {:.1e} over the family (reversibility requires μ⊥ = ±1), verdicts {:?}; a tilt makes the orbit precess about swimmer 1's axis by s ∈ [{:.3}, {:.3}] rad per period per unit tilt.\n",
             sm.worst, sm.verdicts, sm.precession[0], sm.precession[1]
-        )?;
-        let np = cohesion_studies::orbit::refine_nonplanar(
-            [1.5, 1.0, 0.0, -15.0, -15.0].into(),
-            &Default::default(),
         )?;
         writeln!(
             md,
             "Non-planar (Fig. 15b, (1.5, 1, 0, −15°, −15°)): a relative periodic orbit of the 4D reduced space, {}.\n",
             np.describe()
         )?;
-        orbits["transverse"] = serde_json::to_value(&t)?;
-        orbits["nonplanar_fig15b"] = serde_json::to_value(&np)?;
     }
-    data.insert("orbits".into(), orbits);
+    Ok(())
+}
 
-    // 4. Heteroclinic connections.
-    let dy = if m == ModelKind::Ring { 2.0 } else { 1.0 };
-    let (curve, cs) = crate::heteroclinic::connections(m, pair, dy, None)?;
+fn connections(md: &mut String, r: &StabilityReport) -> Result<()> {
+    let (curve, dy, cs) = (
+        &r.heteroclinic.curve,
+        r.heteroclinic.source_dy,
+        &r.heteroclinic.branches,
+    );
     writeln!(md, "\n## 4. Heteroclinic connections\n")?;
     writeln!(md, "From the {curve:?} equilibrium at Δy = {dy}:\n")?;
-    for k in &cs {
+    for k in cs {
         writeln!(md, "- side {:+}: {}", k.side, k.describe())?;
     }
-    data.insert(
-        "heteroclinic".into(),
-        json!({"curve": curve, "source_dy": dy, "branches": cs.iter().map(|k| json!({"side": k.side, "outcome": k.outcome, "to": k.to, "residual": k.residual, "error_estimate": k.error_estimate, "time": k.time})).collect::<Vec<_>>()}),
-    );
+    Ok(())
+}
 
-    // 5. Volume fractions.
-    let (n, nt, range) = match (m, a.quick) {
-        (ModelKind::Ring, true) => (9, 3, 3.0),
-        (ModelKind::Ring, false) => (21, 5, 3.0),
-        (_, true) => (21, 7, 3.0),
-        _ => (41, 13, 3.0),
-    };
-    let axis: Vec<f64> = (0..n)
-        .map(|k| -range + 2.0 * range * k as f64 / (n - 1) as f64)
-        .collect();
-    let thetas: Vec<f64> = (0..nt)
-        .map(|k| -std::f64::consts::FRAC_PI_2 + std::f64::consts::PI * k as f64 / (nt - 1) as f64)
-        .collect();
-    let points: Vec<[f64; 3]> = thetas
-        .iter()
-        .flat_map(|&t| {
-            let axis = axis.clone();
-            axis.clone()
-                .into_iter()
-                .flat_map(move |x| axis.clone().into_iter().map(move |y| [x, y, t]))
-        })
-        .collect();
-    let classes: Vec<&str> = points
-        .par_iter()
-        .map(|&q| classify_model(m, q, &opts).map_or("error", |c| c.class.as_str()))
-        .collect();
-    let mut counts: BTreeMap<&str, usize> = BTreeMap::new();
-    for k in &classes {
-        *counts.entry(k).or_insert(0) += 1;
-    }
+fn volume(md: &mut String, r: &StabilityReport) -> Result<()> {
+    let v = &r.volume;
+    let ([n, _, nt], range) = (v.grid, v.range);
+    let total = v.counts.total.max(1) as f64;
     writeln!(
         md,
         "\n## 5. Volume fractions\n\n{n} × {n} × {nt} configurations on [−{range}, {range}]² × [−π/2, π/2]:\n"
     )?;
     writeln!(md, "| class | fraction |\n|---|---|")?;
-    for (k, v) in &counts {
-        writeln!(md, "| {k} | {:.4} |", *v as f64 / points.len() as f64)?;
+    // By class name, as the sweep files count them (failed points as `error`).
+    for (k, n) in crate::sweep_files::by_name(&v.counts) {
+        writeln!(md, "| {k} | {:.4} |", n as f64 / total)?;
     }
-    data.insert(
-        "volume".into(),
-        json!({"grid": [n, n, nt], "range": range, "counts": counts}),
-    );
-    writeln!(
-        md,
-        "\nMethods, tolerances and their checks: `docs/methods.md`; conventions: `docs/model.md`."
-    )?;
-    Ok((md, Value::Object(data)))
+    Ok(())
 }

@@ -2,7 +2,7 @@
 //! the paper's asymptotes (`cohesion_studies::pair::speed`), as CSV, a log–log SVG
 //! and JSON.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use anyhow::Result;
 use cohesion_model::ModelKind;
@@ -74,15 +74,21 @@ fn csv(c: &SpeedCurve) -> String {
     s
 }
 
+/// Writes the speed curve's CSV and SVG where asked.
+pub fn write_files(c: &SpeedCurve, out: Option<&Path>, plot: Option<&Path>) -> Result<()> {
+    if let Some(p) = out {
+        crate::files::write_text(p, &csv(c))?;
+    }
+    if let Some(p) = plot {
+        crate::files::write_svg(p, cohesion_plot::pair::speed(c))?;
+    }
+    Ok(())
+}
+
 /// `cohesion speed`.
 pub fn run(a: &SpeedArgs) -> Result<()> {
     let c = speed(a.model, &a.options())?;
-    if let Some(p) = &a.out {
-        crate::files::write_text(p, &csv(&c))?;
-    }
-    if let Some(p) = &a.plot {
-        crate::files::write_svg(p, cohesion_plot::pair::speed(&c))?;
-    }
+    write_files(&c, a.out.as_deref(), a.plot.as_deref())?;
     if a.json {
         return crate::json::print_json(&c);
     }

@@ -3,7 +3,7 @@
 //! as SVG, CSV and JSON.
 
 use std::fmt::Write as _;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use anyhow::{Result, anyhow, bail};
 use cohesion_model::ModelKind;
@@ -64,6 +64,17 @@ fn csv(s: &Streamlines) -> Result<String> {
     Ok(text)
 }
 
+/// Writes the streamlines' CSV and SVG where asked.
+pub fn write_files(s: &Streamlines, out: Option<&Path>, plot: Option<&Path>) -> Result<()> {
+    if let Some(path) = out {
+        crate::files::write_text(path, &csv(s)?)?;
+    }
+    if let Some(path) = plot {
+        crate::files::write_svg(path, cohesion_plot::flow::streamlines(s))?;
+    }
+    Ok(())
+}
+
 /// `cohesion streamlines`.
 pub fn run(a: &StreamlinesArgs) -> Result<()> {
     let options = StreamlineOptions {
@@ -72,12 +83,7 @@ pub fn run(a: &StreamlinesArgs) -> Result<()> {
         seeds: a.seeds,
     };
     let s = cohesion_studies::flow::streamlines::streamlines(a.model, &options)?;
-    if let Some(path) = &a.out {
-        crate::files::write_text(path, &csv(&s)?)?;
-    }
-    if let Some(path) = &a.plot {
-        crate::files::write_svg(path, cohesion_plot::flow::streamlines(&s))?;
-    }
+    write_files(&s, a.out.as_deref(), a.plot.as_deref())?;
     if a.json {
         return crate::json::print_json(&s);
     }

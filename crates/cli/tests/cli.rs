@@ -366,6 +366,9 @@ fn figure_and_report_commands() {
         "--quick",
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    // `--json` prints the report's data on stdout (docs/data.md), and writes no file.
+    let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert!(!dir.join("report.md.json").exists());
     let text = std::fs::read_to_string(&md).unwrap();
     for section in [
         "Relative equilibria",
@@ -376,9 +379,6 @@ fn figure_and_report_commands() {
     ] {
         assert!(text.contains(section), "{section}");
     }
-    let v: Value =
-        serde_json::from_str(&std::fs::read_to_string(dir.join("report.md.json")).unwrap())
-            .unwrap();
     // The 2D facing equilibrium is at Δy = √2 exactly (paper, 2D model).
     let facing = v["equilibria"]
         .as_array()

@@ -27,6 +27,7 @@ pub mod orbit;
 pub mod pair;
 mod pair_model;
 pub mod progress;
+pub mod report;
 pub mod school;
 pub mod simulate;
 pub mod sweep;

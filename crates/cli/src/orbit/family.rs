@@ -1,5 +1,7 @@
 //! `cohesion orbit-family`: the family through a start, as CSV, SVG and JSON.
 
+use std::path::Path;
+
 use anyhow::Result;
 use cohesion_model::{Jacobian, ModelKind, PairModel};
 use cohesion_studies::orbit::{
@@ -61,23 +63,8 @@ fn family_command(a: &FamilyArgs, json: bool) -> Result<()> {
     } else {
         Vec::new()
     };
-    if let Some(path) = &a.out {
-        crate::files::write_text(
-            path,
-            &family_csv(members, a.transverse.then_some(&transverse)),
-        )?;
-    }
-    if let Some(path) = &a.plot {
-        let orbits =
-            cohesion_studies::with_pair!(a.model, pair => sample_members(pair, members, 8))?;
-        crate::files::write_svg(path, cohesion_plot::orbit::family(a.model, &f, &orbits))?;
-        if a.transverse {
-            crate::files::write_svg(
-                &crate::transverse::map_path(path),
-                cohesion_plot::orbit::transverse_map(members, &transverse),
-            )?;
-        }
-    }
+    let t = a.transverse.then_some(&transverse[..]);
+    write_files(a.model, &f, t, a.out.as_deref(), a.plot.as_deref())?;
     let tsum = a.transverse.then(|| transverse_summary(&transverse));
     if let Some(sm) = &tsum {
         eprintln!("{}", crate::transverse::describe_summary(sm, members.len()));
@@ -96,9 +83,35 @@ fn family_command(a: &FamilyArgs, json: bool) -> Result<()> {
     Ok(())
 }
 
+/// Writes a family's CSV and SVG where asked, with the tilt columns and the tilt map
+/// (`<plot>` with `-transverse` before the extension) when `transverse` is given.
+pub fn write_files(
+    model: ModelKind,
+    f: &Family,
+    transverse: Option<&[TransverseOrbit]>,
+    out: Option<&Path>,
+    plot: Option<&Path>,
+) -> Result<()> {
+    if let Some(path) = out {
+        crate::files::write_text(path, &family_csv(&f.members, transverse))?;
+    }
+    if let Some(path) = plot {
+        let orbits =
+            cohesion_studies::with_pair!(model, pair => sample_members(pair, &f.members, 8))?;
+        crate::files::write_svg(path, cohesion_plot::orbit::family(model, f, &orbits))?;
+        if let Some(t) = transverse {
+            crate::files::write_svg(
+                &crate::transverse::map_path(path),
+                cohesion_plot::orbit::transverse_map(&f.members, t),
+            )?;
+        }
+    }
+    Ok(())
+}
+
 /// The family as CSV: `member,u,dx,dy,dtheta,period,kind` (members from 0), and the
 /// tilt columns of [`crate::transverse::CSV_COLUMNS`] with `--transverse`.
-fn family_csv(members: &[Member], transverse: Option<&Vec<TransverseOrbit>>) -> String {
+fn family_csv(members: &[Member], transverse: Option<&[TransverseOrbit]>) -> String {
     let mut s = String::from("member,u,dx,dy,dtheta,period,kind");
     if transverse.is_some() {
         s.push(',');

@@ -3,15 +3,15 @@
 //! [`nonplanar`], the tilt-stability output in [`crate::transverse`]).
 
 mod args;
-mod nonplanar;
 mod family;
+mod nonplanar;
 
 use anyhow::Result;
 use cohesion_studies::orbit::{OrbitReport, TransverseOrbit, refine_model, transverse_orbit};
 
 pub use args::{FamilyArgs, FamilyCommand, OrbitArgs, parse_state, to_cli};
 pub use cohesion_studies::orbit::orbit_points_pair;
-pub use family::{family_pair, run_family, run_family_command};
+pub use family::{family_pair, run_family, run_family_command, write_files as write_family};
 
 /// The JSON document of `cohesion orbit` (planar): the report, and the tilt
 /// stability with `--transverse`.

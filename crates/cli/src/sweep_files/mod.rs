@@ -88,6 +88,16 @@ struct Sidecar<'a> {
     class_counts: BTreeMap<&'static str, usize>,
 }
 
+/// Removes the partial files of an earlier interrupted sweep writing `out` (the demo
+/// and the figures always recompute).
+pub fn remove_partials(out: &std::path::Path) {
+    for stale in [".partial", ".partial.json"] {
+        let mut p = out.as_os_str().to_owned();
+        p.push(stale);
+        let _ = std::fs::remove_file(std::path::PathBuf::from(p));
+    }
+}
+
 /// Writes the final CSV and its sidecar `<out>.json`.
 pub fn write_final(
     out: &Path,

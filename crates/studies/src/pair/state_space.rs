@@ -2,13 +2,16 @@
 //! the Δθ = 0 locus of relative equilibria and a heteroclinic connection between two
 //! of its points, in (Δx, Δy, Δθ).
 //!
-//! The orbits are an input (the members of an orbit family with their sampled
-//! paths, from the orbit studies); this study adds the locus (branches I and II up
-//! to |Δy| = 3, |Δx| < 5) and the first connection from the source at Δy.
+//! The orbits are members of the family through [`StateSpaceOptions::from`]
+//! ([`crate::orbit::family_pair`], every [`StateSpaceOptions::stride`]-th member with
+//! its sampled path); the study adds the locus (branches I and II up to |Δy| = 3,
+//! |Δx| < 5) and the first connection from the source at Δy. [`state_space_pair`]
+//! takes the orbits as an input instead.
 
 use cohesion_model::{Jacobian, ModelKind, PairModel};
 
 use crate::error::{Result, at_least, positive};
+use crate::orbit::{FamilyOptions, family_pair, orbit_points_pair};
 use crate::pair::boundary::{BoundaryOptions, compute};
 use crate::pair::heteroclinic::{Connection, ConnectionOutcome, connections};
 
@@ -132,11 +135,43 @@ pub fn state_space_pair<P: PairModel + Jacobian>(
     })
 }
 
-/// [`state_space_pair`] for a run-time model choice.
-pub fn state_space(
+/// The family drawn: 40 members, step 0.03 along the fixed set, half periods up to
+/// 200, rtol 1e-10 (coarser than `orbit-family`'s defaults: the figure needs paths,
+/// not multipliers).
+pub const FAMILY: FamilyOptions = FamilyOptions {
+    points: 40,
+    step: 0.03,
+    max_half_period: 200.0,
+    rtol: 1e-10,
+    multipliers: false,
+};
+
+/// The state space of `pair` around the family through `options.from`.
+pub fn state_space_with_family<P: PairModel + Jacobian>(
     model: ModelKind,
-    orbits: Vec<OrbitCurve>,
+    pair: P,
     options: &StateSpaceOptions,
 ) -> Result<StateSpace> {
-    crate::with_pair!(model, pair => state_space_pair(model, pair, orbits, options))
+    options.validate()?;
+    let from = options
+        .from
+        .unwrap_or_else(|| StateSpaceOptions::default_from(model));
+    let members = family_pair(model, pair, from, &FAMILY)?.members;
+    let orbits = members
+        .iter()
+        .step_by(options.stride(members.len()))
+        .map(|m| {
+            Ok(OrbitCurve {
+                state: m.state,
+                period: m.period,
+                points: orbit_points_pair(pair, m.state, m.period)?,
+            })
+        })
+        .collect::<Result<Vec<_>>>()?;
+    state_space_pair(model, pair, orbits, options)
+}
+
+/// [`state_space_with_family`] for a run-time model choice.
+pub fn state_space(model: ModelKind, options: &StateSpaceOptions) -> Result<StateSpace> {
+    crate::with_pair!(model, pair => state_space_with_family(model, pair, options))
 }
