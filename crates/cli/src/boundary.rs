@@ -9,6 +9,7 @@ use cohesion_analysis::ContinuationStop;
 use cohesion_model::{Jacobian, ModelKind, PairModel};
 use cohesion_studies::pair::BoundaryOptions;
 
+use crate::num::N;
 pub use cohesion_studies::pair::boundary::{
     Boundary, Branch, LocusPoint, StartKind, asymptotic_slope, slope_source,
 };
@@ -59,9 +60,16 @@ pub fn write_csv(path: &Path, b: &Boundary) -> Result<()> {
     );
     for br in &b.branches {
         for p in &br.points {
-            write!(s, "{},{},{},0,{}", br.name, p.dx, p.dy, p.arclength)?;
+            write!(
+                s,
+                "{},{},{},0,{}",
+                br.name,
+                N(p.dx),
+                N(p.dy),
+                N(p.arclength)
+            )?;
             for e in &p.eigenvalues {
-                write!(s, ",{},{}", e[0], e[1])?;
+                write!(s, ",{},{}", N(e[0]), N(e[1]))?;
             }
             writeln!(s, ",{}", p.stability)?;
         }

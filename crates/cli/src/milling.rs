@@ -2,6 +2,7 @@
 //! rotation and stability (`cohesion_studies::school::milling`), printed, written
 //! as CSV and plotted.
 
+use crate::num::N;
 use anyhow::{Context, Result};
 use cohesion_model::ModelKind;
 use cohesion_studies::Silent;
@@ -52,15 +53,15 @@ fn csv(t: &MillingTable) -> String {
         "n,radius,tilt,omega,period,residual,growth_symmetric,growth_asymmetric,fastest_mode\n",
     );
     for m in &t.rows {
-        let o = |v: Option<f64>| v.map_or(String::new(), |x| x.to_string());
+        let o = crate::num::opt;
         s.push_str(&format!(
             "{},{},{},{},{},{},{},{},{}\n",
             m.n,
-            m.radius,
-            m.tilt,
-            m.omega,
-            m.period,
-            m.residual,
+            N(m.radius),
+            N(m.tilt),
+            N(m.omega),
+            N(m.period),
+            N(m.residual),
             o(m.growth_symmetric),
             o(m.growth_asymmetric),
             m.fastest_mode.map_or(String::new(), |v| v.to_string())

@@ -16,6 +16,18 @@ pub fn push(s: &mut String, x: f64) {
     }
 }
 
+/// A number that displays in the shortest round-trip form (for `format!`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct N(pub f64);
+
+impl std::fmt::Display for N {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let mut s = String::new();
+        push(&mut s, self.0);
+        f.write_str(&s)
+    }
+}
+
 /// `x` in the shortest round-trip form.
 pub fn fmt(x: f64) -> String {
     let mut s = String::new();

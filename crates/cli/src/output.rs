@@ -29,7 +29,9 @@ pub fn csv_header(out: &SimOutput) -> String {
     h
 }
 
-/// Writes the sampled trajectory as CSV (full double precision).
+use crate::num::N;
+
+/// Writes the sampled trajectory as CSV (full double precision, shortest form).
 pub fn write_csv(path: &Path, out: &SimOutput) -> Result<()> {
     let file =
         std::fs::File::create(path).with_context(|| format!("cannot create {}", path.display()))?;
@@ -39,12 +41,12 @@ pub fn write_csv(path: &Path, out: &SimOutput) -> Result<()> {
     let mut line = String::new();
     for k in 0..out.traj.len() {
         line.clear();
-        write!(line, "{}", out.traj.t[k])?;
-        for v in out.traj.state(k) {
-            write!(line, ",{v}")?;
+        write!(line, "{}", N(out.traj.t[k]))?;
+        for &v in out.traj.state(k) {
+            write!(line, ",{}", N(v))?;
         }
         if let Some(r) = &reduced {
-            write!(line, ",{},{},{}", r[k][0], r[k][1], r[k][2])?;
+            write!(line, ",{},{},{}", N(r[k][0]), N(r[k][1]), N(r[k][2]))?;
         }
         writeln!(w, "{line}")?;
     }

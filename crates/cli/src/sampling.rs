@@ -5,6 +5,7 @@ use std::path::Path;
 
 use anyhow::Result;
 
+use crate::num::N;
 pub use cohesion_studies::flow::sampling::rates;
 
 /// Writes `<stem>.svg` and `<stem>.csv` (`flow,omega_z`) for the swimmer
@@ -17,7 +18,7 @@ pub fn figure(dir: &Path, stem: &str, ring: bool) -> Result<Vec<(&'static str, f
         .collect();
     let mut csv = String::from("flow,omega_z\n");
     for (name, w) in &out {
-        csv.push_str(&format!("\"{name}\",{w}\n"));
+        csv.push_str(&format!("\"{name}\",{}\n", N(*w)));
     }
     crate::files::write_svg(
         &dir.join(format!("{stem}.svg")),

@@ -8,6 +8,7 @@ use anyhow::Result;
 use cohesion_model::ModelKind;
 use cohesion_studies::pair::speed::{SpeedCurve, SpeedOptions, speed};
 
+use crate::num::N;
 pub use cohesion_studies::pair::speed::SpeedSample;
 
 /// Arguments of `cohesion speed`.
@@ -64,11 +65,11 @@ fn csv(c: &SpeedCurve) -> String {
     for q in &c.samples {
         s.push_str(&format!(
             "{},{},{},{},{}\n",
-            q.dy,
-            q.speed,
-            q.speed - 1.0,
-            q.near.unwrap_or(f64::NAN),
-            q.far
+            N(q.dy),
+            N(q.speed),
+            N(q.speed - 1.0),
+            N(q.near.unwrap_or(f64::NAN)),
+            N(q.far)
         ));
     }
     s

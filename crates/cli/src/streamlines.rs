@@ -5,6 +5,7 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
+use crate::num::N;
 use anyhow::{Result, anyhow, bail};
 use cohesion_model::ModelKind;
 use cohesion_studies::flow::{Plane, StreamlineOptions, Streamlines};
@@ -58,7 +59,7 @@ fn csv(s: &Streamlines) -> Result<String> {
     let mut text = String::from("line,x,y\n");
     for (k, line) in s.lines.iter().enumerate() {
         for p in line {
-            writeln!(text, "{k},{},{}", p[0], p[1])?;
+            writeln!(text, "{k},{},{}", N(p[0]), N(p[1]))?;
         }
     }
     Ok(text)

@@ -5,6 +5,7 @@
 
 use std::path::{Path, PathBuf};
 
+use crate::num::N;
 use anyhow::{Result, bail};
 use cohesion_model::ModelKind;
 use cohesion_studies::orbit::{TransverseOrbit, TransverseSummary};
@@ -25,9 +26,9 @@ pub const CSV_COLUMNS: &str =
 pub fn csv_row(t: &TransverseOrbit) -> String {
     format!(
         "{},{},{},{}",
-        t.multiplier,
-        t.accuracy,
-        t.precession.unwrap_or(f64::NAN),
+        N(t.multiplier),
+        N(t.accuracy),
+        N(t.precession.unwrap_or(f64::NAN)),
         t.verdict
     )
 }

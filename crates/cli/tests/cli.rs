@@ -5,6 +5,8 @@
 //! v = 1 + 2|Δy|/(Δy² − 1)², Mabrouk & Floryan §III.B), from an independent
 //! integrator (RK4 against DOP853) and from the input itself.
 
+mod common;
+
 use std::path::PathBuf;
 use std::process::{Command, Output};
 
@@ -307,12 +309,18 @@ fn bad_input_gets_a_clear_error_and_exit_code_2() {
 #[test]
 fn demo_writes_plots_and_data() {
     let dir = tmp("demo");
-    let out = cohesion(&["demo", "--out", dir.to_str().unwrap(), "--quick"]);
+    let out = cohesion(&["demo", "--out", dir.to_str().unwrap(), "--quick", "--json"]);
     assert!(
         out.status.success(),
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
+    // `--json`: one document on stdout, the same notes as summary.json, following
+    // docs/data.md.
+    let printed: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let mut found = Vec::new();
+    common::violations("$", &printed, &mut found);
+    assert!(found.is_empty(), "{found:#?}");
     for case in [
         "fig8a", "fig8c", "fig10a", "fig15b", "fig9", "fig14", "fig4",
     ] {
@@ -331,6 +339,7 @@ fn demo_writes_plots_and_data() {
         serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
     let figs = s["figures"].as_array().unwrap();
     assert_eq!(figs.len(), 24);
+    assert_eq!(printed["figures"], s["figures"]);
     let note = |id: &str| figs.iter().find(|f| f["id"] == id).unwrap().clone();
     // The classifier decides agreement with the captions: Fig. 8a is a collision as the
     // paper says; Fig. 10b collides where the paper shows a complex orbit, and Fig. 15a
@@ -726,7 +735,7 @@ fn nonplanar_commands() {
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let text = std::fs::read_to_string(&out).unwrap();
-    assert!(text.starts_with("index,dx,dy,dz,dalpha,dbeta,class"));
+    assert!(text.starts_with("index,dx,dy,dz,dalpha_deg,dbeta_deg,class"));
     assert_eq!(text.lines().count(), 26);
     assert!(std::fs::read_to_string(&plot).unwrap().contains("<svg"));
     // The slice is symmetric under z → −z (Δβ → −Δβ): the class of (α, β) and (α, −β)

@@ -5,117 +5,8 @@
 
 mod common;
 
-use common::{cohesion, dir};
+use common::{cohesion, dir, violations};
 use serde_json::Value;
-
-/// Keys that hold an angle in radians (or a list of them).
-const ANGLE_KEYS: [&str; 9] = [
-    "dtheta",
-    "rotation",
-    "screw_angle",
-    "angle",
-    "lab_rotation_per_return",
-    "heading",
-    "theta",
-    "rotation_per_period",
-    "tilt",
-];
-
-/// Keys that hold swimmer numbers (from 1).
-const ID_KEYS: [&str; 6] = ["i", "j", "swimmer", "id", "ids", "swimmers_removed"];
-
-/// The rule violations found under `v` (at `path`).
-fn violations(path: &str, v: &Value, out: &mut Vec<String>) {
-    match v {
-        Value::Object(m) => {
-            for (k, x) in m {
-                let p = format!("{path}.{k}");
-                check_key(&p, k, x, m, out);
-                violations(&p, x, out);
-            }
-        }
-        Value::Array(a) => {
-            for (n, x) in a.iter().enumerate() {
-                violations(&format!("{path}[{n}]"), x, out);
-            }
-        }
-        _ => {}
-    }
-}
-
-fn numbers(v: &Value) -> Vec<f64> {
-    match v {
-        Value::Number(n) => vec![n.as_f64().unwrap()],
-        Value::Array(a) => a.iter().flat_map(numbers).collect(),
-        _ => Vec::new(),
-    }
-}
-
-fn check_key(
-    p: &str,
-    k: &str,
-    x: &Value,
-    siblings: &serde_json::Map<String, Value>,
-    out: &mut Vec<String>,
-) {
-    if (k.contains("deg") && !k.ends_with("_deg")) || k == "dalpha" || k == "dbeta" {
-        out.push(format!("{p}: a degree field must end in _deg"));
-    }
-    if let Some(base) = k.strip_suffix("_deg")
-        && let (Some(r), Some(d)) = (siblings.get(base).and_then(Value::as_f64), x.as_f64())
-        && (r.to_degrees() - d).abs() > 1e-9 * (1.0 + d.abs())
-    {
-        out.push(format!("{p}: {d} is not {base} = {r} rad in degrees"));
-    }
-    if ANGLE_KEYS.contains(&k)
-        && let Some(bad) = numbers(x)
-            .into_iter()
-            .find(|a| a.abs() > std::f64::consts::TAU + 1e-9)
-    {
-        out.push(format!("{p}: angle {bad} is not in radians (|a| > 2π)"));
-    }
-    if ID_KEYS.contains(&k)
-        && let Some(bad) = numbers(x)
-            .into_iter()
-            .find(|&i| i < 1.0 || i.fract() != 0.0)
-    {
-        out.push(format!("{p}: swimmer number {bad} is not counted from 1"));
-    }
-    if (k == "eigenvalues" || k == "multipliers")
-        && !x.as_array().is_some_and(|a| {
-            a.iter().all(|z| {
-                z.as_array()
-                    .is_some_and(|c| c.len() == 2 && c.iter().all(Value::is_number))
-            })
-        })
-    {
-        out.push(format!("{p}: complex numbers must be [re, im] pairs"));
-    }
-    if k == "paper_parameters" {
-        let keys: Vec<&str> = x
-            .as_object()
-            .map_or(Vec::new(), |m| m.keys().map(String::as_str).collect());
-        if keys != ["dx", "dy", "dz", "dalpha_deg", "dbeta_deg"] {
-            out.push(format!(
-                "{p}: must be {{dx, dy, dz, dalpha_deg, dbeta_deg}}, got {x}"
-            ));
-        }
-    }
-    if k == "events"
-        && !x.as_array().is_some_and(|a| {
-            a.iter()
-                .all(|e| e.get("kind").is_some_and(Value::is_string) && e.get("t").is_some())
-        })
-    {
-        out.push(format!("{p}: every event has a kind and a t"));
-    }
-    if k == "state"
-        && x.as_array().is_some_and(|a| a.iter().all(Value::is_number))
-        && x.as_array().unwrap().len() != 3
-    {
-        out.push(format!("{p}: a planar state is [dx, dy, dtheta]"));
-    }
-}
 
 /// Runs `args`, asserts exit 0 and one JSON document on stdout, and returns it.
 fn run_json(args: &[&str]) -> Value {
@@ -197,9 +88,19 @@ fn every_command_prints_one_json_document_that_follows_the_data_model() {
             "ensemble --arrangement sphere --sizes 8 --seeds 1:2 --t-end 1 --out {ens} --json"
         ),
         "milling --n 3:4 --json",
+        "state-space --model 3d --json",
+        "figure 7 --quick --json --out FIGDIR",
+        "report --model 2d --quick --json --out REPORT",
+        "bench phase --n 5 --json",
     ]
     .iter()
-    .map(|c| c.split_whitespace().map(String::from).collect())
+    .map(|c| {
+        c.replace("FIGDIR", &f("fig"))
+            .replace("REPORT", &f("report.md"))
+            .split_whitespace()
+            .map(String::from)
+            .collect()
+    })
     .collect();
     let mut all = Vec::new();
     for c in &cases {

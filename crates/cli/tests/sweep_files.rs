@@ -32,9 +32,15 @@ fn run(cwd: &Path, args: &[&str]) -> Output {
     o
 }
 
+/// The file equals the old code's, but for the one intended change: the degree
+/// columns and fields of non-planar sweeps are named `_deg` (docs/data.md).
 fn same(cwd: &Path, file: &str) {
-    let new = std::fs::read(cwd.join(file)).unwrap();
-    let old = std::fs::read(Path::new(BASELINE).join(file)).unwrap();
+    let new = std::fs::read_to_string(cwd.join(file)).unwrap();
+    let old = std::fs::read_to_string(Path::new(BASELINE).join(file)).unwrap();
+    let old = old
+        .replacen(",dalpha,dbeta,", ",dalpha_deg,dbeta_deg,", 1)
+        .replace("\"dalpha\":", "\"dalpha_deg\":")
+        .replace("\"dbeta\":", "\"dbeta_deg\":");
     assert!(new == old, "{file} differs from the baseline");
 }
 

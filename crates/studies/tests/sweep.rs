@@ -353,10 +353,11 @@ fn descriptions_serialise_as_the_old_sidecars() {
     assert_eq!(back, spec);
     let labels = ["1.5", "1", "-30:30:2", "-30:30:2"].map(AxisLabel::from);
     let np = PointsDescription::NonPlanar(NonPlanarDescription::new(labels, 0.0));
-    assert_eq!(
-        serde_json::to_string_pretty(&np).unwrap(),
-        OLD_NONPLANAR_POINTS
-    );
+    // The one intended change: the degree fields are named `_deg` (docs/data.md).
+    let renamed = OLD_NONPLANAR_POINTS
+        .replace("\"dalpha\":", "\"dalpha_deg\":")
+        .replace("\"dbeta\":", "\"dbeta_deg\":");
+    assert_eq!(serde_json::to_string_pretty(&np).unwrap(), renamed);
     let back: PointsDescription = serde_json::from_str(OLD_NONPLANAR_POINTS).unwrap();
     assert_eq!(back, np);
     let vol = PointsDescription::Grid(GridDescription {

@@ -10,6 +10,7 @@ use cohesion_studies::school::ensemble::{Member, MemberRow, statistics};
 use serde_json::{Value, json};
 
 use super::{EnsembleMergeArgs, member_dir};
+use crate::num::N;
 use crate::school::SummaryFile;
 
 /// The spec and the finished members' summaries of the directories `dirs`.
@@ -77,13 +78,13 @@ pub fn merge(a: &EnsembleMergeArgs) -> Result<()> {
             r.n,
             r.seed,
             r.alive,
-            r.t_final,
+            N(r.t_final),
             if r.stopped { "collision" } else { "" },
             r.subgroups,
             r.largest,
-            r.diverged_fraction,
-            r.polarisation,
-            r.milling
+            N(r.diverged_fraction),
+            N(r.polarisation),
+            N(r.milling)
         ));
     }
     crate::files::write_text(&a.out, &csv)?;

@@ -10,6 +10,7 @@ use cohesion_studies::orbit::{
 };
 
 use super::args::{FamilyArgs, FamilyCommand, parse_state};
+use crate::num::N;
 
 /// Continues the family through `from` for any pair model with a Jacobian: the
 /// refined start and the members.
@@ -121,7 +122,12 @@ fn family_csv(members: &[Member], transverse: Option<&[TransverseOrbit]>) -> Str
     for (k, m) in members.iter().enumerate() {
         s.push_str(&format!(
             "{k},{},{},{},{},{},{}",
-            m.u, m.state[0], m.state[1], m.state[2], m.period, m.kind
+            N(m.u),
+            N(m.state[0]),
+            N(m.state[1]),
+            N(m.state[2]),
+            N(m.period),
+            m.kind
         ));
         if let Some(t) = transverse.and_then(|t| t.get(k)) {
             s.push(',');

@@ -12,6 +12,7 @@ use cohesion_studies::{Progress, StudyError};
 use serde_json::Value;
 
 use super::SchoolArgs;
+use crate::num::N;
 
 pub(super) const HEADER: &str =
     "t,alive,subgroups,largest,diverged_fraction,polarisation,milling,sizes";
@@ -51,13 +52,13 @@ fn metrics_row(r: &MetricsRow) -> String {
     let sizes: Vec<String> = r.sizes.iter().map(|s| s.to_string()).collect();
     format!(
         "{},{},{},{},{},{},{},{}",
-        r.t,
+        N(r.t),
         r.alive,
         r.subgroups,
         r.largest,
-        r.diverged_fraction,
-        r.polarisation,
-        r.milling,
+        N(r.diverged_fraction),
+        N(r.polarisation),
+        N(r.milling),
         sizes.join(" ")
     )
 }
@@ -109,7 +110,11 @@ impl SchoolSink for Files<'_> {
         writeln!(
             f,
             "{},{},{},{},{}",
-            c.t, c.swimmers[0], c.swimmers[1], c.contact, c.distance
+            N(c.t),
+            c.swimmers[0],
+            c.swimmers[1],
+            c.contact,
+            N(c.distance)
         )
         .map_err(sink_err(&p))
     }
@@ -150,7 +155,7 @@ fn write_snapshot(dir: &Path, s: &SchoolState, subgroups: &[usize], d: usize) ->
         "swimmer,x,y,nx,ny,subgroup\n"
     });
     for (i, c) in s.state.chunks(2 * d).enumerate() {
-        let v: Vec<String> = c.iter().map(|v| v.to_string()).collect();
+        let v: Vec<String> = c.iter().map(|&v| N(v).to_string()).collect();
         writeln!(text, "{},{},{}", s.swimmers[i], v.join(","), subgroups[i])?;
     }
     std::fs::write(

@@ -1,7 +1,8 @@
 //! The rows of sweep files: one CSV line per point, `index` first, the class in its
 //! own column (`error` for a point whose classification failed, with no evidence),
-//! optional evidence empty where it does not apply. Numbers are written in Rust's
-//! shortest round-trip form, so that the same point always gives the same bytes.
+//! optional evidence empty where it does not apply. Numbers are written in the
+//! shortest round-trip form ([`crate::num`]), so that the same point always gives
+//! the same bytes.
 
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -16,14 +17,12 @@ use cohesion_studies::{MotionClass, StudyError};
 pub const HEADER: &str = "index,dx,dy,dtheta,class,t_event,period,rotation,winding1,winding2,self_intersections1,self_intersections2,heading_reversals1,heading_reversals2,translation_x,translation_y,mutual_crossings";
 
 /// Column names of non-planar sweep files (paper §III.D parameters, angles in degrees).
-pub const NONPLANAR_HEADER: &str = "index,dx,dy,dz,dalpha,dbeta,class,t_event,period,returns,omega1,omega2,rotation_number,lab_rotation_per_return";
+pub const NONPLANAR_HEADER: &str = "index,dx,dy,dz,dalpha_deg,dbeta_deg,class,t_event,period,returns,omega1,omega2,rotation_number,lab_rotation_per_return";
 
 /// The class column's entry of a point whose classification failed.
 pub const FAILED: &str = "error";
 
-fn opt(v: Option<f64>) -> String {
-    v.map_or(String::new(), |x| format!("{x}"))
-}
+use crate::num::{N, opt};
 
 fn pair<T: ToString>(v: Option<[T; 2]>) -> (String, String) {
     v.map_or((String::new(), String::new()), |[a, b]| {
@@ -33,16 +32,16 @@ fn pair<T: ToString>(v: Option<[T; 2]>) -> (String, String) {
 
 /// One row of [`HEADER`] (without newline).
 pub fn planar_row(index: usize, q: &[f64; 3], c: &Result<Classification, StudyError>) -> String {
-    let mut s = format!("{index},{},{},{}", q[0], q[1], q[2]);
+    let mut s = format!("{index},{},{},{}", N(q[0]), N(q[1]), N(q[2]));
     let Ok(c) = c else {
         s.push_str(",error,,,,,,,,,,,,");
         return s;
     };
     let (w, si, hr, tr) = (
-        pair(c.windings),
+        pair(c.windings.map(|w| w.map(N))),
         pair(c.self_intersections),
         pair(c.heading_reversals),
-        pair(c.translation),
+        pair(c.translation.map(|t| t.map(N))),
     );
     write!(
         s,
@@ -73,7 +72,11 @@ pub fn nonplanar_row(
 ) -> String {
     let mut s = format!(
         "{index},{},{},{},{},{}",
-        p.dx, p.dy, p.dz, p.dalpha_deg, p.dbeta_deg
+        N(p.dx),
+        N(p.dy),
+        N(p.dz),
+        N(p.dalpha_deg),
+        N(p.dbeta_deg)
     );
     let Ok(c) = c else {
         s.push_str(",error,,,,,,,");

@@ -74,8 +74,8 @@ pub const NONPLANAR_CONVENTION: &str =
     "paper §III.D: swimmer 1 along +x, n2 = Rz(dalpha) Ry(dbeta) n1, degrees";
 
 /// A slice of the non-planar phase space ([`super::NonPlanarSlice`]); the angles in
-/// degrees (the fields keep the names `dalpha`, `dbeta` of the files written so far;
-/// `convention` says degrees).
+/// degrees, in the `_deg` fields (`docs/data.md`; sidecars written before version
+/// 0.1 named them `dalpha`, `dbeta`, which are still read).
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct NonPlanarDescription {
     /// Always `true` (marks the description as non-planar).
@@ -87,10 +87,10 @@ pub struct NonPlanarDescription {
     /// Δz.
     pub dz: f64,
     /// Δα, degrees.
-    #[serde(rename = "dalpha")]
+    #[serde(alias = "dalpha")]
     pub dalpha_deg: AxisLabel,
     /// Δβ, degrees.
-    #[serde(rename = "dbeta")]
+    #[serde(alias = "dbeta")]
     pub dbeta_deg: AxisLabel,
     /// [`NONPLANAR_CONVENTION`].
     pub convention: String,
