@@ -74,7 +74,8 @@ impl ClassifyFlags {
     /// The options, validated.
     pub fn options(&self) -> anyhow::Result<ClassifyOptions> {
         let o = ClassifyOptions::from(*self);
-        o.validate().map_err(crate::flags::to_cli)?;
+        o.validate()
+            .map_err(|e| crate::flags::to_cli_with(e, &crate::flags::CLASSIFIER))?;
         Ok(o)
     }
 }

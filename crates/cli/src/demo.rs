@@ -169,7 +169,9 @@ fn heteroclinic(out: &Path) -> Result<()> {
         ..Default::default()
     };
     let h = cohesion_studies::pair::heteroclinic::heteroclinic(m, &o)?;
-    crate::heteroclinic::print_text(&h, o.dy);
+    for line in crate::heteroclinic::describe(&h, o.dy) {
+        eprintln!("{line}");
+    }
     let b = crate::boundary::boundary(m, 6.0)?;
     crate::files::write_svg(
         &out.join("heteroclinic_3d.svg"),

@@ -1,11 +1,13 @@
 //! The studies name options by their field names; the command line spells them as
-//! flags. This is the one map between the two, used for every error message.
+//! flags. This is the one map between the two, used for every error message. A
+//! field is `--` + its name in kebab case unless [`RENAMED`] says otherwise; the
+//! classifier's options, which share commands with others, have their own renames
+//! ([`CLASSIFIER`]).
 
 use cohesion_studies::StudyError;
 
 /// Field names whose flag is not `--` + the name in kebab case.
-const RENAMED: [(&str, &str); 7] = [
-    ("rtol", "--classify-rtol"),
+pub const RENAMED: [(&str, &str); 6] = [
     ("dalpha_deg", "--dalpha"),
     ("dbeta_deg", "--dbeta"),
     ("max_separation", "--max-separation"),
@@ -14,10 +16,19 @@ const RENAMED: [(&str, &str); 7] = [
     ("slice", "the non-planar slice"),
 ];
 
+/// The fields of `ClassifyOptions` whose flag differs from the other commands'.
+pub const CLASSIFIER: [(&str, &str); 1] = [("rtol", "--classify-rtol")];
+
 /// The flag of an option field (`equilibrium_tol` → `--equilibrium-tol`).
 pub fn flag(option: &str) -> String {
-    RENAMED
+    flag_with(option, &[])
+}
+
+/// The flag of an option field, with the renames `extra` before [`RENAMED`].
+pub fn flag_with(option: &str, extra: &[(&str, &str)]) -> String {
+    extra
         .iter()
+        .chain(RENAMED.iter())
         .find(|(name, _)| *name == option)
         .map_or_else(
             || format!("--{}", option.replace('_', "-")),
@@ -27,10 +38,15 @@ pub fn flag(option: &str) -> String {
 
 /// A study error as a CLI error: the option named by its flag.
 pub fn to_cli(e: StudyError) -> anyhow::Error {
+    to_cli_with(e, &[])
+}
+
+/// [`to_cli`] with the renames `extra` (e.g. [`CLASSIFIER`]).
+pub fn to_cli_with(e: StudyError, extra: &[(&str, &str)]) -> anyhow::Error {
     let msg = e.to_string();
     match e.option() {
         Some(option) if msg.starts_with(option) => {
-            anyhow::anyhow!("{}{}", flag(option), &msg[option.len()..])
+            anyhow::anyhow!("{}{}", flag_with(option, extra), &msg[option.len()..])
         }
         _ => anyhow::anyhow!(msg),
     }
@@ -43,7 +59,8 @@ mod tests {
     #[test]
     fn options_become_flags() {
         assert_eq!(flag("equilibrium_tol"), "--equilibrium-tol");
-        assert_eq!(flag("rtol"), "--classify-rtol");
+        assert_eq!(flag("rtol"), "--rtol");
+        assert_eq!(flag_with("rtol", &CLASSIFIER), "--classify-rtol");
         let e = StudyError::invalid("t_max", -1.0, "positive and finite");
         assert_eq!(
             to_cli(e).to_string(),

@@ -63,42 +63,46 @@ pub fn run(a: &HeteroclinicArgs) -> Result<()> {
     if a.json {
         return crate::json::print_json(&h);
     }
-    print_text(&h, a.dy);
+    for line in describe(&h, a.dy) {
+        println!("{line}");
+    }
     Ok(())
 }
 
-/// Prints the connections (and the family) in words on stdout.
-pub fn print_text(h: &Heteroclinic, dy: f64) {
+/// The connections (and the family) in words, one line each.
+pub fn describe(h: &Heteroclinic, dy: f64) -> Vec<String> {
+    let mut lines = Vec::new();
     if let Some(f) = &h.family {
         for step in f {
             let to = step.sides.iter().find_map(|s| s.to);
-            println!(
+            lines.push(format!(
                 "family: source Δy = {:.6} → {}",
                 step.source_dy,
                 to.map_or("no connection".to_string(), |t| format!(
                     "target ({:.6}, {:.6})",
                     t[0], t[1]
                 ))
-            );
+            ));
         }
         let connected = h.branches.iter().any(|c| c.outcome == "connection");
-        match h.family_ends_at_source_dy {
+        lines.push(match h.family_ends_at_source_dy {
             Some(end) => {
-                println!("the family ends (the connecting branch collides) at source Δy = {end:.6}")
+                format!("the family ends (the connecting branch collides) at source Δy = {end:.6}")
             }
-            None if connected => println!("the family reaches the start of the branch"),
-            None => println!("no connection at the top of the family (Δy = {dy})"),
-        }
+            None if connected => "the family reaches the start of the branch".into(),
+            None => format!("no connection at the top of the family (Δy = {dy})"),
+        });
     }
     for c in &h.branches {
-        println!(
+        lines.push(format!(
             "from ({:.9}, {:.9}, 0) side {:+}: {}",
             c.from[0],
             c.from[1],
             c.side,
             c.describe()
-        );
+        ));
     }
+    lines
 }
 
 /// Arguments of `cohesion state-space`.

@@ -141,20 +141,10 @@ impl From<&RunOptions> for RunArgs {
     }
 }
 
-/// A study error of an integrating command as a CLI error: the field `rtol` is the
-/// flag `--rtol` here (the shared map says `--classify-rtol`, the classifier's).
-pub fn to_cli(e: cohesion_studies::StudyError) -> anyhow::Error {
-    let msg = e.to_string();
-    match (e.option(), msg.strip_prefix("rtol ")) {
-        (Some("rtol"), Some(rest)) => anyhow::anyhow!("--rtol {rest}"),
-        _ => crate::flags::to_cli(e),
-    }
-}
-
 /// Runs a simulation ([`cohesion_studies::simulate::simulate`] with the options of
 /// `run`): the name orbit, figure and demo call.
 pub fn simulate(initial: Initial, run: &RunArgs) -> Result<SimOutput> {
-    cohesion_studies::simulate::simulate(initial, &run.options()).map_err(to_cli)
+    cohesion_studies::simulate::simulate(initial, &run.options()).map_err(crate::flags::to_cli)
 }
 
 /// The reduced planar coordinates of every sample of a planar pair.
@@ -194,7 +184,8 @@ pub fn initial(a: &SimulateArgs) -> Result<Initial> {
 /// `cohesion simulate`.
 pub fn run(args: &SimulateArgs) -> Result<()> {
     let options = args.run.options();
-    let out = cohesion_studies::simulate::simulate(initial(args)?, &options).map_err(to_cli)?;
+    let out = cohesion_studies::simulate::simulate(initial(args)?, &options)
+        .map_err(crate::flags::to_cli)?;
     if let Some(path) = &args.out {
         crate::output::write_csv(path, &out)?;
     }

@@ -5,7 +5,6 @@ use std::path::PathBuf;
 
 use anyhow::{Result, bail};
 use cohesion_model::ModelKind;
-use cohesion_studies::StudyError;
 use cohesion_studies::orbit::{FamilyOptions, RefineOptions};
 
 /// Arguments of `cohesion orbit`.
@@ -43,21 +42,11 @@ pub struct OrbitArgs {
     pub transverse: bool,
 }
 
-/// A study error of the orbit commands with the option named by its flag. Their
-/// tolerance is `--rtol` (`crate::flags` maps the field `rtol` to the classifier's
-/// `--classify-rtol`).
-pub fn to_cli(e: StudyError) -> anyhow::Error {
-    match e.option() {
-        Some("rtol") => anyhow::anyhow!("--{e}"),
-        _ => crate::flags::to_cli(e),
-    }
-}
-
 impl OrbitArgs {
     /// The refinement options, validated.
     pub fn options(&self) -> Result<RefineOptions> {
         let o = RefineOptions { rtol: self.rtol };
-        o.validate().map_err(to_cli)?;
+        o.validate().map_err(crate::flags::to_cli)?;
         Ok(o)
     }
 
@@ -131,7 +120,7 @@ impl FamilyArgs {
             rtol: self.rtol,
             multipliers: false,
         };
-        o.validate().map_err(to_cli)?;
+        o.validate().map_err(crate::flags::to_cli)?;
         Ok(o)
     }
 }

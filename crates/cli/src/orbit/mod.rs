@@ -9,7 +9,7 @@ mod nonplanar;
 use anyhow::Result;
 use cohesion_studies::orbit::{OrbitReport, TransverseOrbit, refine_model, transverse_orbit};
 
-pub use args::{FamilyArgs, FamilyCommand, OrbitArgs, parse_state, to_cli};
+pub use args::{FamilyArgs, FamilyCommand, OrbitArgs, parse_state};
 pub use cohesion_studies::orbit::orbit_points_pair;
 pub use family::{family_pair, run_family, run_family_command, write_files as write_family};
 

@@ -142,7 +142,7 @@ impl SchoolArgs {
             on_collision: self.on_collision.parse()?,
             cohesion_distance: self.cohesion_distance,
         };
-        o.validate().map_err(crate::simulate::to_cli)?;
+        o.validate().map_err(crate::flags::to_cli)?;
         Ok(o)
     }
 
