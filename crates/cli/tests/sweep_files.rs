@@ -32,8 +32,10 @@ fn run(cwd: &Path, args: &[&str]) -> Output {
     o
 }
 
-/// The file equals the old code's, but for the one intended change: the degree
-/// columns and fields of non-planar sweeps are named `_deg` (docs/data.md).
+/// The file equals the old code's, but for the two intended changes (docs/data.md):
+/// the degree columns and fields of non-planar sweeps are named `_deg`, and numbers
+/// are written in the shortest form with exponents (`1.2e-12` where the old code
+/// wrote `0.0000000000012`): every CSV field is the same text, or the same `f64`.
 fn same(cwd: &Path, file: &str) {
     let new = std::fs::read_to_string(cwd.join(file)).unwrap();
     let old = std::fs::read_to_string(Path::new(BASELINE).join(file)).unwrap();
@@ -41,7 +43,21 @@ fn same(cwd: &Path, file: &str) {
         .replacen(",dalpha,dbeta,", ",dalpha_deg,dbeta_deg,", 1)
         .replace("\"dalpha\":", "\"dalpha_deg\":")
         .replace("\"dbeta\":", "\"dbeta_deg\":");
-    assert!(new == old, "{file} differs from the baseline");
+    if !file.ends_with(".csv") {
+        assert!(new == old, "{file} differs from the baseline");
+        return;
+    }
+    let (new, old): (Vec<&str>, Vec<&str>) = (new.lines().collect(), old.lines().collect());
+    assert_eq!(new.len(), old.len(), "{file}: rows");
+    for (k, (n, o)) in new.iter().zip(&old).enumerate() {
+        let (nf, of): (Vec<&str>, Vec<&str>) = (n.split(',').collect(), o.split(',').collect());
+        assert_eq!(nf.len(), of.len(), "{file} line {}", k + 1);
+        for (a, b) in nf.iter().zip(&of) {
+            let numbers = a.parse::<f64>().ok().zip(b.parse::<f64>().ok());
+            let equal = a == b || numbers.is_some_and(|(x, y)| x.to_bits() == y.to_bits());
+            assert!(equal, "{file} line {}: {a} is not {b}", k + 1);
+        }
+    }
 }
 
 fn json(o: &Output) -> serde_json::Value {

@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result, bail};
 use cohesion_studies::sweep::{ClassCounts, SweepDescription};
 
-use super::{HEADER, NONPLANAR_HEADER, beside, class_column, class_of, write_final};
+use super::{HEADER, NONPLANAR_HEADER, beside, canonical, class_column, class_of, write_final};
 
 /// The part of a sidecar that identifies the sweep.
 #[derive(serde::Deserialize)]
@@ -79,8 +79,9 @@ pub fn merge(parts: &[PathBuf], out: &Path) -> Result<Merged> {
             if class_of(l, column).is_none() {
                 bail!("{} line {}: no class", p.display(), k + 2);
             }
-            if let Some(prev) = rows.insert(i, l.to_string())
-                && prev != l
+            let row = canonical(l);
+            if let Some(prev) = rows.insert(i, row.clone())
+                && prev != row
             {
                 bail!("point {i} differs between parts");
             }

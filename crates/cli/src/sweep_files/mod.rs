@@ -24,8 +24,8 @@ pub use bar::Bar;
 pub use merge::{Merged, merge};
 pub use report::{Summary, fractions_line, report};
 pub use rows::{
-    FAILED, HEADER, NONPLANAR_HEADER, by_name, class_column, class_of, nonplanar_row, planar_row,
-    read_rows,
+    FAILED, HEADER, NONPLANAR_HEADER, by_name, canonical, class_column, class_of, nonplanar_row,
+    planar_row, read_rows,
 };
 
 use std::collections::BTreeMap;

@@ -10,7 +10,7 @@ use std::sync::Mutex;
 use cohesion_studies::StudyError;
 use cohesion_studies::sweep::{Shard, Sink, SweepDescription};
 
-use super::{class_column, class_of};
+use super::{canonical, class_column, class_of};
 
 /// The contents of `<out>.partial.json`.
 #[derive(serde::Serialize)]
@@ -34,7 +34,7 @@ pub(super) fn read_partial(path: &Path, header: &str) -> BTreeMap<usize, String>
     complete
         .lines()
         .filter(|l| l.split(',').count() == fields && class_of(l, column).is_some())
-        .filter_map(|l| Some((l.split(',').next()?.parse().ok()?, l.to_string())))
+        .filter_map(|l| Some((l.split(',').next()?.parse().ok()?, canonical(l))))
         .collect()
 }
 

@@ -98,6 +98,20 @@ pub fn nonplanar_row(
     s
 }
 
+/// A row with every number rewritten in the canonical shortest form ([`crate::num`]):
+/// the same point gives the same bytes whichever version of the tool wrote the row
+/// (older ones wrote `0.0000000000012` for `1.2e-12`). Text fields (the class) and
+/// empty fields are kept.
+pub fn canonical(row: &str) -> String {
+    row.split(',')
+        .map(|f| match f.parse::<f64>() {
+            Ok(v) if !f.is_empty() => N(v).to_string(),
+            _ => f.to_string(),
+        })
+        .collect::<Vec<_>>()
+        .join(",")
+}
+
 /// The column of the class in rows with this header.
 pub fn class_column(header: &str) -> usize {
     header.split(',').position(|c| c == "class").unwrap_or(4)

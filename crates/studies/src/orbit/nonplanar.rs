@@ -29,6 +29,7 @@ pub struct NonPlanarOrbitReport {
     /// Section returns per period used for the guess.
     pub returns: usize,
     /// The orbit's point (body-frame lift (d, n)).
+    #[serde(rename = "body_state")]
     pub state: [f64; 6],
     /// Its S¹-invariants (ρ, Δy, γ, det[d, n₁, n₂]).
     pub invariants: Invariants,
