@@ -88,8 +88,23 @@ fn references(text: &str, me: &[String], modules: &BTreeSet<Vec<String>>) -> BTr
         while !base.is_empty() && !modules.contains(&base) {
             base.pop();
         }
-        if !base.is_empty() && base != me && !me.starts_with(&base) && !base.starts_with(me) {
+        if !base.is_empty() && base != me {
             out.insert(base);
+        }
+    }
+    // A module file's own children, used by a relative path (`child::item`).
+    if is_mod_file || me.is_empty() {
+        for m in modules
+            .iter()
+            .filter(|m| m.len() == me.len() + 1 && m.starts_with(me))
+        {
+            let name = m.last().unwrap();
+            let used = code.match_indices(&format!("{name}::")).any(|(i, _)| {
+                !code[..i].ends_with(|c: char| c.is_alphanumeric() || c == '_' || c == ':')
+            });
+            if used {
+                out.insert(m.clone());
+            }
         }
     }
     out

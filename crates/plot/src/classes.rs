@@ -31,3 +31,13 @@ pub const ERROR_STYLE: (RGBColor, &str) = (RGBColor(120, 0, 120), "error");
 pub fn style_of(class: Option<MotionClass>) -> (RGBColor, &'static str) {
     class.map_or(ERROR_STYLE, class_style)
 }
+
+/// The classes present, in the order of their names (the legend's order).
+pub fn present<'a>(
+    classes: impl Iterator<Item = &'a Option<MotionClass>>,
+) -> Vec<Option<MotionClass>> {
+    let mut v: Vec<Option<MotionClass>> = classes.copied().collect();
+    v.sort_by_key(|c| c.map_or("error", MotionClass::as_str));
+    v.dedup();
+    v
+}

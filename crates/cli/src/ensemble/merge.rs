@@ -9,9 +9,23 @@ use anyhow::{Context, Result, bail};
 use cohesion_studies::school::ensemble::{Member, MemberRow, statistics};
 use serde_json::{Value, json};
 
-use super::{EnsembleMergeArgs, member_dir};
+use super::layout::member_dir;
 use crate::num::N;
 use crate::school::SummaryFile;
+
+/// Arguments of `cohesion ensemble-merge`.
+#[derive(Clone, Debug, clap::Args)]
+pub struct EnsembleMergeArgs {
+    /// Ensemble directories (one per shard, or one with every member).
+    #[arg(required = true)]
+    pub dirs: Vec<PathBuf>,
+    /// The merged CSV (statistics beside it, with extension .json).
+    #[arg(long, default_value = "ensemble.csv")]
+    pub out: PathBuf,
+    /// Print the statistics and the rows as JSON on stdout.
+    #[arg(long)]
+    pub json: bool,
+}
 
 /// The spec and the finished members' summaries of the directories `dirs`.
 fn read(dirs: &[PathBuf]) -> Result<(Value, BTreeMap<usize, SummaryFile>)> {

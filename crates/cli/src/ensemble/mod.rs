@@ -13,8 +13,6 @@
 //! member with the final group metrics, and a JSON file with their statistics. The
 //! members, shards, rows and statistics are `cohesion_studies::school::ensemble`.
 
-use std::path::{Path, PathBuf};
-
 use anyhow::{Context, Result, bail};
 use cohesion_studies::school::ensemble::{Member, in_shard, members};
 use serde_json::{Value, json};
@@ -22,8 +20,10 @@ use serde_json::{Value, json};
 use crate::school::SchoolArgs;
 use crate::sweep::parse_shard;
 
+mod layout;
 mod merge;
-pub use merge::merge;
+use layout::member_dir;
+pub use merge::{EnsembleMergeArgs, merge};
 
 /// Arguments of `cohesion ensemble`.
 #[derive(Clone, Debug, clap::Args)]
@@ -44,20 +44,6 @@ pub struct EnsembleArgs {
 
 // `--json` (one document on stdout: the members of this shard, how many ran and how
 // many were done) is the flattened school flag.
-
-/// Arguments of `cohesion ensemble-merge`.
-#[derive(Clone, Debug, clap::Args)]
-pub struct EnsembleMergeArgs {
-    /// Ensemble directories (one per shard, or one with every member).
-    #[arg(required = true)]
-    pub dirs: Vec<PathBuf>,
-    /// The merged CSV (statistics beside it, with extension .json).
-    #[arg(long, default_value = "ensemble.csv")]
-    pub out: PathBuf,
-    /// Print the statistics and the rows as JSON on stdout.
-    #[arg(long)]
-    pub json: bool,
-}
 
 fn parse_list(what: &str, s: &str) -> Result<Vec<u64>> {
     let bad = || format!("invalid {what} {s:?}: expected A:B or a comma-separated list");
@@ -92,10 +78,6 @@ fn list(a: &EnsembleArgs) -> Result<Vec<Member>> {
         None => vec![a.school.n],
     };
     Ok(members(&sizes, &seeds))
-}
-
-pub(crate) fn member_dir(root: &Path, i: usize) -> PathBuf {
-    root.join(format!("member-{i:05}"))
 }
 
 /// The ensemble's description: members and the options they share.

@@ -13,7 +13,7 @@ use cohesion_studies::pair::speed::{SpeedOptions, speed as speed_curve};
 use cohesion_studies::pair::state_space::{StateSpaceOptions, state_space as state_space_of};
 use cohesion_studies::sweep::{AxisLabel, DthetaDescription, dtheta_slices};
 
-use super::Made;
+use super::table::Made;
 use crate::sweep_files::{Outcome, RunSweep, remove_partials};
 
 /// Figs. 1a–c, 2: streamlines of one swimmer's (or ring's) flow.

@@ -9,7 +9,7 @@ use cohesion_studies::ClassifyOptions;
 use cohesion_studies::classify::{classify_model, classify_nonplanar, paper_state};
 use cohesion_studies::simulate::{Initial, RunOptions, simulate};
 
-use super::{FIGURES, Made};
+use super::table::{FIGURES, Made};
 
 /// The initial condition of a trajectory figure and the classifier's class for it.
 pub fn trajectory_case(id: &str) -> Result<(Initial, String)> {

@@ -7,7 +7,7 @@ use cohesion_model::ModelKind;
 use cohesion_studies::classify::PaperParameters;
 use cohesion_studies::orbit::refine_nonplanar;
 
-use super::OrbitArgs;
+use super::args::OrbitArgs;
 
 /// `cohesion orbit` for a non-planar guess.
 pub fn run(a: &OrbitArgs) -> Result<()> {

@@ -11,7 +11,7 @@ use cohesion_studies::school::{Collision, MetricsRow, SchoolSink, SchoolState, S
 use cohesion_studies::{Progress, StudyError};
 use serde_json::Value;
 
-use super::SchoolArgs;
+use super::args::SchoolArgs;
 use crate::num::N;
 
 pub(super) const HEADER: &str =

@@ -9,7 +9,7 @@ use cohesion_studies::school::{
 };
 use serde_json::Value;
 
-use super::SchoolArgs;
+use super::args::SchoolArgs;
 use super::files::{Bar, Checkpoint, Files, HEADER};
 
 /// The checkpoint of `--out`, checked against the options, with `metrics.csv` cut

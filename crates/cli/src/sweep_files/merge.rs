@@ -7,7 +7,8 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result, bail};
 use cohesion_studies::sweep::{ClassCounts, SweepDescription};
 
-use super::{HEADER, NONPLANAR_HEADER, beside, canonical, class_column, class_of, write_final};
+use super::files::{beside, write_final};
+use super::rows::{HEADER, NONPLANAR_HEADER, canonical, class_column, class_of};
 
 /// The part of a sidecar that identifies the sweep.
 #[derive(serde::Deserialize)]

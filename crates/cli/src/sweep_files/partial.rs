@@ -10,7 +10,7 @@ use std::sync::Mutex;
 use cohesion_studies::StudyError;
 use cohesion_studies::sweep::{Shard, Sink, SweepDescription};
 
-use super::{canonical, class_column, class_of};
+use super::rows::{canonical, class_column, class_of};
 
 /// The contents of `<out>.partial.json`.
 #[derive(serde::Serialize)]

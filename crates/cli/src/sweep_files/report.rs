@@ -6,7 +6,8 @@ use std::path::{Path, PathBuf};
 use cohesion_model::ModelKind;
 use cohesion_studies::sweep::{ClassCounts, ClassFractions, Shard};
 
-use super::{Outcome, beside, by_name};
+use super::files::{Outcome, beside};
+use super::rows::by_name;
 
 /// The `--json` document of `cohesion phase`, `volume` and `merge`.
 #[derive(Clone, Debug, serde::Serialize)]

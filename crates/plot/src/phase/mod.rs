@@ -16,21 +16,11 @@ use cohesion_studies::sweep::Axis;
 use plotters::prelude::*;
 
 use crate::chart::svg;
-use crate::classes::style_of;
+use crate::classes::{present, style_of};
 use crate::error::{PlotError, Result, draw as err};
 
 /// A classified planar point [Δx, Δy, Δθ].
 pub type PlanarPoint = ([f64; 3], Option<MotionClass>);
-
-/// The classes present, in the order of their names (the legend's order).
-pub(crate) fn present<'a>(
-    classes: impl Iterator<Item = &'a Option<MotionClass>>,
-) -> Vec<Option<MotionClass>> {
-    let mut v: Vec<Option<MotionClass>> = classes.copied().collect();
-    v.sort_by_key(|c| c.map_or("error", MotionClass::as_str));
-    v.dedup();
-    v
-}
 
 /// The extent of the locus drawn over a phase diagram of these points: the largest
 /// separation to continue it to, if the diagram has a Δθ = 0 slice.

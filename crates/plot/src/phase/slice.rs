@@ -5,8 +5,8 @@ use cohesion_studies::MotionClass;
 use cohesion_studies::classify::PaperParameters;
 use cohesion_studies::sweep::NonPlanarSlice;
 
-use super::present;
 use crate::chart::{Axes, Panel, Series, panels};
+use crate::classes::present;
 use crate::classes::style_of;
 use crate::error::{PlotError, Result};
 

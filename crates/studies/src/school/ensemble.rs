@@ -9,9 +9,10 @@
 
 use std::collections::BTreeMap;
 
-use super::{
-    Arrangement, SchoolOptions, SchoolSink, SchoolSummary, Start, initial_group, run_school,
-};
+use super::arrangement::{Arrangement, initial_group};
+use super::options::SchoolOptions;
+use super::run::run_school;
+use super::state::{SchoolSink, SchoolSummary, Start};
 use crate::error::{Result, StudyError};
 use crate::progress::Progress;
 

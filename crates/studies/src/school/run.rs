@@ -13,10 +13,10 @@ use cohesion_model::{
     Contact, EventFunction, FreeSwimmers, Kernel, Kernel2d, Kernel3d, ModelKind, VectorField,
 };
 
+use super::options::{CollisionPolicy, SchoolOptions, Summation};
 use super::state::{
     Collision, FinalMetrics, MetricsRow, SchoolRun, SchoolSink, SchoolState, SchoolSummary, Start,
 };
-use super::{CollisionPolicy, SchoolOptions, Summation};
 use crate::error::{Result, StudyError};
 use crate::progress::Progress;
 use crate::simulate::{ContactKind, Scheme};

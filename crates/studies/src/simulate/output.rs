@@ -4,7 +4,8 @@
 use cohesion_analysis::{Termination, Trajectory};
 use cohesion_model::reduce_planar;
 
-use super::{Initial, Scheme};
+use super::initial::Initial;
+use super::options::Scheme;
 
 /// What ended a run, or a located event.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]

@@ -8,7 +8,9 @@ use cohesion_model::{
     Contact, Divergence, EventFunction, FreeSwimmers, Kernel, Kernel2d, Kernel3d, ModelKind,
 };
 
-use super::{ContactKind, EventKind, Initial, RunOptions, Scheme, SimEvent, SimOutput};
+use super::initial::Initial;
+use super::options::{RunOptions, Scheme};
+use super::output::{ContactKind, EventKind, SimEvent, SimOutput};
 use crate::error::{Result, StudyError};
 
 /// The run of `initial` sampled every `output_dt`, on the field of its model.

@@ -1,6 +1,7 @@
 //! The serialisable summary of a run (`simulate --json`).
 
-use super::{Outcome, RunOptions, Scheme, SimEvent, SimOutput};
+use super::options::{RunOptions, Scheme};
+use super::output::{Outcome, SimEvent, SimOutput};
 
 /// One swimmer of a state.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]

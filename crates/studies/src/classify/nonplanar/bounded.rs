@@ -6,10 +6,11 @@ use cohesion_analysis::{EventRecord, torus};
 use cohesion_model::nalgebra::{Matrix3, Rotation3};
 use cohesion_model::nonplanar::Invariants;
 
-use super::events::pair_frame;
-use super::{
-    CIRCLE_ROUGHNESS, DRIFT_TOL, MotionClass, NonPlanarClassification, PERIODIC_TOL, TORUS_TURNS,
+use super::classification::{
+    CIRCLE_ROUGHNESS, DRIFT_TOL, NonPlanarClassification, PERIODIC_TOL, TORUS_TURNS,
 };
+use super::events::pair_frame;
+use crate::MotionClass;
 
 /// Classifies the motion from its section points (module doc of [`super`]).
 pub(super) fn classify(sections: &[&EventRecord]) -> NonPlanarClassification {

@@ -5,8 +5,9 @@ use cohesion_analysis::{IntegrateOptions, Sampling, integrate};
 use cohesion_model::pair::wrap_angle;
 use cohesion_model::{PairModel, ReconstructedPair};
 
-use super::{Classification, ClassifyOptions, MotionClass};
+use super::classification::{Classification, solver};
 use crate::error::Result;
+use crate::{ClassifyOptions, MotionClass};
 
 /// Lab-frame evidence over two periods and the final class of a periodic orbit.
 pub(super) fn evidence<P: PairModel>(
@@ -19,7 +20,7 @@ pub(super) fn evidence<P: PairModel>(
 ) -> Result<Classification> {
     let ext = ReconstructedPair::new(model);
     let n = o.samples_per_period;
-    let mut s = super::solver(o)?;
+    let mut s = solver(o)?;
     let tr = integrate(
         &ext,
         &mut s,

@@ -5,9 +5,10 @@
 use cohesion_analysis::{IntegrateOptions, Sampling, Termination, integrate};
 use cohesion_model::{Contact, PairModel};
 
+use super::classification::{Classification, solver};
 use super::events::{ColinearOpposed, Converged, LineCollision, LineDivergence};
-use super::{Classification, ClassifyOptions, MotionClass};
 use crate::error::Result;
+use crate::{ClassifyOptions, MotionClass};
 
 /// Classifies the co-linear, opposed start at separation `y`.
 pub(super) fn classify<P: PairModel>(
@@ -24,7 +25,7 @@ pub(super) fn classify<P: PairModel>(
     let div = LineDivergence(radius);
     let tr = integrate(
         &line,
-        &mut super::solver(o)?,
+        &mut solver(o)?,
         0.0,
         &[y],
         o.t_max,

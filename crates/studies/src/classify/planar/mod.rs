@@ -26,74 +26,19 @@
 //!    dθ/dt changes sign for each swimmer is a **complex-orbit**.
 //! 6. Anything else within `t_max` is **undetermined**.
 
+mod classification;
 mod events;
 mod evidence;
 mod line;
 mod returns;
 
+pub use classification::Classification;
 pub use events::{CollisionEv, DivergenceEv};
 
-use super::{ClassifyOptions, MotionClass};
 use crate::error::Result;
+use crate::{ClassifyOptions, MotionClass};
 use cohesion_model::pair::wrap_angle;
 use cohesion_model::{Contact, Kernel, PairModel, PlanarPair};
-
-/// A classification with its evidence.
-#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct Classification {
-    /// The class.
-    pub class: MotionClass,
-    /// Time of the deciding event: collision, divergence, the second crossing of
-    /// Fix(R), or convergence to an equilibrium.
-    pub t_event: Option<f64>,
-    /// Period of the relative periodic orbit.
-    pub period: Option<f64>,
-    /// Times of the crossings of Fix(R) used as proof of periodicity.
-    pub crossings: Vec<f64>,
-    /// Heading change of each swimmer over one period, in turns (winding numbers).
-    pub windings: Option<[f64; 2]>,
-    /// Heading change per period, wrapped to (−π, π]: 0 for braids.
-    pub rotation: Option<f64>,
-    /// Displacement of swimmer 1 over one period (lab frame, in its initial body frame).
-    pub translation: Option<[f64; 2]>,
-    /// Self-intersections of each swimmer's path over two periods.
-    pub self_intersections: Option<[usize; 2]>,
-    /// Sign changes of dθ/dt of each swimmer over one period.
-    pub heading_reversals: Option<[usize; 2]>,
-    /// Crossings of one swimmer's path with the other's over two periods.
-    pub mutual_crossings: Option<usize>,
-    /// |F(q₀)|.
-    pub residual: f64,
-    /// Right-hand-side evaluations spent (reduced and reconstruction fields).
-    pub evaluations: usize,
-    /// A one-line explanation.
-    pub reason: String,
-}
-
-impl Classification {
-    pub(super) fn simple(
-        class: MotionClass,
-        t_event: Option<f64>,
-        residual: f64,
-        reason: String,
-    ) -> Self {
-        Classification {
-            class,
-            t_event,
-            period: None,
-            crossings: Vec::new(),
-            windings: None,
-            rotation: None,
-            translation: None,
-            self_intersections: None,
-            heading_reversals: None,
-            mutual_crossings: None,
-            residual,
-            evaluations: 0,
-            reason,
-        }
-    }
-}
 
 /// Classifies the motion from the reduced planar state `q0` for kernel `K`.
 pub fn classify<K: Kernel>(q0: [f64; 3], o: &ClassifyOptions) -> Result<Classification> {
@@ -175,14 +120,6 @@ pub fn classify_pair<P: PairModel>(
         c.reason = "periodic (two returns to a reversor's fixed set), translating, the paths do not cross (oscillatory)".into();
     }
     Ok(c)
-}
-
-/// The integrator of every classification: DOP853 at `rtol` (absolute 1e-2 of it).
-fn solver(o: &ClassifyOptions) -> Result<cohesion_analysis::Dop853> {
-    Ok(cohesion_analysis::Dop853::with_tolerances(
-        o.rtol,
-        o.rtol * 1e-2,
-    )?)
 }
 
 /// Classifies for a run-time model choice.

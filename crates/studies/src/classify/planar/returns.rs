@@ -7,9 +7,10 @@ use cohesion_analysis::{IntegrateOptions, Sampling, Termination, integrate};
 use cohesion_model::symmetry::FixedSet;
 use cohesion_model::{Contact, EventFunction, PairModel};
 
+use super::classification::{Classification, solver};
 use super::events::{CollisionEv, DivergenceEv, Section};
-use super::{Classification, ClassifyOptions, MotionClass};
 use crate::error::Result;
+use crate::{ClassifyOptions, MotionClass};
 
 /// How the integration ended.
 pub(super) enum Outcome {
@@ -78,7 +79,7 @@ pub(super) fn two_returns<P: PairModel>(
         }
         let t_end = (t + chunk).min(o.t_max);
         chunk *= 1.5;
-        let tr = integrate(&field, &mut super::solver(o)?, t, &q, t_end, &events, iopts)?;
+        let tr = integrate(&field, &mut solver(o)?, t, &q, t_end, &events, iopts)?;
         evaluations += tr.stats.evaluations;
         for e in tr.events.iter().filter(|e| e.index >= 2) {
             hits[e.index - 2].push(e.t);

@@ -10,10 +10,10 @@ use cohesion_analysis::{
 use cohesion_model::nalgebra::DVector;
 use cohesion_model::{Contact, Direction, EventFunction, Jacobian, PairModel};
 
+use super::locus::{centre_target, jacobian, target_fn};
+use super::types::{Connection, ConnectionOutcome, SourceCurve};
 use crate::classify::planar::{CollisionEv, DivergenceEv};
 use crate::error::{Result, StudyError};
-use crate::pair::heteroclinic::locus::{centre_target, jacobian, target_fn};
-use crate::pair::heteroclinic::{Connection, ConnectionOutcome, SourceCurve};
 
 /// The approach of an equilibrium away from the source: |F| ≤ `tol` at a distance of
 /// at least `min_distance` from `from`.

@@ -3,11 +3,10 @@
 
 use cohesion_model::{Jacobian, ModelKind, PairModel};
 
+use super::connect::connections;
+use super::locus::curve_start;
+use super::types::{ConnectionOutcome, FamilySide, FamilyStep, SourceCurve};
 use crate::error::{Result, StudyError};
-use crate::pair::heteroclinic::locus::curve_start;
-use crate::pair::heteroclinic::{
-    ConnectionOutcome, FamilySide, FamilyStep, SourceCurve, connections,
-};
 
 /// The family of connections as the source moves along branch I (or the in-line
 /// line): each side's outcome and target per step, from just above the curve's start

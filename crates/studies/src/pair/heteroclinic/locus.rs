@@ -6,9 +6,9 @@ use cohesion_analysis::{AnalysisError, real_eigenpairs};
 use cohesion_model::nalgebra::DMatrix;
 use cohesion_model::{AlignedEquilibria, Jacobian, Map, ModelKind, PairModel};
 
+use super::types::SourceCurve;
 use crate::error::{Result, StudyError};
 use crate::pair::boundary::{BoundaryOptions, compute};
-use crate::pair::heteroclinic::SourceCurve;
 
 /// The equilibrium of the locus at (x, Δy) with x > 0, by Newton in x.
 fn locus_point<P: PairModel + Jacobian>(pair: P, dy: f64, x_guess: f64) -> Result<[f64; 2]> {

@@ -2,8 +2,8 @@
 
 use cohesion_model::fmm::{self, FmmParams, FmmSwimmers};
 
-use super::BenchObserver;
 use super::measure::error;
+use super::observer::BenchObserver;
 use super::school::group;
 use crate::error::{Result, StudyError};
 

@@ -7,8 +7,8 @@ use cohesion_model::fmm::{FmmParams, FmmSwimmers};
 use cohesion_model::tree::TreeSwimmers;
 use cohesion_model::{FreeSwimmers, Kernel3d, VectorField};
 
-use super::BenchObserver;
 use super::measure::{error, rk4_step, time, tree_induced};
+use super::observer::BenchObserver;
 use super::rows::{FmmSettings, SchoolBench, SchoolBenchRow};
 use crate::error::{Result, StudyError, at_least};
 

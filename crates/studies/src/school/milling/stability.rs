@@ -4,7 +4,7 @@
 use cohesion_analysis::stability;
 use cohesion_model::{FreeSwimmers, Kernel, VectorField};
 
-use super::{Milling, ring_state};
+use super::ring::{Milling, ring_state};
 use crate::error::Result;
 
 /// The eigen-analysis of `m` in the co-rotating frame.

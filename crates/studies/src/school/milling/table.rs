@@ -2,7 +2,8 @@
 
 use cohesion_model::{Kernel2d, Kernel3d, ModelKind};
 
-use super::{Milling, solve, stability_of};
+use super::ring::{Milling, solve};
+use super::stability::stability_of;
 use crate::error::{Result, StudyError};
 use crate::progress::Progress;
 
