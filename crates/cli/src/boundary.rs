@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::Result;
 use cohesion_analysis::ContinuationStop;
-use cohesion_model::{Jacobian, ModelKind, PairModel};
+use cohesion_model::{ModelKind, PairModel};
 use cohesion_studies::pair::BoundaryOptions;
 
 use crate::num::N;
@@ -32,19 +32,6 @@ pub struct BoundaryArgs {
     /// Print the result as JSON on stdout.
     #[arg(long)]
     pub json: bool,
-}
-
-/// The locus of `pair` up to |Δy| = `max_separation` (the study, for callers in
-/// this crate).
-pub fn compute<P: PairModel + Jacobian>(
-    model: ModelKind,
-    pair: P,
-    max_separation: f64,
-) -> Result<Boundary> {
-    let options = BoundaryOptions { max_separation };
-    Ok(cohesion_studies::pair::boundary::compute(
-        model, pair, &options,
-    )?)
 }
 
 /// The locus for a run-time model choice up to |Δy| = `max_separation`.

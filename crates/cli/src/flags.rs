@@ -7,7 +7,9 @@
 use cohesion_studies::StudyError;
 
 /// Field names whose flag is not `--` + the name in kebab case.
-pub const RENAMED: [(&str, &str); 6] = [
+pub const RENAMED: [(&str, &str); 8] = [
+    ("n_min", "--n"),
+    ("n_max", "--n"),
     ("dalpha_deg", "--dalpha"),
     ("dbeta_deg", "--dbeta"),
     ("max_separation", "--max-separation"),
@@ -43,6 +45,15 @@ pub fn to_cli(e: StudyError) -> anyhow::Error {
 
 /// [`to_cli`] with the renames `extra` (e.g. [`CLASSIFIER`]).
 pub fn to_cli_with(e: StudyError, extra: &[(&str, &str)]) -> anyhow::Error {
+    if let StudyError::Conflict {
+        option,
+        other,
+        reason,
+    } = &e
+    {
+        let (a, b) = (flag_with(option, extra), flag_with(other, extra));
+        return anyhow::anyhow!("{a} conflicts with {b}: {reason}");
+    }
     let msg = e.to_string();
     match e.option() {
         Some(option) if msg.starts_with(option) => {
@@ -65,6 +76,15 @@ mod tests {
         assert_eq!(
             to_cli(e).to_string(),
             "--t-max must be positive and finite, got -1"
+        );
+        let c = StudyError::Conflict {
+            option: "dtheta_slices",
+            other: "dtheta",
+            reason: "give one".into(),
+        };
+        assert_eq!(
+            to_cli(c).to_string(),
+            "--dtheta-slices conflicts with --dtheta: give one"
         );
     }
 }

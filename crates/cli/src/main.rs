@@ -127,10 +127,18 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            // A study names the option at fault by its field name: say the flag.
-            let e = match e.downcast_ref::<cohesion_studies::StudyError>() {
-                Some(se) if e.chain().count() == 1 => cohesion_cli::flags::to_cli(se.clone()),
-                _ => e,
+            // A study names the option at fault by its field name: say the flag, and
+            // keep the context the command added ("figure 9: …").
+            let study = e
+                .chain()
+                .find_map(|c| c.downcast_ref::<cohesion_studies::StudyError>());
+            let e = match study {
+                Some(se) => {
+                    let mapped = cohesion_cli::flags::to_cli(se.clone()).to_string();
+                    let text = format!("{e:#}").replace(&se.to_string(), &mapped);
+                    anyhow::anyhow!(text)
+                }
+                None => e,
             };
             eprintln!("error: {}", format!("{e:#}").replace('\n', " "));
             ExitCode::from(2)

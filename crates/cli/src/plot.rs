@@ -6,8 +6,6 @@ use std::path::Path;
 
 use anyhow::Result;
 
-pub use cohesion_plot::chart::equal_aspect;
-pub use cohesion_plot::trajectory::{PALETTE, swimmer_colour};
 use cohesion_studies::simulate::SimOutput;
 
 /// Plots a simulated trajectory into the SVG file `path`: one panel for planar

@@ -141,17 +141,6 @@ impl From<&RunOptions> for RunArgs {
     }
 }
 
-/// Runs a simulation ([`cohesion_studies::simulate::simulate`] with the options of
-/// `run`): the name orbit, figure and demo call.
-pub fn simulate(initial: Initial, run: &RunArgs) -> Result<SimOutput> {
-    cohesion_studies::simulate::simulate(initial, &run.options()).map_err(crate::flags::to_cli)
-}
-
-/// The reduced planar coordinates of every sample of a planar pair.
-pub fn reduced_series(out: &SimOutput) -> Option<Vec<[f64; 3]>> {
-    out.reduced_series()
-}
-
 /// The configuration given by the flags of `cohesion simulate`.
 pub fn initial(a: &SimulateArgs) -> Result<Initial> {
     if let Some(path) = &a.swimmers {

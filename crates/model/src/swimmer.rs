@@ -34,9 +34,11 @@ impl<const D: usize> Swimmer<D> {
         orientation: SVector<f64, D>,
     ) -> Result<Self, ModelError> {
         for k in 0..D {
-            finite(&format!("centre[{k}] of swimmer {index}"), centre[k])?;
+            // Swimmers are numbered from 1 in messages (docs/data.md).
+            let number = index + 1;
+            finite(&format!("centre[{k}] of swimmer {number}"), centre[k])?;
             finite(
-                &format!("orientation[{k}] of swimmer {index}"),
+                &format!("orientation[{k}] of swimmer {number}"),
                 orientation[k],
             )?;
         }

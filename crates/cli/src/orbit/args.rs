@@ -94,23 +94,6 @@ pub struct FamilyArgs {
 }
 
 impl FamilyArgs {
-    /// A family of `points` members through `from` with the default step (0.02),
-    /// half-period limit (500) and tolerance (1e-11), without files.
-    pub fn new(model: ModelKind, from: &str, points: usize) -> Self {
-        let o = FamilyOptions::with_points(points);
-        FamilyArgs {
-            model,
-            from: from.into(),
-            points,
-            step: o.step,
-            max_half_period: o.max_half_period,
-            rtol: o.rtol,
-            out: None,
-            plot: None,
-            transverse: false,
-        }
-    }
-
     /// The family options, validated.
     pub fn options(&self) -> Result<FamilyOptions> {
         let o = FamilyOptions {

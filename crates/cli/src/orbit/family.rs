@@ -3,7 +3,7 @@
 use std::path::Path;
 
 use anyhow::Result;
-use cohesion_model::{Jacobian, ModelKind, PairModel};
+use cohesion_model::ModelKind;
 use cohesion_studies::orbit::{
     Family, FamilyOptions, FamilySummary, Member, OrbitReport, TransverseOrbit, TransverseSummary,
     sample_members, transverse_family, transverse_summary,
@@ -11,18 +11,6 @@ use cohesion_studies::orbit::{
 
 use super::args::{FamilyArgs, FamilyCommand, parse_state};
 use crate::num::N;
-
-/// Continues the family through `from` for any pair model with a Jacobian: the
-/// refined start and the members.
-pub fn family_pair<P: PairModel + Jacobian>(
-    model: ModelKind,
-    pair: P,
-    from: [f64; 3],
-    a: &FamilyArgs,
-) -> Result<(OrbitReport, Vec<Member>)> {
-    let f = cohesion_studies::orbit::family_pair(model, pair, from, &a.options()?)?;
-    Ok((f.base, f.members))
-}
 
 /// The JSON document of `cohesion orbit-family --json`.
 #[derive(serde::Serialize)]
@@ -41,11 +29,6 @@ struct FamilyJson<'a> {
 /// `cohesion orbit-family`.
 pub fn run_family_command(c: &FamilyCommand) -> Result<()> {
     family_command(&c.family, c.json)
-}
-
-/// `cohesion orbit-family` without `--json` (as `figure` and `demo` run it).
-pub fn run_family(a: &FamilyArgs) -> Result<()> {
-    family_command(a, false)
 }
 
 fn family_command(a: &FamilyArgs, json: bool) -> Result<()> {

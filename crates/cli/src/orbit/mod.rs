@@ -10,8 +10,7 @@ use anyhow::Result;
 use cohesion_studies::orbit::{OrbitReport, TransverseOrbit, refine_model, transverse_orbit};
 
 pub use args::{FamilyArgs, FamilyCommand, OrbitArgs, parse_state};
-pub use cohesion_studies::orbit::orbit_points_pair;
-pub use family::{family_pair, run_family, run_family_command, write_files as write_family};
+pub use family::{run_family_command, write_files as write_family};
 
 /// The JSON document of `cohesion orbit` (planar): the report, and the tilt
 /// stability with `--transverse`.
@@ -39,13 +38,13 @@ pub fn run(a: &OrbitArgs) -> Result<()> {
         None
     };
     if let Some(path) = &a.plot {
-        let run = crate::simulate::RunArgs {
+        let run = cohesion_studies::simulate::RunOptions {
             t_end: a.plot_periods()? * r.period,
             output_dt: Some(r.period / 200.0),
-            ..crate::simulate::RunArgs::for_plots()
+            ..cohesion_studies::simulate::RunOptions::for_plots()
         };
-        let out =
-            crate::simulate::simulate(crate::simulate::Initial::planar(a.model, r.state)?, &run)?;
+        let init = cohesion_studies::simulate::Initial::planar(a.model, r.state)?;
+        let out = cohesion_studies::simulate::simulate(init, &run)?;
         crate::plot::trajectory(path, &out)?;
     }
     if a.json {

@@ -26,7 +26,7 @@ pub fn run(a: &OrbitArgs) -> Result<()> {
         let lab = cohesion_model::nonplanar::lab_state(
             &cohesion_studies::classify::nonplanar::extended(r.state),
         );
-        let init = crate::simulate::Initial {
+        let init = cohesion_studies::simulate::Initial {
             model: a.model,
             dim: 3,
             count: 2,
@@ -34,12 +34,13 @@ pub fn run(a: &OrbitArgs) -> Result<()> {
             reduced: None,
             label: format!("relative periodic orbit near {p:?}"),
         };
-        let run = crate::simulate::RunArgs {
+        let run = cohesion_studies::simulate::RunOptions {
             t_end: a.plot_periods()? * r.period,
             output_dt: Some(r.period / 200.0),
-            ..crate::simulate::RunArgs::for_plots()
+            ..cohesion_studies::simulate::RunOptions::for_plots()
         };
-        crate::plot::trajectory(path, &crate::simulate::simulate(init, &run)?)?;
+        let out = cohesion_studies::simulate::simulate(init, &run)?;
+        crate::plot::trajectory(path, &out)?;
     }
     if a.json {
         crate::json::print_json(&r)

@@ -27,7 +27,7 @@ pub use merge::{Merged, merge};
 pub use report::{Summary, fractions_line, report};
 pub use rows::{
     FAILED, HEADER, NONPLANAR_HEADER, by_name, canonical, class_column, class_of, nonplanar_row,
-    planar_row, read_rows,
+    planar_row,
 };
 
 use std::collections::BTreeMap;

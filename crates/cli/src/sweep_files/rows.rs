@@ -6,9 +6,8 @@
 
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
-use std::path::Path;
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 use cohesion_studies::classify::{Classification, NonPlanarClassification, PaperParameters};
 use cohesion_studies::sweep::ClassCounts;
 use cohesion_studies::{MotionClass, StudyError};
@@ -137,20 +136,4 @@ pub fn by_name(counts: &ClassCounts) -> BTreeMap<&'static str, usize> {
         m.insert(FAILED, counts.failed);
     }
     m
-}
-
-/// Reads a planar sweep file: (point, class) per row, in file order.
-pub fn read_rows(path: &Path) -> Result<Vec<([f64; 3], Option<MotionClass>)>> {
-    let text =
-        std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
-    let mut v = Vec::new();
-    for (k, line) in text.lines().enumerate().skip(1) {
-        let p: Vec<&str> = line.split(',').collect();
-        let bad = || format!("{} line {}: bad row", path.display(), k + 1);
-        let num =
-            |i: usize| -> Result<f64> { p.get(i).and_then(|s| s.parse().ok()).with_context(bad) };
-        let class = class_of(line, 4).with_context(bad)?;
-        v.push(([num(1)?, num(2)?, num(3)?], class));
-    }
-    Ok(v)
 }

@@ -56,17 +56,6 @@ pub fn classify<K: Kernel>(q0: [f64; 3], o: &ClassifyOptions) -> Result<Classifi
 /// assert!(c.period.unwrap() > 0.0);
 /// # Ok::<(), cohesion_studies::StudyError>(())
 /// ```
-/// Classifies the motion from `q0` for any pair model (source–sink or vortex ring).
-///
-/// ```
-/// use cohesion_model::{Kernel3d, PlanarPair};
-/// use cohesion_studies::classify::{ClassifyOptions, MotionClass, classify_pair};
-/// // The paper's Fig. 8c start: a braid, with its period as evidence.
-/// let c = classify_pair(&PlanarPair::<Kernel3d>::new(), [1.0, 1.0, 0.0], &ClassifyOptions::default())?;
-/// assert_eq!(c.class, MotionClass::Braid);
-/// assert!(c.period.unwrap() > 0.0);
-/// # Ok::<(), cohesion_studies::StudyError>(())
-/// ```
 pub fn classify_pair<P: PairModel>(
     model: &P,
     q0: [f64; 3],

@@ -40,7 +40,7 @@ impl MillingOptions {
     pub fn validate(&self) -> Result<()> {
         if self.n_min < 3 || self.n_max < self.n_min {
             return Err(StudyError::invalid(
-                "n",
+                "n_min",
                 format!("{}:{}", self.n_min, self.n_max),
                 "N or lo:hi with 3 ≤ lo ≤ hi",
             ));
@@ -54,7 +54,7 @@ impl MillingOptions {
         }
         if self.stability && self.n_max > Self::MAX_STABILITY_N {
             return Err(StudyError::TooLarge {
-                option: "n",
+                option: "n_max",
                 value: format!("{}:{}", self.n_min, self.n_max),
                 requested: self.n_max as u128,
                 unit: "swimmers with stability (an O(N³) eigenproblem)",
