@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::Result;
 use cohesion_analysis::ContinuationStop;
-use cohesion_model::{ModelKind, PairModel};
+use cohesion_model::ModelKind;
 use cohesion_studies::pair::BoundaryOptions;
 
 use crate::num::N;

@@ -1,7 +1,7 @@
 //! The studies crate's error type: one enum, data-carrying variants that name the
 //! option (the field of an options struct, as spelled in Rust and in serde) or the
 //! value at fault. Front ends map option names to their own spelling (the CLI to
-//! its flags, see `cohesion_cli::flags`).
+//! its flags in its own flag map).
 
 use cohesion_analysis::AnalysisError;
 use cohesion_model::ModelError;

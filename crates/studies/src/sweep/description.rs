@@ -5,8 +5,10 @@
 //!
 //! Axes are recorded as the caller wrote them ([`AxisLabel`]): two sweeps are the
 //! same only if their axes are written alike. The serialised form is that of the
-//! sidecars written so far (field names and order), so that old partial files still
-//! resume and old sidecars still merge.
+//! sidecars written so far (field names and order), so that old partial files of
+//! planar sweeps still resume and their sidecars still merge; non-planar slices name
+//! their degree fields `dalpha_deg`, `dbeta_deg` (`docs/data.md`), so a non-planar run
+//! interrupted by an older version is recomputed (its old names are still read).
 
 use cohesion_model::ModelKind;
 
