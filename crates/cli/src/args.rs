@@ -1,39 +1,38 @@
 //! Argument groups shared by several commands, and their conversion into the
 //! studies' options.
 
-use cohesion_model::Contact;
 use cohesion_studies::ClassifyOptions;
 
 /// The classifier's thresholds as flags (`docs/classifier.md`); converted into
-/// [`ClassifyOptions`].
+/// [`ClassifyOptions`], whose `Default` gives the flags' defaults.
 #[derive(Clone, Copy, Debug, PartialEq, clap::Args)]
 pub struct ClassifyFlags {
     /// A start with |F| at most this is a relative equilibrium (`following`).
-    #[arg(long, default_value_t = 1e-9)]
+    #[arg(long, default_value_t = ClassifyOptions::default().equilibrium_tol)]
     pub equilibrium_tol: f64,
     /// Divergence: separation beyond max(this, factor · initial separation), growing.
-    #[arg(long, default_value_t = 10.0)]
+    #[arg(long, default_value_t = ClassifyOptions::default().divergence_radius)]
     pub divergence_radius: f64,
     /// Divergence: the factor on the initial separation.
-    #[arg(long, default_value_t = 3.0)]
+    #[arg(long, default_value_t = ClassifyOptions::default().divergence_factor)]
     pub divergence_factor: f64,
     /// Braid (translating) if the heading change per period is within this of 2πℤ.
-    #[arg(long, default_value_t = 1e-6)]
+    #[arg(long, default_value_t = ClassifyOptions::default().rotation_tol)]
     pub rotation_tol: f64,
     /// Give up (`undetermined`) after this time.
-    #[arg(long, default_value_t = 1000.0)]
+    #[arg(long, default_value_t = ClassifyOptions::default().t_max)]
     pub t_max: f64,
     /// Relative tolerance of the integration.
-    #[arg(long = "classify-rtol", default_value_t = 1e-10)]
+    #[arg(long = "classify-rtol", default_value_t = ClassifyOptions::default().rtol)]
     pub rtol: f64,
     /// Collision: charge-to-charge contact distance.
-    #[arg(long, default_value_t = Contact::DEFAULT_CHARGE)]
+    #[arg(long, default_value_t = ClassifyOptions::default().charge_contact)]
     pub charge_contact: f64,
     /// Collision: body-to-body contact distance.
-    #[arg(long, default_value_t = Contact::DEFAULT_BODY)]
+    #[arg(long, default_value_t = ClassifyOptions::default().body_contact)]
     pub body_contact: f64,
     /// Samples per period for the lab-frame evidence.
-    #[arg(long, default_value_t = 256)]
+    #[arg(long, default_value_t = ClassifyOptions::default().samples_per_period)]
     pub samples_per_period: usize,
 }
 

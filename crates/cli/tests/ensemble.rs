@@ -72,8 +72,8 @@ fn shards_merge_into_the_single_run() {
     assert_eq!(ta.lines().count(), 7, "{ta}");
     assert_eq!(ta, tb);
     assert_eq!(
-        std::fs::read_to_string(a.with_extension("json")).unwrap(),
-        std::fs::read_to_string(b.with_extension("json")).unwrap()
+        std::fs::read_to_string(format!("{}.json", a.display())).unwrap(),
+        std::fs::read_to_string(format!("{}.json", b.display())).unwrap()
     );
     // One shard alone is incomplete.
     let o = cohesion(&[

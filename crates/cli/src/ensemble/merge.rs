@@ -19,7 +19,7 @@ pub struct EnsembleMergeArgs {
     /// Ensemble directories (one per shard, or one with every member).
     #[arg(required = true)]
     pub dirs: Vec<PathBuf>,
-    /// The merged CSV (statistics beside it, with extension .json).
+    /// The merged CSV (its statistics in the sidecar `<out>.json`).
     #[arg(long, default_value = "ensemble.csv")]
     pub out: PathBuf,
     /// Print the statistics and the rows as JSON on stdout.
@@ -107,7 +107,7 @@ pub fn merge(a: &EnsembleMergeArgs) -> Result<()> {
         "school": spec["school"],
         "statistics": statistics(&rows)?,
     });
-    let js = a.out.with_extension("json");
+    let js = crate::sweep_files::beside(&a.out, ".json");
     crate::files::write_text(&js, &(serde_json::to_string_pretty(&summary)? + "\n"))?;
     eprintln!(
         "merged {} members from {} director{} into {} and {}",

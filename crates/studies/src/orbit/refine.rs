@@ -30,6 +30,23 @@ pub fn refine<K: Kernel>(
 }
 
 /// Refines for a run-time model.
+///
+/// ```
+/// use cohesion_model::ModelKind;
+/// use cohesion_studies::MotionClass;
+/// use cohesion_studies::orbit::{RefineOptions, refine_model};
+/// // The braid of the paper's Fig. 8c. It lies in a family of reversible orbits, so
+/// // all three multipliers are 1 (the flow, the family, and their reversible pair);
+/// // the Jordan block splits the computed pair by about the square root of the
+/// // tolerance, well below 1e-4.
+/// let o = refine_model(ModelKind::ThreeD, [1.0, 1.0, 0.0], &RefineOptions::default())?;
+/// assert_eq!(o.kind, MotionClass::Braid);
+/// assert_eq!(o.multipliers.len(), 3);
+/// for [re, im] in &o.multipliers {
+///     assert!((re - 1.0).abs() < 1e-4 && im.abs() < 1e-4);
+/// }
+/// # Ok::<(), cohesion_studies::StudyError>(())
+/// ```
 pub fn refine_model(model: ModelKind, guess: [f64; 3], o: &RefineOptions) -> Result<OrbitReport> {
     crate::with_pair!(model, pair => refine_pair(model, pair, guess, o))
 }

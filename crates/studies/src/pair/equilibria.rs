@@ -180,6 +180,16 @@ pub fn find<K: Kernel>(model: ModelKind) -> Result<Vec<Equilibrium>> {
 }
 
 /// Every relative equilibrium found for a run-time model choice.
+///
+/// ```
+/// use cohesion_model::ModelKind;
+/// use cohesion_studies::pair::equilibria::equilibria;
+/// // The 2D model's facing swimmers balance at Δy = √2 (paper, §III.A).
+/// let eq = equilibria(ModelKind::TwoD)?;
+/// let facing = eq.iter().find(|e| e.kind == "facing").unwrap();
+/// assert!((facing.state[1] - 2f64.sqrt()).abs() < 1e-12);
+/// # Ok::<(), cohesion_studies::StudyError>(())
+/// ```
 pub fn equilibria(model: ModelKind) -> Result<Vec<Equilibrium>> {
     crate::with_pair!(model, pair => find_pair(model, pair))
 }

@@ -132,6 +132,18 @@ fn at(model: ModelKind, dy: f64) -> Result<SpeedSample> {
 }
 
 /// The in-line speed at `points` separations between the bounds.
+///
+/// ```
+/// use cohesion_model::ModelKind;
+/// use cohesion_studies::pair::speed::{SpeedOptions, speed};
+/// // Two 3D swimmers in line at separation d move at 1 + 2d/(d² − 1)² (paper, Fig. 7).
+/// let o = SpeedOptions { min_separation: 1.5, max_separation: 20.0, points: 8 };
+/// for s in speed(ModelKind::ThreeD, &o)?.samples {
+///     let d = s.dy.abs();
+///     assert!((s.speed - (1.0 + 2.0 * d / (d * d - 1.0).powi(2))).abs() < 1e-12);
+/// }
+/// # Ok::<(), cohesion_studies::StudyError>(())
+/// ```
 pub fn speed(model: ModelKind, options: &SpeedOptions) -> Result<SpeedCurve> {
     options.validate()?;
     let (a, b) = (

@@ -29,6 +29,18 @@ use crate::error::Result;
 /// With the default output interval, a run that ends (by an event) with fewer than
 /// [`MIN_SAMPLES`] samples is integrated again with the interval `t_end / MIN_SAMPLES`;
 /// the steps, and so the trajectory and its events, do not depend on the sampling.
+///
+/// ```
+/// use cohesion_model::ModelKind;
+/// use cohesion_studies::simulate::{Initial, RunOptions, simulate};
+/// // Two swimmers in line (Δx = 0, Δθ = 0) stay in line: the mirror Δx → −Δx is a
+/// // symmetry, so the line Δx = 0 is invariant.
+/// let run = RunOptions { t_end: 5.0, ..RunOptions::default() };
+/// let out = simulate(Initial::planar(ModelKind::ThreeD, [0.0, 2.0, 0.0])?, &run)?;
+/// let q = *out.reduced_series().unwrap().last().unwrap();
+/// assert!(q[0].abs() < 1e-12 && q[2].abs() < 1e-12);
+/// # Ok::<(), cohesion_studies::StudyError>(())
+/// ```
 pub fn simulate(initial: Initial, options: &RunOptions) -> Result<SimOutput> {
     options.validate()?;
     let first = run::dispatch(

@@ -44,6 +44,27 @@ use crate::progress::Progress;
 
 /// Classifies planar points [Δx, Δy, Δθ] of `model` ([`classify_model`]) with
 /// [`sweep`].
+///
+/// ```
+/// use cohesion_model::ModelKind;
+/// use cohesion_studies::sweep::{Axis, Discard, PlanarGrid, SweepOptions, sweep_planar};
+/// use cohesion_studies::{ClassifyOptions, Silent};
+/// let grid = PlanarGrid { dx: Axis::new(-1.0, 1.0, 3), dy: Axis::new(0.5, 1.5, 3), dtheta: vec![0.0] };
+/// let points = grid.points()?;
+/// let run = |threads| {
+///     let o = SweepOptions { threads: Some(threads), ..SweepOptions::default() };
+///     sweep_planar(ModelKind::ThreeD, &points, &ClassifyOptions::default(), &o, &Silent, &Discard)
+/// };
+/// // Every result is a function of its point: the thread count changes nothing, and
+/// // the mirror (Δx → −Δx at Δθ = 0) maps each class to itself.
+/// let (one, two) = (run(1)?, run(2)?);
+/// assert_eq!(format!("{:?}", one.items), format!("{:?}", two.items)); // NaN == NaN here
+/// let class = |i: usize| one.items[i].result.as_ref().unwrap().class;
+/// for k in 0..3 {
+///     assert_eq!(class(k), class(6 + k));
+/// }
+/// # Ok::<(), cohesion_studies::StudyError>(())
+/// ```
 pub fn sweep_planar(
     model: ModelKind,
     points: &[[f64; 3]],

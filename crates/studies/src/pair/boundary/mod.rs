@@ -200,6 +200,15 @@ pub fn compute<P: PairModel + Jacobian>(
 }
 
 /// The locus for a run-time model choice.
+///
+/// ```
+/// use cohesion_model::ModelKind;
+/// use cohesion_studies::pair::{BoundaryOptions, boundary::boundary};
+/// // Far from the swimmers the 2D locus has the slope |Δy|/|Δx| → 1/√3 (paper, §III.C).
+/// let b = boundary(ModelKind::TwoD, &BoundaryOptions::default())?;
+/// assert!((b.branches[0].end_slope - 1.0 / 3f64.sqrt()).abs() < 1e-3);
+/// # Ok::<(), cohesion_studies::StudyError>(())
+/// ```
 pub fn boundary(model: ModelKind, options: &BoundaryOptions) -> Result<Boundary> {
     crate::with_pair!(model, pair => compute(model, pair, options))
 }
