@@ -8,26 +8,9 @@
 mod common;
 
 use std::path::PathBuf;
-use std::process::{Command, Output};
 
+use common::{cohesion, json};
 use serde_json::Value;
-
-fn cohesion(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_cohesion"))
-        .args(args)
-        .output()
-        .expect("the cohesion binary runs")
-}
-
-fn json(args: &[&str]) -> Value {
-    let out = cohesion(args);
-    assert!(
-        out.status.success(),
-        "cohesion {args:?} failed: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("stdout is one JSON object")
-}
 
 fn tmp(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("cohesion-cli-tests-{}", std::process::id()));

@@ -4,18 +4,8 @@
 
 mod common;
 
-use common::cohesion;
+use common::json;
 use serde_json::Value;
-
-fn json(args: &[&str]) -> Value {
-    let out = cohesion(args);
-    assert!(
-        out.status.success(),
-        "cohesion {args:?} failed: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("stdout is one JSON document")
-}
 
 fn is_complex_list(v: &Value) -> bool {
     v.as_array().is_some_and(|a| {

@@ -11,18 +11,8 @@
 mod common;
 
 use cohesion_model::{Kernel3d, PlanarPair};
-use common::cohesion;
+use common::json;
 use serde_json::Value;
-
-fn json(args: &[&str]) -> Value {
-    let out = cohesion(args);
-    assert!(
-        out.status.success(),
-        "cohesion {args:?} failed: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("stdout is one JSON document")
-}
 
 fn num(v: &Value) -> f64 {
     v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"))

@@ -9,34 +9,16 @@
 //! flow for the monodromy's odd block; and the classifier's event-timed returns
 //! against the Newton-refined period.
 
-use cohesion_analysis::{Dop853, IntegrateOptions, Sampling, integrate};
+mod common;
+
 use cohesion_model::nalgebra::{Matrix3, Rotation3, Vector3};
 use cohesion_model::nonplanar::{lab_state, lift};
-use cohesion_model::{FreeSwimmers, Kernel3d, NonPlanarPair, PlanarPair, VectorField};
+use cohesion_model::{FreeSwimmers, Kernel3d, NonPlanarPair, PlanarPair};
 use cohesion_studies::classify::ClassifyOptions;
 use cohesion_studies::classify::nonplanar::{classify_nonplanar, extended, paper_state};
 use cohesion_studies::orbit::{
     RefineOptions, refine, refine_nonplanar, transverse_equilibrium, transverse_orbit,
 };
-
-/// φ_t(x₀) of `f` by DOP853 at rtol 1e-12 (atol 1e-14).
-fn run<F: VectorField>(f: &F, x0: &[f64], t: f64) -> Vec<f64> {
-    let mut s = Dop853::with_tolerances(1e-12, 1e-14).unwrap();
-    let tr = integrate(
-        f,
-        &mut s,
-        0.0,
-        x0,
-        t,
-        &[],
-        IntegrateOptions {
-            max_steps: 10_000_000,
-            sampling: Sampling::Ends,
-        },
-    )
-    .unwrap();
-    tr.final_state().to_vec()
-}
 
 #[test]
 fn in_line_transverse_spectrum_equals_the_lateral_one() {
@@ -87,8 +69,8 @@ fn planar_braid_is_neutral_to_tilt_and_its_odd_block_matches_differences() {
         p[k] += h;
         m[k] -= h;
         let (fp, fm) = (
-            run(&NonPlanarPair, &p, r.period),
-            run(&NonPlanarPair, &m, r.period),
+            common::flow(&NonPlanarPair, &p, r.period),
+            common::flow(&NonPlanarPair, &m, r.period),
         );
         for (row, i) in [(0, 2), (1, 5)] {
             let fd = (fp[i] - fm[i]) / (2.0 * h);
@@ -139,7 +121,7 @@ fn fig15b_relative_periodic_orbit_and_its_screw() {
     // swimmer 1 by the screw applied three times.
     let x: [f64; 6] = r.state;
     let lab0 = lab_state(&extended(x));
-    let lab = run(&FreeSwimmers::<Kernel3d, 3>::new(2), &lab0, 3.0 * r.period);
+    let lab = common::flow(&FreeSwimmers::<Kernel3d, 3>::new(2), &lab0, 3.0 * r.period);
     let u = Vector3::from(r.screw.axis);
     let q = Rotation3::from_axis_angle(
         &cohesion_model::nalgebra::Unit::new_normalize(u),

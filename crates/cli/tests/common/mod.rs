@@ -33,6 +33,18 @@ pub fn cohesion(args: &[&str]) -> std::process::Output {
         .unwrap()
 }
 
+/// Runs `cohesion args`, asserts success, and returns the one JSON document it
+/// printed on stdout.
+pub fn json(args: &[&str]) -> Value {
+    let out = cohesion(args);
+    assert!(
+        out.status.success(),
+        "cohesion {args:?} failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("stdout is one JSON document")
+}
+
 /// A fresh (removed) temporary directory named after the test file's `prefix`, the
 /// process and `name`.
 pub fn dir(prefix: &str, name: &str) -> std::path::PathBuf {
