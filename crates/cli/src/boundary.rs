@@ -21,7 +21,7 @@ pub struct BoundaryArgs {
     #[arg(long, default_value = "3d")]
     pub model: ModelKind,
     /// Continue each branch until |Δy| reaches this (body lengths).
-    #[arg(long, default_value_t = 50.0)]
+    #[arg(long, default_value_t = cohesion_studies::pair::BoundaryOptions::default().max_separation)]
     pub max_separation: f64,
     /// Write the points as CSV.
     #[arg(long)]

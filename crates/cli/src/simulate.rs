@@ -7,7 +7,7 @@
 use std::path::PathBuf;
 
 use anyhow::{Result, bail};
-use cohesion_model::{Contact, Divergence, ModelKind};
+use cohesion_model::ModelKind;
 pub use cohesion_studies::simulate::{
     DEFAULT_OUTPUT_DT, Initial, MIN_SAMPLES, RunOptions, Scheme, SimEvent, SimOutput,
 };
@@ -26,7 +26,7 @@ pub fn parse_scheme(s: &str) -> Result<Scheme, String> {
 #[derive(Clone, Debug, clap::Args, serde::Serialize)]
 pub struct RunArgs {
     /// End time, in units of ℓ/U.
-    #[arg(long, default_value_t = 100.0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = RunOptions::default().t_end, allow_hyphen_values = true)]
     pub t_end: f64,
     /// Integrator: dop853 (adaptive Dormand–Prince 8(5,3), Hairer–Nørsett–Wanner) or
     /// rk4 (classical RK4 with fixed step `--dt` and renormalised orientations, the
@@ -34,32 +34,32 @@ pub struct RunArgs {
     #[arg(long, default_value = "dop853", value_parser = parse_scheme)]
     pub integrator: Scheme,
     /// Step of the RK4 integrator.
-    #[arg(long, default_value_t = 0.01, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = RunOptions::default().dt, allow_hyphen_values = true)]
     pub dt: f64,
     /// Relative tolerance of DOP853.
-    #[arg(long, default_value_t = 1e-10, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = RunOptions::default().rtol, allow_hyphen_values = true)]
     pub rtol: f64,
     /// Absolute tolerance of DOP853.
-    #[arg(long, default_value_t = 1e-12, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = RunOptions::default().atol, allow_hyphen_values = true)]
     pub atol: f64,
     /// Interval between the states written to the CSV file and the plot. Default:
     /// 0.05, refined so that a run ending early still has at least 400 samples.
     #[arg(long, allow_hyphen_values = true)]
     pub output_dt: Option<f64>,
     /// Collision: charges of two swimmers closer than this (body lengths).
-    #[arg(long, default_value_t = Contact::DEFAULT_CHARGE, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = RunOptions::default().charge_contact, allow_hyphen_values = true)]
     pub charge_contact: f64,
     /// Collision: bodies (sink-to-source segments) closer than this (body lengths).
-    #[arg(long, default_value_t = Contact::DEFAULT_BODY, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = RunOptions::default().body_contact, allow_hyphen_values = true)]
     pub body_contact: f64,
     /// Divergence: stop when the largest centre distance exceeds this (body lengths).
-    #[arg(long, default_value_t = Divergence::<3>::DEFAULT_RADIUS, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = RunOptions::default().divergence_radius, allow_hyphen_values = true)]
     pub divergence_radius: f64,
     /// Do not stop on divergence (integrate to --t-end).
     #[arg(long)]
     pub no_divergence: bool,
     /// Largest number of integrator steps.
-    #[arg(long, default_value_t = 10_000_000)]
+    #[arg(long, default_value_t = RunOptions::default().max_steps)]
     pub max_steps: usize,
 }
 

@@ -18,13 +18,13 @@ pub struct SpeedArgs {
     #[arg(long, default_value = "3d")]
     pub model: ModelKind,
     /// Smallest separation |Δy| (above 1).
-    #[arg(long, default_value_t = 1.001)]
+    #[arg(long, default_value_t = cohesion_studies::pair::speed::SpeedOptions::default().min_separation)]
     pub min_separation: f64,
     /// Largest separation |Δy|.
-    #[arg(long, default_value_t = 100.0)]
+    #[arg(long, default_value_t = cohesion_studies::pair::speed::SpeedOptions::default().max_separation)]
     pub max_separation: f64,
     /// Number of separations (logarithmically spaced in |Δy| − 1).
-    #[arg(long, default_value_t = 200)]
+    #[arg(long, default_value_t = cohesion_studies::pair::speed::SpeedOptions::default().points)]
     pub points: usize,
     /// Write the curve as CSV (`dy,speed,excess,near_asymptote,far_asymptote`).
     #[arg(long)]

@@ -87,6 +87,7 @@ fn every_command_prints_one_json_document_that_follows_the_data_model() {
         &format!(
             "ensemble --arrangement sphere --sizes 8 --seeds 1:2 --t-end 1 --out {ens} --json"
         ),
+        &format!("ensemble-merge {ens} --out {} --json", f("ens.csv")),
         "milling --n 3:4 --json",
         "state-space --model 3d --json",
         "figure 7 --quick --json --out FIGDIR",

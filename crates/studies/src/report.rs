@@ -29,6 +29,14 @@ pub struct ReportOptions {
     pub quick: bool,
 }
 
+impl ReportOptions {
+    /// Checks the options (every combination is valid; here for uniformity with the
+    /// other studies).
+    pub fn validate(&self) -> Result<()> {
+        Ok(())
+    }
+}
+
 /// The settings that produced a report.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ReportSettings {
@@ -105,6 +113,7 @@ pub fn report_pair<P: PairModel + Jacobian>(
     pair: P,
     o: &ReportOptions,
 ) -> Result<StabilityReport> {
+    o.validate()?;
     let options = ClassifyOptions::default();
     let locus = compute(
         model,

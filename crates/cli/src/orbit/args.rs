@@ -70,16 +70,16 @@ pub struct FamilyArgs {
     #[arg(long, allow_hyphen_values = true)]
     pub from: String,
     /// Members to compute (in both directions from the start together).
-    #[arg(long, default_value_t = 100)]
+    #[arg(long, default_value_t = cohesion_studies::orbit::FamilyOptions::default().points)]
     pub points: usize,
     /// Continuation step along the family.
-    #[arg(long, default_value_t = 0.02)]
+    #[arg(long, default_value_t = cohesion_studies::orbit::FamilyOptions::default().step)]
     pub step: f64,
     /// Stop when the half period exceeds this.
-    #[arg(long, default_value_t = 500.0)]
+    #[arg(long, default_value_t = cohesion_studies::orbit::FamilyOptions::default().max_half_period)]
     pub max_half_period: f64,
     /// Integration tolerance.
-    #[arg(long, default_value_t = 1e-11)]
+    #[arg(long, default_value_t = cohesion_studies::orbit::FamilyOptions::default().rtol)]
     pub rtol: f64,
     /// Write the family as CSV.
     #[arg(long)]

@@ -47,22 +47,22 @@ pub struct SchoolArgs {
     #[arg(long)]
     pub file: Option<PathBuf>,
     /// End time.
-    #[arg(long, default_value_t = 100.0)]
+    #[arg(long, default_value_t = SchoolOptions::default().t_end)]
     pub t_end: f64,
     /// Integrator.
     #[arg(long, default_value = "rk4", value_parser = crate::simulate::parse_scheme)]
     pub integrator: Scheme,
     /// RK4 step.
-    #[arg(long, default_value_t = 0.01)]
+    #[arg(long, default_value_t = SchoolOptions::default().dt)]
     pub dt: f64,
     /// DOP853 relative tolerance.
-    #[arg(long, default_value_t = 1e-8)]
+    #[arg(long, default_value_t = SchoolOptions::default().rtol)]
     pub rtol: f64,
     /// Interval of the metric rows.
-    #[arg(long, default_value_t = 1.0)]
+    #[arg(long, default_value_t = SchoolOptions::default().metrics_dt)]
     pub metrics_dt: f64,
     /// Interval of the snapshots and checkpoints (a multiple of --metrics-dt).
-    #[arg(long, default_value_t = 10.0)]
+    #[arg(long, default_value_t = SchoolOptions::default().snapshot_dt)]
     pub snapshot_dt: f64,
     /// Summation of the induced velocities: `direct` (exact, O(N²)), `fmm` (fast
     /// multipole method, O(N), 3d, to the relative accuracy --accuracy; see
@@ -71,18 +71,18 @@ pub struct SchoolArgs {
     pub summation: String,
     /// Relative accuracy of the induced velocities for `--summation fmm` (sets the
     /// expansion degree, see `FmmParams::for_accuracy`).
-    #[arg(long, default_value_t = 1e-6)]
+    #[arg(long, default_value_t = SchoolOptions::default().accuracy)]
     pub accuracy: f64,
     /// Opening angle of the tree summation (relative field error about 1e-3 at 0.4,
     /// 2e-5 at 0.2).
-    #[arg(long, default_value_t = 0.3)]
+    #[arg(long, default_value_t = SchoolOptions::default().theta)]
     pub theta: f64,
     /// At a collision: `stop` the run, or `remove` the colliding pair (recorded in
     /// `collisions.csv`) and continue without it.
     #[arg(long, default_value = "stop", value_parser = ["stop", "remove"])]
     pub on_collision: String,
     /// Swimmers within this distance of each other belong to one subgroup.
-    #[arg(long, default_value_t = 3.0)]
+    #[arg(long, default_value_t = SchoolOptions::default().cohesion_distance)]
     pub cohesion_distance: f64,
     /// Output directory.
     #[arg(long, default_value = "school-output")]
