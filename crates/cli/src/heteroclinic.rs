@@ -21,7 +21,7 @@ pub struct HeteroclinicArgs {
     pub model: ModelKind,
     /// Δy of the source equilibrium (on branch I of the boundary, first quadrant above
     /// the branch point; or on the in-line line).
-    #[arg(long, default_value_t = 2.0)]
+    #[arg(long, default_value_t = HeteroclinicOptions::default().dy)]
     pub dy: f64,
     /// The curve of equilibria the source lies on, `boundary` or `in-line` [default:
     /// the one with a saddle at --dy: the boundary for swimmers, the in-line line for
@@ -115,7 +115,7 @@ pub struct StateSpaceArgs {
     #[arg(long)]
     pub plot: Option<PathBuf>,
     /// Δy of the source of the heteroclinic connection drawn.
-    #[arg(long, default_value_t = 1.0)]
+    #[arg(long, default_value_t = StateSpaceOptions::default().dy)]
     pub dy: f64,
     /// Starting guess of the orbit family, "Δx,Δy,Δθ" [default: the Fig. 8c braid
     /// 1,1,0 for swimmers; the oscillation 2,0.3,0 for rings].

@@ -20,10 +20,10 @@ pub struct StreamlinesArgs {
     #[arg(long, default_value = "side")]
     pub plane: String,
     /// Half-width of the square window (body lengths).
-    #[arg(long, default_value_t = 1.5)]
+    #[arg(long, default_value_t = StreamlineOptions::default().extent)]
     pub extent: f64,
     /// Seeds per side of the seed grid.
-    #[arg(long, default_value_t = 14)]
+    #[arg(long, default_value_t = StreamlineOptions::default().seeds)]
     pub seeds: usize,
     /// Output SVG.
     #[arg(long)]

@@ -23,7 +23,7 @@ pub struct OrbitArgs {
     #[arg(long, allow_hyphen_values = true, value_parser = crate::angle::parse_angle, default_value = "0")]
     pub dtheta: f64,
     /// Integration tolerance of the shooting and the monodromy matrix.
-    #[arg(long, default_value_t = 1e-12)]
+    #[arg(long, default_value_t = cohesion_studies::orbit::RefineOptions::default().rtol)]
     pub rtol: f64,
     /// Print the report as JSON.
     #[arg(long)]

@@ -71,7 +71,7 @@ pub fn extended(x0: [f64; 6]) -> [f64; 18] {
 }
 
 /// The lab-frame motion of a body-frame state: the extended trajectory sampled every
-/// `dt` to `t_end` (stopping at collision or divergence beyond `radius`).
+/// `dt` to `t_end`, stopping at contact (default contact distances).
 pub fn lab_trajectory(
     x0: [f64; 6],
     t_end: f64,
