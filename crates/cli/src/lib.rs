@@ -18,6 +18,7 @@ pub mod files;
 pub mod flags;
 pub mod heteroclinic;
 pub mod json;
+pub mod limits;
 pub mod milling;
 pub mod npsweep;
 pub mod num;

@@ -20,6 +20,11 @@ use cohesion_cli::{
 struct Cli {
     #[command(subcommand)]
     command: Command,
+    /// The memory a command may plan to use (bytes, or with K, M, G, T), instead of
+    /// the machine's available memory; a request estimated above it is refused
+    /// before any work (docs/cli.md, "Limits").
+    #[arg(long, global = true, value_name = "SIZE", value_parser = cohesion_cli::limits::parse_size)]
+    max_memory: Option<u128>,
 }
 
 #[derive(Subcommand, Debug)]
@@ -100,7 +105,17 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
-    let cli = Cli::parse_from(args);
+    let cli = match Cli::try_parse_from(args) {
+        Ok(cli) => cli,
+        Err(e) if !e.use_stderr() => e.exit(), // --help, --version
+        Err(e) => {
+            eprintln!("{}", one_line(&e.render().to_string()));
+            return ExitCode::from(2);
+        }
+    };
+    if let Some(bytes) = cli.max_memory {
+        cohesion_cli::limits::set_max_memory(bytes);
+    }
     let result = match &cli.command {
         Command::Simulate(a) => simulate::run(a),
         Command::Classify(a) => classify::run(a),
@@ -144,4 +159,15 @@ fn main() -> ExitCode {
             ExitCode::from(2)
         }
     }
+}
+
+/// A clap message on one line: its lines up to the usage, joined.
+fn one_line(message: &str) -> String {
+    message
+        .lines()
+        .take_while(|l| !l.starts_with("Usage:") && !l.starts_with("For more information"))
+        .map(str::trim)
+        .filter(|l| !l.is_empty())
+        .collect::<Vec<_>>()
+        .join(" ")
 }

@@ -20,6 +20,7 @@
 //! a file format.
 #![warn(missing_docs)]
 
+pub mod budget;
 pub mod classify;
 mod error;
 pub mod flow;
@@ -32,6 +33,7 @@ pub mod school;
 pub mod simulate;
 pub mod sweep;
 
+pub use budget::Budget;
 pub use classify::{ClassifyOptions, MotionClass};
 pub use error::{Result, StudyError, at_least, finite, positive};
 pub use pair_model::ring_pair;
