@@ -26,6 +26,7 @@ pub mod orbit;
 pub mod output;
 pub mod phase;
 pub mod plot;
+pub mod progress;
 pub mod report;
 pub mod sampling;
 pub mod school;

@@ -68,11 +68,7 @@ pub(super) fn run(a: &SchoolArgs, options: &SchoolOptions) -> Result<SchoolSumma
         )?;
         Start::Fresh(x)
     };
-    let bar = indicatif::ProgressBar::new(0);
-    bar.set_style(
-        indicatif::ProgressStyle::with_template("{bar:40} t = {msg} ({eta} left)")
-            .expect("template"),
-    );
+    let bar = crate::progress::bar("{bar:40} t = {msg} ({eta} left)", "metrics rows");
     let mut sink = Files {
         a,
         dim,

@@ -1,7 +1,7 @@
 //! The progress bar of a sweep (indicatif), as the studies' [`Progress`] observer.
 
 use cohesion_studies::Progress;
-use indicatif::{ProgressBar, ProgressStyle};
+use indicatif::ProgressBar;
 
 /// A progress bar on stderr over the points still to compute.
 pub struct Bar(ProgressBar);
@@ -9,14 +9,10 @@ pub struct Bar(ProgressBar);
 impl Bar {
     /// A bar counting `what` (e.g. `configurations`).
     pub fn new(what: &str) -> Bar {
-        let bar = ProgressBar::new(0);
-        bar.set_style(
-            ProgressStyle::with_template(&format!(
-                "{{bar:40}} {{pos}}/{{len}} {what}, {{per_sec}}, {{eta}} left"
-            ))
-            .expect("template"),
-        );
-        Bar(bar)
+        Bar(crate::progress::bar(
+            &format!("{{bar:40}} {{pos}}/{{len}} {what}, {{per_sec}}, {{eta}} left"),
+            what,
+        ))
     }
 }
 

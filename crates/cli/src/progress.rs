@@ -1,0 +1,109 @@
+//! Progress on stderr for long runs: an indicatif bar on a terminal, and where
+//! stderr is not a terminal (a cluster job's log, a pipe) one plain line every
+//! `COHESION_PROGRESS_SECONDS` seconds (default 60; 0 turns the lines off):
+//!
+//! ```text
+//! progress: 4100/10201 configurations (40.2 %), 1m 12s elapsed, about 1m 47s left
+//! ```
+
+use std::io::IsTerminal;
+use std::time::{Duration, Instant};
+
+use indicatif::{ProgressBar, ProgressStyle};
+
+/// The seconds between two progress lines off a terminal, by default.
+const DEFAULT_SECONDS: u64 = 60;
+
+/// A progress bar drawn with `template` (indicatif's syntax) on a terminal; off a
+/// terminal, progress lines counting `what` (e.g. `configurations`).
+pub fn bar(template: &str, what: &str) -> ProgressBar {
+    let bar = ProgressBar::new(0);
+    bar.set_style(ProgressStyle::with_template(template).expect("a valid template"));
+    if !std::io::stderr().is_terminal()
+        && let Some(every) = interval()
+    {
+        log_lines(&bar, what.to_string(), every);
+    }
+    bar
+}
+
+fn interval() -> Option<Duration> {
+    let seconds = std::env::var("COHESION_PROGRESS_SECONDS")
+        .ok()
+        .and_then(|s| s.trim().parse::<f64>().ok())
+        .filter(|s| s.is_finite() && *s >= 0.0)
+        .unwrap_or(DEFAULT_SECONDS as f64);
+    (seconds > 0.0).then(|| Duration::from_secs_f64(seconds))
+}
+
+/// Prints a line every `every` until the bar finishes or is dropped.
+fn log_lines(bar: &ProgressBar, what: String, every: Duration) {
+    let weak = bar.downgrade();
+    let started = Instant::now();
+    std::thread::spawn(move || {
+        let mut next = started + every;
+        loop {
+            std::thread::sleep(Duration::from_millis(100).min(every));
+            let Some(bar) = weak.upgrade() else { return };
+            if bar.is_finished() {
+                return;
+            }
+            if Instant::now() >= next {
+                eprintln!("{}", line(&bar, &what, started.elapsed()));
+                next += every;
+            }
+        }
+    });
+}
+
+/// One progress line.
+fn line(bar: &ProgressBar, what: &str, elapsed: Duration) -> String {
+    let pos = bar.position();
+    let len = bar.length().unwrap_or(0);
+    let mut text = format!("progress: {pos}/{len} {what}");
+    if len > 0 {
+        let share = pos as f64 / len as f64;
+        text += &format!(" ({:.1} %)", 100.0 * share);
+        text += &format!(", {} elapsed", clock(elapsed));
+        if pos > 0 {
+            let left = elapsed.as_secs_f64() * (1.0 - share) / share;
+            text += &format!(", about {} left", clock(Duration::from_secs_f64(left)));
+        }
+    } else {
+        text += &format!(", {} elapsed", clock(elapsed));
+    }
+    let message = bar.message();
+    if !message.is_empty() {
+        text += &format!(" [{message}]");
+    }
+    text
+}
+
+/// `1h 02m 03s`, `2m 03s` or `3s`.
+fn clock(d: Duration) -> String {
+    let s = d.as_secs();
+    match (s / 3600, s / 60 % 60, s % 60) {
+        (0, 0, sec) => format!("{sec}s"),
+        (0, m, sec) => format!("{m}m {sec:02}s"),
+        (h, m, sec) => format!("{h}h {m:02}m {sec:02}s"),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_line_counts_and_extrapolates() {
+        let bar = ProgressBar::hidden();
+        bar.set_length(200);
+        bar.set_position(50);
+        let l = line(&bar, "points", Duration::from_secs(30));
+        // A quarter done in 30 s: three quarters left at the same rate take 90 s.
+        assert_eq!(
+            l,
+            "progress: 50/200 points (25.0 %), 30s elapsed, about 1m 30s left"
+        );
+        assert_eq!(clock(Duration::from_secs(3723)), "1h 02m 03s");
+    }
+}
