@@ -27,7 +27,7 @@ pub struct BoundaryArgs {
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Write an SVG plot of the branches and their asymptotes.
-    #[arg(long)]
+    #[arg(long, value_parser = crate::files::svg_path)]
     pub plot: Option<PathBuf>,
     /// Print the result as JSON on stdout.
     #[arg(long)]

@@ -8,7 +8,8 @@
 //! (`orbit_*.json`), the braid family with its tilt stability (`family_3d.csv`,
 //! `family_3d.svg`, `family_3d-transverse.svg`), a (Δα, Δβ) slice of the non-planar
 //! phase diagram and the heteroclinic connection of a locus equilibrium
-//! (`heteroclinic_3d.svg`).
+//! (`heteroclinic_3d.svg`). If any step fails, the files the demo created are
+//! removed ([`crate::files::Outputs`]).
 
 use std::path::PathBuf;
 
@@ -39,17 +40,19 @@ pub struct DemoArgs {
 /// `cohesion demo`.
 pub fn run(args: &DemoArgs) -> Result<()> {
     let out = &args.out;
-    std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
-    let notes = figures(out, args.quick)?;
-    boundaries(out)?;
-    orbits(out)?;
-    nonplanar(out)?;
-    heteroclinic(out)?;
-    let summary = json!({"out": out, "figures": notes});
-    crate::files::write_text(
-        &out.join("summary.json"),
-        &serde_json::to_string_pretty(&summary)?,
-    )?;
+    crate::figure::index::read(out)?; // a malformed index is refused before any work
+    let summary = crate::files::transaction(|| {
+        crate::files::create_dir_all(out)?;
+        let notes = figures(out, args.quick)?;
+        boundaries(out)?;
+        orbits(out)?;
+        nonplanar(out)?;
+        heteroclinic(out)?;
+        let summary = json!({"out": out, "figures": notes});
+        let text = serde_json::to_string_pretty(&summary)?;
+        crate::files::write_text(&out.join("summary.json"), &text)?;
+        Ok(summary)
+    })?;
     eprintln!(
         "wrote {} (fig*.svg with their CSV data, index.md, summary.json, orbits, boundaries)",
         out.display()

@@ -1,24 +1,95 @@
-//! Writing output files: every file the CLI writes goes through here.
+//! Writing output files: every file the CLI writes goes through here. The rules
+//! (`docs/cli.md`, "Output files"):
+//!
+//! * `-` is standard output (for the outputs written here: CSV, JSON, Markdown);
+//!   `/dev/stdout`, `/dev/stderr`, `/dev/fd/1|2` and `/proc/self/fd/1|2` are the
+//!   process's own streams.
+//! * A regular file, or a path where nothing exists, is written to a temporary
+//!   `.NAME.PID.tmp` in the same directory, flushed, synced and renamed onto the
+//!   path: a reader sees the old file or the whole new one, never a part. On any
+//!   error the temporary is removed and the old file (if any) is untouched.
+//! * A symbolic link is followed, never replaced: the file it finally points to is
+//!   written as above (a dangling link's target is created), so the link stays.
+//! * A FIFO, a device or a socket (or a link under `/proc`) is a stream: opened and
+//!   written in place, never created, truncated or renamed over.
+//! * Every error names the file: `cannot write PATH: REASON`.
+//! * Files and directories created under an [`Outputs`] guard are removed when the
+//!   command fails ([`transaction`]), except those exempted by [`keep`].
+//! * A plot path must end in `.svg` ([`svg_path`], checked when the flags are parsed).
 
-use std::path::Path;
+mod outputs;
+mod target;
+mod write;
+
+use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
 
-/// Writes `text` to `path` through a temporary file in the same directory and a
-/// rename, so that a reader never sees a half-written file.
+pub use outputs::{Outputs, create_dir_all, keep, note_created, stdout_used, transaction};
+pub use target::{Target, is_stdout_name, resolve};
+pub use write::{failure, shown, write_with};
+
+/// Writes `text` to `path` (see the module rules).
 pub fn write_text(path: &Path, text: &str) -> Result<()> {
-    let mut tmp = path.as_os_str().to_owned();
-    tmp.push(".tmp-write");
-    let tmp = std::path::PathBuf::from(tmp);
-    if let Err(e) = std::fs::write(&tmp, text) {
-        let _ = std::fs::remove_file(&tmp);
-        return Err(e).with_context(|| format!("cannot write {}", path.display()));
-    }
-    std::fs::rename(&tmp, path).with_context(|| format!("cannot write {}", path.display()))
+    write_with(path, |w| w.write_all(text.as_bytes()))
 }
 
 /// Writes an SVG document drawn by `cohesion-plot` to `path`.
 pub fn write_svg(path: &Path, svg: cohesion_plot::Result<String>) -> Result<()> {
     let svg = svg.with_context(|| format!("cannot draw {}", path.display()))?;
     write_text(path, &svg)
+}
+
+/// The clap value parser of plot paths (`--plot`): the name must end in `.svg`
+/// (the plots are SVG documents; any case).
+pub fn svg_path(s: &str) -> Result<PathBuf, String> {
+    let p = PathBuf::from(s);
+    match p.extension().and_then(|e| e.to_str()) {
+        Some(e) if e.eq_ignore_ascii_case("svg") => Ok(p),
+        _ => Err("a plot is an SVG document: the file name must end in .svg".into()),
+    }
+}
+
+/// Refuses `-` (standard output) for an output that needs a real file name, e.g.
+/// a sweep's CSV, which has a sidecar and partial files beside it.
+pub fn named_file(flag: &str, path: &Path, why: &str) -> Result<()> {
+    if is_stdout_name(path) {
+        anyhow::bail!("{flag} -: {why}; give a file name");
+    }
+    Ok(())
+}
+
+/// Refuses, before any work, two outputs on standard output: `-` for more than one
+/// of `outs`, or `-` with `--json` (`json`), whose document goes to stdout too.
+pub fn one_stdout(outs: &[Option<&Path>], json: bool) -> Result<()> {
+    let n = outs.iter().flatten().filter(|p| is_stdout_name(p)).count();
+    if n + usize::from(json && n > 0) > 1 {
+        anyhow::bail!(
+            "only one output can go to standard output (-): give the others a file name (or drop --json)"
+        );
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn plot_paths_end_in_svg() {
+        assert!(svg_path("a/b.svg").is_ok());
+        assert!(svg_path("B.SVG").is_ok());
+        assert!(svg_path("x.png").is_err());
+        assert!(svg_path("svg").is_err());
+        assert!(svg_path("-").is_err());
+    }
+
+    #[test]
+    fn one_output_on_stdout() {
+        let dash = Some(Path::new("-"));
+        assert!(one_stdout(&[dash, None], false).is_ok());
+        assert!(one_stdout(&[dash, None], true).is_err());
+        assert!(one_stdout(&[dash, dash], false).is_err());
+        assert!(one_stdout(&[Some(Path::new("a.csv"))], true).is_ok());
+    }
 }

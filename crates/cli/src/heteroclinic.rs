@@ -35,7 +35,7 @@ pub struct HeteroclinicArgs {
     #[arg(long)]
     pub json: bool,
     /// Plot the connection(s) over the locus.
-    #[arg(long)]
+    #[arg(long, value_parser = crate::files::svg_path)]
     pub plot: Option<PathBuf>,
 }
 
@@ -112,7 +112,7 @@ pub struct StateSpaceArgs {
     #[arg(long, default_value = "3d")]
     pub model: ModelKind,
     /// Output SVG.
-    #[arg(long)]
+    #[arg(long, value_parser = crate::files::svg_path)]
     pub plot: Option<PathBuf>,
     /// Δy of the source of the heteroclinic connection drawn.
     #[arg(long, default_value_t = StateSpaceOptions::default().dy)]

@@ -24,7 +24,7 @@ pub struct MillingArgs {
     #[arg(long)]
     pub out: Option<std::path::PathBuf>,
     /// Plot R, Ω and the growth rates against N.
-    #[arg(long)]
+    #[arg(long, value_parser = crate::files::svg_path)]
     pub plot: Option<std::path::PathBuf>,
     /// Print the table as JSON on stdout (`model`, `stability`, `rows`, `failed`).
     #[arg(long)]

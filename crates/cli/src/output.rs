@@ -1,10 +1,9 @@
 //! Data files and summaries: the trajectory CSV and the JSON summary of a run.
 
 use std::fmt::Write as _;
-use std::io::Write as _;
 use std::path::Path;
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 use serde_json::{Value, json};
 
 use cohesion_studies::simulate::{RunOptions, SimOutput};
@@ -31,28 +30,31 @@ pub fn csv_header(out: &SimOutput) -> String {
 
 use crate::num::N;
 
-/// Writes the sampled trajectory as CSV (full double precision, shortest form).
+/// Writes the sampled trajectory as CSV (full double precision, shortest form) to
+/// `path` (`-`: standard output), by [`crate::files::write_with`].
 pub fn write_csv(path: &Path, out: &SimOutput) -> Result<()> {
-    let file =
-        std::fs::File::create(path).with_context(|| format!("cannot create {}", path.display()))?;
-    let mut w = std::io::BufWriter::new(file);
-    writeln!(w, "{}", csv_header(out))?;
-    let reduced = out.reduced_series();
-    let mut line = String::new();
-    for k in 0..out.traj.len() {
-        line.clear();
-        write!(line, "{}", N(out.traj.t[k]))?;
-        for &v in out.traj.state(k) {
-            write!(line, ",{}", N(v))?;
+    crate::files::write_with(path, |w| {
+        writeln!(w, "{}", csv_header(out))?;
+        let reduced = out.reduced_series();
+        let mut line = String::new();
+        for k in 0..out.traj.len() {
+            line.clear();
+            line_of(&mut line, out, reduced.as_deref(), k);
+            writeln!(w, "{line}")?;
         }
-        if let Some(r) = &reduced {
-            write!(line, ",{},{},{}", N(r[k][0]), N(r[k][1]), N(r[k][2]))?;
-        }
-        writeln!(w, "{line}")?;
+        Ok(())
+    })
+}
+
+/// Row `k` of the trajectory CSV, into `line`.
+fn line_of(line: &mut String, out: &SimOutput, reduced: Option<&[[f64; 3]]>, k: usize) {
+    write!(line, "{}", N(out.traj.t[k])).expect("writing to a string");
+    for &v in out.traj.state(k) {
+        write!(line, ",{}", N(v)).expect("writing to a string");
     }
-    w.flush()
-        .with_context(|| format!("cannot write {}", path.display()))?;
-    Ok(())
+    if let Some(r) = reduced {
+        write!(line, ",{},{},{}", N(r[k][0]), N(r[k][1]), N(r[k][2])).expect("writing to a string");
+    }
 }
 
 /// The JSON summary of a run (`SimSummary` with the tool's version).

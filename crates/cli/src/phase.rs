@@ -40,7 +40,7 @@ pub struct PhaseArgs {
     #[arg(long, conflicts_with_all = ["dtheta_slices"])]
     pub points: Option<PathBuf>,
     /// Write an SVG of the diagram(s).
-    #[arg(long)]
+    #[arg(long, value_parser = crate::files::svg_path)]
     pub plot: Option<PathBuf>,
     /// A slice of the non-planar phase space (3d model, paper §III.D convention:
     /// swimmer 1 along +x): exactly two of --dx, --dy, --dalpha, --dbeta are grids
@@ -77,7 +77,7 @@ pub struct VolumeArgs {
     #[arg(long, default_value = "-pi/2:pi/2:13", allow_hyphen_values = true)]
     pub dtheta: String,
     /// Write an SVG: the fraction of cohesive Δθ at each (Δx, Δy), and slices.
-    #[arg(long)]
+    #[arg(long, value_parser = crate::files::svg_path)]
     pub plot: Option<PathBuf>,
     /// Sweep options.
     #[command(flatten)]

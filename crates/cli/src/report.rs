@@ -20,7 +20,7 @@ pub struct ReportArgs {
     /// Model: 3d, 2d or ring.
     #[arg(long, default_value = "3d")]
     pub model: ModelKind,
-    /// Output Markdown file.
+    /// Output Markdown file (`-`: standard output).
     #[arg(long, default_value = "report.md")]
     pub out: PathBuf,
     /// Also print the report's data as one JSON document on stdout.
@@ -41,6 +41,7 @@ fn c(z: &[f64; 2]) -> String {
 
 /// `cohesion report`.
 pub fn run(a: &ReportArgs) -> Result<()> {
+    crate::files::one_stdout(&[Some(&a.out)], a.json)?;
     if let Some(dir) = a.out.parent()
         && !dir.as_os_str().is_empty()
         && !dir.is_dir()
@@ -53,7 +54,7 @@ pub fn run(a: &ReportArgs) -> Result<()> {
     }
     let r = report(a.model, &ReportOptions { quick: a.quick })?;
     crate::files::write_text(&a.out, &markdown(&r)?)?;
-    eprintln!("wrote {}", a.out.display());
+    eprintln!("wrote {}", crate::files::shown(&a.out));
     if a.json {
         crate::json::print_json(&r)?;
     }

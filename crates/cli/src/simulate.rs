@@ -91,7 +91,7 @@ pub struct SimulateArgs {
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Write an SVG plot of the paths.
-    #[arg(long)]
+    #[arg(long, value_parser = crate::files::svg_path)]
     pub plot: Option<PathBuf>,
     /// Print a JSON summary on stdout.
     #[arg(long)]

@@ -30,7 +30,7 @@ pub struct SpeedArgs {
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Write an SVG plot (log–log excess speed v − 1 against |Δy|).
-    #[arg(long)]
+    #[arg(long, value_parser = crate::files::svg_path)]
     pub plot: Option<PathBuf>,
     /// Print the curve as JSON on stdout.
     #[arg(long)]

@@ -26,7 +26,7 @@ pub struct StreamlinesArgs {
     #[arg(long, default_value_t = StreamlineOptions::default().seeds)]
     pub seeds: usize,
     /// Output SVG.
-    #[arg(long)]
+    #[arg(long, value_parser = crate::files::svg_path)]
     pub plot: Option<PathBuf>,
     /// Also write the streamlines as CSV (`line,x,y`, plane coordinates).
     #[arg(long)]

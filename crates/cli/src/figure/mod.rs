@@ -2,12 +2,15 @@
 //! from the model (never from stored numbers), as SVG with its data beside it (CSV),
 //! and a line of notes each: what the paper says, what the model gives, whether they
 //! agree (decided by the classifier where the figure shows a motion), the settings and
-//! the time taken. `index.md` and `index.json` list them.
+//! the time taken. `index.md` and `index.json` list them, merged with the index
+//! already in the folder ([`index`]). If a figure fails, the files the command
+//! created are removed ([`crate::files::Outputs`]).
 //!
 //! `--quick` uses coarse grids (each figure in seconds); the full set uses the
 //! resolutions in [`FIGURES`].
 
 mod cases;
+pub mod index;
 mod table;
 mod trajectory;
 
@@ -59,8 +62,6 @@ pub struct FigureNote {
 
 /// `cohesion figure`.
 pub fn run(a: &FigureArgs) -> Result<()> {
-    std::fs::create_dir_all(&a.out)
-        .with_context(|| format!("cannot create {}", a.out.display()))?;
     let ids: Vec<&str> = if a.id == "all" {
         FIGURES.iter().map(|f| f.0).collect()
     } else if FIGURES.iter().any(|f| f.0 == a.id) {
@@ -73,13 +74,18 @@ pub fn run(a: &FigureArgs) -> Result<()> {
             all.join(", ")
         );
     };
-    let mut notes = Vec::new();
-    for id in ids {
-        let n = make(id, &a.out, a.quick).with_context(|| format!("figure {id}"))?;
-        report(&n);
-        notes.push(n);
-    }
-    write_index(&a.out, &notes)?;
+    index::read(&a.out)?; // a malformed index is refused before any work
+    let notes = crate::files::transaction(|| {
+        crate::files::create_dir_all(&a.out)?;
+        let mut notes = Vec::new();
+        for id in ids {
+            let n = make(id, &a.out, a.quick).with_context(|| format!("figure {id}"))?;
+            report(&n);
+            notes.push(n);
+        }
+        write_index(&a.out, &notes)?;
+        Ok(notes)
+    })?;
     if a.json {
         crate::json::print_json(&json!({"out": a.out, "figures": notes}))?;
     }
@@ -135,37 +141,8 @@ pub fn make(id: &str, dir: &Path, quick: bool) -> Result<FigureNote> {
     })
 }
 
-/// Writes `index.md` and `index.json` for `notes`.
+/// Writes `index.md` and `index.json` for `notes`, merged with the index already in
+/// `dir` ([`index`]).
 pub fn write_index(dir: &Path, notes: &[FigureNote]) -> Result<()> {
-    let mut md = String::from(
-        "# Figures regenerated from the model\n\n| figure | shows | paper | model | agrees | time (s) |\n|---|---|---|---|---|---|\n",
-    );
-    for n in notes {
-        md.push_str(&format!(
-            "| [{}]({}) | {} | {} | {} | {} | {:.2} |\n",
-            n.id,
-            n.files[0],
-            n.title,
-            n.paper,
-            n.model,
-            match n.agrees {
-                Some(true) => "yes",
-                Some(false) => "**no**",
-                None => "—",
-            },
-            n.seconds
-        ));
-    }
-    let total: f64 = notes.iter().map(|n| n.seconds).sum();
-    md.push_str(&format!("\nTotal: {total:.1} s.\n"));
-    std::fs::write(dir.join("index.md"), md).context("cannot write index.md")?;
-    std::fs::write(
-        dir.join("index.json"),
-        serde_json::to_string_pretty(&json!({
-            "version": env!("CARGO_PKG_VERSION"),
-            "figures": notes,
-            "total_seconds": total,
-        }))?,
-    )
-    .context("cannot write index.json")
+    index::write(dir, notes)
 }

@@ -29,7 +29,7 @@ pub struct OrbitArgs {
     #[arg(long)]
     pub json: bool,
     /// Plot the lab-frame paths over `--periods` periods.
-    #[arg(long)]
+    #[arg(long, value_parser = crate::files::svg_path)]
     pub plot: Option<PathBuf>,
     /// Periods to plot.
     #[arg(long, default_value_t = 3.0)]
@@ -85,7 +85,7 @@ pub struct FamilyArgs {
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Plot period against the family coordinate and the orbits in the reduced space.
-    #[arg(long)]
+    #[arg(long, value_parser = crate::files::svg_path)]
     pub plot: Option<PathBuf>,
     /// Also the transverse (tilt) multiplier and precession of every member (3d), in
     /// the CSV and as a map (`<plot>` with `-transverse` before the extension).

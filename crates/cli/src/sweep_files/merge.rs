@@ -39,8 +39,11 @@ fn read_spec(part: &Path) -> Result<SweepDescription> {
     Ok(side.spec)
 }
 
-/// Joins shard outputs `parts` into `out` (and its sidecar).
+/// Joins shard outputs `parts` into `out` (and its sidecar). `out` must be a file
+/// name (not `-`); if writing fails, the files created are removed.
 pub fn merge(parts: &[PathBuf], out: &Path) -> Result<Merged> {
+    let why = "a merge writes its sidecar beside its output";
+    crate::files::named_file("--out", out, why)?;
     let Some(first) = parts.first() else {
         bail!("merge needs at least one part");
     };
@@ -96,6 +99,6 @@ pub fn merge(parts: &[PathBuf], out: &Path) -> Result<Merged> {
         );
     }
     let counts = ClassCounts::from_classes(rows.values().map(|l| class_of(l, column).flatten()));
-    write_final(out, &header, &spec, &rows, &counts, None)?;
+    crate::files::transaction(|| write_final(out, &header, &spec, &rows, &counts, None))?;
     Ok(Merged { spec, counts })
 }

@@ -30,12 +30,10 @@ pub use rows::{
     planar_row,
 };
 
+use partial::{FileSink, PartialSpec};
 use std::collections::BTreeMap;
-use std::sync::Mutex;
 
-use partial::{FileSink, PartialSpec, read_partial};
-
-use anyhow::{Context, Result, bail};
+use anyhow::{Result, bail};
 use cohesion_studies::sweep::{
     ClassCounts, Classified, Shard, Sink, SweepDescription, SweepOptions, SweepResult,
 };
@@ -43,7 +41,9 @@ use cohesion_studies::{MotionClass, Progress, StudyError};
 
 /// Runs (or resumes) a sweep of `points` described by `spec` and writes the final
 /// CSV (rows by `row`, under `header`) and its sidecar. `compute` is the study's
-/// sweep, called with the options, the observer and the sink.
+/// sweep, called with the options, the observer and the sink. The output must be a
+/// file name (not `-`); if the run fails, the files it created are removed (a fresh
+/// run's partial files too, except after `--stop-after`).
 pub fn run<P, R, F>(
     spec: &SweepDescription,
     header: &str,
@@ -61,6 +61,9 @@ where
     R: Classified,
     F: Fn(usize, &P, &Result<R, StudyError>) -> String + Sync,
 {
+    let why = "a sweep writes its sidecar and partial files beside its output";
+    crate::files::named_file("--out", &r.out, why)?;
+    let outputs = crate::files::Outputs::begin();
     let shard = r.shard.map(|(k, n)| Shard { k, n });
     let mut options = SweepOptions {
         threads: r.threads,
@@ -72,40 +75,9 @@ where
     cohesion_studies::at_least("points", points.len(), 1)?;
     let (partial, partial_spec) = (beside(&r.out, ".partial"), beside(&r.out, ".partial.json"));
     let spec_text = serde_json::to_string_pretty(&PartialSpec { spec, shard })?;
-    let mut rows = BTreeMap::new();
-    if partial.exists() || partial_spec.exists() {
-        if !r.resume {
-            bail!(
-                "an interrupted run of this sweep exists ({}): pass --resume to continue it, or delete it",
-                partial.display()
-            );
-        }
-        let old = std::fs::read_to_string(&partial_spec).unwrap_or_default();
-        if old.trim() != spec_text.trim() {
-            bail!(
-                "{} describes a different sweep (model, grid, options, shard or version differ): delete it or run the same sweep",
-                partial_spec.display()
-            );
-        }
-        rows = read_partial(&partial, header);
-        rows.retain(|&i, _| i < points.len() && shard.is_none_or(|s| s.contains(i)));
-    } else {
-        std::fs::write(&partial_spec, &spec_text)
-            .with_context(|| format!("cannot write {}", partial_spec.display()))?;
-    }
-    // Rewrite the partial file without any torn line before appending.
-    let clean: String = rows.values().map(|v| format!("{v}\n")).collect();
-    std::fs::write(&partial, clean)
-        .with_context(|| format!("cannot write {}", partial.display()))?;
-    let file = std::fs::OpenOptions::new()
-        .append(true)
-        .open(&partial)
-        .with_context(|| format!("cannot open {}", partial.display()))?;
-    let sink = FileSink {
-        file: Mutex::new(std::io::BufWriter::new(file)),
-        path: &partial,
-        row: &row,
-    };
+    let (mut rows, file) = partial::prepare(&r.out, r.resume, &spec_text, header)?;
+    rows.retain(|&i, _| i < points.len() && shard.is_none_or(|s| s.contains(i)));
+    let sink = FileSink::new(file, &partial, &row);
     options.skip = rows.keys().copied().collect();
     let start = std::time::Instant::now();
     let result = compute(&options, &Bar::new("configurations"), &sink);
@@ -113,6 +85,9 @@ where
     drop(sink);
     let result = result?;
     if result.remaining > 0 {
+        // The partial files are what --resume continues from: they stay.
+        crate::files::keep(&partial);
+        crate::files::keep(&partial_spec);
         bail!(
             "stopped after {} points as asked (--stop-after); continue with --resume",
             result.items.len()
@@ -131,6 +106,7 @@ where
     write_final(&r.out, header, spec, &rows, &counts, shard)?;
     let _ = std::fs::remove_file(&partial);
     let _ = std::fs::remove_file(&partial_spec);
+    outputs.commit();
     Ok(Outcome {
         classes: classes
             .into_iter()

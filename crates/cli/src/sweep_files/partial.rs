@@ -1,15 +1,20 @@
 //! The partial files of a running sweep: `<out>.partial` (finished rows, appended
 //! and flushed one by one) and `<out>.partial.json` (the sweep's description and
-//! shard, which a resumed run must match).
+//! shard, which a resumed run must match). A failed write to the partial file stops
+//! the sweep with an error naming it, and nothing more is appended after it.
 
 use std::collections::BTreeMap;
 use std::io::Write as _;
 use std::path::Path;
 use std::sync::Mutex;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+use anyhow::{Context, Result, bail};
 
 use cohesion_studies::StudyError;
 use cohesion_studies::sweep::{Shard, Sink, SweepDescription};
 
+use super::files::beside;
 use super::rows::{canonical, class_column, class_of};
 
 /// The contents of `<out>.partial.json`.
@@ -17,6 +22,49 @@ use super::rows::{canonical, class_column, class_of};
 pub(super) struct PartialSpec<'a> {
     pub spec: &'a SweepDescription,
     pub shard: Option<Shard>,
+}
+
+/// The partial files of a sweep writing `out`, ready to append to: the rows
+/// already there (with `--resume`; none otherwise) and the partial file, rewritten
+/// without a torn line. A fresh run's partial files are recorded as created by the
+/// command (removed if it fails, see [`crate::files::Outputs`]).
+pub(super) fn prepare(
+    out: &Path,
+    resume: bool,
+    spec_text: &str,
+    header: &str,
+) -> Result<(BTreeMap<usize, String>, std::fs::File)> {
+    let (partial, partial_spec) = (beside(out, ".partial"), beside(out, ".partial.json"));
+    let mut rows = BTreeMap::new();
+    if partial.exists() || partial_spec.exists() {
+        if !resume {
+            bail!(
+                "an interrupted run of this sweep exists ({}): pass --resume to continue it, or delete it",
+                partial.display()
+            );
+        }
+        let old = std::fs::read_to_string(&partial_spec).unwrap_or_default();
+        if old.trim() != spec_text.trim() {
+            bail!(
+                "{} describes a different sweep (model, grid, options, shard or version differ): delete it or run the same sweep",
+                partial_spec.display()
+            );
+        }
+        rows = read_partial(&partial, header);
+    } else {
+        crate::files::note_created(&partial_spec);
+        crate::files::note_created(&partial);
+        std::fs::write(&partial_spec, spec_text)
+            .map_err(|e| crate::files::failure(&partial_spec, e))?;
+    }
+    // Rewrite the partial file without any torn line before appending.
+    let clean: String = rows.values().map(|v| format!("{v}\n")).collect();
+    std::fs::write(&partial, clean).map_err(|e| crate::files::failure(&partial, e))?;
+    let file = std::fs::OpenOptions::new()
+        .append(true)
+        .open(&partial)
+        .with_context(|| format!("cannot open {}", partial.display()))?;
+    Ok((rows, file))
 }
 
 /// Finished rows of a partial file: complete lines with the right number of fields,
@@ -44,6 +92,20 @@ pub(super) struct FileSink<'a, F> {
     pub file: Mutex<std::io::BufWriter<std::fs::File>>,
     pub path: &'a Path,
     pub row: &'a F,
+    /// Set by the first failed write: nothing is appended after a torn line.
+    pub broken: AtomicBool,
+}
+
+impl<'a, F> FileSink<'a, F> {
+    /// The sink appending to `file`, the partial file `path`.
+    pub fn new(file: std::fs::File, path: &'a Path, row: &'a F) -> Self {
+        FileSink {
+            file: Mutex::new(std::io::BufWriter::new(file)),
+            path,
+            row,
+            broken: AtomicBool::new(false),
+        }
+    }
 }
 
 impl<P, R, F> Sink<P, R> for FileSink<'_, F>
@@ -61,8 +123,15 @@ where
             .file
             .lock()
             .unwrap_or_else(std::sync::PoisonError::into_inner);
-        writeln!(w, "{line}")
-            .and_then(|_| w.flush())
-            .map_err(|e| StudyError::Sink(format!("cannot write {}: {e}", self.path.display())))
+        let failed = |e: &dyn std::fmt::Display| {
+            StudyError::Sink(format!("cannot write {}: {e}", self.path.display()))
+        };
+        if self.broken.load(Ordering::Relaxed) {
+            return Err(failed(&"an earlier write failed"));
+        }
+        writeln!(w, "{line}").and_then(|_| w.flush()).map_err(|e| {
+            self.broken.store(true, Ordering::Relaxed);
+            failed(&e)
+        })
     }
 }
