@@ -39,6 +39,13 @@ fn descriptor(path: &Path) -> Option<Target> {
     }
 }
 
+/// Whether the link `p` is one of the kernel's under `/proc` (also when reached
+/// through a linked directory, as `/dev/fd/N`).
+fn in_proc(p: &Path) -> bool {
+    let parent = p.parent().and_then(|d| d.canonicalize().ok());
+    p.starts_with("/proc") || parent.is_some_and(|d| d.starts_with("/proc"))
+}
+
 /// Resolves `path` to the [`Target`] written for it.
 ///
 /// Errors: a directory, a link loop, or a path that cannot be inspected.
@@ -60,7 +67,7 @@ pub fn resolve(path: &Path) -> io::Result<Target> {
         if kind.is_symlink() {
             // Links under /proc are the kernel's (descriptors, `pipe:[…]`): their
             // text is not a path to follow, but opening them reaches the object.
-            if p.starts_with("/proc") {
+            if in_proc(&p) {
                 return Ok(Target::Stream(p));
             }
             let link = std::fs::read_link(&p)?;
