@@ -50,13 +50,18 @@ pub fn svg_path(s: &str) -> Result<PathBuf, String> {
     }
 }
 
-/// Refuses `-` (standard output) for an output that needs a real file name, e.g.
-/// a sweep's CSV, which has a sidecar and partial files beside it.
-pub fn named_file(flag: &str, path: &Path, why: &str) -> Result<()> {
-    if is_stdout_name(path) {
-        anyhow::bail!("{flag} -: {why}; give a file name");
+/// Refuses, for an output that needs files beside it (a sweep's CSV, with its
+/// sidecar and partial files), anything but a regular file's name: `-`, the
+/// standard streams, FIFOs and devices.
+pub fn regular_file(flag: &str, path: &Path, why: &str) -> Result<()> {
+    match resolve(path) {
+        Ok(Target::Replace(_)) => Ok(()),
+        Ok(_) => anyhow::bail!(
+            "{flag} {}: {why}; give a regular file's name",
+            path.display()
+        ),
+        Err(e) => Err(failure(path, e)),
     }
-    Ok(())
 }
 
 /// Refuses, before any work, two outputs on standard output: `-` for more than one

@@ -110,6 +110,11 @@ fn simulate_csv_and_plot() {
     let plot = t.path("s.svg");
     fails(&[&LONG_RUN[..], &["--plot", &plot]].concat(), &plot);
     assert!(t.names().is_empty(), "{:?}", t.names());
+    // A file already there is left as it was.
+    std::fs::write(&out, "old\n").unwrap();
+    fails(&[&LONG_RUN[..], &["--out", &out]].concat(), &out);
+    assert_eq!(std::fs::read_to_string(&out).unwrap(), "old\n");
+    assert_eq!(t.names(), ["s.csv"]);
 }
 
 #[test]

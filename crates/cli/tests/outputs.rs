@@ -148,11 +148,15 @@ fn dev_stdout_and_dash_are_standard_output() {
     // Two things on stdout, or a sweep (which writes files beside its output): refused.
     let o = run_in(&d, &[&SIM[..], &["-", "--json"]].concat());
     refused(&o, &["standard output"]);
-    let o = run_in(
-        &d,
-        &["phase", "--dx", "0:1:2", "--dy", "1:2:2", "--out", "-"],
-    );
-    refused(&o, &["--out -"]);
+    for out in ["-", "/dev/stdout"] {
+        let o = run_in(
+            &d,
+            &["phase", "--dx", "0:1:2", "--dy", "1:2:2", "--out", out],
+        );
+        refused(&o, &["--out", out, "regular file"]);
+    }
+    assert!(!Path::new("/dev/stdout.partial").exists());
+    assert!(!Path::new("/dev/stdout.json").exists());
     let o = run_in(&d, &["report", "--quick", "--out", "-", "--json"]);
     refused(&o, &["standard output"]);
     assert_eq!(names(&d), ["reference.csv"]);

@@ -39,11 +39,11 @@ fn read_spec(part: &Path) -> Result<SweepDescription> {
     Ok(side.spec)
 }
 
-/// Joins shard outputs `parts` into `out` (and its sidecar). `out` must be a file
-/// name (not `-`); if writing fails, the files created are removed.
+/// Joins shard outputs `parts` into `out` (and its sidecar). `out` must be a
+/// regular file's name (not `-`, a stream or a device); if writing fails, the files created are removed.
 pub fn merge(parts: &[PathBuf], out: &Path) -> Result<Merged> {
     let why = "a merge writes its sidecar beside its output";
-    crate::files::named_file("--out", out, why)?;
+    crate::files::regular_file("--out", out, why)?;
     let Some(first) = parts.first() else {
         bail!("merge needs at least one part");
     };

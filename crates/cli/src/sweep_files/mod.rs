@@ -42,7 +42,7 @@ use cohesion_studies::{MotionClass, Progress, StudyError};
 /// Runs (or resumes) a sweep of `points` described by `spec` and writes the final
 /// CSV (rows by `row`, under `header`) and its sidecar. `compute` is the study's
 /// sweep, called with the options, the observer and the sink. The output must be a
-/// file name (not `-`); if the run fails, the files it created are removed (a fresh
+/// regular file's name (not `-`, a stream or a device); if the run fails, the files it created are removed (a fresh
 /// run's partial files too, except after `--stop-after`).
 pub fn run<P, R, F>(
     spec: &SweepDescription,
@@ -62,7 +62,7 @@ where
     F: Fn(usize, &P, &Result<R, StudyError>) -> String + Sync,
 {
     let why = "a sweep writes its sidecar and partial files beside its output";
-    crate::files::named_file("--out", &r.out, why)?;
+    crate::files::regular_file("--out", &r.out, why)?;
     let outputs = crate::files::Outputs::begin();
     let shard = r.shard.map(|(k, n)| Shard { k, n });
     let mut options = SweepOptions {
