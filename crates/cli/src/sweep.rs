@@ -3,7 +3,7 @@
 //! themselves are `cohesion_studies::sweep`; their files are [`crate::sweep_files`].
 //! Also the flags shared by the sweep commands ([`SweepArgs`]).
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use anyhow::{Context, Result, bail};
 use cohesion_model::ModelKind;
@@ -13,6 +13,8 @@ use cohesion_studies::sweep::{
 };
 
 use crate::flags::{flag, to_cli};
+/// Points files, read by [`crate::points_file`].
+pub use crate::points_file::read_points;
 use crate::sweep_files::{Outcome, RunSweep, Summary};
 
 /// Parses the axis `start:stop:count` of the option field `name` (angles may use
@@ -63,49 +65,6 @@ pub fn parse_shard(s: &str) -> Result<(usize, usize), String> {
         return Err(format!("invalid shard {s:?}: need 1 ≤ K ≤ N"));
     }
     Ok((k, n))
-}
-
-/// Reads a points file with a header naming the columns `dx,dy,dtheta`.
-pub fn read_points(path: &Path) -> Result<Vec<[f64; 3]>> {
-    let text = std::fs::read_to_string(path)
-        .with_context(|| format!("cannot read points file {}", path.display()))?;
-    let mut lines = text.lines().filter(|l| !l.trim().is_empty());
-    let header: Vec<String> = lines
-        .next()
-        .with_context(|| format!("points file {} is empty", path.display()))?
-        .split(',')
-        .map(|h| h.trim().to_string())
-        .collect();
-    let col = |name: &str| {
-        header.iter().position(|h| h == name).with_context(|| {
-            format!(
-                "points file {} has no column {name:?} (header {header:?})",
-                path.display()
-            )
-        })
-    };
-    let (ix, iy, it) = (col("dx")?, col("dy")?, col("dtheta")?);
-    let mut pts = Vec::new();
-    for (k, line) in lines.enumerate() {
-        let f: Vec<&str> = line.split(',').map(|v| v.trim()).collect();
-        let at = || format!("{} line {}", path.display(), k + 2);
-        let get = |i: usize, name: &str| -> Result<f64> {
-            let s = f
-                .get(i)
-                .with_context(|| format!("{}: missing {name}", at()))?;
-            let v = crate::angle::parse_angle(s)
-                .map_err(|_| anyhow::anyhow!("{}: {name} {s:?} is not a number", at()))?;
-            if !v.is_finite() {
-                bail!("{}: {name} must be finite, got {v}", at());
-            }
-            Ok(v)
-        };
-        pts.push([get(ix, "dx")?, get(iy, "dy")?, get(it, "dtheta")?]);
-    }
-    if pts.is_empty() {
-        bail!("points file {} lists no points", path.display());
-    }
-    Ok(pts)
 }
 
 /// Options shared by the sweep commands.

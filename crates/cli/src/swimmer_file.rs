@@ -12,14 +12,26 @@
 //! ```
 //!
 //! The JSON form is `{"model": "3d", "swimmers": [{"centre": [...], "orientation": [...]}, ...]}`.
+//!
+//! Both forms may start with a UTF-8 byte-order mark and use `\r\n` line endings
+//! ([`crate::text_file`]). Every component must be a finite number (TOML's `nan` and
+//! `inf` are refused), and every error is one line naming the file, the line and
+//! column, and the value at fault.
 
+use std::fmt;
 use std::path::Path;
 
-use anyhow::{Context, Result, bail};
+use anyhow::{Result, bail};
 use cohesion_model::ModelKind;
+use serde::de::{self, Deserializer, SeqAccess, Visitor};
+
+use crate::text_file::{json_error, read_text, toml_error};
 
 /// One swimmer as written in the file (the studies' type).
 pub use cohesion_studies::simulate::SwimmerSpec;
+
+/// What the file's text may take in memory while it is parsed, per byte.
+const PARSE_FACTOR: u128 = 8;
 
 /// The file's contents.
 #[derive(Debug, Clone, serde::Deserialize)]
@@ -29,26 +41,24 @@ pub struct SwimmerFile {
     #[serde(default)]
     pub model: Option<ModelKind>,
     /// The swimmers.
-    #[serde(alias = "swimmer")]
+    #[serde(alias = "swimmer", deserialize_with = "swimmers")]
     pub swimmers: Vec<SwimmerSpec>,
 }
 
-/// Reads and checks the shape of a swimmer file (values are checked when the
-/// swimmers are built).
+/// Reads a swimmer file and checks its values: 2 or 3 finite components per
+/// vector, the same number in every vector, non-zero orientations, at least two
+/// swimmers.
 pub fn read(path: &Path) -> Result<SwimmerFile> {
-    let text = std::fs::read_to_string(path)
-        .with_context(|| format!("cannot read swimmer file {}", path.display()))?;
-    let file: SwimmerFile = match path.extension().and_then(|e| e.to_str()) {
-        Some("toml") => toml::from_str(&text).map_err(|e| {
-            anyhow::anyhow!(
-                "malformed swimmer file {}: {}",
-                path.display(),
-                e.to_string().trim().replace('\n', " ")
-            )
-        })?,
-        Some("json") => serde_json::from_str(&text)
-            .with_context(|| format!("malformed swimmer file {}", path.display()))?,
-        _ => bail!("swimmer file {} must end in .toml or .json", path.display()),
+    let kind = "swimmer file";
+    let ext = path.extension().and_then(|e| e.to_str());
+    if !matches!(ext, Some("toml" | "json")) {
+        bail!("swimmer file {} must end in .toml or .json", path.display());
+    }
+    let text = read_text(kind, path, PARSE_FACTOR)?;
+    let file: SwimmerFile = if ext == Some("toml") {
+        toml::from_str(&text).map_err(|e| toml_error(kind, path, &text, &e))?
+    } else {
+        serde_json::from_str(&text).map_err(|e| json_error(kind, path, &text, &e))?
     };
     if file.swimmers.len() < 2 {
         bail!(
@@ -57,17 +67,120 @@ pub fn read(path: &Path) -> Result<SwimmerFile> {
             file.swimmers.len()
         );
     }
-    let d = file.swimmers[0].centre.len();
-    for (i, s) in file.swimmers.iter().enumerate() {
-        if !(2..=3).contains(&s.centre.len()) || s.centre.len() != d || s.orientation.len() != d {
-            bail!(
-                "swimmer {} in {}: centre has {} and orientation {} components; every vector must have the same number, 2 or 3 (the first swimmer's centre has {d})",
-                i + 1,
-                path.display(),
-                s.centre.len(),
-                s.orientation.len()
-            );
-        }
-    }
     Ok(file)
+}
+
+/// Deserializes the list of swimmers, each checked, all of one dimension.
+fn swimmers<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<SwimmerSpec>, D::Error> {
+    d.deserialize_seq(SwimmersVisitor)
+}
+
+/// Visits the list of swimmers.
+struct SwimmersVisitor;
+
+impl<'de> Visitor<'de> for SwimmersVisitor {
+    type Value = Vec<SwimmerSpec>;
+
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str("a list of swimmers")
+    }
+
+    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Self::Value, A::Error> {
+        let mut out: Vec<SwimmerSpec> = Vec::new();
+        while let Some(s) = seq.next_element::<Checked>()? {
+            let s = s.0;
+            if let Some(first) = out.first()
+                && first.centre.len() != s.centre.len()
+            {
+                return Err(de::Error::custom(format!(
+                    "swimmer {} has {} components, the first swimmer {}; all must have the same number",
+                    out.len() + 1,
+                    s.centre.len(),
+                    first.centre.len()
+                )));
+            }
+            out.push(s);
+        }
+        Ok(out)
+    }
+}
+
+/// One swimmer, checked: vectors of 2 or 3 finite components, of one length, with
+/// a non-zero orientation.
+struct Checked(SwimmerSpec);
+
+/// A swimmer as written, each vector checked where it stands (so that a TOML
+/// error points at the vector).
+#[derive(serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Raw {
+    /// Centre.
+    centre: Vector,
+    /// Orientation, which must have a direction.
+    orientation: Orientation,
+}
+
+/// A vector of 2 or 3 finite components.
+struct Vector(Vec<f64>);
+
+impl<'de> serde::Deserialize<'de> for Vector {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let v = Vec::<Finite>::deserialize(d)?;
+        if !(2..=3).contains(&v.len()) {
+            return Err(de::Error::custom(format!(
+                "a vector has {} components, need 2 or 3",
+                v.len()
+            )));
+        }
+        Ok(Vector(v.into_iter().map(|x| x.0).collect()))
+    }
+}
+
+/// A finite number.
+struct Finite(f64);
+
+impl<'de> serde::Deserialize<'de> for Finite {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let x = f64::deserialize(d)?;
+        if !x.is_finite() {
+            return Err(de::Error::custom(format!("{x} is not a finite number")));
+        }
+        Ok(Finite(x))
+    }
+}
+
+/// A vector that can be normalised.
+struct Orientation(Vec<f64>);
+
+impl<'de> serde::Deserialize<'de> for Orientation {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let v = Vector::deserialize(d)?.0;
+        let square: f64 = v.iter().map(|x| x * x).sum();
+        if !(square.is_finite() && square > 0.0) {
+            return Err(de::Error::custom(format!(
+                "orientation {v:?} cannot be normalised (its length is zero or overflows)"
+            )));
+        }
+        Ok(Orientation(v))
+    }
+}
+
+impl<'de> serde::Deserialize<'de> for Checked {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let Raw {
+            centre: Vector(centre),
+            orientation: Orientation(orientation),
+        } = Raw::deserialize(d)?;
+        if centre.len() != orientation.len() {
+            return Err(de::Error::custom(format!(
+                "centre has {} components and orientation {}; they must have the same number",
+                centre.len(),
+                orientation.len()
+            )));
+        }
+        Ok(Checked(SwimmerSpec {
+            centre,
+            orientation,
+        }))
+    }
 }
