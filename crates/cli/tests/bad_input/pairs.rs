@@ -1,0 +1,175 @@
+//! Bad inputs of the pair commands: `simulate`, `orbit`, `orbit-family`,
+//! `heteroclinic`, `state-space`, `equilibria`, `boundary`, `speed`, `streamlines`.
+
+use crate::run::{Case, bad, validated};
+
+/// The cases.
+pub const CASES: &[Case] = &[
+    bad(
+        &[
+            "simulate",
+            "--dx",
+            "1",
+            "--dy",
+            "1",
+            "--t-end",
+            "1e9",
+            "--output-dt",
+            "1e-9",
+            "--out",
+            "s.csv",
+        ],
+        &["--output-dt"],
+    ),
+    bad(
+        &[
+            "simulate", "--dx", "1", "--dy", "1", "--t-end", "1", "--plot", "x.png",
+        ],
+        &["x.png"],
+    ),
+    bad(&["simulate", "--dx", "nan", "--dy", "1"], &["--dx"]),
+    bad(
+        &["simulate", "--dx", "1", "--dy", "1", "--t-end", "-1"],
+        &["--t-end"],
+    ),
+    bad(
+        &["simulate", "--dx", "1", "--dy", "1", "--t-end", "inf"],
+        &["--t-end"],
+    ),
+    bad(
+        &["simulate", "--dx", "1", "--dy", "1", "--integrator", "foo"],
+        &["foo"],
+    ),
+    bad(
+        &[
+            "simulate",
+            "--dx",
+            "1",
+            "--dy",
+            "1",
+            "--integrator",
+            "rk4",
+            "--dt",
+            "0",
+        ],
+        &["--dt"],
+    ),
+    bad(
+        &[
+            "simulate",
+            "--dx",
+            "1",
+            "--dy",
+            "1",
+            "--integrator",
+            "rk4",
+            "--dt",
+            "1e-12",
+            "--t-end",
+            "1e6",
+        ],
+        &["--dt|--max-steps"],
+    ),
+    bad(
+        &["simulate", "--dx", "1", "--dy", "1", "--rtol", "0"],
+        &["--rtol"],
+    ),
+    bad(
+        &[
+            "simulate",
+            "--dx",
+            "1",
+            "--dy",
+            "1",
+            "--out",
+            "no/such/dir/s.csv",
+        ],
+        &["no/such/dir"],
+    ),
+    bad(&["simulate", "--dx", "1"], &["--dy"]),
+    bad(
+        &[
+            "simulate",
+            "--dx",
+            "1",
+            "--dy",
+            "1",
+            "--swimmers",
+            "missing.toml",
+        ],
+        &["--swimmers|--dx"],
+    ),
+    bad(
+        &[
+            "orbit",
+            "--dx",
+            "1",
+            "--dy",
+            "1",
+            "--periods",
+            "1e9",
+            "--plot",
+            "p.svg",
+        ],
+        &["--periods"],
+    ),
+    bad(
+        &[
+            "orbit",
+            "--dx",
+            "1",
+            "--dy",
+            "1",
+            "--periods",
+            "-1",
+            "--plot",
+            "p.svg",
+        ],
+        &["--periods"],
+    ),
+    bad(
+        &["orbit", "--dx", "1", "--dy", "1", "--plot", "x.png"],
+        &["x.png"],
+    ),
+    bad(
+        &["orbit", "--dx", "1", "--dy", "1", "--rtol", "0"],
+        &["--rtol"],
+    ),
+    bad(&["orbit", "--dx", "nan", "--dy", "1"], &["--dx"]),
+    bad(
+        &[
+            "orbit-family",
+            "--from",
+            "1,1,0",
+            "--points",
+            "100000000000",
+        ],
+        &["--points"],
+    ),
+    bad(
+        &["orbit-family", "--from", "1,1,0", "--step", "0"],
+        &["--step"],
+    ),
+    bad(&["orbit-family", "--from", "abc"], &["abc"]),
+    bad(&["heteroclinic", "--dy", "nan"], &["--dy"]),
+    bad(&["heteroclinic", "--curve", "foo"], &["foo"]),
+    bad(&["heteroclinic", "--family", "100000000000"], &["--family"]),
+    bad(&["state-space", "--from", "1,2"], &["1,2"]),
+    bad(&["equilibria", "--model", "foo"], &["foo"]),
+    bad(
+        &["boundary", "--max-separation", "-1"],
+        &["--max-separation"],
+    ),
+    bad(&["speed", "--points", "100000000"], &["--points"]),
+    bad(&["speed", "--points", "0"], &["--points"]),
+    bad(
+        &["speed", "--min-separation", "2", "--max-separation", "1"],
+        &["--min-separation|--max-separation"],
+    ),
+    bad(&["streamlines", "--seeds", "100000"], &["--seeds"]),
+    bad(&["streamlines", "--plane", "z=abc"], &["z=abc"]),
+    bad(&["streamlines", "--extent", "0"], &["--extent"]),
+    bad(&["streamlines", "--extent", "nan"], &["--extent"]),
+    validated(&["heteroclinic", "--dy", "-1"]),
+    validated(&["state-space", "--dy", "-1", "--plot", "ss.svg"]),
+];
