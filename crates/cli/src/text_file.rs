@@ -129,7 +129,12 @@ pub fn json_error(kind: &str, path: &Path, text: &str, e: &serde_json::Error) ->
         .take(line - 1)
         .map(|l| l.len() + 1)
         .sum::<usize>();
-    let offset = (start + col.saturating_sub(1)).min(text.len());
+    // Column 0: the line ending that ends the line before.
+    let offset = match col {
+        0 => start.saturating_sub(1),
+        c => start + c - 1,
+    }
+    .min(text.len());
     let (line, col) = line_col(text, offset);
     anyhow::anyhow!(
         "malformed {kind} {}, line {line}, column {col}: {message} ({})",
