@@ -75,6 +75,12 @@ fn swimmers<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<SwimmerSpec>, D::Erro
     d.deserialize_seq(SwimmersVisitor)
 }
 
+thread_local! {
+    /// The number (from 1) of the swimmer being read, for the messages of the
+    /// checks made where a vector stands (whose errors then carry its position).
+    static CURRENT: std::cell::Cell<usize> = const { std::cell::Cell::new(1) };
+}
+
 /// Visits the list of swimmers.
 struct SwimmersVisitor;
 
@@ -87,6 +93,7 @@ impl<'de> Visitor<'de> for SwimmersVisitor {
 
     fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Self::Value, A::Error> {
         let mut out: Vec<SwimmerSpec> = Vec::new();
+        CURRENT.set(1);
         while let Some(s) = seq.next_element::<Checked>()? {
             let s = s.0;
             if let Some(first) = out.first()
@@ -100,6 +107,7 @@ impl<'de> Visitor<'de> for SwimmersVisitor {
                 )));
             }
             out.push(s);
+            CURRENT.set(out.len() + 1);
         }
         Ok(out)
     }
@@ -156,9 +164,15 @@ impl<'de> serde::Deserialize<'de> for Orientation {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
         let v = Vector::deserialize(d)?.0;
         let square: f64 = v.iter().map(|x| x * x).sum();
-        if !(square.is_finite() && square > 0.0) {
+        let i = CURRENT.get();
+        if square == 0.0 {
             return Err(de::Error::custom(format!(
-                "orientation {v:?} cannot be normalised (its length is zero or overflows)"
+                "orientation of swimmer {i} has zero length"
+            )));
+        }
+        if !square.is_finite() {
+            return Err(de::Error::custom(format!(
+                "orientation of swimmer {i} cannot be normalised (its length overflows)"
             )));
         }
         Ok(Orientation(v))
