@@ -171,3 +171,35 @@ impl<R: BufRead> Lines<'_, R> {
         Ok([col("dx")?, col("dy")?, col("dtheta")?])
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `read_points` on a temporary file holding `bytes`: the points or the error.
+    fn read(name: &str, bytes: &[u8]) -> Result<Vec<[f64; 3]>, String> {
+        let dir = std::env::temp_dir().join(format!("cohesion-points-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join(name);
+        std::fs::write(&path, bytes).unwrap();
+        read_points(&path).map_err(|e| format!("{e:#}"))
+    }
+
+    #[test]
+    fn lines_are_counted_as_in_the_file() {
+        let e = read("blank.csv", b"dx,dy,dtheta\n\n1,1,0\n\n1,x,0\n").unwrap_err();
+        assert!(e.contains("line 5, field 2 (dy): \"x\""), "{e}");
+        let p = read("bom.csv", b"\xEF\xBB\xBFdtheta,dy,dx\r\n0.5,2,1\r\n").unwrap();
+        assert_eq!(p, [[1.0, 2.0, 0.5]]);
+    }
+
+    #[test]
+    fn a_huge_line_is_refused_and_not_quoted() {
+        let mut bytes = b"dx,dy,dtheta\n1,1,".to_vec();
+        bytes.extend(std::iter::repeat_n(b'9', 3 * MAX_LINE));
+        let e = read("huge.csv", &bytes).unwrap_err();
+        assert!(e.contains("line 2") && e.len() < 200, "{e}");
+        let e = read("long.csv", &bytes[..MAX_LINE]).unwrap_err();
+        assert!(e.contains("line 2, field 3") && e.len() < 200, "{e}");
+    }
+}

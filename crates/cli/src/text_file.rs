@@ -155,3 +155,18 @@ fn floor_boundary(s: &str, mut i: usize) -> usize {
     }
     i
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn positions_and_excerpts() {
+        let text = "a = 1\nbé = [1, nan]\n";
+        assert_eq!(line_col(text, 0), (1, 1));
+        assert_eq!(line_col(text, text.find('[').unwrap()), (2, 6));
+        assert_eq!(near(text, text.find("nan").unwrap() + 1), "at \"nan\"");
+        assert_eq!(near(text, text.len()), "at the end of the file");
+        assert!(excerpt(&"x".repeat(1000)).len() < 50);
+    }
+}
