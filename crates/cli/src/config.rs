@@ -29,6 +29,8 @@ use crate::text_file::{excerpt, json_error, line_col, read_text, toml_error};
 
 /// What the file's text may take in memory while it is parsed, per byte.
 const PARSE_FACTOR: u128 = 8;
+/// The longest config file, in bytes.
+const MAX_BYTES: u64 = 1 << 20;
 
 /// The command line with every `--config FILE` (or `--config=FILE`) after a
 /// subcommand in `commands` replaced by the options in the file, put right after the
@@ -69,7 +71,7 @@ pub fn expand(
 /// are `names`.
 pub fn options(path: &Path, command: &str, names: &[String]) -> Result<Vec<String>> {
     let kind = "config file";
-    let text = read_text(kind, path, PARSE_FACTOR)?;
+    let text = read_text(kind, path, PARSE_FACTOR, MAX_BYTES)?;
     let json = path.extension().is_some_and(|e| e == "json");
     let entries = if json {
         let Entries(e) = serde_json::from_str::<Entries<serde_json::Value>>(&text)

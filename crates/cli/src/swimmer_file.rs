@@ -32,6 +32,8 @@ pub use cohesion_studies::simulate::SwimmerSpec;
 
 /// What the file's text may take in memory while it is parsed, per byte.
 const PARSE_FACTOR: u128 = 8;
+/// The longest swimmer file, in bytes (some ten million swimmers).
+const MAX_BYTES: u64 = 1 << 30;
 
 /// The file's contents.
 #[derive(Debug, Clone, serde::Deserialize)]
@@ -54,7 +56,7 @@ pub fn read(path: &Path) -> Result<SwimmerFile> {
     if !matches!(ext, Some("toml" | "json")) {
         bail!("swimmer file {} must end in .toml or .json", path.display());
     }
-    let text = read_text(kind, path, PARSE_FACTOR)?;
+    let text = read_text(kind, path, PARSE_FACTOR, MAX_BYTES)?;
     let file: SwimmerFile = if ext == Some("toml") {
         toml::from_str(&text).map_err(|e| toml_error(kind, path, &text, &e))?
     } else {

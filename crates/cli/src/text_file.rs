@@ -7,6 +7,7 @@
 //! Line endings may be `\n` or `\r\n`. Lines and columns count from 1; columns
 //! count characters, not bytes.
 
+use std::io::Read;
 use std::path::Path;
 
 use anyhow::{Context, Result, bail};
@@ -23,25 +24,34 @@ pub fn strip_bom(text: &str) -> &str {
 }
 
 /// Reads the whole text of the `kind` file `path` (e.g. "swimmer file"), refusing
-/// one whose size times `factor` (the memory its parse may need per byte) exceeds
-/// the memory budget, one that is not UTF-8, and one that is empty.
-pub fn read_text(kind: &str, path: &Path, factor: u128) -> Result<String> {
+/// one longer than `cap` bytes or whose length times `factor` (the memory its parse
+/// may need per byte) exceeds the memory budget, one that is not UTF-8, and one
+/// that is empty. Pipes and devices are read up to the same limit.
+pub fn read_text(kind: &str, path: &Path, factor: u128, cap: u64) -> Result<String> {
     let shown = path.display();
     let meta = std::fs::metadata(path).with_context(|| format!("cannot read {kind} {shown}"))?;
     if meta.is_dir() {
         bail!("cannot read {kind} {shown}: it is a directory");
     }
     let budget = crate::limits::budget().bytes;
-    let need = u128::from(meta.len()).saturating_mul(factor);
-    if need > budget {
+    let limit = u64::try_from(budget / factor.max(1))
+        .unwrap_or(u64::MAX)
+        .min(cap);
+    let mut bytes = Vec::new();
+    std::fs::File::open(path)
+        .and_then(|f| f.take(limit + 1).read_to_end(&mut bytes))
+        .with_context(|| format!("cannot read {kind} {shown}"))?;
+    if bytes.len() as u64 > limit {
+        let why = if limit == cap {
+            format!("the most a {kind} may hold")
+        } else {
+            format!("as its parse may take {factor} times that in memory (--max-memory)")
+        };
         bail!(
-            "{kind} {shown} is too large: {} would need about {} of memory, more than the {} allowed (--max-memory)",
-            crate::limits::human(meta.len().into()),
-            crate::limits::human(need),
-            crate::limits::human(budget)
+            "{kind} {shown} is too large: more than {}, {why}",
+            crate::limits::human(limit.into())
         );
     }
-    let bytes = std::fs::read(path).with_context(|| format!("cannot read {kind} {shown}"))?;
     let text = String::from_utf8(bytes).map_err(|e| {
         let at = e.utf8_error().valid_up_to();
         let (line, col) = line_col(&String::from_utf8_lossy(&e.as_bytes()[..at]), at);
