@@ -178,11 +178,11 @@ mod tests {
 
     /// `read_points` on a temporary file holding `bytes`: the points or the error.
     fn read(name: &str, bytes: &[u8]) -> Result<Vec<[f64; 3]>, String> {
-        let dir = std::env::temp_dir().join(format!("cohesion-points-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        let path = dir.join(name);
+        let path = std::env::temp_dir().join(format!("cohesion-{}-{name}", std::process::id()));
         std::fs::write(&path, bytes).unwrap();
-        read_points(&path).map_err(|e| format!("{e:#}"))
+        let result = read_points(&path).map_err(|e| format!("{e:#}"));
+        std::fs::remove_file(&path).unwrap();
+        result
     }
 
     #[test]

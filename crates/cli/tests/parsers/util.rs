@@ -16,14 +16,33 @@ pub fn config() -> ProptestConfig {
     }
 }
 
-/// A fresh file `name` (with a unique prefix) holding `bytes`.
-pub fn temp(name: &str, bytes: &[u8]) -> PathBuf {
+/// A fresh file `name` (with a unique prefix) holding `bytes`, removed on drop.
+pub fn temp(name: &str, bytes: &[u8]) -> Temp {
     static NEXT: AtomicUsize = AtomicUsize::new(0);
-    let dir = std::env::temp_dir().join(format!("cohesion-parsers-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join(format!("{}-{name}", NEXT.fetch_add(1, Ordering::Relaxed)));
+    let n = NEXT.fetch_add(1, Ordering::Relaxed);
+    let path = std::env::temp_dir().join(format!(
+        "cohesion-parsers-{}-{n}-{name}",
+        std::process::id()
+    ));
     std::fs::write(&path, bytes).unwrap();
-    path
+    Temp(path)
+}
+
+/// A temporary file, removed on drop.
+pub struct Temp(PathBuf);
+
+impl std::ops::Deref for Temp {
+    type Target = std::path::Path;
+
+    fn deref(&self) -> &std::path::Path {
+        &self.0
+    }
+}
+
+impl Drop for Temp {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_file(&self.0);
+    }
 }
 
 /// Checks that `result` is `Ok` or a one-line error naming `path`.
