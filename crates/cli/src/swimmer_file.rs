@@ -81,6 +81,8 @@ thread_local! {
     /// The number (from 1) of the swimmer being read, for the messages of the
     /// checks made where a vector stands (whose errors then carry its position).
     static CURRENT: std::cell::Cell<usize> = const { std::cell::Cell::new(1) };
+    /// The number of components of the first vector read: every vector's.
+    static DIM: std::cell::Cell<Option<usize>> = const { std::cell::Cell::new(None) };
 }
 
 /// Visits the list of swimmers.
@@ -96,6 +98,7 @@ impl<'de> Visitor<'de> for SwimmersVisitor {
     fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Self::Value, A::Error> {
         let mut out: Vec<SwimmerSpec> = Vec::new();
         CURRENT.set(1);
+        DIM.set(None);
         while let Some(s) = seq.next_element::<Checked>()? {
             let s = s.0;
             if let Some(first) = out.first()
@@ -136,11 +139,20 @@ struct Vector(Vec<f64>);
 impl<'de> serde::Deserialize<'de> for Vector {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
         let v = Vec::<Finite>::deserialize(d)?;
-        if !(2..=3).contains(&v.len()) {
-            return Err(de::Error::custom(format!(
-                "a vector has {} components, need 2 or 3",
-                v.len()
-            )));
+        let n = v.len();
+        let bad = |m: String| Err(de::Error::custom(m));
+        if !(2..=3).contains(&n) {
+            return bad(format!("a vector has {n} components, need 2 or 3"));
+        }
+        match DIM.get() {
+            None => DIM.set(Some(n)),
+            Some(d) if d != n => {
+                return bad(format!(
+                    "a vector of swimmer {} has {n} components, the first vector {d}; all must have the same number",
+                    CURRENT.get()
+                ));
+            }
+            Some(_) => {}
         }
         Ok(Vector(v.into_iter().map(|x| x.0).collect()))
     }

@@ -69,7 +69,7 @@ pub const CASES: &[Case] = &[
     with(SIM_TOML, &[("s.toml", b"[[swimmer]\n")], &["s.toml", "line 1"]),
     with(SIM_JSON, &[("s.json", b"{\"swimmers\": [1e999, 0]}")], &["s.json", "line 1", "1e999"]),
     with(&["simulate", "--swimmers", "s.yaml", "--out", "o.csv"], &[("s.yaml", b"x")], &["s.yaml"]),
-    with(&["school", "--arrangement", "file", "--file", "s.toml"], &[("s.toml", b"[[swimmer]]\ncentre = [0, 0]\norientation = [0, 1, 0]\n")], &["s.toml", "centre"]),
+    with(&["school", "--arrangement", "file", "--file", "s.toml"], &[("s.toml", b"[[swimmer]]\ncentre = [0, 0]\norientation = [0, 1, 0]\n")], &["s.toml", "line 3"]),
     good(SCHOOL_TOML, &[("c.toml", b"\xEF\xBB\xBFarrangement = \"ring\"\r\nn = 3\r\nt_end = 0.5\r\n")]),
     good(SCHOOL_JSON, &[("c.json", b"\xEF\xBB\xBF{\"arrangement\": \"ring\",\r\n\"n\": 3, \"t_end\": 0.5}\r\n")]),
     with(SCHOOL_TOML, &[("c.toml", b"arrangement = \"ring\"\nbogus = 1\n")], &["c.toml", "line 2", "bogus"]),
