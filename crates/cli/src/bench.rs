@@ -127,6 +127,8 @@ fn orbit(a: &BenchArgs, t_eval: f64) -> Result<()> {
 /// or n × n × m voxels over [−3, 3]² × [−π/2, π/2], classified in memory on all
 /// cores.
 fn grid(a: &BenchArgs, t_eval: f64) -> Result<()> {
+    let slices = if a.what == "volume" { a.m } else { 1 };
+    check_points(a, slices, 3)?;
     let scale = if a.what == "volume" { 0.6 } else { 1.0 };
     let axis: Vec<f64> = (0..a.n)
         .map(|k| scale * (-5.0 + 10.0 * k as f64 / (a.n - 1) as f64))
@@ -175,10 +177,27 @@ fn grid(a: &BenchArgs, t_eval: f64) -> Result<()> {
     }))
 }
 
+/// Refuses, before any work, a grid of `n × n × slices` points of `dim` numbers
+/// that does not fit in the memory budget (`docs/cli.md`, "Limits").
+fn check_points(a: &BenchArgs, slices: usize, dim: u128) -> Result<()> {
+    let points = (a.n as u128)
+        .saturating_mul(a.n as u128)
+        .saturating_mul(slices as u128);
+    let (option, value) = if slices > 1 && a.m > a.n {
+        ("m", a.m)
+    } else {
+        ("n", a.n)
+    };
+    crate::limits::budget()
+        .check(option, value, points, dim * 8)
+        .map_err(crate::flags::to_cli)
+}
+
 /// `cohesion bench nonplanar`: the (Δx, Δy) ∈ [−3, 3]² slice at Δz = 0,
 /// Δα = Δβ = −15° (the Fig. 15b angles), classified in memory on all cores; the
 /// baseline is one evaluation of the non-planar field in this process.
 fn nonplanar(a: &BenchArgs, t_planar: f64) -> Result<()> {
+    check_points(a, 1, 5)?;
     let reps = 2_000_000;
     let x = cohesion_studies::classify::nonplanar::paper_state([1.5, 1.0, 0.0, -15.0, -15.0])?;
     let start = Instant::now();
