@@ -1,6 +1,8 @@
 //! `cohesion milling`: milling rings of N swimmers, the relative equilibrium, its
 //! rotation and stability (`cohesion_studies::school::milling`), printed, written
-//! as CSV and plotted.
+//! as CSV and plotted. The range is refused before any work above
+//! `MillingOptions::MAX_N` (20 000 swimmers) or `MillingOptions::MAX_WORK` (Σ N² over
+//! the range at most 10⁹ pair evaluations, about 20 minutes).
 
 use crate::num::N;
 use anyhow::{Context, Result};
@@ -113,7 +115,7 @@ pub fn run(a: &MillingArgs) -> Result<()> {
         n_max,
         stability: a.stability,
     };
-    let table = milling(&options, &Silent)?;
+    let table = milling(&options, &Silent).map_err(crate::flags::to_cli)?;
     if a.json {
         crate::json::print_json(&table)?;
     } else {

@@ -1,6 +1,8 @@
 //! `cohesion bench school` and `cohesion bench fmm`: the studies
 //! `cohesion_studies::school::bench::{bench_school, calibrate_fmm}` with progress on
-//! stderr and the JSON document on stdout.
+//! stderr and the JSON document on stdout. `bench school` refuses `--max-swimmers`
+//! above 10⁶ (its largest size) or beyond the memory budget
+//! ([`crate::limits::budget`]) before measuring anything.
 
 use anyhow::Result;
 use cohesion_studies::school::bench::{BenchObserver, SchoolBenchRow, bench_school, calibrate_fmm};
@@ -27,7 +29,9 @@ impl BenchObserver for Stderr {
 
 /// `cohesion bench school`.
 pub fn run(min_swimmers: usize, max_swimmers: usize, accuracy: f64) -> Result<()> {
-    let r = bench_school(min_swimmers, max_swimmers, accuracy, &mut Stderr)?;
+    let budget = crate::limits::budget();
+    let r = bench_school(min_swimmers, max_swimmers, accuracy, budget, &mut Stderr)
+        .map_err(crate::flags::to_cli)?;
     crate::json::print_json(&r)
 }
 

@@ -7,22 +7,28 @@
 //! A finished member (its `summary.json` exists) is skipped and an interrupted one
 //! resumes from its checkpoint, so rerunning the same command after a kill loses
 //! nothing. `OUT/ensemble.json` records the members and the school options; a rerun
-//! with other options is refused. `ensemble-merge` reads the members from one or
+//! with other options is refused, unless `--force`, which runs every member afresh
+//! (each member's old output removed). At most 100 000 members ([`MAX_MEMBERS`]),
+//! counted before they are listed, and every group size is checked against the
+//! school's limits before the first member runs. `ensemble-merge` reads the members from one or
 //! more such directories (e.g. copied back from each machine), checks that they
 //! belong to one ensemble and that none is missing, and writes one CSV row per
 //! member with the final group metrics, and a JSON file with their statistics. The
 //! members, shards, rows and statistics are `cohesion_studies::school::ensemble`.
 
 use anyhow::{Context, Result, bail};
-use cohesion_studies::school::ensemble::{Member, in_shard, members};
+use cohesion_studies::school::ensemble::{Member, in_shard};
 use serde_json::{Value, json};
 
 use crate::school::SchoolArgs;
 use crate::sweep::parse_shard;
 
 mod layout;
+mod list;
 mod merge;
 use layout::member_dir;
+use list::list;
+pub use list::MAX_MEMBERS;
 pub use merge::{EnsembleMergeArgs, merge};
 
 /// Arguments of `cohesion ensemble`.
@@ -45,41 +51,6 @@ pub struct EnsembleArgs {
 // `--json` (one document on stdout: the members of this shard, how many ran and how
 // many were done) is the flattened school flag.
 
-fn parse_list(what: &str, s: &str) -> Result<Vec<u64>> {
-    let bad = || format!("invalid {what} {s:?}: expected A:B or a comma-separated list");
-    let v: Vec<u64> = if let Some((a, b)) = s.split_once(':') {
-        let (a, b): (u64, u64) = (
-            a.trim().parse().with_context(bad)?,
-            b.trim().parse().with_context(bad)?,
-        );
-        if b < a {
-            bail!("invalid {what} {s:?}: the range is empty");
-        }
-        (a..=b).collect()
-    } else {
-        s.split(',')
-            .map(|t| t.trim().parse().with_context(bad))
-            .collect::<Result<_>>()?
-    };
-    if v.is_empty() {
-        bail!("invalid {what} {s:?}: no values");
-    }
-    Ok(v)
-}
-
-/// The members in index order.
-fn list(a: &EnsembleArgs) -> Result<Vec<Member>> {
-    let seeds = parse_list("--seeds", &a.seeds)?;
-    let sizes: Vec<usize> = match &a.sizes {
-        Some(s) => parse_list("--sizes", s)?
-            .into_iter()
-            .map(|v| v as usize)
-            .collect(),
-        None => vec![a.school.n],
-    };
-    Ok(members(&sizes, &seeds))
-}
-
 /// The ensemble's description: members and the options they share.
 fn spec(a: &EnsembleArgs, list: &[Member]) -> Result<Value> {
     let mut school = serde_json::to_value(&a.school)?;
@@ -95,6 +66,24 @@ fn spec(a: &EnsembleArgs, list: &[Member]) -> Result<Value> {
     }))
 }
 
+/// The school arguments of member `m`.
+fn member(a: &EnsembleArgs, m: &Member) -> SchoolArgs {
+    let mut s = a.school.clone();
+    (s.n, s.seed) = (m.n, m.seed);
+    s.out = member_dir(&a.school.out, m.index);
+    s
+}
+
+/// The limits of every group size of the ensemble, before any member runs.
+fn check_sizes(a: &EnsembleArgs, list: &[Member]) -> Result<()> {
+    let mut sizes: Vec<&Member> = list.iter().collect();
+    sizes.dedup_by_key(|m| m.n);
+    for m in sizes {
+        crate::school::check(&member(a, m))?;
+    }
+    Ok(())
+}
+
 /// `cohesion ensemble`.
 pub fn run(a: &EnsembleArgs) -> Result<()> {
     let list = list(a)?;
@@ -102,7 +91,10 @@ pub fn run(a: &EnsembleArgs) -> Result<()> {
     std::fs::create_dir_all(root).with_context(|| format!("cannot create {}", root.display()))?;
     let spec = spec(a, &list)?;
     let spec_path = root.join("ensemble.json");
-    if let Ok(text) = std::fs::read_to_string(&spec_path) {
+    check_sizes(a, &list)?;
+    if a.school.force {
+        crate::files::write_text(&spec_path, &(serde_json::to_string_pretty(&spec)? + "\n"))?;
+    } else if let Ok(text) = std::fs::read_to_string(&spec_path) {
         let old: Value = serde_json::from_str(&text)
             .with_context(|| format!("malformed {}", spec_path.display()))?;
         if old != spec {
@@ -118,14 +110,12 @@ pub fn run(a: &EnsembleArgs) -> Result<()> {
     let (mut done, mut ran) = (0, 0);
     for m in &mine {
         let dir = member_dir(root, m.index);
-        if dir.join("summary.json").exists() {
+        if dir.join("summary.json").exists() && !a.school.force {
             done += 1;
             continue;
         }
-        let mut s = a.school.clone();
-        (s.n, s.seed) = (m.n, m.seed);
-        s.out = dir.clone();
-        s.resume = dir.join("checkpoint.json").exists();
+        let mut s = member(a, m);
+        s.resume = dir.exists() && !a.school.force;
         s.json = false;
         eprintln!(
             "ensemble: member {} of {} (N = {}, seed {}){}",

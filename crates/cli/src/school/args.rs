@@ -87,10 +87,14 @@ pub struct SchoolArgs {
     /// Output directory.
     #[arg(long, default_value = "school-output")]
     pub out: PathBuf,
-    /// Continue from the checkpoint in --out.
+    /// Continue the run in --out from its checkpoint (a larger --t-end extends it).
     #[arg(long)]
     #[serde(skip)]
     pub resume: bool,
+    /// Replace the output of an earlier run in --out (its files are removed first).
+    #[arg(long)]
+    #[serde(skip)]
+    pub force: bool,
     /// Print the run's summary (`summary.json`) as JSON on stdout.
     #[arg(long)]
     #[serde(skip)]
@@ -100,6 +104,11 @@ pub struct SchoolArgs {
     #[arg(long, hide = true)]
     #[serde(skip)]
     pub stop_at: Option<f64>,
+    /// Stop after the first metrics row or collision at or beyond this time, as if
+    /// killed between checkpoints (for testing --resume).
+    #[arg(long, hide = true)]
+    #[serde(skip)]
+    pub abort_at: Option<f64>,
 }
 
 impl SchoolArgs {

@@ -12,8 +12,12 @@
 //! from 1 in every file and in the JSON.
 
 mod args;
+mod checkpoint;
 mod files;
+mod outdir;
 mod run;
+mod sink;
+mod size;
 
 use anyhow::Result;
 use cohesion_studies::school::SchoolSummary;
@@ -39,6 +43,12 @@ pub fn run(a: &SchoolArgs) -> Result<()> {
         eprintln!("{}", one_line(&file.summary, a));
         Ok(())
     }
+}
+
+/// The limits of the run of `a` (memory, rows, snapshots, disk), checked without
+/// writing anything (for `cohesion ensemble`, before its first member).
+pub fn check(a: &SchoolArgs) -> Result<()> {
+    size::check(&a.options()?, &a.arrangement()?, &a.out).map(|_| ())
 }
 
 /// The human summary of a run.

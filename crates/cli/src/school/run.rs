@@ -1,91 +1,130 @@
-//! A school run into its directory: a fresh start or the resume from the checkpoint,
-//! the run through the file sink, the plots.
+//! A school run into its directory: the limits, then a fresh start (refused into a
+//! directory holding another run's output unless `--force`) or the resume from the
+//! checkpoint (the directory cut back to it), the run through the file sink, the
+//! plots.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use anyhow::{Context, Result, bail};
+use cohesion_studies::StudyError;
 use cohesion_studies::school::{
-    MetricsRow, SchoolOptions, SchoolState, SchoolSummary, Start, initial_group, run_school,
+    Arrangement, MetricsRow, SchoolOptions, SchoolState, SchoolSummary, Start, initial_group,
+    limits::swimmer_count, run_school,
 };
 use serde_json::Value;
 
 use super::args::SchoolArgs;
-use super::files::{Bar, Checkpoint, Files, HEADER};
+use super::checkpoint::{self, Mark, difference, run_key};
+use super::files::{Bar, COLLISIONS_HEADER, HEADER};
+use super::outdir::{output, remove_output, rewind};
+use super::sink::{Csv, Files};
 
-/// The checkpoint of `--out`, checked against the options, with `metrics.csv` cut
-/// back to the rows up to it.
-fn resume(a: &SchoolArgs, args: &Value) -> Result<SchoolState> {
-    let ckpt_path = a.out.join("checkpoint.json");
-    let metrics_path = a.out.join("metrics.csv");
-    let c: Checkpoint = serde_json::from_str(
-        &std::fs::read_to_string(&ckpt_path)
-            .with_context(|| format!("--resume: cannot read {}", ckpt_path.display()))?,
-    )
-    .context("--resume: malformed checkpoint")?;
-    if c.args != *args {
+/// Where a run starts and the marks of its two CSV files there.
+type Begin = (Start, Mark, Mark);
+
+/// The start from the checkpoint of `--out`, checked against the run and cut back
+/// to; `None` if there is no checkpoint (the run starts afresh, said on stderr).
+fn resume(a: &SchoolArgs, o: &SchoolOptions, arr: &Arrangement, run: &Value) -> Result<Option<Begin>> {
+    let path = a.out.join("checkpoint.json");
+    let Some(c) = checkpoint::read(&a.out)? else {
+        eprintln!(
+            "school: no checkpoint in {} (the run stopped before its first one): starting from t = 0",
+            a.out.display()
+        );
+        return Ok(None);
+    };
+    if let Some(d) = difference(&c.run, run) {
         bail!(
-            "--resume: {} belongs to a run with other options",
-            ckpt_path.display()
+            "--resume: {d} ({} belongs to another run; --force replaces it)",
+            path.display()
         );
     }
-    // Keep the metric rows up to the checkpoint.
-    let old = std::fs::read_to_string(&metrics_path).unwrap_or_default();
-    let mut kept = String::from(HEADER);
-    kept.push('\n');
-    for l in old.lines().skip(1) {
-        if l.split(',')
-            .next()
-            .and_then(|v| v.parse::<f64>().ok())
-            .is_some_and(|v| v <= c.state.t + 1e-9)
-        {
-            kept.push_str(l);
-            kept.push('\n');
+    let initial = usize::try_from(swimmer_count(arr)).unwrap_or(usize::MAX);
+    c.state.check(o, initial, c.t_end).map_err(|e| match e {
+        StudyError::Failed { reason, .. } => {
+            anyhow::anyhow!("--resume: {} is damaged: {reason}", path.display())
         }
+        e => crate::flags::to_cli(e),
+    })?;
+    let t = c.state.t;
+    if o.t_end > t + 1e-12 && !o.on_metrics_grid(t) {
+        bail!(
+            "--t-end: the run ended at t = {t}, not a multiple of --metrics-dt {}, and cannot be extended exactly; --force runs it afresh",
+            o.metrics_dt
+        );
     }
-    std::fs::write(&metrics_path, kept)?;
-    Ok(c.state)
+    rewind(&a.out, &c, o)?;
+    eprintln!("school: resuming {} from t = {t}", a.out.display());
+    Ok(Some((Start::Resume(c.state), c.metrics, c.collisions)))
+}
+
+/// A fresh start: the initial group, the directory emptied of an earlier run's
+/// output (refused without `--force` or `--resume`) and the headers written.
+fn fresh(a: &SchoolArgs, o: &SchoolOptions, arr: &Arrangement) -> Result<Begin> {
+    let found = output(&a.out);
+    if !found.is_empty() && !a.force && !a.resume {
+        bail!(
+            "{} holds the output of another run ({}): --resume continues it, --force replaces it",
+            a.out.display(),
+            found.join(", ")
+        );
+    }
+    let x = initial_group(o.model, arr).map_err(crate::flags::to_cli)?;
+    remove_output(&a.out)?;
+    std::fs::create_dir_all(a.out.join("snapshots"))
+        .with_context(|| format!("cannot create {}", a.out.display()))?;
+    let mut marks = [Mark::EMPTY; 2];
+    for (k, (name, header)) in [("metrics.csv", HEADER), ("collisions.csv", COLLISIONS_HEADER)]
+        .into_iter()
+        .enumerate()
+    {
+        let text = format!("{header}\n");
+        let p = a.out.join(name);
+        std::fs::write(&p, &text).with_context(|| format!("cannot write {}", p.display()))?;
+        marks[k].add(text.as_bytes());
+    }
+    Ok((Start::Fresh(x), marks[0], marks[1]))
 }
 
 /// Runs the school of `a` into its directory: the summary.
 pub(super) fn run(a: &SchoolArgs, options: &SchoolOptions) -> Result<SchoolSummary> {
+    let arrangement = a.arrangement()?;
+    super::size::check(options, &arrangement, &a.out)?;
+    if a.resume && a.force {
+        bail!("--force conflicts with --resume: --force starts afresh, --resume continues");
+    }
+    let run = run_key(&arrangement, options)?;
+    let begun = match a.resume {
+        true => resume(a, options, &arrangement, &run)?,
+        false => None,
+    };
+    let (start, m, c) = match begun {
+        Some(b) => b,
+        None => fresh(a, options, &arrangement)?,
+    };
     std::fs::create_dir_all(a.out.join("snapshots"))
         .with_context(|| format!("cannot create {}", a.out.display()))?;
-    let args = serde_json::to_value(a)?;
-    let metrics_path = a.out.join("metrics.csv");
-    let dim = if options.model == cohesion_model::ModelKind::TwoD {
-        2
-    } else {
-        3
-    };
-    let start = if a.resume {
-        Start::Resume(resume(a, &args)?)
-    } else {
-        let x = initial_group(options.model, &a.arrangement()?)?;
-        std::fs::write(&metrics_path, format!("{HEADER}\n"))?;
-        std::fs::write(
-            a.out.join("collisions.csv"),
-            "t,swimmer_a,swimmer_b,what,distance\n",
-        )?;
-        Start::Fresh(x)
-    };
+    let dim = if options.model == cohesion_model::ModelKind::TwoD { 2 } else { 3 };
     let bar = crate::progress::bar("{bar:40} t = {msg} ({eta} left)", "metrics rows");
     let mut sink = Files {
-        a,
+        out: &a.out,
         dim,
-        metrics: std::fs::OpenOptions::new()
-            .append(true)
-            .open(&metrics_path)
-            .with_context(|| format!("cannot open {}", metrics_path.display()))?,
-        args,
+        metrics: Csv::open(a.out.join("metrics.csv"), m)?,
+        collisions: Csv::open(a.out.join("collisions.csv"), c)?,
+        run,
+        t_end: options.t_end,
+        stop_at: a.stop_at,
+        abort_at: a.abort_at,
         bar: &bar,
     };
-    let end = run_school(start, options, &mut sink, &Bar(bar.clone()))?;
+    let end = run_school(start, options, &mut sink, &Bar(bar.clone()))
+        .map_err(crate::flags::to_cli)?;
     plot(&a.out, &end.state, &end.subgroups, &end.summary, dim)?;
     Ok(end.summary)
 }
 
 /// The rows of `metrics.csv` (of this process and of the runs it resumed).
-fn read_metrics(path: &PathBuf) -> Result<Vec<MetricsRow>> {
+fn read_metrics(path: &Path) -> Result<Vec<MetricsRow>> {
     let text = std::fs::read_to_string(path)?;
     Ok(text
         .lines()

@@ -14,16 +14,23 @@
 //! ([`Start::Resume`]). Collisions (`cohesion_model::Contact`, a cell list from
 //! `cohesion_model::contact::CELL_LIST_FROM` swimmers on) stop the run or remove the
 //! pair ([`CollisionPolicy`]). Swimmers are numbered from 1 and keep their numbers.
+//!
+//! Limits: the size of a run (swimmers, memory, rows, snapshots) is known from its
+//! options before any work ([`limits`], [`school_size`]); a state to resume from is
+//! checked against the options ([`SchoolState::check`]).
 
 mod arrangement;
 pub mod bench;
 pub mod ensemble;
+pub mod limits;
 pub mod milling;
 mod options;
+mod resume;
 mod run;
 mod state;
 
 pub use arrangement::{Arrangement, SPHERE_MIN_DISTANCE, initial_group};
+pub use limits::{SchoolSize, school_size};
 pub use options::{CollisionPolicy, SchoolOptions, Summation};
 pub use run::run_school;
 pub use state::{

@@ -77,7 +77,8 @@ pub struct SchoolOptions {
     pub rtol: f64,
     /// Interval of the metric rows (the run advances in chunks of this length).
     pub metrics_dt: f64,
-    /// Interval of the snapshots and checkpoints (rounded to a multiple of `metrics_dt`).
+    /// Interval of the snapshots and checkpoints: a multiple of `metrics_dt`, at least
+    /// [`super::limits::MIN_SNAPSHOT_DT`].
     pub snapshot_dt: f64,
     /// Summation of the induced velocities.
     pub summation: Summation,
@@ -121,6 +122,42 @@ fn unit_interval(option: &'static str, value: f64) -> Result<f64> {
 }
 
 impl SchoolOptions {
+    /// Metric rows per snapshot: `snapshot_dt / metrics_dt`, a whole number.
+    pub fn rows_per_snapshot(&self) -> u64 {
+        (self.snapshot_dt / self.metrics_dt).round().max(1.0) as u64
+    }
+
+    /// Whether time `t` lies on the grid of the metric rows (k × `metrics_dt`).
+    pub fn on_metrics_grid(&self, t: f64) -> bool {
+        let k = (t / self.metrics_dt).round();
+        (t - k * self.metrics_dt).abs() <= 1e-9 * self.metrics_dt.max(t.abs())
+    }
+
+    /// `snapshot_dt` is a whole multiple of `metrics_dt` and not below the resolution
+    /// of the snapshot names.
+    fn snapshot_multiple(&self) -> Result<()> {
+        let min = super::limits::MIN_SNAPSHOT_DT;
+        if self.snapshot_dt < min * (1.0 - 1e-9) {
+            return Err(StudyError::invalid(
+                "snapshot_dt",
+                self.snapshot_dt,
+                format!("at least {min} (snapshot names give the time to 10⁻³)"),
+            ));
+        }
+        let k = (self.snapshot_dt / self.metrics_dt).round();
+        if k < 1.0 || (self.snapshot_dt - k * self.metrics_dt).abs() > 1e-9 * self.snapshot_dt {
+            return Err(StudyError::Conflict {
+                option: "snapshot_dt",
+                other: "metrics_dt",
+                reason: format!(
+                    "the snapshot interval must be a whole multiple of the metrics interval, got {} and {}",
+                    self.snapshot_dt, self.metrics_dt
+                ),
+            });
+        }
+        Ok(())
+    }
+
     /// Checks the times, tolerances and the choice of model and summation.
     pub fn validate(&self) -> Result<()> {
         positive("t_end", self.t_end)?;
@@ -129,6 +166,7 @@ impl SchoolOptions {
         positive("metrics_dt", self.metrics_dt)?;
         positive("snapshot_dt", self.snapshot_dt)?;
         positive("cohesion_distance", self.cohesion_distance)?;
+        self.snapshot_multiple()?;
         unit_interval("theta", self.theta)?;
         unit_interval("accuracy", self.accuracy)?;
         if self.summation != Summation::Direct && self.model != ModelKind::ThreeD {

@@ -1,7 +1,9 @@
 //! The school run: chunks of `metrics_dt` on the N-swimmer field with the contact
 //! event; at a collision the run stops or, with `remove`, takes the pair out and goes
 //! on from the collision time within the chunk. RK4 restarts exactly at the chunk
-//! ends, so a resumed run repeats the steps of a run straight through.
+//! ends, so a resumed run repeats the steps of a run straight through. Checkpoints
+//! (snapshots with `checkpoint`) are at t = 0, at every multiple of `snapshot_dt`
+//! (counted from t = 0, not from the resume) and at the end time.
 
 use cohesion_analysis::{
     Dop853, IntegrateOptions, Rk4, Sampling, Termination, Trajectory, integrate,
@@ -51,14 +53,14 @@ fn go<K: Kernel, const D: usize>(
             let s = SchoolState::start(x, D);
             let m = metrics::<D>(&s.state, a.cohesion_distance);
             sink.metrics(&MetricsRow::new(0.0, &m))?;
-            sink.snapshot(&s, &m.labels, false)?;
+            sink.snapshot(&s, &m.labels, true)?;
             s
         }
     };
     let contact = Contact::default().event::<D>();
     let chunks = ((a.t_end - s.t) / a.metrics_dt).ceil().max(0.0) as u64;
     progress.start(chunks as usize, 0);
-    let every = (a.snapshot_dt / a.metrics_dt).round().max(1.0) as u64;
+    let every = a.rows_per_snapshot();
     let mut k = 0u64;
     let mut stop: Option<Collision> = None;
     while s.t < a.t_end - 1e-12 {
@@ -87,7 +89,10 @@ fn go<K: Kernel, const D: usize>(
             sink.snapshot(&s, &m.labels, false)?;
             break;
         }
-        if k.is_multiple_of(every) || s.t >= a.t_end - 1e-12 {
+        // The snapshots keep the schedule of the time, not of this process's chunks, so
+        // a resumed run writes the snapshots of a run straight through.
+        let row = (s.t / a.metrics_dt).round() as u64;
+        if (a.on_metrics_grid(s.t) && row.is_multiple_of(every)) || s.t >= a.t_end - 1e-12 {
             sink.snapshot(&s, &m.labels, true)?;
         }
     }

@@ -147,8 +147,9 @@ pub trait SchoolSink {
     /// A collision (with `remove`, the pair is taken out after this call).
     fn collision(&mut self, collision: &Collision) -> Result<()>;
     /// A snapshot: the state and each swimmer's subgroup (0 = the largest). At t = 0
-    /// of a fresh run, every `snapshot_dt` and at the end time with `checkpoint`
-    /// (the run can resume from `state`), and at a stopping collision without.
+    /// of a fresh run, at every multiple of `snapshot_dt` and at the end time with
+    /// `checkpoint` (the run can resume from `state`), and at a stopping collision
+    /// without.
     fn snapshot(
         &mut self,
         state: &SchoolState,

@@ -20,4 +20,4 @@ mod school;
 pub use calibrate::{CalibrationRow, ErrorFit, FmmCalibration, calibrate_fmm};
 pub use observer::BenchObserver;
 pub use rows::{FmmSettings, SchoolBench, SchoolBenchRow};
-pub use school::bench_school;
+pub use school::{BYTES_PER_SWIMMER, MAX_SWIMMERS, bench_school};

@@ -10,6 +10,7 @@ use cohesion_model::{FreeSwimmers, Kernel3d, VectorField};
 use super::measure::{error, rk4_step, time, tree_induced};
 use super::observer::BenchObserver;
 use super::rows::{FmmSettings, SchoolBench, SchoolBenchRow};
+use crate::budget::Budget;
 use crate::error::{Result, StudyError, at_least};
 
 /// The random ball of the benchmark.
@@ -19,19 +20,44 @@ pub(super) fn group(n: usize, seed: u64) -> Result<Vec<f64>> {
     )?))
 }
 
+/// The largest group of the benchmark.
+pub const MAX_SWIMMERS: usize = 1_000_000;
+/// Bytes per swimmer of the benchmark at its largest size, about (the FMM's tree and
+/// the RK4 stages).
+pub const BYTES_PER_SWIMMER: u128 = 4096;
+
 /// Runs the school benchmark for the sizes 10², 10³, … 10⁶ within
-/// `min_swimmers..=max_swimmers` (`max_swimmers` at least 100) with the FMM at
-/// `accuracy` (in (0, 1)).
+/// `min_swimmers..=max_swimmers` (`max_swimmers` within 100..=[`MAX_SWIMMERS`],
+/// `min_swimmers` at most `max_swimmers`) with the FMM at `accuracy` (in (0, 1)); the
+/// largest size's memory is checked against `budget` first.
 pub fn bench_school(
     min_swimmers: usize,
     max_swimmers: usize,
     accuracy: f64,
+    budget: Budget,
     observer: &mut dyn BenchObserver,
 ) -> Result<SchoolBench> {
     if !(accuracy.is_finite() && accuracy > 0.0 && accuracy < 1.0) {
         return Err(StudyError::invalid("accuracy", accuracy, "in (0, 1)"));
     }
     at_least("max_swimmers", max_swimmers, 100)?;
+    if max_swimmers > MAX_SWIMMERS {
+        return Err(StudyError::TooLarge {
+            option: "max_swimmers",
+            value: max_swimmers.to_string(),
+            requested: max_swimmers as u128,
+            unit: "swimmers (the benchmark's sizes are 10² … 10⁶)",
+            limit: MAX_SWIMMERS as u128,
+        });
+    }
+    if min_swimmers > max_swimmers {
+        return Err(StudyError::invalid(
+            "min_swimmers",
+            min_swimmers,
+            format!("at most --max-swimmers ({max_swimmers})"),
+        ));
+    }
+    budget.check("max_swimmers", max_swimmers, max_swimmers as u128, BYTES_PER_SWIMMER)?;
     let prm = FmmParams::for_accuracy(accuracy);
     let theta = 0.3;
     let mut rows = Vec::new();

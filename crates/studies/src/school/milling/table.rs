@@ -35,8 +35,44 @@ impl Default for MillingOptions {
 impl MillingOptions {
     /// The largest ring whose stability is computed (the eigenproblem is O(N³)).
     pub const MAX_STABILITY_N: usize = 200;
+    /// The largest ring (a ring of N costs about N² pair evaluations: ~1 s at N = 10³).
+    pub const MAX_N: usize = 20_000;
+    /// The most pair evaluations of a table, Σ N² over the range (about 20 minutes).
+    pub const MAX_WORK: u128 = 1_000_000_000;
 
-    /// Checks the range, the model and the size of the eigenproblems.
+    /// Σ N² over the range (the work of the table, in pair evaluations).
+    pub fn work(&self) -> u128 {
+        let sq = |n: u128| n * (n + 1) * (2 * n + 1) / 6;
+        let (lo, hi) = (self.n_min as u128, self.n_max.min(Self::MAX_N) as u128);
+        sq(hi) - sq(lo.saturating_sub(1).min(hi))
+    }
+
+    /// The range within [`MillingOptions::MAX_N`] and [`MillingOptions::MAX_WORK`].
+    fn check_size(&self) -> Result<()> {
+        let value = format!("{}:{}", self.n_min, self.n_max);
+        if self.n_max > Self::MAX_N {
+            return Err(StudyError::TooLarge {
+                option: "n_max",
+                value,
+                requested: self.n_max as u128,
+                unit: "swimmers in a ring",
+                limit: Self::MAX_N as u128,
+            });
+        }
+        if self.work() > Self::MAX_WORK {
+            return Err(StudyError::TooLarge {
+                option: "n_max",
+                value,
+                requested: self.work(),
+                unit: "pair evaluations (the sum of N² over the range)",
+                limit: Self::MAX_WORK,
+            });
+        }
+        Ok(())
+    }
+
+    /// Checks the range, the model, the size of the table ([`MillingOptions::MAX_N`],
+    /// [`MillingOptions::MAX_WORK`]) and of the eigenproblems.
     pub fn validate(&self) -> Result<()> {
         if self.n_min < 3 || self.n_max < self.n_min {
             return Err(StudyError::invalid(
@@ -52,6 +88,7 @@ impl MillingOptions {
                 "3d or 2d (milling is for the source–sink models)",
             ));
         }
+        self.check_size()?;
         if self.stability && self.n_max > Self::MAX_STABILITY_N {
             return Err(StudyError::TooLarge {
                 option: "n_max",

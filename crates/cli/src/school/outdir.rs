@@ -1,0 +1,113 @@
+//! The run directory: whether it holds a run's output, its removal (`--force`), and
+//! its files cut back to a checkpoint (`--resume`).
+//!
+//! A run's output is `metrics.csv`, `collisions.csv`, `checkpoint.json`,
+//! `summary.json`, `metrics.svg`, `snapshot.svg` and `snapshots/t<time>.csv`; other
+//! files in the directory are never touched. On resume `metrics.csv` and
+//! `collisions.csv` must begin with exactly the bytes the checkpoint recorded (else
+//! the resume is refused: they cannot be rebuilt) and are cut back to them, the
+//! snapshots after the checkpoint are removed (and the checkpoint's own when the run
+//! is extended past it and it is not on the `--snapshot-dt` schedule: it was the old
+//! end), and the summary and plots of an earlier end are removed.
+
+use std::path::Path;
+
+use anyhow::{Context, Result, bail};
+use cohesion_studies::school::SchoolOptions;
+
+use super::checkpoint::{Checkpoint, Mark};
+use super::sink::{snapshot_name, snapshot_time};
+
+/// The files of a run's output (besides `snapshots/`).
+const FILES: [&str; 6] = [
+    "metrics.csv",
+    "collisions.csv",
+    "checkpoint.json",
+    "summary.json",
+    "metrics.svg",
+    "snapshot.svg",
+];
+
+/// The snapshot files in `dir/snapshots` with their times.
+fn snapshots(dir: &Path) -> Vec<(std::path::PathBuf, f64)> {
+    let Ok(entries) = std::fs::read_dir(dir.join("snapshots")) else {
+        return Vec::new();
+    };
+    entries
+        .filter_map(|e| e.ok())
+        .filter_map(|e| {
+            let t = snapshot_time(e.file_name().to_str()?)?;
+            Some((e.path(), t))
+        })
+        .collect()
+}
+
+/// The run output found in `dir` (file names; `snapshots/` if it holds any).
+pub(super) fn output(dir: &Path) -> Vec<String> {
+    let mut found: Vec<String> = FILES
+        .iter()
+        .filter(|f| dir.join(f).exists())
+        .map(|f| f.to_string())
+        .collect();
+    if !snapshots(dir).is_empty() {
+        found.push("snapshots/".into());
+    }
+    found
+}
+
+/// Removes the run output in `dir` (`--force`, or a run without a checkpoint).
+pub(super) fn remove_output(dir: &Path) -> Result<()> {
+    for f in FILES {
+        remove(&dir.join(f))?;
+    }
+    for (p, _) in snapshots(dir) {
+        remove(&p)?;
+    }
+    Ok(())
+}
+
+fn remove(p: &Path) -> Result<()> {
+    match std::fs::remove_file(p) {
+        Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
+            Err(e).with_context(|| format!("cannot remove {}", p.display()))
+        }
+        _ => Ok(()),
+    }
+}
+
+/// Cuts `dir/name` back to `mark`, or refuses if it does not begin with those bytes.
+fn cut(dir: &Path, name: &str, mark: Mark, t: f64) -> Result<()> {
+    let p = dir.join(name);
+    if Mark::of_file(&p, mark.bytes) != Some(mark) {
+        bail!(
+            "--resume: {} does not hold the rows up to the checkpoint at t = {t} (truncated, emptied, deleted or edited since); --force starts the run afresh",
+            p.display()
+        );
+    }
+    let f = std::fs::OpenOptions::new()
+        .write(true)
+        .open(&p)
+        .with_context(|| format!("cannot open {}", p.display()))?;
+    f.set_len(mark.bytes)
+        .with_context(|| format!("cannot cut {} back to the checkpoint", p.display()))
+}
+
+/// `dir` as it was at checkpoint `c`, for a run of `options` to resume from it.
+pub(super) fn rewind(dir: &Path, c: &Checkpoint, options: &SchoolOptions) -> Result<()> {
+    let t = c.state.t;
+    cut(dir, "metrics.csv", c.metrics, t)?;
+    cut(dir, "collisions.csv", c.collisions, t)?;
+    let own = snapshot_time(&snapshot_name(t)).unwrap_or(t);
+    let rows = (t / options.metrics_dt).round() as u64;
+    let on_schedule = options.on_metrics_grid(t) && rows.is_multiple_of(options.rows_per_snapshot());
+    let extended = options.t_end > t + 1e-12;
+    for (p, s) in snapshots(dir) {
+        if s > own + 1e-4 || (extended && !on_schedule && (s - own).abs() <= 1e-4 && t > 0.0) {
+            remove(&p)?;
+        }
+    }
+    for f in ["summary.json", "metrics.svg", "snapshot.svg"] {
+        remove(&dir.join(f))?;
+    }
+    Ok(())
+}
