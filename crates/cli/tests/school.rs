@@ -61,7 +61,7 @@ fn resumed_run_equals_straight_run() {
     v.extend(["--resume".into(), "--spacing".into(), "2".into()]);
     let o = run(v);
     assert_eq!(o.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&o.stderr).contains("other options"));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--spacing is 2 here, 1.5 in the run"));
 }
 
 #[test]

@@ -27,8 +27,8 @@ mod layout;
 mod list;
 mod merge;
 use layout::member_dir;
-use list::list;
 pub use list::MAX_MEMBERS;
+use list::list;
 pub use merge::{EnsembleMergeArgs, merge};
 
 /// Arguments of `cohesion ensemble`.
@@ -87,11 +87,11 @@ fn check_sizes(a: &EnsembleArgs, list: &[Member]) -> Result<()> {
 /// `cohesion ensemble`.
 pub fn run(a: &EnsembleArgs) -> Result<()> {
     let list = list(a)?;
+    check_sizes(a, &list)?;
     let root = &a.school.out;
     std::fs::create_dir_all(root).with_context(|| format!("cannot create {}", root.display()))?;
     let spec = spec(a, &list)?;
     let spec_path = root.join("ensemble.json");
-    check_sizes(a, &list)?;
     if a.school.force {
         crate::files::write_text(&spec_path, &(serde_json::to_string_pretty(&spec)? + "\n"))?;
     } else if let Ok(text) = std::fs::read_to_string(&spec_path) {

@@ -131,7 +131,9 @@ pub(super) fn read(dir: &Path) -> Result<Option<Checkpoint>> {
     let text = match std::fs::read_to_string(&path) {
         Ok(t) => t,
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
-        Err(e) => return Err(e).with_context(|| format!("--resume: cannot read {}", path.display())),
+        Err(e) => {
+            return Err(e).with_context(|| format!("--resume: cannot read {}", path.display()));
+        }
     };
     match serde_json::from_str(&text) {
         Ok(c) => Ok(Some(c)),

@@ -99,7 +99,8 @@ pub(super) fn rewind(dir: &Path, c: &Checkpoint, options: &SchoolOptions) -> Res
     cut(dir, "collisions.csv", c.collisions, t)?;
     let own = snapshot_time(&snapshot_name(t)).unwrap_or(t);
     let rows = (t / options.metrics_dt).round() as u64;
-    let on_schedule = options.on_metrics_grid(t) && rows.is_multiple_of(options.rows_per_snapshot());
+    let on_schedule =
+        options.on_metrics_grid(t) && rows.is_multiple_of(options.rows_per_snapshot());
     let extended = options.t_end > t + 1e-12;
     for (p, s) in snapshots(dir) {
         if s > own + 1e-4 || (extended && !on_schedule && (s - own).abs() <= 1e-4 && t > 0.0) {

@@ -24,7 +24,12 @@ type Begin = (Start, Mark, Mark);
 
 /// The start from the checkpoint of `--out`, checked against the run and cut back
 /// to; `None` if there is no checkpoint (the run starts afresh, said on stderr).
-fn resume(a: &SchoolArgs, o: &SchoolOptions, arr: &Arrangement, run: &Value) -> Result<Option<Begin>> {
+fn resume(
+    a: &SchoolArgs,
+    o: &SchoolOptions,
+    arr: &Arrangement,
+    run: &Value,
+) -> Result<Option<Begin>> {
     let path = a.out.join("checkpoint.json");
     let Some(c) = checkpoint::read(&a.out)? else {
         eprintln!(
@@ -74,9 +79,12 @@ fn fresh(a: &SchoolArgs, o: &SchoolOptions, arr: &Arrangement) -> Result<Begin> 
     std::fs::create_dir_all(a.out.join("snapshots"))
         .with_context(|| format!("cannot create {}", a.out.display()))?;
     let mut marks = [Mark::EMPTY; 2];
-    for (k, (name, header)) in [("metrics.csv", HEADER), ("collisions.csv", COLLISIONS_HEADER)]
-        .into_iter()
-        .enumerate()
+    for (k, (name, header)) in [
+        ("metrics.csv", HEADER),
+        ("collisions.csv", COLLISIONS_HEADER),
+    ]
+    .into_iter()
+    .enumerate()
     {
         let text = format!("{header}\n");
         let p = a.out.join(name);
@@ -104,7 +112,11 @@ pub(super) fn run(a: &SchoolArgs, options: &SchoolOptions) -> Result<SchoolSumma
     };
     std::fs::create_dir_all(a.out.join("snapshots"))
         .with_context(|| format!("cannot create {}", a.out.display()))?;
-    let dim = if options.model == cohesion_model::ModelKind::TwoD { 2 } else { 3 };
+    let dim = if options.model == cohesion_model::ModelKind::TwoD {
+        2
+    } else {
+        3
+    };
     let bar = crate::progress::bar("{bar:40} t = {msg} ({eta} left)", "metrics rows");
     let mut sink = Files {
         out: &a.out,
@@ -117,8 +129,8 @@ pub(super) fn run(a: &SchoolArgs, options: &SchoolOptions) -> Result<SchoolSumma
         abort_at: a.abort_at,
         bar: &bar,
     };
-    let end = run_school(start, options, &mut sink, &Bar(bar.clone()))
-        .map_err(crate::flags::to_cli)?;
+    let end =
+        run_school(start, options, &mut sink, &Bar(bar.clone())).map_err(crate::flags::to_cli)?;
     plot(&a.out, &end.state, &end.subgroups, &end.summary, dim)?;
     Ok(end.summary)
 }

@@ -66,9 +66,9 @@ impl Files<'_> {
     /// The end of the process as a kill at `t` would leave the files (for testing).
     fn abort(&self, t: f64) -> Result<(), StudyError> {
         match self.abort_at {
-            Some(at) if t >= at - 1e-12 && t < self.t_end - 1e-12 => Err(StudyError::Sink(format!(
-                "stopped at t = {t} as asked (--abort-at); continue with --resume"
-            ))),
+            Some(at) if t >= at - 1e-12 && t < self.t_end - 1e-12 => Err(StudyError::Sink(
+                format!("stopped at t = {t} as asked (--abort-at); continue with --resume"),
+            )),
             _ => Ok(()),
         }
     }

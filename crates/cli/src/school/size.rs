@@ -15,8 +15,8 @@ pub(super) fn check(
     arrangement: &Arrangement,
     out: &Path,
 ) -> Result<SchoolSize> {
-    let size = school_size(options, arrangement, crate::limits::budget())
-        .map_err(crate::flags::to_cli)?;
+    let size =
+        school_size(options, arrangement, crate::limits::budget()).map_err(crate::flags::to_cli)?;
     let (flag, value) = if size.snapshots.saturating_mul(size.swimmers) > size.metrics_rows {
         ("--snapshot-dt", options.snapshot_dt)
     } else {

@@ -89,7 +89,11 @@ pub fn swimmer_count(a: &Arrangement) -> u128 {
 /// Bytes of memory a run holds per swimmer, about (measured: 0.6 KiB direct, 0.9 KiB
 /// tree, 1.6 KiB FMM at N = 10⁵, with the snapshot text).
 pub fn bytes_per_swimmer(options: &SchoolOptions) -> u128 {
-    let d: u128 = if options.model == ModelKind::TwoD { 2 } else { 3 };
+    let d: u128 = if options.model == ModelKind::TwoD {
+        2
+    } else {
+        3
+    };
     // State, stages and metrics: ~20 copies of the 2D numbers; the snapshot text.
     let base = 20 * 2 * d * 8 + 2 * SNAPSHOT_BYTES;
     match options.summation {
@@ -115,15 +119,31 @@ pub fn school_size(
         snapshots: intervals(options.t_end, options.snapshot_dt).saturating_add(2),
         memory: swimmers.saturating_mul(each),
     };
-    limit("metrics_dt", options.metrics_dt, size.metrics_rows, MAX_METRICS_ROWS, "rows")?;
-    limit("snapshot_dt", options.snapshot_dt, size.snapshots, MAX_SNAPSHOTS, "snapshots")?;
+    limit(
+        "metrics_dt",
+        options.metrics_dt,
+        size.metrics_rows,
+        MAX_METRICS_ROWS,
+        "rows",
+    )?;
+    limit(
+        "snapshot_dt",
+        options.snapshot_dt,
+        size.snapshots,
+        MAX_SNAPSHOTS,
+        "snapshots",
+    )?;
     Ok(size)
 }
 
 /// ⌈t / dt⌉ (saturating; the options are validated positive).
 fn intervals(t: f64, dt: f64) -> u128 {
     let k = (t / dt * (1.0 - 1e-12)).ceil();
-    if k.is_finite() && k < 1e30 { k.max(0.0) as u128 } else { u128::MAX }
+    if k.is_finite() && k < 1e30 {
+        k.max(0.0) as u128
+    } else {
+        u128::MAX
+    }
 }
 
 fn limit(option: &'static str, value: f64, n: u128, max: u128, unit: &'static str) -> Result<()> {
@@ -145,26 +165,47 @@ mod tests {
 
     #[test]
     fn counts_match_the_lattices() {
-        let tri = Arrangement::Triangle { rows: 6, spacing: 2.0 };
+        let tri = Arrangement::Triangle {
+            rows: 6,
+            spacing: 2.0,
+        };
         assert_eq!(swimmer_count(&tri), 21);
-        let dia = Arrangement::Diamond { rows: 3, spacing: 2.0 };
+        let dia = Arrangement::Diamond {
+            rows: 3,
+            spacing: 2.0,
+        };
         assert_eq!(swimmer_count(&dia), 9);
         for layers in 0..5 {
-            let o = Arrangement::Octahedron { layers, spacing: 2.0 };
-            let built = cohesion_model::school::octahedron(layers, 2.0).unwrap().len();
+            let o = Arrangement::Octahedron {
+                layers,
+                spacing: 2.0,
+            };
+            let built = cohesion_model::school::octahedron(layers, 2.0)
+                .unwrap()
+                .len();
             assert_eq!(swimmer_count(&o), built as u128);
         }
-        let huge = Arrangement::Triangle { rows: usize::MAX, spacing: 2.0 };
+        let huge = Arrangement::Triangle {
+            rows: usize::MAX,
+            spacing: 2.0,
+        };
         assert_eq!(swimmer_count(&huge), u128::MAX / 2);
     }
 
     #[test]
     fn huge_runs_are_refused_before_work() {
         let o = SchoolOptions::default();
-        let a = Arrangement::Octahedron { layers: 100_000, spacing: 2.0 };
+        let a = Arrangement::Octahedron {
+            layers: 100_000,
+            spacing: 2.0,
+        };
         let e = school_size(&o, &a, Budget::bytes(8 << 30)).unwrap_err();
         assert_eq!(e.option(), Some("rows"));
-        let fine = SchoolOptions { metrics_dt: 1e-9, snapshot_dt: 1.0, ..o };
+        let fine = SchoolOptions {
+            metrics_dt: 1e-9,
+            snapshot_dt: 1.0,
+            ..o
+        };
         let a = Arrangement::Ring { n: 12, radius: 3.0 };
         let e = school_size(&fine, &a, Budget::UNLIMITED).unwrap_err();
         assert_eq!(e.option(), Some("metrics_dt"));

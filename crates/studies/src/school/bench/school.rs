@@ -57,7 +57,12 @@ pub fn bench_school(
             format!("at most --max-swimmers ({max_swimmers})"),
         ));
     }
-    budget.check("max_swimmers", max_swimmers, max_swimmers as u128, BYTES_PER_SWIMMER)?;
+    budget.check(
+        "max_swimmers",
+        max_swimmers,
+        max_swimmers as u128,
+        BYTES_PER_SWIMMER,
+    )?;
     let prm = FmmParams::for_accuracy(accuracy);
     let theta = 0.3;
     let mut rows = Vec::new();
