@@ -1,6 +1,7 @@
 //! `cohesion ensemble` and `ensemble-merge`: an ensemble run in two shards (one of
 //! them interrupted and resumed) merges into exactly the file of the same ensemble
-//! run in one process; incomplete or mixed ensembles are refused with a message.
+//! run in one process; incomplete or mixed ensembles are refused with a message, and
+//! `--force` replaces an ensemble of other options.
 
 use std::path::{Path, PathBuf};
 
@@ -128,4 +129,36 @@ fn bad_ensemble_input() {
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("cannot read"));
     let _ = std::fs::remove_dir_all(d);
+}
+
+/// `--force` replaces an ensemble of other options: every member is run afresh, and
+/// the merged file equals that of the new ensemble run into an empty directory.
+#[test]
+fn force_replaces_an_ensemble_of_other_options() {
+    let (old, new) = (dir("force-old"), dir("force-new"));
+    let small = ["--sizes", "12", "--seeds", "1:2", "--t-end", "2"];
+    ok(&ensemble(&old, &small));
+    let mut other = small.to_vec();
+    other.extend(["--dt", "0.02"]);
+    let o = ensemble(&old, &other);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("different ensemble"));
+    other.push("--force");
+    ok(&ensemble(&old, &other));
+    other.pop();
+    ok(&ensemble(&new, &other));
+    let merged = |d: &Path| {
+        let out = d.join("merged.csv");
+        ok(&cohesion(&[
+            "ensemble-merge",
+            d.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ]));
+        std::fs::read_to_string(out).unwrap()
+    };
+    assert_eq!(merged(&old), merged(&new));
+    for d in [old, new] {
+        let _ = std::fs::remove_dir_all(d);
+    }
 }

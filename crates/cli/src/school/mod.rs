@@ -2,14 +2,28 @@
 //! `cohesion_studies::school::run_school`, with the time series written to files.
 //!
 //! The run advances in chunks of `--metrics-dt`; after each chunk the metrics are
-//! appended (and flushed) to `metrics.csv`, and at every `--snapshot-dt` the state is
-//! written to `snapshots/t<time>.csv` and to `checkpoint.json` (atomically). With
-//! `--resume` a run continues from its checkpoint, dropping metric rows after it.
-//! Collision policy (`--on-collision`): `stop` ends the run at the first contact of
-//! two swimmers; `remove` takes the pair out and continues (every collision is in
+//! appended (and flushed) to `metrics.csv`, and at t = 0, every `--snapshot-dt` (a
+//! whole multiple of `--metrics-dt`) and at the end the state is written to
+//! `snapshots/t<time>.csv` and then to `checkpoint.json` (atomically). Collision
+//! policy (`--on-collision`): `stop` ends the run at the first contact of two
+//! swimmers; `remove` takes the pair out and continues (every collision is in
 //! `collisions.csv` with its time, the swimmers' numbers from 1, and the limiting
 //! distance; the run stops when fewer than two would remain). Swimmers are numbered
 //! from 1 in every file and in the JSON.
+//!
+//! Rules:
+//! - limits before any file ([`size`]): swimmers counted from the options against
+//!   the memory budget, at most 10⁶ metric rows and 10⁵ snapshots, the bytes to be
+//!   written against the free disk space; a refusal is one line naming the flag;
+//! - a directory holding another run's output is refused unless `--resume` or
+//!   `--force` (which removes that run's files, and only those: [`outdir`]);
+//! - a checkpoint names its run by the options that decide the results, not by path
+//!   spellings, and records how far `metrics.csv` and `collisions.csv` had got
+//!   ([`checkpoint`]); `--resume` refuses a differing option by its flag, a damaged
+//!   checkpoint or CSV file, and otherwise cuts the directory back to the checkpoint
+//!   and goes on, so the files equal those of one run straight through — also with
+//!   a larger `--t-end`, which extends the run; without a checkpoint the run starts
+//!   from t = 0 (said on stderr).
 
 mod args;
 mod checkpoint;
