@@ -95,9 +95,10 @@ fn shown(v: Option<&Value>) -> String {
         None | Some(Value::Null) => "not set".into(),
         Some(Value::String(s)) => s.clone(),
         Some(Value::Array(_)) => "other swimmers".into(),
-        Some(Value::Number(n)) => n
-            .as_u64()
-            .map_or_else(|| n.as_f64().unwrap_or(f64::NAN).to_string(), |u| u.to_string()),
+        Some(Value::Number(n)) => n.as_u64().map_or_else(
+            || n.as_f64().unwrap_or(f64::NAN).to_string(),
+            |u| u.to_string(),
+        ),
         Some(v) => v.to_string(),
     }
 }

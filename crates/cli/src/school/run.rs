@@ -135,16 +135,21 @@ pub(super) fn run(a: &SchoolArgs, options: &SchoolOptions) -> Result<SchoolSumma
     Ok(end.summary)
 }
 
-/// The rows of `metrics.csv` (of this process and of the runs it resumed).
+/// The rows of `metrics.csv` (of this process and of the runs it resumed), read a
+/// line at a time, without the subgroup sizes.
 fn read_metrics(path: &Path) -> Result<Vec<MetricsRow>> {
-    let text = std::fs::read_to_string(path)?;
-    Ok(text
-        .lines()
-        .skip(1)
-        .filter_map(|l| {
-            let f: Vec<&str> = l.split(',').collect();
-            let v: Vec<f64> = f.iter().take(7).filter_map(|v| v.parse().ok()).collect();
-            (v.len() == 7).then(|| MetricsRow {
+    use std::io::BufRead as _;
+    let f = std::fs::File::open(path).with_context(|| format!("cannot read {}", path.display()))?;
+    let mut rows = Vec::new();
+    for l in std::io::BufReader::new(f).lines().skip(1) {
+        let l = l.with_context(|| format!("cannot read {}", path.display()))?;
+        let v: Vec<f64> = l
+            .split(',')
+            .take(7)
+            .filter_map(|v| v.parse().ok())
+            .collect();
+        if v.len() == 7 {
+            rows.push(MetricsRow {
                 t: v[0],
                 alive: v[1] as usize,
                 subgroups: v[2] as usize,
@@ -152,13 +157,11 @@ fn read_metrics(path: &Path) -> Result<Vec<MetricsRow>> {
                 diverged_fraction: v[4],
                 polarisation: v[5],
                 milling: v[6],
-                sizes: f
-                    .get(7)
-                    .map(|s| s.split(' ').filter_map(|n| n.parse().ok()).collect())
-                    .unwrap_or_default(),
-            })
-        })
-        .collect())
+                sizes: Vec::new(), // not plotted (a row may list N sizes)
+            });
+        }
+    }
+    Ok(rows)
 }
 
 /// `metrics.svg` and `snapshot.svg`.
