@@ -189,7 +189,10 @@ mod tests {
             rows: usize::MAX,
             spacing: 2.0,
         };
-        assert!(swimmer_count(&huge) > 1 << 126, "counted in u128, no overflow");
+        assert!(
+            swimmer_count(&huge) > 1 << 126,
+            "counted in u128, no overflow"
+        );
     }
 
     #[test]
