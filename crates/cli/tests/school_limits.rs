@@ -33,6 +33,8 @@ fn requests_beyond_the_limits_are_refused_before_work() {
         ),
         (
             &[
+                "--max-memory",
+                "8G",
                 "school",
                 "--arrangement",
                 "sphere",
