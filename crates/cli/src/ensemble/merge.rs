@@ -64,6 +64,11 @@ fn read(dirs: &[PathBuf]) -> Result<(Value, BTreeMap<usize, SummaryFile>)> {
 
 /// `cohesion ensemble-merge`.
 pub fn merge(a: &EnsembleMergeArgs) -> Result<()> {
+    crate::files::regular_file(
+        "--out",
+        &a.out,
+        "ensemble-merge writes a sidecar beside its output",
+    )?;
     let (spec, found) = read(&a.dirs)?;
     let members: Vec<Member> = serde_json::from_value(spec["members"].clone())
         .context("malformed ensemble.json: members")?;

@@ -88,7 +88,7 @@ fn fresh(a: &SchoolArgs, o: &SchoolOptions, arr: &Arrangement) -> Result<Begin> 
     {
         let text = format!("{header}\n");
         let p = a.out.join(name);
-        std::fs::write(&p, &text).with_context(|| format!("cannot write {}", p.display()))?;
+        crate::files::write_text(&p, &text)?;
         marks[k].add(text.as_bytes());
     }
     Ok((Start::Fresh(x), marks[0], marks[1]))

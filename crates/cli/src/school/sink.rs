@@ -139,5 +139,5 @@ fn write_snapshot(dir: &Path, s: &SchoolState, subgroups: &[usize], d: usize) ->
         writeln!(text, "{},{},{}", s.swimmers[i], v.join(","), subgroups[i])?;
     }
     let path = dir.join("snapshots").join(snapshot_name(s.t));
-    std::fs::write(&path, text).with_context(|| format!("cannot write {}", path.display()))
+    crate::files::write_text(&path, &text)
 }
