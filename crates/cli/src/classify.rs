@@ -19,7 +19,8 @@ pub struct ClassifyArgs {
     #[arg(long, allow_hyphen_values = true)]
     pub dy: f64,
     /// Relative heading, radians (pi/4 etc. accepted).
-    #[arg(long, allow_hyphen_values = true, value_parser = crate::angle::parse_angle, default_value = "0")]
+    #[arg(long, allow_hyphen_values = true, value_parser = crate::angle::parse_angle, default_value = "0",
+          conflicts_with_all = ["dz", "dalpha", "dbeta"])]
     pub dtheta: f64,
     /// Non-planar pair (paper §III.D convention, `docs/model.md`).
     #[command(flatten)]

@@ -7,7 +7,8 @@
 use cohesion_studies::StudyError;
 
 /// Field names whose flag is not `--` + the name in kebab case.
-pub const RENAMED: [(&str, &str); 8] = [
+pub const RENAMED: [(&str, &str); 9] = [
+    ("grid", "the grid"),
     ("n_min", "--n"),
     ("n_max", "--n"),
     ("dalpha_deg", "--dalpha"),

@@ -54,7 +54,7 @@ pub fn slice(
         dalpha_deg,
         dbeta_deg,
     };
-    let points = slice.points()?;
+    let points = slice.points_within(&crate::limits::budget())?;
     let desc = PointsDescription::NonPlanar(NonPlanarDescription::new([lx, ly, la, lb], spec.dz));
     let description = SweepDescription {
         model: ModelKind::ThreeD,

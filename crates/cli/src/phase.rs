@@ -10,7 +10,7 @@ use cohesion_model::ModelKind;
 use cohesion_plot::phase::{locus_extent, plot_phase, plot_volume};
 use cohesion_studies::sweep::{
     DthetaDescription, GridDescription, ListDescription, PlanarGrid, PointsDescription,
-    SweepDescription, dtheta_slices, sweep_planar,
+    SweepDescription, dtheta_slices, planar_size, sweep_planar,
 };
 
 pub use crate::sweep::SweepArgs;
@@ -34,10 +34,10 @@ pub struct PhaseArgs {
     #[arg(long, default_value = "0", allow_hyphen_values = true, value_parser = crate::angle::parse_angle)]
     pub dtheta: f64,
     /// Instead of one Δθ: the slices Δθ = kπ/N, k = 1..N (the appendix figures).
-    #[arg(long)]
+    #[arg(long, conflicts_with = "dtheta")]
     pub dtheta_slices: Option<usize>,
     /// Instead of a grid: classify the configurations of a CSV file with columns dx,dy,dtheta.
-    #[arg(long, conflicts_with_all = ["dtheta_slices"])]
+    #[arg(long, conflicts_with_all = ["dtheta_slices", "dx", "dy", "dtheta"])]
     pub points: Option<PathBuf>,
     /// Write an SVG of the diagram(s).
     #[arg(long)]
@@ -98,6 +98,9 @@ pub struct MergeArgs {
     pub json: bool,
 }
 
+/// An upper estimate of the bytes of a row of a sweep's CSV, for the free-space check.
+const ROW_BYTES: u128 = 256;
+
 /// Runs (or resumes) the planar sweep of `points` described by `desc` into the files of
 /// `run`, and reports it on stderr: the description and the outcome.
 pub fn planar(
@@ -108,6 +111,8 @@ pub fn planar(
     o: &ClassifyOptions,
 ) -> Result<(SweepDescription, Outcome<[f64; 3]>)> {
     o.validate()?;
+    let n = points.len() as u128;
+    crate::limits::check_disk(&run.out, "the sweep", &format!("{n} points"), n * ROW_BYTES)?;
     let spec = SweepDescription {
         model,
         points: desc,
@@ -150,7 +155,8 @@ pub fn grid(
         dy: ly,
         dtheta,
     });
-    let (spec, outcome) = planar(model, &grid.points()?, desc, run, o)?;
+    let points = grid.points_within(&crate::limits::budget())?;
+    let (spec, outcome) = planar(model, &points, desc, run, o)?;
     Ok((spec, outcome, grid))
 }
 
@@ -187,7 +193,12 @@ pub fn run_phase(a: &PhaseArgs) -> Result<()> {
         planar(a.model, &read_points(p)?, desc, &a.sweep.run(), &o)?
     } else {
         let dtheta = match a.dtheta_slices {
-            Some(n) => dtheta_slices(n)?,
+            Some(n) => {
+                // The size of the grid before its n slices are built.
+                let (dx, dy) = (parse_axis("dx", &a.dx)?.1, parse_axis("dy", &a.dy)?.1);
+                planar_size(&dx, &dy, n.max(1), &crate::limits::budget())?;
+                dtheta_slices(n)?
+            }
             None => vec![cohesion_studies::finite("dtheta", a.dtheta)?],
         };
         let axes = (a.dx.as_str(), a.dy.as_str());

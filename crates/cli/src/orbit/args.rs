@@ -20,7 +20,8 @@ pub struct OrbitArgs {
     #[arg(long, allow_hyphen_values = true)]
     pub dy: f64,
     /// Guess: Δθ (radians; pi/4 accepted).
-    #[arg(long, allow_hyphen_values = true, value_parser = crate::angle::parse_angle, default_value = "0")]
+    #[arg(long, allow_hyphen_values = true, value_parser = crate::angle::parse_angle, default_value = "0",
+          conflicts_with_all = ["dz", "dalpha", "dbeta"])]
     pub dtheta: f64,
     /// Integration tolerance of the shooting and the monodromy matrix.
     #[arg(long, default_value_t = cohesion_studies::orbit::RefineOptions::default().rtol)]

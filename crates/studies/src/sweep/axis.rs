@@ -29,8 +29,10 @@ impl Axis {
         Axis::new(value, value, 1)
     }
 
-    /// Checks the axis: finite bounds, at least one value, not reversed, and a single
-    /// value only with `start` = `stop`. `option` names the axis in the error.
+    /// Checks the axis: finite bounds, at least one value, not reversed, a single
+    /// value only with `start` = `stop`, and for two or more values a finite width
+    /// `stop − start` and distinct, finite values (the spacing at both ends is
+    /// positive in floating point). `option` names the axis in the error.
     pub fn validate(&self, option: &'static str) -> Result<()> {
         let (a, b, n) = (self.start, self.stop, self.count);
         let invalid = |expected: &str| Err(StudyError::invalid(option, self, expected));
@@ -46,7 +48,23 @@ impl Axis {
         if n == 1 && a != b {
             return invalid("a grid whose single point has start = stop");
         }
+        if n > 1 && !(b - a).is_finite() {
+            return invalid("a grid whose width stop − start is finite");
+        }
+        if n > 1 && !self.distinct() {
+            return invalid("a grid of distinct values (start < stop, and a spacing that is not lost to rounding)");
+        }
         Ok(())
+    }
+
+    /// Whether the first two and the last two values differ (n ≥ 2).
+    fn distinct(&self) -> bool {
+        let n = self.count;
+        let (first, last) = (
+            self.value(1) - self.value(0),
+            self.value(n - 1) - self.value(n - 2),
+        );
+        first > 0.0 && last > 0.0 && first.is_finite() && last.is_finite()
     }
 
     /// The k-th value (k < `count`).
@@ -69,29 +87,50 @@ impl Axis {
     }
 }
 
-/// `start:stop:count`.
+/// `start:stop:count` (bounds beyond 10¹⁵ or below 10⁻⁴ in exponent form).
 impl std::fmt::Display for Axis {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{}:{}:{}", self.start, self.stop, self.count)
+        write!(f, "{}:{}:{}", short(self.start), short(self.stop), self.count)
     }
 }
 
-/// The number of points of a product of axes of these sizes, or
-/// [`StudyError::TooLarge`] (naming `option`) above [`MAX_POINTS`].
-pub fn product(option: &'static str, sizes: &[usize]) -> Result<usize> {
+/// `x` as `{}` unless that would be long (`1e308`, not 309 digits).
+fn short(x: f64) -> String {
+    let a = x.abs();
+    if a != 0.0 && a.is_finite() && !(1e-4..1e15).contains(&a) {
+        format!("{x:e}")
+    } else {
+        x.to_string()
+    }
+}
+
+/// The number of points of a product of axes of these sizes (each named by `names`),
+/// or [`StudyError::TooLarge`] (naming `option`, e.g. `grid`, with the sizes as
+/// `101 (dx) × 101 (dy)`) above [`MAX_POINTS`].
+pub fn product(option: &'static str, names: &[&str], sizes: &[usize]) -> Result<usize> {
     let n = sizes
         .iter()
         .try_fold(1usize, |acc, &s| acc.checked_mul(s))
         .filter(|&n| n as u128 <= MAX_POINTS);
     n.ok_or_else(|| StudyError::TooLarge {
         option,
-        value: format!("{sizes:?}"),
+        value: describe(names, sizes),
         requested: sizes
             .iter()
             .fold(1u128, |acc, &s| acc.saturating_mul(s as u128)),
         unit: "points",
         limit: MAX_POINTS,
     })
+}
+
+/// `101 (dx) × 101 (dy)`.
+pub fn describe(names: &[&str], sizes: &[usize]) -> String {
+    let parts: Vec<String> = names
+        .iter()
+        .zip(sizes)
+        .map(|(name, size)| format!("{size} ({name})"))
+        .collect();
+    parts.join(" × ")
 }
 
 /// The largest sweep: 2³² points (the results of a sweep are held in memory, about
@@ -111,7 +150,14 @@ mod tests {
         assert!(Axis::new(f64::NAN, 0.0, 3).validate("dx").is_err());
         assert!(Axis::new(0.0, 1.0, 1).validate("dx").is_err());
         assert!(Axis::new(1.0, 1.0, 1).validate("dx").is_ok());
-        assert!(product("dx", &[usize::MAX, 2]).is_err());
-        assert_eq!(product("dx", &[3, 4, 5]).unwrap(), 60);
+        // Infinite width, a spacing lost to rounding, and duplicate values.
+        assert!(Axis::new(-1e308, 1e308, 3).validate("dx").is_err());
+        assert!(Axis::new(1.0, 1.0 + 1e-15, 100).validate("dx").is_err());
+        assert!(Axis::new(1.0, 1.0, 2).validate("dx").is_err());
+        assert!(Axis::new(-1e300, 1e300, 3).validate("dx").is_ok());
+        assert_eq!(Axis::new(-1e308, 0.5, 3).to_string(), "-1e308:0.5:3");
+        let e = product("grid", &["dx", "dy"], &[usize::MAX, 2]).unwrap_err();
+        assert!(e.to_string().starts_with(&format!("grid = {} (dx) × 2 (dy)", usize::MAX)));
+        assert_eq!(product("grid", &["a", "b", "c"], &[3, 4, 5]).unwrap(), 60);
     }
 }

@@ -5,9 +5,31 @@
 //! for planar grids; the first varied parameter outer, the second inner, for
 //! non-planar slices.
 
-use super::axis::{Axis, product};
-use crate::classify::PaperParameters;
+use super::axis::{Axis, describe, product};
+use super::engine::SweepItem;
+use crate::Budget;
+use crate::classify::{Classification, NonPlanarClassification, PaperParameters};
 use crate::error::{Result, StudyError, at_least, finite};
+
+/// The memory a sweep holds per point of type `P` with results `R`: an upper
+/// estimate, counting the point, its result item twice (the engine gathers the
+/// results before returning them in order), the heap of a result (its reason and
+/// crossing times, ~256 bytes) and the index lists.
+pub fn bytes_per_point<P, R>() -> u128 {
+    (std::mem::size_of::<P>() + 2 * std::mem::size_of::<SweepItem<P, R>>() + 256 + 32) as u128
+}
+
+/// The number of points of a planar grid of `dtheta` slices of `dx` × `dy`, checked
+/// for overflow ([`product`]) and against `budget` (at [`bytes_per_point`]); both
+/// errors name the option `grid`. Call it before building the Δθ values or the
+/// points.
+pub fn planar_size(dx: &Axis, dy: &Axis, dtheta: usize, budget: &Budget) -> Result<usize> {
+    let (names, sizes) = (["dx", "dy", "dtheta"], [dx.count, dy.count, dtheta]);
+    let n = product("grid", &names, &sizes)?;
+    let each = bytes_per_point::<[f64; 3], Classification>();
+    budget.check("grid", describe(&names, &sizes), n as u128, each)?;
+    Ok(n)
+}
 
 /// A planar grid: the Δx and Δy axes at each of the Δθ values (radians).
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -21,20 +43,32 @@ pub struct PlanarGrid {
 }
 
 impl PlanarGrid {
-    /// Checks the axes, the Δθ values and the size of the grid.
+    /// Checks the axes, the Δθ values and the size of the grid; returns the number
+    /// of points.
     pub fn validate(&self) -> Result<usize> {
+        self.validate_within(&Budget::UNLIMITED)
+    }
+
+    /// [`PlanarGrid::validate`], with the memory of the sweep checked against
+    /// `budget` ([`planar_size`]).
+    pub fn validate_within(&self, budget: &Budget) -> Result<usize> {
         self.dx.validate("dx")?;
         self.dy.validate("dy")?;
         at_least("dtheta", self.dtheta.len(), 1)?;
         for &t in &self.dtheta {
             finite("dtheta", t)?;
         }
-        product("dx", &[self.dtheta.len(), self.dx.count, self.dy.count])
+        planar_size(&self.dx, &self.dy, self.dtheta.len(), budget)
     }
 
     /// The points [Δx, Δy, Δθ]: Δθ outermost, then Δx, then Δy.
     pub fn points(&self) -> Result<Vec<[f64; 3]>> {
-        let mut v = Vec::with_capacity(self.validate()?);
+        self.points_within(&Budget::UNLIMITED)
+    }
+
+    /// [`PlanarGrid::points`] if the sweep of the grid fits in `budget`.
+    pub fn points_within(&self, budget: &Budget) -> Result<Vec<[f64; 3]>> {
+        let mut v = Vec::with_capacity(self.validate_within(budget)?);
         let (xs, ys) = (self.dx.values(), self.dy.values());
         for &t in &self.dtheta {
             for &x in &xs {
@@ -120,6 +154,12 @@ impl NonPlanarSlice {
     /// Checks the parameters; returns the two varied ones (indices into
     /// [`NonPlanarSlice::parameters`]).
     pub fn varied(&self) -> Result<[usize; 2]> {
+        self.varied_within(&Budget::UNLIMITED)
+    }
+
+    /// [`NonPlanarSlice::varied`], with the memory of the sweep checked against
+    /// `budget` (at [`bytes_per_point`]; the error names the option `slice`).
+    pub fn varied_within(&self, budget: &Budget) -> Result<[usize; 2]> {
         finite("dz", self.dz)?;
         let params = self.parameters();
         let mut sizes = [1; 4];
@@ -136,13 +176,20 @@ impl NonPlanarSlice {
                 "a grid in exactly two of dx, dy, dalpha_deg, dbeta_deg (start:stop:count), the others single values",
             ));
         }
-        product("slice", &sizes)?;
+        let n = product("slice", &Self::NAMES, &sizes)?;
+        let each = bytes_per_point::<PaperParameters, NonPlanarClassification>();
+        budget.check("slice", describe(&Self::NAMES, &sizes), n as u128, each)?;
         Ok([varied[0], varied[1]])
     }
 
     /// The points: the first varied parameter outer, the second inner.
     pub fn points(&self) -> Result<Vec<PaperParameters>> {
-        let [u, v] = self.varied()?;
+        self.points_within(&Budget::UNLIMITED)
+    }
+
+    /// [`NonPlanarSlice::points`] if the sweep of the slice fits in `budget`.
+    pub fn points_within(&self, budget: &Budget) -> Result<Vec<PaperParameters>> {
+        let [u, v] = self.varied_within(budget)?;
         let params = self.parameters();
         let first = params.map(|p| p.first());
         let (us, vs) = (params[u].values(), params[v].values());

@@ -23,14 +23,16 @@ mod engine;
 mod grid;
 mod sink;
 
-pub use axis::{Axis, MAX_POINTS, product};
+pub use axis::{Axis, MAX_POINTS, describe, product};
 pub use counts::{ClassCounts, ClassFractions, Classified};
 pub use description::{
     AxisLabel, DthetaDescription, GridDescription, ListDescription, NONPLANAR_CONVENTION,
     NonPlanarDescription, PointsDescription, SweepDescription,
 };
 pub use engine::{Shard, SweepItem, SweepOptions, SweepResult, sweep};
-pub use grid::{NonPlanarSlice, PlanarGrid, SliceParameter, dtheta_slices};
+pub use grid::{
+    NonPlanarSlice, PlanarGrid, SliceParameter, bytes_per_point, dtheta_slices, planar_size,
+};
 pub use sink::{Discard, Sink};
 
 use cohesion_model::ModelKind;
