@@ -13,9 +13,7 @@ pub enum AnalysisError {
         h: f64,
     },
     /// The maximum number of steps was taken before the end time.
-    #[error(
-        "gave up after {steps} steps at t = {t} (raise the step limit or loosen the tolerances)"
-    )]
+    #[error("gave up after {steps} steps at t = {t}, before the end time (the step limit)")]
     TooManySteps {
         /// Time reached.
         t: f64,

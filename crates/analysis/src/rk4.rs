@@ -6,6 +6,11 @@
 //! Equations I*, 2nd ed., Springer 1993, §II.1 (Table 1.2, "the" Runge–Kutta method).
 //! Continuous output is the cubic Hermite interpolant through the end points and
 //! their derivatives (HNW I, §II.6), third-order accurate.
+//!
+//! The step times are tₖ = t₀ + k·dt, computed from the step count rather than
+//! accumulated (an accumulated sum drifts by rounding, ~10⁻⁵ after 10⁷ steps of
+//! 0.01, and would need one more step to reach t_end); the last step lands on
+//! t_end, so a run with t_end − t₀ = N·dt takes exactly N steps.
 
 use cohesion_model::VectorField;
 
@@ -16,6 +21,8 @@ use crate::stepper::{Stats, Stepper};
 #[derive(Clone, Debug)]
 pub struct Rk4 {
     dt: f64,
+    t0: f64,
+    steps: u64,
     t: f64,
     t_prev: f64,
     x: Vec<f64>,
@@ -33,6 +40,8 @@ impl Rk4 {
     pub fn new(dt: f64) -> Result<Self, AnalysisError> {
         Ok(Rk4 {
             dt: positive("RK4 step dt", dt)?,
+            t0: 0.0,
+            steps: 0,
             t: 0.0,
             t_prev: 0.0,
             x: Vec::new(),
@@ -65,6 +74,8 @@ impl Stepper for Rk4 {
                 expected: n,
             });
         }
+        self.t0 = t0;
+        self.steps = 0;
         self.t = t0;
         self.t_prev = t0;
         self.x = x0.to_vec();
@@ -84,12 +95,15 @@ impl Stepper for Rk4 {
 
     fn step<F: VectorField + ?Sized>(&mut self, f: &F, t_end: f64) -> Result<(), AnalysisError> {
         let dir = if t_end >= self.t { 1.0 } else { -1.0 };
-        let remaining = (t_end - self.t).abs();
-        // Land exactly on t_end; avoid a sliver of a last step.
-        let h = if remaining <= self.dt * (1.0 + 1e-12) {
-            dir * remaining
+        // The next grid time t₀ + (k+1)·dt; the last step lands on t_end when the
+        // grid time reaches it or misses it by rounding only (no sliver of a step).
+        let next = self.t0 + dir * (self.steps + 1) as f64 * self.dt;
+        let slack = 8.0 * f64::EPSILON * t_end.abs().max(self.t0.abs()) + 1e-12 * self.dt;
+        let last = (t_end - next) * dir <= slack;
+        let (h, t_new) = if last {
+            (t_end - self.t, t_end)
         } else {
-            dir * self.dt
+            (dir * self.dt, next)
         };
         let (t, n) = (self.t, self.x.len());
         let [k2, k3, k4] = &mut self.k;
@@ -115,7 +129,8 @@ impl Stepper for Rk4 {
         std::mem::swap(&mut self.x, &mut self.tmp);
         std::mem::swap(&mut self.f_prev, &mut self.f);
         self.t_prev = t;
-        self.t = if h.abs() == remaining { t_end } else { t + h };
+        self.t = t_new;
+        self.steps += 1;
         f.eval(self.t, &self.x, &mut self.f);
         check_finite(self.t, &self.f)?;
         self.stats.evaluations += 4;

@@ -46,6 +46,27 @@ fn rk4_is_fourth_order() {
     );
 }
 
+/// t_end = N·dt takes exactly N steps of RK4 and ends at t_end: with the step
+/// limit N the run succeeds (an accumulated t drifted by rounding and needed
+/// N + 1), with N − 1 it stops short; backwards the same.
+#[test]
+fn rk4_reaches_t_end_in_t_end_over_dt_steps() {
+    let f = HarmonicOscillator { omega: 1.3 };
+    let run = |t_end: f64, max_steps| {
+        let opts = IntegrateOptions {
+            max_steps,
+            sampling: Sampling::Ends,
+        };
+        integrate(&f, &mut Rk4::new(0.01).unwrap(), 0.0, &[1.0, 0.4], t_end, &[], opts)
+    };
+    for t_end in [1000.0, -1000.0] {
+        let tr = run(t_end, 100_000).unwrap();
+        assert_eq!(tr.stats.accepted, 100_000);
+        assert_eq!(tr.t_final(), t_end);
+        assert!(run(t_end, 99_999).is_err());
+    }
+}
+
 #[test]
 fn dop853_is_eighth_order() {
     let run = |h: f64| {

@@ -170,10 +170,33 @@ pub fn initial(a: &SimulateArgs) -> Result<Initial> {
     }
 }
 
+/// Refuses, before any work, a run whose samples of `len` components exceed the
+/// memory budget or whose CSV (`out`) would not fit in the free disk space.
+fn check_limits(options: &RunOptions, len: usize, out: Option<&std::path::Path>) -> Result<()> {
+    let budget = crate::limits::budget();
+    options
+        .check_memory(len, &budget)
+        .map_err(crate::flags::to_cli)?;
+    if let Some(path) = out {
+        let (flag, value) = match options.output_dt {
+            Some(dt) => ("--output-dt", dt),
+            None => ("--t-end", options.t_end),
+        };
+        // A number of the CSV takes at most 24 bytes; a row holds t, the state and
+        // the reduced (Δx, Δy, Δθ).
+        let bytes = options.samples().saturating_mul(24 * (len as u128 + 4));
+        crate::limits::check_disk(path, flag, &value.to_string(), bytes)?;
+    }
+    Ok(())
+}
+
 /// `cohesion simulate`.
 pub fn run(args: &SimulateArgs) -> Result<()> {
     let options = args.run.options();
-    let out = cohesion_studies::simulate::simulate(initial(args)?, &options)
+    options.validate().map_err(crate::flags::to_cli)?;
+    let init = initial(args)?;
+    check_limits(&options, init.x0.len(), args.out.as_deref())?;
+    let out = cohesion_studies::simulate::simulate(init, &options)
         .map_err(crate::flags::to_cli)?;
     if let Some(path) = &args.out {
         crate::output::write_csv(path, &out)?;

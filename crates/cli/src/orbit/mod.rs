@@ -22,8 +22,31 @@ struct OrbitJson<'a> {
     transverse: Option<&'a TransverseOrbit>,
 }
 
+/// Samples per period of the plotted run.
+const SAMPLES_PER_PERIOD: f64 = 200.0;
+
+/// Refuses, before the refinement, `--periods` whose plotted run (200 samples a
+/// period, whatever the period, of the lab state of the pair) would hold more
+/// samples than the memory budget allows.
+fn check_plot_memory(a: &OrbitArgs) -> Result<()> {
+    if a.plot.is_none() {
+        return Ok(());
+    }
+    let len = if a.nonplanar.given() { 12 } else { 8 };
+    let run = cohesion_studies::simulate::RunOptions {
+        t_end: a.plot_periods()?,
+        output_dt: Some(1.0 / SAMPLES_PER_PERIOD),
+        ..cohesion_studies::simulate::RunOptions::for_plots()
+    };
+    let each = cohesion_studies::simulate::RunOptions::sample_bytes(len);
+    crate::limits::budget()
+        .check("periods", a.periods, run.samples(), each)
+        .map_err(crate::flags::to_cli)
+}
+
 /// `cohesion orbit`.
 pub fn run(a: &OrbitArgs) -> Result<()> {
+    check_plot_memory(a)?;
     if a.nonplanar.given() {
         return nonplanar::run(a);
     }
@@ -40,7 +63,7 @@ pub fn run(a: &OrbitArgs) -> Result<()> {
     if let Some(path) = &a.plot {
         let run = cohesion_studies::simulate::RunOptions {
             t_end: a.plot_periods()? * r.period,
-            output_dt: Some(r.period / 200.0),
+            output_dt: Some(r.period / SAMPLES_PER_PERIOD),
             ..cohesion_studies::simulate::RunOptions::for_plots()
         };
         let init = cohesion_studies::simulate::Initial::planar(a.model, r.state)?;

@@ -36,7 +36,7 @@ pub fn run(a: &OrbitArgs) -> Result<()> {
         };
         let run = cohesion_studies::simulate::RunOptions {
             t_end: a.plot_periods()? * r.period,
-            output_dt: Some(r.period / 200.0),
+            output_dt: Some(r.period / super::SAMPLES_PER_PERIOD),
             ..cohesion_studies::simulate::RunOptions::for_plots()
         };
         let out = cohesion_studies::simulate::simulate(init, &run)?;

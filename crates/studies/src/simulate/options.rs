@@ -3,6 +3,7 @@
 
 use cohesion_model::{Contact, Divergence};
 
+use crate::Budget;
 use crate::error::{Result, StudyError, at_least, positive};
 
 /// Integration scheme (serialised in lower case: `dop853`, `rk4`).
@@ -118,6 +119,57 @@ impl RunOptions {
         positive("rtol", self.rtol)?;
         positive("atol", self.atol)?;
         at_least("max_steps", self.max_steps, 1)?;
+        self.check_rk4_steps()
+    }
+
+    /// An upper bound on the samples a run keeps: ⌈`t_end` / `output_dt`⌉ + 2 (the
+    /// start, the end or an event), at least [`MIN_SAMPLES`] + 2 with the default
+    /// interval (saturating at `u128::MAX` for an interval of 10⁻³⁰⁰).
+    pub fn samples(&self) -> u128 {
+        let dt = self.output_dt.unwrap_or(DEFAULT_OUTPUT_DT);
+        let n = (self.t_end / dt).ceil();
+        let n = if n.is_finite() && n < 1e38 { n as u128 } else { u128::MAX };
+        let floor = if self.output_dt.is_none() { MIN_SAMPLES as u128 } else { 0 };
+        n.max(floor).saturating_add(2)
+    }
+
+    /// The memory of a sample of a state of `len` components: time and state, the
+    /// reduced (Δx, Δy, Δθ) of a pair, and room for one copy.
+    pub fn sample_bytes(len: usize) -> u128 {
+        2 * 8 * (len as u128 + 1) + 24
+    }
+
+    /// Checks the memory of the samples of a run of a state of `len` components
+    /// against `budget`, before any work: the error names `output_dt` (or `t_end`
+    /// when the default interval is used).
+    pub fn check_memory(&self, len: usize, budget: &Budget) -> Result<()> {
+        let (option, value) = match self.output_dt {
+            Some(dt) => ("output_dt", dt),
+            None => ("t_end", self.t_end),
+        };
+        budget.check(option, value, self.samples(), Self::sample_bytes(len))
+    }
+
+    /// The steps RK4 takes to `t_end`: ⌈`t_end` / `dt`⌉ (exactly `t_end` / `dt`
+    /// when that is a whole number, `cohesion_analysis::Rk4`), saturating.
+    pub fn rk4_steps(&self) -> u128 {
+        let n = (self.t_end / self.dt * (1.0 - 4.0 * f64::EPSILON)).ceil();
+        if n < 1e38 { n as u128 } else { u128::MAX }
+    }
+
+    /// For RK4, refuses before any work a step limit below the steps to `t_end`.
+    fn check_rk4_steps(&self) -> Result<()> {
+        let needed = self.rk4_steps();
+        if self.integrator == Scheme::Rk4 && needed > self.max_steps as u128 {
+            return Err(StudyError::invalid(
+                "max_steps",
+                self.max_steps,
+                format!(
+                    "at least {needed}, the steps of rk4 to t_end = {} at dt = {} (or a larger dt)",
+                    self.t_end, self.dt
+                ),
+            ));
+        }
         Ok(())
     }
 }

@@ -83,6 +83,40 @@ fn integrate_with<F: cohesion_model::VectorField>(
         max_steps: run.max_steps,
         sampling: Sampling::Every(output_dt),
     };
+    integrate_scheme(field, x0, run, events, opts).map_err(|e| steps_hint(e, run))
+}
+
+/// The step limit reached, as an error naming `max_steps` with the remedy of the
+/// scheme (a fixed-step run is checked before it starts: see
+/// [`RunOptions::validate`]).
+fn steps_hint(e: cohesion_analysis::AnalysisError, run: &RunOptions) -> StudyError {
+    match e {
+        cohesion_analysis::AnalysisError::TooManySteps { t, steps } => {
+            let remedy = match run.integrator {
+                Scheme::Dop853 => "raise it, or loosen rtol and atol",
+                Scheme::Rk4 => "raise it, or take a larger dt",
+            };
+            StudyError::invalid(
+                "max_steps",
+                steps,
+                format!(
+                    "enough steps for {} to reach t_end = {}: it gave up at t = {t}; {remedy}",
+                    run.integrator, run.t_end
+                ),
+            )
+        }
+        other => other.into(),
+    }
+}
+
+/// Integrates with the scheme of `run`.
+fn integrate_scheme<F: cohesion_model::VectorField>(
+    field: &F,
+    x0: &[f64],
+    run: &RunOptions,
+    events: &[&dyn EventFunction],
+    opts: IntegrateOptions,
+) -> std::result::Result<Trajectory, cohesion_analysis::AnalysisError> {
     Ok(match run.integrator {
         Scheme::Dop853 => {
             let mut s = Dop853::with_tolerances(run.rtol, run.atol)?;
