@@ -50,8 +50,10 @@ enum Command {
     #[command(allow_negative_numbers = true)]
     OrbitFamily(Box<orbit::FamilyCommand>),
     /// Heteroclinic connections from a relative equilibrium of the Δθ = 0 locus.
+    #[command(allow_negative_numbers = true)]
     Heteroclinic(heteroclinic::HeteroclinicArgs),
     /// The state space of the pair: orbits, the locus and a connection (paper Fig. 11b).
+    #[command(allow_negative_numbers = true)]
     StateSpace(heteroclinic::StateSpaceArgs),
     /// Relative equilibria of the reduced pair field, with eigenvalues and stability.
     Equilibria(equilibria::EquilibriaArgs),

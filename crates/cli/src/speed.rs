@@ -88,7 +88,12 @@ pub fn write_files(c: &SpeedCurve, out: Option<&Path>, plot: Option<&Path>) -> R
 
 /// `cohesion speed`.
 pub fn run(a: &SpeedArgs) -> Result<()> {
-    let c = speed(a.model, &a.options())?;
+    let o = a.options();
+    o.validate()?;
+    // The samples, held once by the study and once more by the plot or the JSON.
+    let each = 2 * std::mem::size_of::<SpeedSample>() as u128;
+    crate::limits::budget().check("points", o.points, o.points as u128, each)?;
+    let c = speed(a.model, &o)?;
     write_files(&c, a.out.as_deref(), a.plot.as_deref())?;
     if a.json {
         return crate::json::print_json(&c);

@@ -83,6 +83,13 @@ pub fn run(a: &StreamlinesArgs) -> Result<()> {
         extent: a.extent,
         seeds: a.seeds,
     };
+    options.validate(a.model)?;
+    options.check_memory(&crate::limits::budget())?;
+    if let Some(path) = &a.out {
+        // A CSV row `line,x,y` takes at most 56 bytes.
+        let bytes = options.max_points().saturating_mul(56);
+        crate::limits::check_disk(path, "--seeds", &a.seeds.to_string(), bytes)?;
+    }
     let s = cohesion_studies::flow::streamlines::streamlines(a.model, &options)?;
     write_files(&s, a.out.as_deref(), a.plot.as_deref())?;
     if a.json {

@@ -181,8 +181,29 @@ pub fn singularities(model: ModelKind, plane: Plane) -> Vec<Singularity> {
     }
 }
 
+/// The most RK4 steps of one streamline.
+pub const MAX_STEPS: usize = 4000;
+
+impl StreamlineOptions {
+    /// The most points the study can hold: two lines per seed of the
+    /// `seeds × seeds` grid, each of at most [`MAX_STEPS`] + 1 points (saturating).
+    pub fn max_points(&self) -> u128 {
+        let seeds = self.seeds as u128;
+        seeds
+            .saturating_mul(seeds)
+            .saturating_mul(2 * (MAX_STEPS as u128 + 1))
+    }
+
+    /// Checks the memory of the lines (16 bytes a point, at most
+    /// [`StreamlineOptions::max_points`]) against `budget`, before any work: the error
+    /// names `seeds`.
+    pub fn check_memory(&self, budget: &crate::Budget) -> Result<()> {
+        budget.check("seeds", self.seeds, self.max_points(), 16)
+    }
+}
+
 /// One streamline from (s0, t0), forwards (`sign` = 1) or backwards, by RK4 in
-/// arclength with step `h`, at most 4000 steps.
+/// arclength with step `h`, at most [`MAX_STEPS`] steps.
 fn trace(
     field: &Field,
     start: (f64, f64),
@@ -193,7 +214,7 @@ fn trace(
     let step = |s: f64, t: f64| field.direction(s, t).map(|(u, v)| (sign * u, sign * v));
     let mut pts = vec![[start.0, start.1]];
     let (mut s, mut t) = start;
-    for _ in 0..4000 {
+    for _ in 0..MAX_STEPS {
         let Some(k1) = step(s, t) else { break };
         let Some(k2) = step(s + 0.5 * h * k1.0, t + 0.5 * h * k1.1) else {
             break;
