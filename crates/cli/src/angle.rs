@@ -1,5 +1,7 @@
-//! Angles on the command line: a plain number of radians, or a multiple of π
-//! written as `pi`, `-pi/4`, `2pi/3`, `0.5pi`, `pi*3/4` (case-insensitive).
+//! Angles on the command line: a plain number of radians, a multiple of π
+//! written as `pi`, `-pi/4`, `2pi/3`, `0.5pi`, `pi*3/4` (case-insensitive), or
+//! degrees with the suffix `deg` (`45deg`). An angle in radians beyond 2π in
+//! magnitude is most likely degrees: [`warn_radians`] says so on stderr.
 
 use std::f64::consts::PI;
 
@@ -8,6 +10,12 @@ pub fn parse_angle(s: &str) -> Result<f64, String> {
     let t = s.trim().to_ascii_lowercase().replace([' ', '*'], "");
     if let Ok(v) = t.parse::<f64>() {
         return Ok(v);
+    }
+    if let Some(d) = t.strip_suffix("deg") {
+        return d
+            .parse::<f64>()
+            .map(f64::to_radians)
+            .map_err(|_| format!("invalid angle {s:?}: expected a number of degrees before `deg`"));
     }
     let bad = || {
         format!(
@@ -36,9 +44,37 @@ pub fn parse_angle(s: &str) -> Result<f64, String> {
     Ok(c * c2 * PI / den)
 }
 
+/// The warning for an angle `value` in radians given to `flag`, if it exceeds 2π in
+/// magnitude (a number of degrees taken as radians, most likely).
+pub fn radians_warning(flag: &str, value: f64) -> Option<String> {
+    (value.is_finite() && value.abs() > 2.0 * PI).then(|| {
+        format!(
+            "warning: {flag} {value} is taken in radians ({:.2} turns); did you mean degrees? write {value}deg",
+            value / (2.0 * PI)
+        )
+    })
+}
+
+/// Prints [`radians_warning`] on stderr, if any.
+pub fn warn_radians(flag: &str, value: f64) {
+    if let Some(w) = radians_warning(flag, value) {
+        eprintln!("{w}");
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn degrees_and_the_radians_warning() {
+        assert!((parse_angle("45deg").unwrap() - PI / 4.0).abs() < 1e-15);
+        assert!((parse_angle("-180 deg").unwrap() + PI).abs() < 1e-15);
+        assert!(parse_angle("xdeg").is_err());
+        assert!(radians_warning("--dtheta", 45.0).unwrap().contains("45deg"));
+        assert!(radians_warning("--dtheta", 2.0 * PI).is_none());
+        assert!(radians_warning("--dtheta", -6.3).is_some());
+    }
 
     #[test]
     fn forms() {

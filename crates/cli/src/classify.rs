@@ -18,7 +18,7 @@ pub struct ClassifyArgs {
     /// Swimmer 2's centre y in swimmer 1's body frame.
     #[arg(long, allow_hyphen_values = true)]
     pub dy: f64,
-    /// Relative heading, radians (pi/4 etc. accepted).
+    /// Relative heading, radians (pi/4 and 45deg accepted).
     #[arg(long, allow_hyphen_values = true, value_parser = crate::angle::parse_angle, default_value = "0",
           conflicts_with_all = ["dz", "dalpha", "dbeta"])]
     pub dtheta: f64,
@@ -39,6 +39,7 @@ pub fn run(a: &ClassifyArgs) -> anyhow::Result<()> {
     if a.nonplanar.given() {
         return run_nonplanar(a, &o);
     }
+    crate::angle::warn_radians("--dtheta", a.dtheta);
     let c = classify_model(a.model, [a.dx, a.dy, a.dtheta], &o)?;
     if a.json {
         let mut v = serde_json::to_value(&c)?;

@@ -30,7 +30,7 @@ pub struct PhaseArgs {
     /// Δy grid, start:stop:count.
     #[arg(long, default_value = "-5:5:101", allow_hyphen_values = true)]
     pub dy: String,
-    /// Δθ of the diagram (radians; pi/4 accepted).
+    /// Δθ of the diagram (radians; pi/4 and 45deg accepted).
     #[arg(long, default_value = "0", allow_hyphen_values = true, value_parser = crate::angle::parse_angle)]
     pub dtheta: f64,
     /// Instead of one Δθ: the slices Δθ = kπ/N, k = 1..N (the appendix figures).
@@ -199,7 +199,10 @@ pub fn run_phase(a: &PhaseArgs) -> Result<()> {
                 planar_size(&dx, &dy, n.max(1), &crate::limits::budget())?;
                 dtheta_slices(n)?
             }
-            None => vec![cohesion_studies::finite("dtheta", a.dtheta)?],
+            None => {
+                crate::angle::warn_radians("--dtheta", a.dtheta);
+                vec![cohesion_studies::finite("dtheta", a.dtheta)?]
+            }
         };
         let axes = (a.dx.as_str(), a.dy.as_str());
         let (spec, outcome, _) = grid(

@@ -75,7 +75,7 @@ pub struct SimulateArgs {
     /// Swimmer 2's centre, y.
     #[arg(long, allow_hyphen_values = true)]
     pub dy: Option<f64>,
-    /// Planar: swimmer 2's heading relative to swimmer 1, radians (accepts pi/4 etc.).
+    /// Planar: swimmer 2's heading relative to swimmer 1, radians (accepts pi/4, 45deg).
     #[arg(long, allow_hyphen_values = true, value_parser = parse_angle)]
     pub dtheta: Option<f64>,
     /// Non-planar pair (paper §III.D convention, `docs/model.md`).
@@ -166,7 +166,9 @@ pub fn initial(a: &SimulateArgs) -> Result<Initial> {
         let p = a.nonplanar.paper(dx, dy);
         Ok(Initial::nonplanar(model, [p[0], p[1], p[2]], p[3], p[4])?)
     } else {
-        Ok(Initial::planar(model, [dx, dy, a.dtheta.unwrap_or(0.0)])?)
+        let dtheta = a.dtheta.unwrap_or(0.0);
+        crate::angle::warn_radians("--dtheta", dtheta);
+        Ok(Initial::planar(model, [dx, dy, dtheta])?)
     }
 }
 

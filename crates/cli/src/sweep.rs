@@ -31,6 +31,9 @@ pub fn parse_axis(name: &'static str, s: &str) -> Result<(AxisLabel, Axis)> {
         .with_context(|| format!("{}: count {:?} is not a whole number", flag(name), parts[2]))?;
     let axis = Axis::new(a, b, n);
     axis.validate(name).map_err(to_cli)?;
+    if name == "dtheta" {
+        crate::angle::warn_radians("--dtheta", a.abs().max(b.abs()));
+    }
     Ok((AxisLabel::from(s), axis))
 }
 

@@ -19,7 +19,7 @@ pub struct OrbitArgs {
     /// Guess: Δy.
     #[arg(long, allow_hyphen_values = true)]
     pub dy: f64,
-    /// Guess: Δθ (radians; pi/4 accepted).
+    /// Guess: Δθ (radians; pi/4 and 45deg accepted).
     #[arg(long, allow_hyphen_values = true, value_parser = crate::angle::parse_angle, default_value = "0",
           conflicts_with_all = ["dz", "dalpha", "dbeta"])]
     pub dtheta: f64,

@@ -53,6 +53,7 @@ pub fn run(a: &OrbitArgs) -> Result<()> {
     if a.transverse {
         crate::transverse::require_3d(a.model)?;
     }
+    crate::angle::warn_radians("--dtheta", a.dtheta);
     let o = a.options()?;
     let r = refine_model(a.model, [a.dx, a.dy, a.dtheta], &o)?;
     let transverse = if a.transverse {
