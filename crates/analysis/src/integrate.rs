@@ -115,8 +115,6 @@ impl Trajectory {
 
 /// Integrates `f` from `(t0, x0)` to `t_end` (forwards or backwards) with `stepper`,
 /// stopping early at the first terminal event.
-// Long: the one driver loop (step, sample the dense output, locate events, stop);
-// its phases share the interpolant borrowed from the stepper.
 pub fn integrate<F, S>(
     f: &F,
     stepper: &mut S,
@@ -125,6 +123,80 @@ pub fn integrate<F, S>(
     t_end: f64,
     events: &[&dyn EventFunction],
     opts: IntegrateOptions,
+) -> Result<Trajectory, AnalysisError>
+where
+    F: VectorField + ?Sized,
+    S: Stepper,
+{
+    drive(f, stepper, t0, x0, t_end, events, opts, None)
+}
+
+/// [`integrate`] for a field whose only singularities are the zeros of the terminal
+/// event `singular` (e.g. coincident point charges: a collision). The solution
+/// blows up in finite time there, so an event with a contact distance below the
+/// resolution of the integrator may not be reached before the step size underflows
+/// (HNW I, §II.4: the adaptive step shrinks without bound near a singularity). A
+/// step-size underflow then ends the integration as that event, at the time and
+/// state reached (the last accepted step), instead of failing.
+pub fn integrate_to_singularity<F, S>(
+    f: &F,
+    stepper: &mut S,
+    (t0, x0): (f64, &[f64]),
+    t_end: f64,
+    events: &[&dyn EventFunction],
+    opts: IntegrateOptions,
+    singular: usize,
+) -> Result<Trajectory, AnalysisError>
+where
+    F: VectorField + ?Sized,
+    S: Stepper,
+{
+    drive(f, stepper, t0, x0, t_end, events, opts, Some(singular))
+}
+
+/// The step failed: a step-size underflow with a `singular` event ends `traj` as
+/// that event; any other error is returned.
+fn singular_end<S: Stepper>(
+    e: AnalysisError,
+    singular: Option<usize>,
+    stepper: &S,
+    events: &[&dyn EventFunction],
+    mut traj: Trajectory,
+) -> Result<Trajectory, AnalysisError> {
+    let (AnalysisError::StepSizeUnderflow { .. }, Some(k)) = (&e, singular) else {
+        return Err(e);
+    };
+    let Some(event) = events.get(k) else {
+        return Err(e);
+    };
+    let (t, x) = (stepper.t(), stepper.x());
+    traj.events.push(EventRecord {
+        kind: event.name().to_string(),
+        index: k,
+        t,
+        state: x.to_vec(),
+        terminal: true,
+    });
+    if traj.t.last() != Some(&t) {
+        traj.push(t, x);
+    }
+    traj.termination = Termination::Event(k);
+    traj.stats = stepper.stats();
+    Ok(traj)
+}
+
+// Long: the one driver loop (step, sample the dense output, locate events, stop);
+// its phases share the interpolant borrowed from the stepper.
+#[allow(clippy::too_many_arguments)]
+fn drive<F, S>(
+    f: &F,
+    stepper: &mut S,
+    t0: f64,
+    x0: &[f64],
+    t_end: f64,
+    events: &[&dyn EventFunction],
+    opts: IntegrateOptions,
+    singular: Option<usize>,
 ) -> Result<Trajectory, AnalysisError>
 where
     F: VectorField + ?Sized,
@@ -169,7 +241,9 @@ where
                 steps,
             });
         }
-        stepper.step(f, t_end)?;
+        if let Err(e) = stepper.step(f, t_end) {
+            return singular_end(e, singular, stepper, events, traj);
+        }
         steps += 1;
         let (ta, tb) = (stepper.t_prev(), stepper.t());
 

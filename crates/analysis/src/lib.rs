@@ -54,7 +54,10 @@ pub use dop853::{Dop853, Dop853Options};
 pub use equilibria::Equilibria;
 pub use error::AnalysisError;
 pub use heteroclinic::{ConnectionProblem, real_eigenpairs};
-pub use integrate::{EventRecord, IntegrateOptions, Sampling, Termination, Trajectory, integrate};
+pub use integrate::{
+    EventRecord, IntegrateOptions, Sampling, Termination, Trajectory, integrate,
+    integrate_to_singularity,
+};
 pub use newton::{NewtonOptions, NewtonReport, NewtonStop, newton, newton_report};
 pub use periodic::{
     Floquet, PeriodicOrbit, ReturnProblem, ShootingOptions, floquet, monodromy, shoot,

@@ -57,7 +57,15 @@ fn rk4_reaches_t_end_in_t_end_over_dt_steps() {
             max_steps,
             sampling: Sampling::Ends,
         };
-        integrate(&f, &mut Rk4::new(0.01).unwrap(), 0.0, &[1.0, 0.4], t_end, &[], opts)
+        integrate(
+            &f,
+            &mut Rk4::new(0.01).unwrap(),
+            0.0,
+            &[1.0, 0.4],
+            t_end,
+            &[],
+            opts,
+        )
     };
     for t_end in [1000.0, -1000.0] {
         let tr = run(t_end, 100_000).unwrap();

@@ -12,10 +12,9 @@ pub fn parse_angle(s: &str) -> Result<f64, String> {
         return Ok(v);
     }
     if let Some(d) = t.strip_suffix("deg") {
-        return d
-            .parse::<f64>()
-            .map(f64::to_radians)
-            .map_err(|_| format!("invalid angle {s:?}: expected a number of degrees before `deg`"));
+        return d.parse::<f64>().map(f64::to_radians).map_err(|_| {
+            format!("invalid angle {s:?}: expected a number of degrees before `deg`")
+        });
     }
     let bad = || {
         format!(

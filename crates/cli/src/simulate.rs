@@ -198,8 +198,7 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     options.validate().map_err(crate::flags::to_cli)?;
     let init = initial(args)?;
     check_limits(&options, init.x0.len(), args.out.as_deref())?;
-    let out = cohesion_studies::simulate::simulate(init, &options)
-        .map_err(crate::flags::to_cli)?;
+    let out = cohesion_studies::simulate::simulate(init, &options).map_err(crate::flags::to_cli)?;
     if let Some(path) = &args.out {
         crate::output::write_csv(path, &out)?;
     }

@@ -128,8 +128,16 @@ impl RunOptions {
     pub fn samples(&self) -> u128 {
         let dt = self.output_dt.unwrap_or(DEFAULT_OUTPUT_DT);
         let n = (self.t_end / dt).ceil();
-        let n = if n.is_finite() && n < 1e38 { n as u128 } else { u128::MAX };
-        let floor = if self.output_dt.is_none() { MIN_SAMPLES as u128 } else { 0 };
+        let n = if n.is_finite() && n < 1e38 {
+            n as u128
+        } else {
+            u128::MAX
+        };
+        let floor = if self.output_dt.is_none() {
+            MIN_SAMPLES as u128
+        } else {
+            0
+        };
         n.max(floor).saturating_add(2)
     }
 

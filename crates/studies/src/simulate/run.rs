@@ -1,7 +1,7 @@
 //! The integration of a simulation: the field, the events and the scheme.
 
 use cohesion_analysis::{
-    Dop853, EventRecord, IntegrateOptions, Rk4, Sampling, Trajectory, integrate,
+    Dop853, EventRecord, IntegrateOptions, Rk4, Sampling, Trajectory, integrate_to_singularity,
 };
 use cohesion_model::swimmer::unit_norm_error;
 use cohesion_model::{
@@ -109,7 +109,11 @@ fn steps_hint(e: cohesion_analysis::AnalysisError, run: &RunOptions) -> StudyErr
     }
 }
 
-/// Integrates with the scheme of `run`.
+/// Integrates with the scheme of `run`. The fields of swimmers and rings are
+/// singular only where two charges (or cores) meet, so the collision (event 0)
+/// stands for a step-size underflow: a contact distance too small for the
+/// integrator to resolve still ends the run as a collision
+/// ([`integrate_to_singularity`]).
 fn integrate_scheme<F: cohesion_model::VectorField>(
     field: &F,
     x0: &[f64],
@@ -117,21 +121,17 @@ fn integrate_scheme<F: cohesion_model::VectorField>(
     events: &[&dyn EventFunction],
     opts: IntegrateOptions,
 ) -> std::result::Result<Trajectory, cohesion_analysis::AnalysisError> {
-    Ok(match run.integrator {
+    let start = (0.0, x0);
+    match run.integrator {
         Scheme::Dop853 => {
             let mut s = Dop853::with_tolerances(run.rtol, run.atol)?;
-            integrate(field, &mut s, 0.0, x0, run.t_end, events, opts)?
+            integrate_to_singularity(field, &mut s, start, run.t_end, events, opts, 0)
         }
-        Scheme::Rk4 => integrate(
-            field,
-            &mut Rk4::new(run.dt)?,
-            0.0,
-            x0,
-            run.t_end,
-            events,
-            opts,
-        )?,
-    })
+        Scheme::Rk4 => {
+            let mut s = Rk4::new(run.dt)?;
+            integrate_to_singularity(field, &mut s, start, run.t_end, events, opts, 0)
+        }
+    }
 }
 
 /// Vortex rings: the N-ring field, ring collision (core to core within the charge

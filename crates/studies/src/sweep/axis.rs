@@ -52,7 +52,9 @@ impl Axis {
             return invalid("a grid whose width stop − start is finite");
         }
         if n > 1 && !self.distinct() {
-            return invalid("a grid of distinct values (start < stop, and a spacing that is not lost to rounding)");
+            return invalid(
+                "a grid of distinct values (start < stop, and a spacing that is not lost to rounding)",
+            );
         }
         Ok(())
     }
@@ -90,7 +92,13 @@ impl Axis {
 /// `start:stop:count` (bounds beyond 10¹⁵ or below 10⁻⁴ in exponent form).
 impl std::fmt::Display for Axis {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{}:{}:{}", short(self.start), short(self.stop), self.count)
+        write!(
+            f,
+            "{}:{}:{}",
+            short(self.start),
+            short(self.stop),
+            self.count
+        )
     }
 }
 
@@ -157,7 +165,10 @@ mod tests {
         assert!(Axis::new(-1e300, 1e300, 3).validate("dx").is_ok());
         assert_eq!(Axis::new(-1e308, 0.5, 3).to_string(), "-1e308:0.5:3");
         let e = product("grid", &["dx", "dy"], &[usize::MAX, 2]).unwrap_err();
-        assert!(e.to_string().starts_with(&format!("grid = {} (dx) × 2 (dy)", usize::MAX)));
+        assert!(
+            e.to_string()
+                .starts_with(&format!("grid = {} (dx) × 2 (dy)", usize::MAX))
+        );
         assert_eq!(product("grid", &["a", "b", "c"], &[3, 4, 5]).unwrap(), 60);
     }
 }
