@@ -144,6 +144,22 @@ pub enum ContinuationStop {
     },
 }
 
+/// `left the box`, `reached the maximum arclength`, …, `the step fell below its
+/// minimum at arclength 1.25`.
+impl std::fmt::Display for ContinuationStop {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ContinuationStop::LeftBox => f.write_str("left the box"),
+            ContinuationStop::MaxArclength => f.write_str("reached the maximum arclength"),
+            ContinuationStop::MaxPoints => f.write_str("reached the maximum number of points"),
+            ContinuationStop::StepTooSmall { s } => write!(
+                f,
+                "the step fell below its minimum (the corrector kept failing) at arclength {s:.6}"
+            ),
+        }
+    }
+}
+
 /// A continued curve.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct Curve {

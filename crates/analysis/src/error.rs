@@ -40,7 +40,8 @@ pub enum AnalysisError {
     },
     /// Newton's method did not converge.
     #[error(
-        "Newton's method failed ({reason}) after {iterations} iterations, residual {residual:e}, at {x:?}"
+        "Newton's method failed ({reason}) after {iterations} iterations, residual {residual:e}, at ({})",
+        list(x)
     )]
     NewtonFailed {
         /// Why it stopped.
@@ -63,6 +64,12 @@ pub enum AnalysisError {
         /// Dimension expected.
         expected: usize,
     },
+}
+
+/// `1.5, -2, 0.25`: a point for a message.
+fn list(x: &[f64]) -> String {
+    let parts: Vec<String> = x.iter().map(|v| format!("{v:.6}")).collect();
+    parts.join(", ")
 }
 
 /// Checks that every component of `v` is finite.

@@ -63,6 +63,19 @@ pub enum NewtonStop {
     MaxIterations,
 }
 
+/// `converged`, `the Jacobian is singular`, …
+impl std::fmt::Display for NewtonStop {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            NewtonStop::Converged => "converged",
+            NewtonStop::StepConverged => "the step converged",
+            NewtonStop::SingularJacobian => "the Jacobian is numerically singular",
+            NewtonStop::LineSearchFailed => "no damping factor reduced the residual",
+            NewtonStop::MaxIterations => "the iteration limit was reached",
+        })
+    }
+}
+
 impl NewtonStop {
     /// Whether this is a success.
     pub fn converged(self) -> bool {
@@ -199,7 +212,7 @@ pub fn newton<M: Map + ?Sized>(
         Ok(report)
     } else {
         Err(AnalysisError::NewtonFailed {
-            reason: format!("{:?}", report.stop),
+            reason: report.stop.to_string(),
             iterations: report.iterations,
             residual: report.residual(),
             x: report.x,

@@ -84,7 +84,7 @@ pub fn run(a: &BoundaryArgs) -> Result<()> {
     for br in &b.branches {
         let why = match br.stop {
             ContinuationStop::LeftBox => String::new(),
-            other => format!(" [stopped early: {other:?}]"),
+            other => format!(" [stopped early: {other}]"),
         };
         eprintln!(
             "branch {:<3} from ({:.12}, {:.12}): {} points, |Δy|/|Δx| = {:.6} at separation {:.2} ({} {:.6}){why}",
