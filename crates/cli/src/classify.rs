@@ -1,6 +1,7 @@
 //! `cohesion classify`: one configuration, planar or non-planar.
 
 use cohesion_model::ModelKind;
+use cohesion_studies::MotionClass;
 use cohesion_studies::classify::{classify_model, classify_nonplanar, paper_state};
 use serde_json::json;
 
@@ -41,6 +42,7 @@ pub fn run(a: &ClassifyArgs) -> anyhow::Result<()> {
     }
     crate::angle::warn_radians("--dtheta", a.dtheta);
     let c = classify_model(a.model, [a.dx, a.dy, a.dtheta], &o)?;
+    refuse_overlap(c.class, &o)?;
     if a.json {
         let mut v = serde_json::to_value(&c)?;
         v["model"] = json!(a.model);
@@ -50,6 +52,20 @@ pub fn run(a: &ClassifyArgs) -> anyhow::Result<()> {
         println!("{} ({})", c.class, c.reason);
         Ok(())
     }
+}
+
+/// A start in contact has no motion (and no finite field where charges coincide):
+/// for one configuration that is an error, not a class (sweeps keep the class
+/// `overlap`).
+fn refuse_overlap(class: MotionClass, o: &cohesion_studies::ClassifyOptions) -> anyhow::Result<()> {
+    if class == MotionClass::Overlap {
+        anyhow::bail!(
+            "the swimmers overlap at the start (charges closer than --charge-contact {} or bodies closer than --body-contact {}): there is no motion to classify",
+            o.charge_contact,
+            o.body_contact
+        );
+    }
+    Ok(())
 }
 
 /// `cohesion classify` for a non-planar configuration (paper convention).
@@ -66,6 +82,7 @@ fn run_nonplanar(a: &ClassifyArgs, o: &cohesion_studies::ClassifyOptions) -> any
     let p = a.nonplanar.paper(a.dx, a.dy);
     let x0 = paper_state(p)?;
     let c = classify_nonplanar(x0, o)?;
+    refuse_overlap(c.class, o)?;
     if a.json {
         let mut v = serde_json::to_value(&c)?;
         v["model"] = json!(a.model);

@@ -80,20 +80,23 @@ impl NonPlanarOrbitReport {
 /// The section returns per period of a classified guess, or why there is no
 /// relative periodic orbit to refine.
 fn returns_of(p: &PaperParameters, c: &NonPlanarClassification) -> Result<usize> {
-    let at = <[f64; 5]>::from(*p);
+    let at = format!(
+        "(Δx, Δy, Δz, Δα°, Δβ°) = ({}, {}, {}, {}, {})",
+        p.dx, p.dy, p.dz, p.dalpha_deg, p.dbeta_deg
+    );
     match (c.class, c.returns) {
         (_, Some(k)) => Ok(k),
         (MotionClass::QuasiPeriodic, _) => Err(StudyError::failed(
             "non-planar orbit refinement",
             format!(
-                "{at:?} is quasi-periodic (a torus, rotation number {:.6}): no relative periodic orbit to refine there",
-                c.rotation_number.unwrap_or(f64::NAN)
+                "{at} is quasi-periodic (a torus, rotation number {:.6}): no relative periodic orbit to refine there",
+                c.rotation_number.unwrap_or(0.0)
             ),
         )),
         (class, _) => Err(StudyError::failed(
             "non-planar orbit refinement",
             format!(
-                "{at:?} is {class} ({}): no periodic motion to refine",
+                "{at} is {class} ({}): no periodic motion to refine",
                 c.reason
             ),
         )),

@@ -64,7 +64,10 @@ pub fn classify_nonplanar(x0: [f64; 6], o: &ClassifyOptions) -> Result<NonPlanar
         let c = classify::<Kernel3d>(q, o)?;
         let mut out = NonPlanarClassification::new(
             c.class,
-            format!("planar configuration, reduced to {q:?}: {}", c.reason),
+            format!(
+                "planar configuration, reduced to (Δx, Δy, Δθ) = ({:.6}, {:.6}, {:.6}): {}",
+                q[0], q[1], q[2], c.reason
+            ),
         );
         out.planar = true;
         out.t_event = c.t_event;
