@@ -229,3 +229,89 @@ fn slices_volume_and_plots() {
     assert!(String::from_utf8_lossy(&o.stderr).contains("cohesive volume fraction"));
     let _ = ModelKind::ThreeD;
 }
+
+/// `phase args --out out` must fail before any work: exit 2, one line on stderr
+/// containing every needle, and no output file.
+fn refused(args: &[&str], needles: &[&str]) {
+    let out = tmp("refused.csv");
+    let _ = std::fs::remove_file(&out);
+    let o = phase(args, &out);
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{args:?}: {e}");
+    assert_eq!(e.trim_end().lines().count(), 1, "{args:?}: {e}");
+    for n in needles {
+        assert!(e.contains(n), "{args:?}: expected {n:?} in {e}");
+    }
+    assert!(!out.exists(), "{args:?} wrote {}", out.display());
+}
+
+/// Sizes are estimated from the flags before any work: a grid whose points overflow
+/// the sweep limit, one whose memory (at least the 24 bytes of each point, so 10⁶
+/// points need more than 16 MiB) exceeds --max-memory, 10⁸ Δθ slices, a volume of
+/// 10¹² voxels and a non-planar slice of 10¹⁰ points are refused, naming the grid.
+#[test]
+fn oversized_grids_are_refused_before_any_work() {
+    refused(
+        &["--dx=0:1:100000000", "--dy=0:1:100000000"],
+        &["the grid = 100000000 (dx) × 100000000 (dy) × 1 (dtheta)", "points"],
+    );
+    refused(
+        &["--dx=0:1:1000", "--dy=0:1:1000", "--max-memory", "16M"],
+        &["the grid = 1000 (dx) × 1000 (dy)", "bytes of memory"],
+    );
+    refused(&["--dtheta-slices", "100000000"], &["the grid", "100000000 (dtheta)"]);
+    refused(
+        &["--nonplanar", "--dx=0:1:100000", "--dy=0:1:100000"],
+        &["the non-planar slice", "points"],
+    );
+    refused(&["--threads", "100000", "--dx=1:1:1", "--dy=1:1:1"], &["--threads"]);
+    let out = tmp("volume-refused.csv");
+    let o = bin()
+        .args(["volume", "--dx=0:1:10000", "--dy=0:1:10000", "--dtheta=0:1:10000"])
+        .args(["--out", out.to_str().unwrap()])
+        .output()
+        .unwrap();
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{e}");
+    assert!(e.contains("the grid") && e.lines().count() == 1, "{e}");
+    assert!(!out.exists());
+}
+
+/// Axis values must be finite and distinct: −1e308:1e308 has an infinite width
+/// (its middle value is NaN), 1:1+10⁻¹⁵ over 100 points repeats values (the spacing
+/// is below the rounding of 1), 2:2:2 repeats its point.
+#[test]
+fn axes_with_infinite_width_or_repeated_values_are_refused() {
+    refused(&["--dx=-1e308:1e308:3", "--dy=0:0:1"], &["--dx", "finite", "-1e308:1e308:3"]);
+    refused(&["--dx=1:1.000000000000001:100", "--dy=0:0:1"], &["--dx", "distinct"]);
+    refused(&["--dy=2:2:2"], &["--dy", "distinct"]);
+}
+
+/// Options that exclude each other are refused naming both.
+#[test]
+fn conflicting_options_are_refused_naming_both() {
+    let pts = tmp("conflict-points.csv");
+    std::fs::write(&pts, "dx,dy,dtheta\n1,1,0\n").unwrap();
+    let p = pts.to_str().unwrap();
+    refused(&["--points", p, "--dx=0:1:3"], &["--points", "--dx"]);
+    refused(&["--points", p, "--dtheta", "1"], &["--points", "--dtheta"]);
+    refused(&["--dtheta-slices", "3", "--dtheta", "1"], &["--dtheta-slices", "--dtheta"]);
+}
+
+/// `--dtheta 45` is 45 radians, with a warning suggesting degrees; `45deg` is π/4
+/// (45·π/180 computed here) and draws no warning.
+#[test]
+fn radians_beyond_a_turn_warn_and_degrees_are_accepted() {
+    let out = tmp("deg.csv");
+    let o = phase(&["--dx=1:1:1", "--dy=1:1:1", "--dtheta", "45"], &out);
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{e}");
+    assert!(e.contains("--dtheta 45") && e.contains("did you mean degrees"), "{e}");
+    let o = phase(&["--dx=1:1:1", "--dy=1:1:1", "--dtheta", "45deg"], &out);
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success() && !e.contains("warning"), "{e}");
+    let text = std::fs::read_to_string(&out).unwrap();
+    let row = text.lines().nth(1).unwrap();
+    let dtheta: f64 = row.split(',').nth(3).unwrap().parse().unwrap();
+    assert!((dtheta - 45.0 * std::f64::consts::PI / 180.0).abs() < 1e-15, "{row}");
+}

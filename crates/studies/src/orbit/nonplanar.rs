@@ -89,8 +89,8 @@ fn returns_of(p: &PaperParameters, c: &NonPlanarClassification) -> Result<usize>
         (MotionClass::QuasiPeriodic, _) => Err(StudyError::failed(
             "non-planar orbit refinement",
             format!(
-                "{at} is quasi-periodic (a torus, rotation number {:.6}): no relative periodic orbit to refine there",
-                c.rotation_number.unwrap_or(0.0)
+                "{at} is quasi-periodic (a torus, rotation number {}): no relative periodic orbit to refine there",
+                c.rotation_number.map_or("unknown".into(), |r| format!("{r:.6}"))
             ),
         )),
         (class, _) => Err(StudyError::failed(
