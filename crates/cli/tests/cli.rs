@@ -767,3 +767,176 @@ fn nonplanar_commands() {
         "--transverse needs --model 3d",
     );
 }
+
+/// `cohesion args` must fail before any work: exit 2, one line on stderr with every
+/// needle, and the file `file` (the output it was asked for) not created.
+fn refused_without_output(args: &[&str], needles: &[&str], file: &std::path::Path) {
+    let out = cohesion(args);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+    assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+    for n in needles {
+        assert!(err.contains(n), "{args:?}: expected {n:?} in {err}");
+    }
+    assert!(!file.exists(), "{args:?} wrote {}", file.display());
+}
+
+/// Outputs whose size follows from the flags are estimated before any work: 10⁹
+/// plotted periods (200 samples each), samples every 10⁻⁹ to t = 100 (10¹¹), 10¹⁰
+/// streamline seeds and 10⁸ speed samples are refused naming the flag; 10⁶ samples
+/// of a few bytes fit in no 1 MiB budget.
+#[test]
+fn oversized_outputs_are_refused_before_any_work() {
+    let svg = tmp("limits-orbit.svg");
+    let _ = std::fs::remove_file(&svg);
+    let p = svg.to_str().unwrap();
+    refused_without_output(
+        &[
+            "orbit",
+            "--dx",
+            "1",
+            "--dy",
+            "1",
+            "--periods",
+            "1e9",
+            "--plot",
+            p,
+        ],
+        &["--periods = 1000000000", "bytes of memory"],
+        &svg,
+    );
+    let csv = tmp("limits-sim.csv");
+    let _ = std::fs::remove_file(&csv);
+    let c = csv.to_str().unwrap();
+    refused_without_output(
+        &[
+            "simulate",
+            "--dx",
+            "0",
+            "--dy",
+            "3",
+            "--output-dt",
+            "1e-9",
+            "--out",
+            c,
+        ],
+        &["--output-dt", "bytes of memory"],
+        &csv,
+    );
+    refused_without_output(
+        &[
+            "--max-memory",
+            "1M",
+            "simulate",
+            "--dx",
+            "0",
+            "--dy",
+            "3",
+            "--output-dt",
+            "1e-4",
+            "--out",
+            c,
+        ],
+        &["--output-dt", "bytes of memory"],
+        &csv,
+    );
+    refused_without_output(
+        &["streamlines", "--seeds", "100000", "--plot", p],
+        &["--seeds = 100000"],
+        &svg,
+    );
+    refused_without_output(
+        &["speed", "--points", "100000000", "--plot", p],
+        &["--points"],
+        &svg,
+    );
+}
+
+/// Negative numbers reach the validation (not clap's "unexpected argument"); options
+/// that exclude each other are named together; an overlapping start is an error.
+#[test]
+fn negative_values_conflicts_and_overlaps_are_named() {
+    let none = tmp("none.svg");
+    for cmd in ["heteroclinic", "state-space"] {
+        refused_without_output(
+            &[cmd, "--dy", "-1"],
+            &["--dy must be positive", "-1"],
+            &none,
+        );
+    }
+    refused_without_output(
+        &[
+            "classify", "--dx", "1", "--dy", "1", "--dtheta", "0.1", "--dalpha", "3",
+        ],
+        &["--dtheta", "--dalpha"],
+        &none,
+    );
+    refused_without_output(
+        &["classify", "--dx", "0", "--dy", "1", "--json"],
+        &["overlap at the start"],
+        &none,
+    );
+}
+
+/// RK4 with dt = 0.01 to t = 1000 takes exactly t_end/dt = 100000 steps: a step limit
+/// of 100000 reaches t_end (it used to stop one step short), 99999 is refused up
+/// front naming --max-steps and the steps needed.
+#[test]
+fn rk4_reaches_t_end_in_t_end_over_dt_steps() {
+    let base = [
+        "simulate",
+        "--dx",
+        "0",
+        "--dy",
+        "3",
+        "--integrator",
+        "rk4",
+        "--dt",
+        "0.01",
+        "--t-end",
+        "1000",
+        "--no-divergence",
+    ];
+    let v = json(&[&base[..], &["--max-steps", "100000", "--json"]].concat());
+    assert_eq!(v["outcome"], "end_time");
+    assert_eq!(v["t_end"], 1000.0);
+    assert_eq!(v["stats"]["accepted"], 100_000);
+    refused_without_output(
+        &[&base[..], &["--max-steps", "99999"]].concat(),
+        &["--max-steps must be at least 100000"],
+        &tmp("none.csv"),
+    );
+}
+
+/// A contact distance of 10⁻¹², below what DOP853 resolves near the singular
+/// coincidence of charges, ends a back-to-back pair's run as a collision (it used to
+/// fail with a step-size underflow) at the time of the run with a resolvable contact
+/// distance 10⁻³: the last 10⁻³ of separation, at a closing speed ~ s⁻², take ~10⁻⁹.
+#[test]
+fn a_contact_below_resolution_is_a_collision() {
+    let run = |contact: &str| {
+        json(&[
+            "simulate",
+            "--dx",
+            "0",
+            "--dy",
+            "-1.5",
+            "--dtheta",
+            "pi",
+            "--charge-contact",
+            contact,
+            "--body-contact",
+            contact,
+            "--json",
+        ])
+    };
+    let (tiny, resolved) = (run("1e-12"), run("1e-3"));
+    assert_eq!(tiny["outcome"], "collision");
+    let t = |v: &Value| v["events"][0]["t"].as_f64().unwrap();
+    assert!(
+        (t(&tiny) - t(&resolved)).abs() < 1e-8,
+        "{} vs {}",
+        t(&tiny),
+        t(&resolved)
+    );
+}

@@ -253,21 +253,35 @@ fn refused(args: &[&str], needles: &[&str]) {
 fn oversized_grids_are_refused_before_any_work() {
     refused(
         &["--dx=0:1:100000000", "--dy=0:1:100000000"],
-        &["the grid = 100000000 (dx) × 100000000 (dy) × 1 (dtheta)", "points"],
+        &[
+            "the grid = 100000000 (dx) × 100000000 (dy) × 1 (dtheta)",
+            "points",
+        ],
     );
     refused(
         &["--dx=0:1:1000", "--dy=0:1:1000", "--max-memory", "16M"],
         &["the grid = 1000 (dx) × 1000 (dy)", "bytes of memory"],
     );
-    refused(&["--dtheta-slices", "100000000"], &["the grid", "100000000 (dtheta)"]);
+    refused(
+        &["--dtheta-slices", "100000000"],
+        &["the grid", "100000000 (dtheta)"],
+    );
     refused(
         &["--nonplanar", "--dx=0:1:100000", "--dy=0:1:100000"],
         &["the non-planar slice", "points"],
     );
-    refused(&["--threads", "100000", "--dx=1:1:1", "--dy=1:1:1"], &["--threads"]);
+    refused(
+        &["--threads", "100000", "--dx=1:1:1", "--dy=1:1:1"],
+        &["--threads"],
+    );
     let out = tmp("volume-refused.csv");
     let o = bin()
-        .args(["volume", "--dx=0:1:10000", "--dy=0:1:10000", "--dtheta=0:1:10000"])
+        .args([
+            "volume",
+            "--dx=0:1:10000",
+            "--dy=0:1:10000",
+            "--dtheta=0:1:10000",
+        ])
         .args(["--out", out.to_str().unwrap()])
         .output()
         .unwrap();
@@ -282,8 +296,14 @@ fn oversized_grids_are_refused_before_any_work() {
 /// is below the rounding of 1), 2:2:2 repeats its point.
 #[test]
 fn axes_with_infinite_width_or_repeated_values_are_refused() {
-    refused(&["--dx=-1e308:1e308:3", "--dy=0:0:1"], &["--dx", "finite", "-1e308:1e308:3"]);
-    refused(&["--dx=1:1.000000000000001:100", "--dy=0:0:1"], &["--dx", "distinct"]);
+    refused(
+        &["--dx=-1e308:1e308:3", "--dy=0:0:1"],
+        &["--dx", "finite", "-1e308:1e308:3"],
+    );
+    refused(
+        &["--dx=1:1.000000000000001:100", "--dy=0:0:1"],
+        &["--dx", "distinct"],
+    );
     refused(&["--dy=2:2:2"], &["--dy", "distinct"]);
 }
 
@@ -295,7 +315,10 @@ fn conflicting_options_are_refused_naming_both() {
     let p = pts.to_str().unwrap();
     refused(&["--points", p, "--dx=0:1:3"], &["--points", "--dx"]);
     refused(&["--points", p, "--dtheta", "1"], &["--points", "--dtheta"]);
-    refused(&["--dtheta-slices", "3", "--dtheta", "1"], &["--dtheta-slices", "--dtheta"]);
+    refused(
+        &["--dtheta-slices", "3", "--dtheta", "1"],
+        &["--dtheta-slices", "--dtheta"],
+    );
 }
 
 /// `--dtheta 45` is 45 radians, with a warning suggesting degrees; `45deg` is π/4
@@ -306,12 +329,18 @@ fn radians_beyond_a_turn_warn_and_degrees_are_accepted() {
     let o = phase(&["--dx=1:1:1", "--dy=1:1:1", "--dtheta", "45"], &out);
     let e = String::from_utf8_lossy(&o.stderr);
     assert!(o.status.success(), "{e}");
-    assert!(e.contains("--dtheta 45") && e.contains("did you mean degrees"), "{e}");
+    assert!(
+        e.contains("--dtheta 45") && e.contains("did you mean degrees"),
+        "{e}"
+    );
     let o = phase(&["--dx=1:1:1", "--dy=1:1:1", "--dtheta", "45deg"], &out);
     let e = String::from_utf8_lossy(&o.stderr);
     assert!(o.status.success() && !e.contains("warning"), "{e}");
     let text = std::fs::read_to_string(&out).unwrap();
     let row = text.lines().nth(1).unwrap();
     let dtheta: f64 = row.split(',').nth(3).unwrap().parse().unwrap();
-    assert!((dtheta - 45.0 * std::f64::consts::PI / 180.0).abs() < 1e-15, "{row}");
+    assert!(
+        (dtheta - 45.0 * std::f64::consts::PI / 180.0).abs() < 1e-15,
+        "{row}"
+    );
 }

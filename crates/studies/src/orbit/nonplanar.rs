@@ -90,7 +90,8 @@ fn returns_of(p: &PaperParameters, c: &NonPlanarClassification) -> Result<usize>
             "non-planar orbit refinement",
             format!(
                 "{at} is quasi-periodic (a torus, rotation number {}): no relative periodic orbit to refine there",
-                c.rotation_number.map_or("unknown".into(), |r| format!("{r:.6}"))
+                c.rotation_number
+                    .map_or("unknown".into(), |r| format!("{r:.6}"))
             ),
         )),
         (class, _) => Err(StudyError::failed(
