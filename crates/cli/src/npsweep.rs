@@ -55,6 +55,14 @@ pub fn slice(
         dbeta_deg,
     };
     let points = slice.points_within(&crate::limits::budget())?;
+    let n = points.len() as u128;
+    let rows = n * crate::phase::ROW_BYTES;
+    crate::limits::check_disk(
+        &run.out,
+        "the non-planar slice",
+        &format!("{n} points"),
+        rows,
+    )?;
     let desc = PointsDescription::NonPlanar(NonPlanarDescription::new([lx, ly, la, lb], spec.dz));
     let description = SweepDescription {
         model: ModelKind::ThreeD,

@@ -99,7 +99,7 @@ pub struct MergeArgs {
 }
 
 /// An upper estimate of the bytes of a row of a sweep's CSV, for the free-space check.
-const ROW_BYTES: u128 = 256;
+pub(crate) const ROW_BYTES: u128 = 256;
 
 /// Runs (or resumes) the planar sweep of `points` described by `desc` into the files of
 /// `run`, and reports it on stderr: the description and the outcome.
