@@ -198,11 +198,11 @@ fn grids_keep_their_order_and_are_checked() {
         dtheta: vec![0.0],
     };
     assert!(matches!(huge.points(), Err(StudyError::TooLarge { .. })));
-    // Distinct values (a spacing of 10²⁸¹), but a product beyond usize.
+    // Distinct values, but 2⁴⁰ × 2⁴⁰ points: a product beyond usize.
     let overflow = PlanarGrid {
-        dx: Axis::new(0.0, 1e300, usize::MAX / 2),
-        dy: Axis::new(0.0, 1.0, 3),
-        dtheta: vec![0.0],
+        dx: Axis::new(0.0, 1.0, 1 << 40),
+        dy: Axis::new(0.0, 1.0, 1 << 40),
+        dtheta: vec![0.0; 1],
     };
     assert!(matches!(
         overflow.validate(),
