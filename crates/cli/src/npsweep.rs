@@ -56,7 +56,7 @@ pub fn slice(
     };
     let points = slice.points_within(&crate::limits::budget())?;
     let n = points.len() as u128;
-    let rows = n * crate::phase::ROW_BYTES;
+    let rows = n * crate::sweep::ROW_BYTES;
     crate::limits::check_disk(
         &run.out,
         "the non-planar slice",

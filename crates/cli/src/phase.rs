@@ -98,9 +98,6 @@ pub struct MergeArgs {
     pub json: bool,
 }
 
-/// An upper estimate of the bytes of a row of a sweep's CSV, for the free-space check.
-pub(crate) const ROW_BYTES: u128 = 256;
-
 /// Runs (or resumes) the planar sweep of `points` described by `desc` into the files of
 /// `run`, and reports it on stderr: the description and the outcome.
 pub fn planar(
@@ -112,7 +109,12 @@ pub fn planar(
 ) -> Result<(SweepDescription, Outcome<[f64; 3]>)> {
     o.validate()?;
     let n = points.len() as u128;
-    crate::limits::check_disk(&run.out, "the sweep", &format!("{n} points"), n * ROW_BYTES)?;
+    crate::limits::check_disk(
+        &run.out,
+        "the sweep",
+        &format!("{n} points"),
+        n * crate::sweep::ROW_BYTES,
+    )?;
     let spec = SweepDescription {
         model,
         points: desc,

@@ -15,6 +15,9 @@ use cohesion_studies::sweep::{
 use crate::flags::{flag, to_cli};
 use crate::sweep_files::{Outcome, RunSweep, Summary};
 
+/// An upper estimate of the bytes of a row of a sweep's CSV, for the free-space check.
+pub const ROW_BYTES: u128 = 256;
+
 /// Parses the axis `start:stop:count` of the option field `name` (angles may use
 /// `pi`, e.g. `-pi:pi:25`) and validates it; returns it with its text as written.
 pub fn parse_axis(name: &'static str, s: &str) -> Result<(AxisLabel, Axis)> {

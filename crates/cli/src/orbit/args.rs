@@ -7,6 +7,9 @@ use anyhow::{Result, bail};
 use cohesion_model::ModelKind;
 use cohesion_studies::orbit::{FamilyOptions, RefineOptions};
 
+/// Samples per period of the plotted run of `cohesion orbit --plot`.
+pub const SAMPLES_PER_PERIOD: f64 = 200.0;
+
 /// Arguments of `cohesion orbit`.
 #[derive(Clone, Debug, clap::Args)]
 pub struct OrbitArgs {

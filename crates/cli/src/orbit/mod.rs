@@ -9,6 +9,7 @@ mod nonplanar;
 use anyhow::Result;
 use cohesion_studies::orbit::{OrbitReport, TransverseOrbit, refine_model, transverse_orbit};
 
+use args::SAMPLES_PER_PERIOD;
 pub use args::{FamilyArgs, FamilyCommand, OrbitArgs, parse_state};
 pub use family::{run_family_command, write_files as write_family};
 
@@ -21,9 +22,6 @@ struct OrbitJson<'a> {
     #[serde(skip_serializing_if = "Option::is_none")]
     transverse: Option<&'a TransverseOrbit>,
 }
-
-/// Samples per period of the plotted run.
-const SAMPLES_PER_PERIOD: f64 = 200.0;
 
 /// Refuses, before the refinement, `--periods` whose plotted run (200 samples a
 /// period, whatever the period, of the lab state of the pair) would hold more

@@ -7,7 +7,7 @@ use cohesion_model::ModelKind;
 use cohesion_studies::classify::PaperParameters;
 use cohesion_studies::orbit::refine_nonplanar;
 
-use super::args::OrbitArgs;
+use super::args::{OrbitArgs, SAMPLES_PER_PERIOD};
 
 /// `cohesion orbit` for a non-planar guess.
 pub fn run(a: &OrbitArgs) -> Result<()> {
@@ -36,7 +36,7 @@ pub fn run(a: &OrbitArgs) -> Result<()> {
         };
         let run = cohesion_studies::simulate::RunOptions {
             t_end: a.plot_periods()? * r.period,
-            output_dt: Some(r.period / super::SAMPLES_PER_PERIOD),
+            output_dt: Some(r.period / SAMPLES_PER_PERIOD),
             ..cohesion_studies::simulate::RunOptions::for_plots()
         };
         let out = cohesion_studies::simulate::simulate(init, &run)?;
