@@ -13,9 +13,7 @@ pub enum AnalysisError {
         h: f64,
     },
     /// The maximum number of steps was taken before the end time.
-    #[error(
-        "gave up after {steps} steps at t = {t} (raise the step limit or loosen the tolerances)"
-    )]
+    #[error("gave up after {steps} steps at t = {t}, before the end time (the step limit)")]
     TooManySteps {
         /// Time reached.
         t: f64,
@@ -42,7 +40,8 @@ pub enum AnalysisError {
     },
     /// Newton's method did not converge.
     #[error(
-        "Newton's method failed ({reason}) after {iterations} iterations, residual {residual:e}, at {x:?}"
+        "Newton's method failed ({reason}) after {iterations} iterations, residual {residual:e}, at ({})",
+        list(x)
     )]
     NewtonFailed {
         /// Why it stopped.
@@ -65,6 +64,12 @@ pub enum AnalysisError {
         /// Dimension expected.
         expected: usize,
     },
+}
+
+/// `1.5, -2, 0.25`: a point for a message.
+fn list(x: &[f64]) -> String {
+    let parts: Vec<String> = x.iter().map(|v| format!("{v:.6}")).collect();
+    parts.join(", ")
 }
 
 /// Checks that every component of `v` is finite.

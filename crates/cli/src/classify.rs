@@ -1,6 +1,7 @@
 //! `cohesion classify`: one configuration, planar or non-planar.
 
 use cohesion_model::ModelKind;
+use cohesion_studies::MotionClass;
 use cohesion_studies::classify::{classify_model, classify_nonplanar, paper_state};
 use serde_json::json;
 
@@ -18,8 +19,9 @@ pub struct ClassifyArgs {
     /// Swimmer 2's centre y in swimmer 1's body frame.
     #[arg(long, allow_hyphen_values = true)]
     pub dy: f64,
-    /// Relative heading, radians (pi/4 etc. accepted).
-    #[arg(long, allow_hyphen_values = true, value_parser = crate::angle::parse_angle, default_value = "0")]
+    /// Relative heading, radians (pi/4 and 45deg accepted).
+    #[arg(long, allow_hyphen_values = true, value_parser = crate::angle::parse_angle, default_value = "0",
+          conflicts_with_all = ["dz", "dalpha", "dbeta"])]
     pub dtheta: f64,
     /// Non-planar pair (paper §III.D convention, `docs/model.md`).
     #[command(flatten)]
@@ -38,7 +40,9 @@ pub fn run(a: &ClassifyArgs) -> anyhow::Result<()> {
     if a.nonplanar.given() {
         return run_nonplanar(a, &o);
     }
+    crate::angle::warn_radians("--dtheta", a.dtheta);
     let c = classify_model(a.model, [a.dx, a.dy, a.dtheta], &o)?;
+    refuse_overlap(c.class, &o)?;
     if a.json {
         let mut v = serde_json::to_value(&c)?;
         v["model"] = json!(a.model);
@@ -48,6 +52,20 @@ pub fn run(a: &ClassifyArgs) -> anyhow::Result<()> {
         println!("{} ({})", c.class, c.reason);
         Ok(())
     }
+}
+
+/// A start in contact has no motion (and no finite field where charges coincide):
+/// for one configuration that is an error, not a class (sweeps keep the class
+/// `overlap`).
+fn refuse_overlap(class: MotionClass, o: &cohesion_studies::ClassifyOptions) -> anyhow::Result<()> {
+    if class == MotionClass::Overlap {
+        anyhow::bail!(
+            "the swimmers overlap at the start (charges closer than --charge-contact {} or bodies closer than --body-contact {}): there is no motion to classify",
+            o.charge_contact,
+            o.body_contact
+        );
+    }
+    Ok(())
 }
 
 /// `cohesion classify` for a non-planar configuration (paper convention).
@@ -64,6 +82,7 @@ fn run_nonplanar(a: &ClassifyArgs, o: &cohesion_studies::ClassifyOptions) -> any
     let p = a.nonplanar.paper(a.dx, a.dy);
     let x0 = paper_state(p)?;
     let c = classify_nonplanar(x0, o)?;
+    refuse_overlap(c.class, o)?;
     if a.json {
         let mut v = serde_json::to_value(&c)?;
         v["model"] = json!(a.model);

@@ -54,7 +54,15 @@ pub fn slice(
         dalpha_deg,
         dbeta_deg,
     };
-    let points = slice.points()?;
+    let points = slice.points_within(&crate::limits::budget())?;
+    let n = points.len() as u128;
+    let rows = n * crate::sweep::ROW_BYTES;
+    crate::limits::check_disk(
+        &run.out,
+        "the non-planar slice",
+        &format!("{n} points"),
+        rows,
+    )?;
     let desc = PointsDescription::NonPlanar(NonPlanarDescription::new([lx, ly, la, lb], spec.dz));
     let description = SweepDescription {
         model: ModelKind::ThreeD,

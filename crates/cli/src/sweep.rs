@@ -17,6 +17,9 @@ use crate::flags::{flag, to_cli};
 pub use crate::points_file::read_points;
 use crate::sweep_files::{Outcome, RunSweep, Summary};
 
+/// An upper estimate of the bytes of a row of a sweep's CSV, for the free-space check.
+pub const ROW_BYTES: u128 = 256;
+
 /// Parses the axis `start:stop:count` of the option field `name` (angles may use
 /// `pi`, e.g. `-pi:pi:25`) and validates it; returns it with its text as written.
 pub fn parse_axis(name: &'static str, s: &str) -> Result<(AxisLabel, Axis)> {
@@ -33,6 +36,9 @@ pub fn parse_axis(name: &'static str, s: &str) -> Result<(AxisLabel, Axis)> {
         .with_context(|| format!("{}: count {:?} is not a whole number", flag(name), parts[2]))?;
     let axis = Axis::new(a, b, n);
     axis.validate(name).map_err(to_cli)?;
+    if name == "dtheta" {
+        crate::angle::warn_radians("--dtheta", a.abs().max(b.abs()));
+    }
     Ok((AxisLabel::from(s), axis))
 }
 

@@ -7,6 +7,9 @@ use anyhow::{Result, bail};
 use cohesion_model::ModelKind;
 use cohesion_studies::orbit::{FamilyOptions, RefineOptions};
 
+/// Samples per period of the plotted run of `cohesion orbit --plot`.
+pub const SAMPLES_PER_PERIOD: f64 = 200.0;
+
 /// Arguments of `cohesion orbit`.
 #[derive(Clone, Debug, clap::Args)]
 pub struct OrbitArgs {
@@ -19,8 +22,9 @@ pub struct OrbitArgs {
     /// Guess: Δy.
     #[arg(long, allow_hyphen_values = true)]
     pub dy: f64,
-    /// Guess: Δθ (radians; pi/4 accepted).
-    #[arg(long, allow_hyphen_values = true, value_parser = crate::angle::parse_angle, default_value = "0")]
+    /// Guess: Δθ (radians; pi/4 and 45deg accepted).
+    #[arg(long, allow_hyphen_values = true, value_parser = crate::angle::parse_angle, default_value = "0",
+          conflicts_with_all = ["dz", "dalpha", "dbeta"])]
     pub dtheta: f64,
     /// Integration tolerance of the shooting and the monodromy matrix.
     #[arg(long, default_value_t = cohesion_studies::orbit::RefineOptions::default().rtol)]

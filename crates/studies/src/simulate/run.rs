@@ -1,7 +1,7 @@
 //! The integration of a simulation: the field, the events and the scheme.
 
 use cohesion_analysis::{
-    Dop853, EventRecord, IntegrateOptions, Rk4, Sampling, Trajectory, integrate,
+    Dop853, EventRecord, IntegrateOptions, Rk4, Sampling, Trajectory, integrate_to_singularity,
 };
 use cohesion_model::swimmer::unit_norm_error;
 use cohesion_model::{
@@ -83,21 +83,55 @@ fn integrate_with<F: cohesion_model::VectorField>(
         max_steps: run.max_steps,
         sampling: Sampling::Every(output_dt),
     };
-    Ok(match run.integrator {
+    integrate_scheme(field, x0, run, events, opts).map_err(|e| steps_hint(e, run))
+}
+
+/// The step limit reached, as an error naming `max_steps` with the remedy of the
+/// scheme (a fixed-step run is checked before it starts: see
+/// [`RunOptions::validate`]).
+fn steps_hint(e: cohesion_analysis::AnalysisError, run: &RunOptions) -> StudyError {
+    match e {
+        cohesion_analysis::AnalysisError::TooManySteps { t, steps } => {
+            let remedy = match run.integrator {
+                Scheme::Dop853 => "raise it, or loosen rtol and atol",
+                Scheme::Rk4 => "raise it, or take a larger dt",
+            };
+            StudyError::invalid(
+                "max_steps",
+                steps,
+                format!(
+                    "enough steps for {} to reach t_end = {}: it gave up at t = {t}; {remedy}",
+                    run.integrator, run.t_end
+                ),
+            )
+        }
+        other => other.into(),
+    }
+}
+
+/// Integrates with the scheme of `run`. The fields of swimmers and rings are
+/// singular only where two charges (or cores) meet, so the collision (event 0)
+/// stands for a step-size underflow: a contact distance too small for the
+/// integrator to resolve still ends the run as a collision
+/// ([`integrate_to_singularity`]).
+fn integrate_scheme<F: cohesion_model::VectorField>(
+    field: &F,
+    x0: &[f64],
+    run: &RunOptions,
+    events: &[&dyn EventFunction],
+    opts: IntegrateOptions,
+) -> std::result::Result<Trajectory, cohesion_analysis::AnalysisError> {
+    let start = (0.0, x0);
+    match run.integrator {
         Scheme::Dop853 => {
             let mut s = Dop853::with_tolerances(run.rtol, run.atol)?;
-            integrate(field, &mut s, 0.0, x0, run.t_end, events, opts)?
+            integrate_to_singularity(field, &mut s, start, run.t_end, events, opts, 0)
         }
-        Scheme::Rk4 => integrate(
-            field,
-            &mut Rk4::new(run.dt)?,
-            0.0,
-            x0,
-            run.t_end,
-            events,
-            opts,
-        )?,
-    })
+        Scheme::Rk4 => {
+            let mut s = Rk4::new(run.dt)?;
+            integrate_to_singularity(field, &mut s, start, run.t_end, events, opts, 0)
+        }
+    }
 }
 
 /// Vortex rings: the N-ring field, ring collision (core to core within the charge
