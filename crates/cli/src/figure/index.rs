@@ -9,7 +9,28 @@ use std::path::Path;
 use anyhow::{Context, Result};
 use serde_json::json;
 
-use super::{FIGURES, FigureNote};
+use super::table::FIGURES;
+
+/// The notes of one regenerated figure.
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
+pub struct FigureNote {
+    /// Figure id.
+    pub id: String,
+    /// What it shows.
+    pub title: String,
+    /// What the paper says (its caption's claim).
+    pub paper: String,
+    /// What the model gives.
+    pub model: String,
+    /// Whether the model reproduces the caption (`None`: nothing to compare).
+    pub agrees: Option<bool>,
+    /// Files written.
+    pub files: Vec<String>,
+    /// Settings (grid, times).
+    pub settings: String,
+    /// Wall time, seconds.
+    pub seconds: f64,
+}
 
 /// The entries of the index in `dir` (none if it has no `index.json`).
 pub fn read(dir: &Path) -> Result<Vec<FigureNote>> {

@@ -14,6 +14,7 @@ pub mod index;
 mod table;
 mod trajectory;
 
+pub use index::FigureNote;
 pub use table::{FIGURES, Made};
 
 use std::path::{Path, PathBuf};
@@ -37,27 +38,6 @@ pub struct FigureArgs {
     /// Print the notes (what the paper shows, what the model gives) as JSON on stdout.
     #[arg(long)]
     pub json: bool,
-}
-
-/// The notes of one regenerated figure.
-#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
-pub struct FigureNote {
-    /// Figure id.
-    pub id: String,
-    /// What it shows.
-    pub title: String,
-    /// What the paper says (its caption's claim).
-    pub paper: String,
-    /// What the model gives.
-    pub model: String,
-    /// Whether the model reproduces the caption (`None`: nothing to compare).
-    pub agrees: Option<bool>,
-    /// Files written.
-    pub files: Vec<String>,
-    /// Settings (grid, times).
-    pub settings: String,
-    /// Wall time, seconds.
-    pub seconds: f64,
 }
 
 /// `cohesion figure`.

@@ -25,8 +25,7 @@ use crate::error::{Result, StudyError};
 pub const MAX_METRICS_ROWS: u128 = 1_000_000;
 /// The most snapshot files a run may write.
 pub const MAX_SNAPSHOTS: u128 = 100_000;
-/// The shortest snapshot interval (snapshot names give the time to 10⁻³).
-pub const MIN_SNAPSHOT_DT: f64 = 1e-3;
+pub use super::options::MIN_SNAPSHOT_DT;
 /// Bytes of a metrics row, about (the subgroup sizes add to it).
 pub const METRICS_ROW_BYTES: u128 = 100;
 /// Bytes of one swimmer in a snapshot, about.

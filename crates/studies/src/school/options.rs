@@ -5,6 +5,9 @@ use cohesion_model::ModelKind;
 use crate::error::{Result, StudyError, positive};
 use crate::simulate::Scheme;
 
+/// The shortest snapshot interval (snapshot names give the time to 10⁻³).
+pub const MIN_SNAPSHOT_DT: f64 = 1e-3;
+
 /// How the induced velocities are summed.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -78,7 +81,7 @@ pub struct SchoolOptions {
     /// Interval of the metric rows (the run advances in chunks of this length).
     pub metrics_dt: f64,
     /// Interval of the snapshots and checkpoints: a multiple of `metrics_dt`, at least
-    /// [`super::limits::MIN_SNAPSHOT_DT`].
+    /// [`MIN_SNAPSHOT_DT`].
     pub snapshot_dt: f64,
     /// Summation of the induced velocities.
     pub summation: Summation,
@@ -136,7 +139,7 @@ impl SchoolOptions {
     /// `snapshot_dt` is a whole multiple of `metrics_dt` and not below the resolution
     /// of the snapshot names.
     fn snapshot_multiple(&self) -> Result<()> {
-        let min = super::limits::MIN_SNAPSHOT_DT;
+        let min = MIN_SNAPSHOT_DT;
         if self.snapshot_dt < min * (1.0 - 1e-9) {
             return Err(StudyError::invalid(
                 "snapshot_dt",
