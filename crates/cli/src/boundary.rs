@@ -71,6 +71,7 @@ pub fn plot(path: &Path, b: &Boundary) -> Result<()> {
 
 /// `cohesion boundary`.
 pub fn run(a: &BoundaryArgs) -> Result<()> {
+    crate::files::one_stdout(&[a.out.as_deref()], a.json)?;
     let b = boundary(a.model, a.max_separation)?;
     if let Some(p) = &a.out {
         write_csv(p, &b)?;

@@ -55,6 +55,22 @@ pub fn to_cli_with(e: StudyError, extra: &[(&str, &str)]) -> anyhow::Error {
         let (a, b) = (flag_with(option, extra), flag_with(other, extra));
         return anyhow::anyhow!("{a} conflicts with {b}: {reason}");
     }
+    if let StudyError::TooLarge {
+        option,
+        value,
+        requested,
+        unit: "bytes of memory",
+        limit,
+    } = &e
+    {
+        return anyhow::anyhow!(
+            "{} = {value} needs about {} of memory, above this command's budget of {} \
+             (80 % of the available memory, or of --max-memory)",
+            flag_with(option, extra),
+            crate::limits::human(*requested),
+            crate::limits::human(*limit),
+        );
+    }
     let msg = e.to_string();
     match e.option() {
         Some(option) if msg.starts_with(option) => {
@@ -87,5 +103,18 @@ mod tests {
             to_cli(c).to_string(),
             "--dtheta-slices conflicts with --dtheta: give one"
         );
+        let m = StudyError::TooLarge {
+            option: "n",
+            value: "100".into(),
+            requested: 3 << 30,
+            unit: "bytes of memory",
+            limit: 1 << 30,
+        };
+        let text = to_cli(m).to_string();
+        assert!(
+            text.starts_with("--n = 100 needs about 3.0 GiB of memory"),
+            "{text}"
+        );
+        assert!(text.contains("budget of 1.0 GiB"), "{text}");
     }
 }

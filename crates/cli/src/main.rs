@@ -118,28 +118,11 @@ fn main() -> ExitCode {
     if let Some(bytes) = cli.max_memory {
         cohesion_cli::limits::set_max_memory(bytes);
     }
+    // A failed command removes the files it created (docs/cli.md, "Output files");
+    // a school run or an ensemble keeps its files for --resume.
     let result = match &cli.command {
-        Command::Simulate(a) => simulate::run(a),
-        Command::Classify(a) => classify::run(a),
-        Command::Phase(a) => phase::run_phase(a),
-        Command::Volume(a) => phase::run_volume(a),
-        Command::Merge(a) => phase::run_merge(a),
-        Command::Ensemble(a) => ensemble::run(a),
-        Command::EnsembleMerge(a) => ensemble::merge(a),
-        Command::Orbit(a) => orbit::run(a),
-        Command::OrbitFamily(a) => orbit::run_family_command(a),
-        Command::Heteroclinic(a) => heteroclinic::run(a),
-        Command::StateSpace(a) => heteroclinic::run_state_space(a),
-        Command::Equilibria(a) => equilibria::run(a),
-        Command::Boundary(a) => boundary::run(a),
-        Command::Speed(a) => speed::run(a),
-        Command::Streamlines(a) => streamlines::run(a),
-        Command::Bench(a) => bench::run(a),
-        Command::Figure(a) => figure::run(a),
-        Command::Report(a) => report::run(a),
-        Command::School(a) => school::run(a),
-        Command::Milling(a) => milling::run(a),
-        Command::Demo(a) => demo::run(a),
+        Command::School(_) | Command::Ensemble(_) => dispatch(&cli.command),
+        other => cohesion_cli::files::transaction(|| dispatch(other)),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -160,6 +143,33 @@ fn main() -> ExitCode {
             eprintln!("error: {}", format!("{e:#}").replace('\n', " "));
             ExitCode::from(2)
         }
+    }
+}
+
+/// Runs a command.
+fn dispatch(command: &Command) -> anyhow::Result<()> {
+    match command {
+        Command::Simulate(a) => simulate::run(a),
+        Command::Classify(a) => classify::run(a),
+        Command::Phase(a) => phase::run_phase(a),
+        Command::Volume(a) => phase::run_volume(a),
+        Command::Merge(a) => phase::run_merge(a),
+        Command::EnsembleMerge(a) => ensemble::merge(a),
+        Command::Orbit(a) => orbit::run(a),
+        Command::OrbitFamily(a) => orbit::run_family_command(a),
+        Command::Heteroclinic(a) => heteroclinic::run(a),
+        Command::StateSpace(a) => heteroclinic::run_state_space(a),
+        Command::Equilibria(a) => equilibria::run(a),
+        Command::Boundary(a) => boundary::run(a),
+        Command::Speed(a) => speed::run(a),
+        Command::Streamlines(a) => streamlines::run(a),
+        Command::Bench(a) => bench::run(a),
+        Command::Figure(a) => figure::run(a),
+        Command::Report(a) => report::run(a),
+        Command::Milling(a) => milling::run(a),
+        Command::Demo(a) => demo::run(a),
+        Command::School(a) => school::run(a),
+        Command::Ensemble(a) => ensemble::run(a),
     }
 }
 

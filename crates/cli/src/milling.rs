@@ -108,6 +108,7 @@ fn print(t: &MillingTable) {
 
 /// `cohesion milling`.
 pub fn run(a: &MillingArgs) -> Result<()> {
+    crate::files::one_stdout(&[a.out.as_deref()], a.json)?;
     let (n_min, n_max) = range(&a.n)?;
     let options = MillingOptions {
         model: a.model,

@@ -194,6 +194,7 @@ fn check_limits(options: &RunOptions, len: usize, out: Option<&std::path::Path>)
 
 /// `cohesion simulate`.
 pub fn run(args: &SimulateArgs) -> Result<()> {
+    crate::files::one_stdout(&[args.out.as_deref()], args.json)?;
     let options = args.run.options();
     options.validate().map_err(crate::flags::to_cli)?;
     let init = initial(args)?;

@@ -88,6 +88,7 @@ pub fn write_files(c: &SpeedCurve, out: Option<&Path>, plot: Option<&Path>) -> R
 
 /// `cohesion speed`.
 pub fn run(a: &SpeedArgs) -> Result<()> {
+    crate::files::one_stdout(&[a.out.as_deref()], a.json)?;
     let o = a.options();
     o.validate()?;
     // The samples, held once by the study and once more by the plot or the JSON.

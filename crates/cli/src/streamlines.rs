@@ -78,6 +78,7 @@ pub fn write_files(s: &Streamlines, out: Option<&Path>, plot: Option<&Path>) -> 
 
 /// `cohesion streamlines`.
 pub fn run(a: &StreamlinesArgs) -> Result<()> {
+    crate::files::one_stdout(&[a.out.as_deref()], a.json)?;
     let options = StreamlineOptions {
         plane: parse_plane(&a.plane)?,
         extent: a.extent,

@@ -802,7 +802,7 @@ fn oversized_outputs_are_refused_before_any_work() {
             "--plot",
             p,
         ],
-        &["--periods = 1000000000", "bytes of memory"],
+        &["--periods = 1000000000", "of memory"],
         &svg,
     );
     let csv = tmp("limits-sim.csv");
@@ -820,7 +820,7 @@ fn oversized_outputs_are_refused_before_any_work() {
             "--out",
             c,
         ],
-        &["--output-dt", "bytes of memory"],
+        &["--output-dt", "of memory"],
         &csv,
     );
     refused_without_output(
@@ -837,7 +837,7 @@ fn oversized_outputs_are_refused_before_any_work() {
             "--out",
             c,
         ],
-        &["--output-dt", "bytes of memory"],
+        &["--output-dt", "of memory"],
         &csv,
     );
     refused_without_output(

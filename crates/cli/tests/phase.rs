@@ -260,7 +260,7 @@ fn oversized_grids_are_refused_before_any_work() {
     );
     refused(
         &["--dx=0:1:1000", "--dy=0:1:1000", "--max-memory", "16M"],
-        &["the grid = 1000 (dx) × 1000 (dy)", "bytes of memory"],
+        &["the grid = 1000 (dx) × 1000 (dy)", "of memory"],
     );
     refused(
         &["--dtheta-slices", "100000000"],

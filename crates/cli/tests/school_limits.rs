@@ -124,7 +124,7 @@ fn requests_beyond_the_limits_are_refused_before_work() {
             "--max-swimmers",
             "1000000",
         ]),
-        "bytes of memory",
+        "of memory",
     );
 }
 

@@ -32,6 +32,7 @@ pub fn run_family_command(c: &FamilyCommand) -> Result<()> {
 }
 
 fn family_command(a: &FamilyArgs, json: bool) -> Result<()> {
+    crate::files::one_stdout(&[a.out.as_deref()], json)?;
     let from = parse_state(&a.from, "--from")?;
     if a.transverse {
         crate::transverse::require_3d(a.model)?;
