@@ -27,7 +27,7 @@ use anyhow::{Context, Result};
 
 pub use outputs::{Outputs, create_dir_all, keep, note_created, stdout_used, transaction};
 pub use target::{Target, is_stdout_name, resolve};
-pub use write::{failure, shown, write_with};
+pub use write::{failure, is_temporary, remove_temporaries, shown, write_with};
 
 /// Writes `text` to `path` (see the module rules).
 pub fn write_text(path: &Path, text: &str) -> Result<()> {
@@ -79,6 +79,15 @@ pub fn one_stdout(outs: &[Option<&Path>], json: bool) -> Result<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn temporaries_are_recognised_by_their_name() {
+        assert!(is_temporary(".t000004.000.csv.31965.tmp"));
+        assert!(is_temporary(".metrics.csv.12.3.tmp"));
+        assert!(!is_temporary("t000004.000.csv"));
+        assert!(!is_temporary(".notes.tmp"));
+        assert!(!is_temporary(".12.tmp"));
+    }
 
     #[test]
     fn plot_paths_end_in_svg() {

@@ -63,6 +63,7 @@ pub fn to_cli_with(e: StudyError, extra: &[(&str, &str)]) -> anyhow::Error {
         limit,
     } = &e
     {
+        let value = flags_in(value, extra);
         return anyhow::anyhow!(
             "{} = {value} needs about {} of memory, above this command's budget of {} \
              (80 % of the available memory, or of --max-memory)",
@@ -71,13 +72,66 @@ pub fn to_cli_with(e: StudyError, extra: &[(&str, &str)]) -> anyhow::Error {
             crate::limits::human(*limit),
         );
     }
+    let e = match e {
+        StudyError::TooLarge {
+            option,
+            value,
+            requested,
+            unit,
+            limit,
+        } => StudyError::TooLarge {
+            option,
+            value: flags_in(&value, extra),
+            requested,
+            unit,
+            limit,
+        },
+        e => e,
+    };
     let msg = e.to_string();
+    if let Some(name) = model_parameter(&e)
+        && msg.starts_with(name)
+    {
+        return anyhow::anyhow!("{}{}", flag_with(name, extra), &msg[name.len()..]);
+    }
     match e.option() {
         Some(option) if msg.starts_with(option) => {
             anyhow::anyhow!("{}{}", flag_with(option, extra), &msg[option.len()..])
         }
         _ => anyhow::anyhow!(msg),
     }
+}
+
+/// `value` with every field named in parentheses spelled as its flag: the sizes of a
+/// grid, `100 (dx) × 100 (dy)`, become `100 (--dx) × 100 (--dy)`.
+fn flags_in(value: &str, extra: &[(&str, &str)]) -> String {
+    let mut out = String::new();
+    let mut rest = value;
+    while let Some(open) = rest.find('(') {
+        out.push_str(&rest[..=open]);
+        rest = &rest[open + 1..];
+        let close = rest.find(')').unwrap_or(0);
+        let name = &rest[..close];
+        if close > 0 && name.bytes().all(|b| b.is_ascii_lowercase() || b == b'_') {
+            out.push_str(&flag_with(name, extra));
+            rest = &rest[close..];
+        }
+    }
+    out.push_str(rest);
+    out
+}
+
+/// The parameter a model error names, when it is an option's field name
+/// (`dx`, `spacing`), not a description (`swimmer 2's centre`).
+fn model_parameter(e: &StudyError) -> Option<&str> {
+    use cohesion_model::ModelError;
+    let name = match e {
+        StudyError::Model(ModelError::NonFinite { name, .. }) => name.as_str(),
+        StudyError::Model(ModelError::BadParameter { name, .. }) => name,
+        _ => return None,
+    };
+    let field = !name.is_empty() && name.bytes().all(|b| b.is_ascii_lowercase() || b == b'_');
+    field.then_some(name)
 }
 
 #[cfg(test)]
@@ -103,6 +157,16 @@ mod tests {
             to_cli(c).to_string(),
             "--dtheta-slices conflicts with --dtheta: give one"
         );
+        assert_eq!(
+            flags_in("100 (dx) × 3 (dtheta_slices) (x)", &[]),
+            "100 (--dx) × 3 (--dtheta-slices) (--x)"
+        );
+        assert_eq!(flags_in("[1, 2]", &[]), "[1, 2]");
+        let nan = StudyError::Model(cohesion_model::ModelError::NonFinite {
+            name: "dx".into(),
+            value: f64::NAN,
+        });
+        assert_eq!(to_cli(nan).to_string(), "--dx must be finite, got NaN");
         let m = StudyError::TooLarge {
             option: "n",
             value: "100".into(),

@@ -73,8 +73,12 @@ pub fn parse_size(text: &str) -> Result<u128, String> {
 }
 
 /// Refuses to write `bytes` bytes (estimated from `option` = `value`) to `path` if
-/// the file system that holds it has less free space.
+/// the file system that holds it has less free space. `COHESION_DISK_CHECK=off`
+/// skips the check (for the tests of what a full disk does to a write).
 pub fn check_disk(path: &Path, option: &str, value: &str, bytes: u128) -> Result<()> {
+    if std::env::var("COHESION_DISK_CHECK").is_ok_and(|v| v == "off") {
+        return Ok(());
+    }
     let dir = match path.parent() {
         Some(p) if !p.as_os_str().is_empty() => p,
         _ => Path::new("."),

@@ -56,27 +56,33 @@ enum Command {
     #[command(allow_negative_numbers = true)]
     StateSpace(heteroclinic::StateSpaceArgs),
     /// Relative equilibria of the reduced pair field, with eigenvalues and stability.
+    #[command(allow_negative_numbers = true)]
     Equilibria(equilibria::EquilibriaArgs),
     /// The Δθ = 0 locus of relative equilibria (cohesion boundary), by continuation.
+    #[command(allow_negative_numbers = true)]
     Boundary(boundary::BoundaryArgs),
     /// In-line speed of a co-linear pair against separation, with its asymptotes.
+    #[command(allow_negative_numbers = true)]
     Speed(speed::SpeedArgs),
     /// Streamlines of the flow of one swimmer or ring (paper Figs. 1 and 2).
     #[command(allow_negative_numbers = true)]
     Streamlines(streamlines::StreamlinesArgs),
     /// Speed measurements (configurations per second, share of time in the field).
+    #[command(allow_negative_numbers = true)]
     Bench(bench::BenchArgs),
     /// Regenerate a figure of the paper (or all of them) from the model: SVG, CSV, notes.
     Figure(figure::FigureArgs),
     /// A stability report (equilibria, boundary, orbits, connections, volume fractions).
+    #[command(allow_negative_numbers = true)]
     Report(report::ReportArgs),
     /// Milling rings of N swimmers: the relative equilibrium, its rotation and stability.
+    #[command(allow_negative_numbers = true)]
     Milling(milling::MillingArgs),
     /// Simulate a school of swimmers with its group metrics, snapshots and checkpoints.
-    #[command(args_override_self = true)]
+    #[command(args_override_self = true, allow_negative_numbers = true)]
     School(Box<school::SchoolArgs>),
     /// Many school runs (group sizes × seeds), shardable (--shard K/N) and resumable.
-    #[command(args_override_self = true)]
+    #[command(args_override_self = true, allow_negative_numbers = true)]
     Ensemble(Box<ensemble::EnsembleArgs>),
     /// Join the shard directories of an ensemble into one CSV with statistics.
     EnsembleMerge(ensemble::EnsembleMergeArgs),
@@ -129,12 +135,19 @@ fn main() -> ExitCode {
         Err(e) => {
             // A study names the option at fault by its field name: say the flag, and
             // keep the context the command added ("figure 9: …").
-            let study = e
-                .chain()
-                .find_map(|c| c.downcast_ref::<cohesion_studies::StudyError>());
+            // A model error (a bad `dx`) is named as a study's would be.
+            let study = e.chain().find_map(|c| {
+                c.downcast_ref::<cohesion_studies::StudyError>()
+                    .cloned()
+                    .or_else(|| {
+                        c.downcast_ref::<cohesion_model::ModelError>()
+                            .map(|m| cohesion_studies::StudyError::Model(m.clone()))
+                    })
+            });
             let e = match study {
                 Some(se) => {
                     let mapped = cohesion_cli::flags::to_cli(se.clone()).to_string();
+                    let se = &se;
                     let text = format!("{e:#}").replace(&se.to_string(), &mapped);
                     anyhow::anyhow!(text)
                 }

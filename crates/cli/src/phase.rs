@@ -198,7 +198,9 @@ pub fn run_phase(a: &PhaseArgs) -> Result<()> {
             Some(n) => {
                 // The size of the grid before its n slices are built.
                 let (dx, dy) = (parse_axis("dx", &a.dx)?.1, parse_axis("dy", &a.dy)?.1);
-                planar_size(&dx, &dy, n.max(1), &crate::limits::budget())?;
+                // The third size is the number of slices: name its flag.
+                planar_size(&dx, &dy, n.max(1), &crate::limits::budget())
+                    .map_err(|e| crate::flags::to_cli_with(e, &[("dtheta", "--dtheta-slices")]))?;
                 dtheta_slices(n)?
             }
             None => {

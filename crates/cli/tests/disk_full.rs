@@ -1,7 +1,9 @@
 //! A full disk: commands writing into a 64 KiB tmpfs fail with exit 2 and one stderr
 //! line naming the file and the system's "No space left on device", and leave no
-//! partial, temporary or other file of theirs behind. Needs root (to mount the
-//! tmpfs); skipped with a message otherwise.
+//! partial, temporary or other file of theirs behind. Commands that estimate their
+//! output refuse it before any work when it exceeds the free space; the write path
+//! behind that check is tested with the check off (`COHESION_DISK_CHECK=off`).
+//! Needs root (to mount the tmpfs); skipped with a message otherwise.
 
 mod common;
 
@@ -63,15 +65,30 @@ impl Drop for Tmpfs {
     }
 }
 
-/// Runs `args`; asserts exit 2, one stderr line naming `file` and the error.
+/// Runs `args` with the disk check off; asserts exit 2, one stderr line naming
+/// `file` and the system's error.
 fn fails(args: &[&str], file: &str) {
-    let o = common::cohesion(args);
+    fails_with(args, file, "No space left on device", "off");
+}
+
+/// Runs `args` with the disk check on; asserts the refusal before any work, one
+/// stderr line naming `file` and the free space.
+fn refused(args: &[&str], file: &str) {
+    fails_with(args, file, "free there", "on");
+}
+
+fn fails_with(args: &[&str], file: &str, reason: &str, check: &str) {
+    let o = Command::new(env!("CARGO_BIN_EXE_cohesion"))
+        .args(args)
+        .env("COHESION_DISK_CHECK", check)
+        .output()
+        .unwrap();
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
     assert_eq!(err.lines().count(), 1, "{err}");
     assert!(err.starts_with("error: "), "{err}");
     assert!(err.contains(file), "{file} not in {err}");
-    assert!(err.contains("No space left on device"), "{err}");
+    assert!(err.contains(reason), "{reason:?} not in {err}");
 }
 
 const BIG_GRID: [&str; 5] = ["phase", "--dx", "-5:5:60", "--dy", "-5:5:60"];
@@ -83,6 +100,8 @@ fn phase_stops_at_its_partial_file() {
         return;
     };
     let out = t.path("p.csv");
+    refused(&[&BIG_GRID[..], &["--out", &out]].concat(), &out);
+    assert!(t.names().is_empty(), "{:?}", t.names());
     fails(&[&BIG_GRID[..], &["--out", &out]].concat(), "p.csv.partial");
     assert!(t.names().is_empty(), "{:?}", t.names());
 }
@@ -105,6 +124,8 @@ fn simulate_csv_and_plot() {
         return;
     };
     let out = t.path("s.csv");
+    refused(&[&LONG_RUN[..], &["--out", &out]].concat(), &out);
+    assert!(t.names().is_empty(), "{:?}", t.names());
     fails(&[&LONG_RUN[..], &["--out", &out]].concat(), &out);
     assert!(t.names().is_empty(), "{:?}", t.names());
     let plot = t.path("s.svg");

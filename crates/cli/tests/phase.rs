@@ -254,17 +254,17 @@ fn oversized_grids_are_refused_before_any_work() {
     refused(
         &["--dx=0:1:100000000", "--dy=0:1:100000000"],
         &[
-            "the grid = 100000000 (dx) × 100000000 (dy) × 1 (dtheta)",
+            "the grid = 100000000 (--dx) × 100000000 (--dy) × 1 (--dtheta)",
             "points",
         ],
     );
     refused(
         &["--dx=0:1:1000", "--dy=0:1:1000", "--max-memory", "16M"],
-        &["the grid = 1000 (dx) × 1000 (dy)", "of memory"],
+        &["the grid = 1000 (--dx) × 1000 (--dy)", "of memory"],
     );
     refused(
         &["--dtheta-slices", "100000000"],
-        &["the grid", "100000000 (dtheta)"],
+        &["the grid", "100000000 (--dtheta-slices)"],
     );
     refused(
         &["--nonplanar", "--dx=0:1:100000", "--dy=0:1:100000"],

@@ -43,7 +43,7 @@ fn requests_beyond_the_limits_are_refused_before_work() {
                 "--summation",
                 "fmm",
             ],
-            "--n = 100000000 asks for",
+            "--n = 100000000 needs about",
         ),
         (
             &["school", "--arrangement", "triangle", "--rows", "10000000"],

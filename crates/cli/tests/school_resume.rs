@@ -107,7 +107,11 @@ fn a_run_stopped_anywhere_resumes_into_the_same_files() {
     // Inside the burst, right after the second and the fourth collision: the
     // collisions after the checkpoint are not written twice.
     stop_and_resume("burst", &r, times[1], "20");
-    assert!(stop_and_resume("burst2", &r, times[3], "20").contains("from t = 5"));
+    // The resume starts from the last checkpoint (every 5) at or before the stop.
+    let last: f64 = times[3].parse().unwrap();
+    let from = format!("from t = {}", (last / 5.0).floor() * 5.0);
+    let said = stop_and_resume("burst2", &r, times[3], "20");
+    assert!(said.contains(&from), "{from:?} not in {said:?}");
     // Between checkpoints, and at the last row before the end.
     stop_and_resume("between", &r, "13", "20");
     stop_and_resume("late", &r, "19", "20");

@@ -80,10 +80,7 @@ pub fn diamond<const D: usize>(width: usize, spacing: f64) -> Result<Vec<Swimmer
 pub fn ring<const D: usize>(n: usize, radius: f64) -> Result<Vec<Swimmer<D>>, ModelError> {
     positive("radius", radius)?;
     if n < 2 {
-        return Err(ModelError::BadParameter {
-            name: "ring size",
-            value: n as f64,
-        });
+        return Err(ModelError::TooFewSwimmers { need: 2, got: n });
     }
     (0..n)
         .map(|k| {

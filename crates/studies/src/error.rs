@@ -137,3 +137,24 @@ pub fn at_least(option: &'static str, value: usize, min: usize) -> Result<usize>
         ))
     }
 }
+
+/// `value`, if it is at most `max`; otherwise [`StudyError::TooLarge`] naming
+/// `option`, counting `unit` (a documented hard limit of a study).
+pub fn at_most(
+    option: &'static str,
+    value: usize,
+    max: usize,
+    unit: &'static str,
+) -> Result<usize> {
+    if value <= max {
+        Ok(value)
+    } else {
+        Err(StudyError::TooLarge {
+            option,
+            value: value.to_string(),
+            requested: value as u128,
+            unit,
+            limit: max as u128,
+        })
+    }
+}

@@ -35,6 +35,6 @@ pub mod sweep;
 
 pub use budget::Budget;
 pub use classify::{ClassifyOptions, MotionClass};
-pub use error::{Result, StudyError, at_least, finite, positive};
+pub use error::{Result, StudyError, at_least, at_most, finite, positive};
 pub use pair_model::ring_pair;
 pub use progress::{Progress, Silent, with_threads};

@@ -5,7 +5,7 @@
 use anyhow::{Context, Result, bail};
 use cohesion_studies::school::ensemble::{Member, members};
 
-use super::EnsembleArgs;
+use super::args::EnsembleArgs;
 
 /// The most members of an ensemble.
 pub const MAX_MEMBERS: u128 = 100_000;

@@ -21,32 +21,16 @@ use cohesion_studies::school::ensemble::{Member, in_shard};
 use serde_json::{Value, json};
 
 use crate::school::SchoolArgs;
-use crate::sweep::parse_shard;
 
+mod args;
 mod layout;
 mod list;
 mod merge;
+pub use args::EnsembleArgs;
 use layout::member_dir;
 pub use list::MAX_MEMBERS;
 use list::list;
 pub use merge::{EnsembleMergeArgs, merge};
-
-/// Arguments of `cohesion ensemble`.
-#[derive(Clone, Debug, clap::Args)]
-pub struct EnsembleArgs {
-    /// Options of every member (`--out` is the ensemble's directory).
-    #[command(flatten)]
-    pub school: SchoolArgs,
-    /// Seeds of the members: `A:B` (inclusive) or a comma-separated list.
-    #[arg(long, default_value = "1:8")]
-    pub seeds: String,
-    /// Group sizes (`--n` of the members), comma-separated; default: `--n`.
-    #[arg(long)]
-    pub sizes: Option<String>,
-    /// Run only the members with index ≡ K − 1 (mod N).
-    #[arg(long, value_parser = parse_shard)]
-    pub shard: Option<(usize, usize)>,
-}
 
 // `--json` (one document on stdout: the members of this shard, how many ran and how
 // many were done) is the flattened school flag.

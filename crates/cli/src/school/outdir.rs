@@ -8,7 +8,8 @@
 //! the resume is refused: they cannot be rebuilt) and are cut back to them, the
 //! snapshots after the checkpoint are removed (and the checkpoint's own when the run
 //! is extended past it and it is not on the `--snapshot-dt` schedule: it was the old
-//! end), and the summary and plots of an earlier end are removed.
+//! end), the summary and plots of an earlier end are removed, and so are the
+//! temporaries `.NAME.PID.tmp` a kill left behind.
 
 use std::path::Path;
 
@@ -57,11 +58,21 @@ pub(super) fn output(dir: &Path) -> Vec<String> {
 
 /// Removes the run output in `dir` (`--force`, or a run without a checkpoint).
 pub(super) fn remove_output(dir: &Path) -> Result<()> {
+    remove_temporaries(dir)?;
     for f in FILES {
         remove(&dir.join(f))?;
     }
     for (p, _) in snapshots(dir) {
         remove(&p)?;
+    }
+    Ok(())
+}
+
+/// Removes the temporaries a killed run left (`.NAME.PID.tmp`, `crate::files`).
+fn remove_temporaries(dir: &Path) -> Result<()> {
+    for d in [dir.to_path_buf(), dir.join("snapshots")] {
+        crate::files::remove_temporaries(&d)
+            .with_context(|| format!("cannot remove the temporaries in {}", d.display()))?;
     }
     Ok(())
 }
@@ -95,6 +106,7 @@ fn cut(dir: &Path, name: &str, mark: Mark, t: f64) -> Result<()> {
 /// `dir` as it was at checkpoint `c`, for a run of `options` to resume from it.
 pub(super) fn rewind(dir: &Path, c: &Checkpoint, options: &SchoolOptions) -> Result<()> {
     let t = c.state.t;
+    remove_temporaries(dir)?;
     cut(dir, "metrics.csv", c.metrics, t)?;
     cut(dir, "collisions.csv", c.collisions, t)?;
     let own = snapshot_time(&snapshot_name(t)).unwrap_or(t);

@@ -10,7 +10,7 @@ const OUT: &str = "--out=o.csv";
 pub const CASES: &[Case] = &[
     bad(
         &["phase", "--dx=0:1:100000000", "--dy=0:1:100000000", OUT],
-        &["--dx|--dy"],
+        &["(--dx)"],
     ),
     bad(
         &["phase", "--dtheta-slices", "100000000", OUT],

@@ -37,7 +37,7 @@ pub use cohesion_model::symmetry::FixedSet;
 pub use drift::{Drift, drift, mirror_defect};
 pub use family::{Family, FamilySummary, Member, family, family_model, family_pair};
 pub use nonplanar::{NonPlanarOrbitReport, refine_nonplanar};
-pub use options::{FamilyOptions, RefineOptions};
+pub use options::{FamilyOptions, MAX_FAMILY_MEMBERS, RefineOptions};
 pub use points::{
     SAMPLES_PER_PERIOD, SampledOrbit, orbit_points, orbit_points_pair, sample_members,
 };

@@ -1,7 +1,7 @@
 //! The options of the orbit studies: refinement ([`RefineOptions`]) and families
 //! ([`FamilyOptions`]).
 
-use crate::error::{Result, at_least, positive};
+use crate::error::{Result, at_least, at_most, positive};
 
 /// Options of the refinement of a relative periodic orbit (planar or non-planar).
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -31,6 +31,10 @@ impl RefineOptions {
         Ok(())
     }
 }
+
+/// The most members of a family of orbits (one Newton refinement each, about a
+/// millisecond to a second: 10⁵ is hours of work).
+pub const MAX_FAMILY_MEMBERS: usize = 100_000;
 
 /// Options of the continuation of a family of symmetric relative periodic orbits.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -72,6 +76,7 @@ impl FamilyOptions {
     /// Checks every option.
     pub fn validate(&self) -> Result<()> {
         at_least("points", self.points, 2)?;
+        at_most("points", self.points, MAX_FAMILY_MEMBERS, "members")?;
         positive("step", self.step)?;
         positive("max_half_period", self.max_half_period)?;
         positive("rtol", self.rtol)?;

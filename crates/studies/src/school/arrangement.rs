@@ -135,7 +135,10 @@ fn swimmers<const D: usize>(model: ModelKind, a: &Arrangement) -> Result<Vec<Swi
     Ok(match a {
         &Arrangement::Triangle { rows, spacing } => school::triangle::<D>(rows, spacing)?,
         &Arrangement::Diamond { rows, spacing } => school::diamond::<D>(rows, spacing)?,
-        &Arrangement::Ring { n, radius } => school::ring::<D>(n, radius)?,
+        &Arrangement::Ring { n, radius } => {
+            crate::error::at_least("n", n, 2)?;
+            school::ring::<D>(n, radius)?
+        }
         &Arrangement::Octahedron { layers, spacing } => three(school::octahedron(layers, spacing))?,
         &Arrangement::Sphere {
             n,

@@ -30,7 +30,7 @@ pub use connect::connections;
 pub use family::{family, family_end};
 pub use types::{
     Connection, ConnectionOutcome, FamilySide, FamilyStep, Heteroclinic, HeteroclinicOptions,
-    SourceCurve,
+    MAX_FAMILY_STEPS, SourceCurve,
 };
 
 use cohesion_model::{Jacobian, ModelKind, PairModel};

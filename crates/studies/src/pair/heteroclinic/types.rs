@@ -2,7 +2,7 @@
 
 use cohesion_model::ModelKind;
 
-use crate::error::{Result, StudyError, at_least, positive};
+use crate::error::{Result, StudyError, at_least, at_most, positive};
 
 /// The curve of Δθ = 0 relative equilibria a connection starts from. Both are curves
 /// of the locus G = 0 (see [`crate::pair::boundary`]); which one consists of saddles
@@ -138,6 +138,9 @@ pub struct FamilyStep {
     pub sides: Vec<FamilySide>,
 }
 
+/// The most steps of a family of connections (each a shooting problem of seconds).
+pub const MAX_FAMILY_STEPS: usize = 10_000;
+
 /// Options of the heteroclinic study.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -169,6 +172,7 @@ impl HeteroclinicOptions {
         positive("dy", self.dy)?;
         if let Some(n) = self.family {
             at_least("family", n, 1)?;
+            at_most("family", n, MAX_FAMILY_STEPS, "steps")?;
         }
         Ok(())
     }
