@@ -41,7 +41,7 @@ pub use classification::{
 pub use events::{CollisionEv, SectionEv, extended, lab_trajectory, pair_frame};
 pub use paper::{PaperParameters, paper_state, planar_of};
 
-use cohesion_analysis::{EventRecord, IntegrateOptions, Sampling, Termination, integrate};
+use cohesion_analysis::{EventRecord, IntegrateOptions, Sampling, Termination, integrate_to_singularity};
 use cohesion_model::{Contact, Kernel3d, NonPlanarPair, ReconstructedNonPlanar};
 
 use super::planar::{DivergenceEv, classify};
@@ -105,17 +105,18 @@ fn integrate_sections(
     let mut out = loop {
         let t_end = (t + chunk).min(o.t_max);
         let mut s = cohesion_analysis::Dop853::with_tolerances(o.rtol, o.rtol * 1e-2)?;
-        let tr = integrate(
+        // A contact closer than the integrator resolves is the collision (event 0).
+        let tr = integrate_to_singularity(
             &ReconstructedNonPlanar,
             &mut s,
-            t,
-            &state,
+            (t, &state),
             t_end,
             &[&ev_col, &ev_far, &SectionEv],
             IntegrateOptions {
                 max_steps: 50_000_000,
                 sampling: Sampling::Ends,
             },
+            0,
         )?;
         evaluations += tr.stats.evaluations;
         sections.extend(tr.events.iter().filter(|e| e.index == 2).cloned());

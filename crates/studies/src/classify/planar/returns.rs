@@ -3,7 +3,7 @@
 //! symmetric periodic orbit (Lamb & Roberts 1998, "Time-reversal symmetry in dynamical
 //! systems: a survey", §4: an orbit meeting Fix(S) twice is S-symmetric and periodic).
 
-use cohesion_analysis::{IntegrateOptions, Sampling, Termination, integrate};
+use cohesion_analysis::{IntegrateOptions, Sampling, Termination, integrate_to_singularity};
 use cohesion_model::symmetry::FixedSet;
 use cohesion_model::{Contact, EventFunction, PairModel};
 
@@ -79,7 +79,9 @@ pub(super) fn two_returns<P: PairModel>(
         }
         let t_end = (t + chunk).min(o.t_max);
         chunk *= 1.5;
-        let tr = integrate(&field, &mut solver(o)?, t, &q, t_end, &events, iopts)?;
+        // A contact closer than the integrator resolves is the collision (event 0).
+        let tr =
+            integrate_to_singularity(&field, &mut solver(o)?, (t, &q), t_end, &events, iopts, 0)?;
         evaluations += tr.stats.evaluations;
         for e in tr.events.iter().filter(|e| e.index >= 2) {
             hits[e.index - 2].push(e.t);
