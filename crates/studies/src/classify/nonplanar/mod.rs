@@ -41,7 +41,9 @@ pub use classification::{
 pub use events::{CollisionEv, SectionEv, extended, lab_trajectory, pair_frame};
 pub use paper::{PaperParameters, paper_state, planar_of};
 
-use cohesion_analysis::{EventRecord, IntegrateOptions, Sampling, Termination, integrate_to_singularity};
+use cohesion_analysis::{
+    EventRecord, IntegrateOptions, Sampling, Termination, integrate_to_singularity,
+};
 use cohesion_model::{Contact, Kernel3d, NonPlanarPair, ReconstructedNonPlanar};
 
 use super::planar::{DivergenceEv, classify};
