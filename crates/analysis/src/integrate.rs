@@ -136,8 +136,9 @@ where
 /// blows up in finite time there, so an event with a contact distance below the
 /// resolution of the integrator may not be reached before the step size underflows
 /// (HNW I, §II.4: the adaptive step shrinks without bound near a singularity). A
-/// step-size underflow then ends the integration as that event, at the time and
-/// state reached (the last accepted step), instead of failing.
+/// step-size underflow within [`SINGULAR_REACH`] of the event's zero then ends the
+/// integration as that event, at the time and state reached (the last accepted
+/// step), instead of failing.
 pub fn integrate_to_singularity<F, S>(
     f: &F,
     stepper: &mut S,
@@ -154,8 +155,14 @@ where
     drive(f, stepper, t0, x0, t_end, events, opts, Some(singular))
 }
 
-/// The step failed: a step-size underflow with a `singular` event ends `traj` as
-/// that event; any other error is returned.
+/// How close to its zero the singular event must be for a step-size underflow to
+/// stand for it (in the event's units: body lengths beyond contact for a collision).
+/// Farther away the underflow has another cause (a tolerance below what the
+/// arithmetic can meet, say) and stays an error.
+pub const SINGULAR_REACH: f64 = 1e-2;
+
+/// The step failed: a step-size underflow within [`SINGULAR_REACH`] of the zero of
+/// the `singular` event ends `traj` as that event; any other error is returned.
 fn singular_end<S: Stepper>(
     e: AnalysisError,
     singular: Option<usize>,
@@ -170,6 +177,9 @@ fn singular_end<S: Stepper>(
         return Err(e);
     };
     let (t, x) = (stepper.t(), stepper.x());
+    if event.value(t, x).abs() > SINGULAR_REACH {
+        return Err(e);
+    }
     traj.events.push(EventRecord {
         kind: event.name().to_string(),
         index: k,

@@ -55,7 +55,7 @@ pub use equilibria::Equilibria;
 pub use error::AnalysisError;
 pub use heteroclinic::{ConnectionProblem, real_eigenpairs};
 pub use integrate::{
-    EventRecord, IntegrateOptions, Sampling, Termination, Trajectory, integrate,
+    EventRecord, IntegrateOptions, SINGULAR_REACH, Sampling, Termination, Trajectory, integrate,
     integrate_to_singularity,
 };
 pub use newton::{NewtonOptions, NewtonReport, NewtonStop, newton, newton_report};

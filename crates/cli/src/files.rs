@@ -27,7 +27,7 @@ use anyhow::{Context, Result};
 
 pub use outputs::{Outputs, create_dir_all, keep, note_created, stdout_used, transaction};
 pub use target::{Target, is_stdout_name, resolve};
-pub use write::{failure, is_temporary, remove_temporaries, shown, write_with};
+pub use write::{failure, remove_temporaries, shown, temporary_of, write_with};
 
 /// Writes `text` to `path` (see the module rules).
 pub fn write_text(path: &Path, text: &str) -> Result<()> {
@@ -64,6 +64,23 @@ pub fn regular_file(flag: &str, path: &Path, why: &str) -> Result<()> {
     }
 }
 
+/// Refuses, before any work, an output path whose directory does not exist (a plot
+/// written after a long computation, say).
+pub fn parent_exists(flag: &str, path: &Path) -> Result<()> {
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => return Ok(()),
+    };
+    if !dir.is_dir() {
+        anyhow::bail!(
+            "{flag} {}: the directory {} does not exist",
+            path.display(),
+            dir.display()
+        );
+    }
+    Ok(())
+}
+
 /// Refuses, before any work, two outputs on standard output: `-` for more than one
 /// of `outs`, or `-` with `--json` (`json`), whose document goes to stdout too.
 pub fn one_stdout(outs: &[Option<&Path>], json: bool) -> Result<()> {
@@ -82,11 +99,14 @@ mod tests {
 
     #[test]
     fn temporaries_are_recognised_by_their_name() {
-        assert!(is_temporary(".t000004.000.csv.31965.tmp"));
-        assert!(is_temporary(".metrics.csv.12.3.tmp"));
-        assert!(!is_temporary("t000004.000.csv"));
-        assert!(!is_temporary(".notes.tmp"));
-        assert!(!is_temporary(".12.tmp"));
+        assert_eq!(
+            temporary_of(".t000004.000.csv.31965.tmp"),
+            Some("t000004.000.csv")
+        );
+        assert_eq!(temporary_of(".metrics.csv.12.3.tmp"), Some("metrics.csv"));
+        assert_eq!(temporary_of("t000004.000.csv"), None);
+        assert_eq!(temporary_of(".notes.tmp"), None);
+        assert_eq!(temporary_of(".12.tmp"), None);
     }
 
     #[test]

@@ -69,7 +69,11 @@ pub fn parse_size(text: &str) -> Result<u128, String> {
     if !(value.is_finite() && value > 0.0) {
         return Err(format!("{text:?} must be a positive size"));
     }
-    Ok((value * scale as f64) as u128)
+    let bytes = value * scale as f64;
+    if bytes < 1.0 {
+        return Err(format!("{text:?} is less than one byte"));
+    }
+    Ok(bytes as u128)
 }
 
 /// Refuses to write `bytes` bytes (estimated from `option` = `value`) to `path` if
@@ -155,6 +159,7 @@ mod tests {
         assert!(parse_size("-1G").is_err());
         assert!(parse_size("4X").is_err());
         assert!(parse_size("G").is_err());
+        assert!(parse_size("0.5").is_err());
     }
 
     #[test]

@@ -178,6 +178,9 @@ pub fn plot_diagram(path: &Path, model: ModelKind, outcome: &Outcome<[f64; 3]>) 
 
 /// `cohesion phase`.
 pub fn run_phase(a: &PhaseArgs) -> Result<()> {
+    if let Some(p) = &a.plot {
+        crate::files::parent_exists("--plot", p)?;
+    }
     if a.nonplanar {
         let spec = crate::npsweep::SliceSpec {
             dx: &a.dx,
@@ -226,6 +229,9 @@ pub fn run_phase(a: &PhaseArgs) -> Result<()> {
 
 /// `cohesion volume`.
 pub fn run_volume(a: &VolumeArgs) -> Result<()> {
+    if let Some(p) = &a.plot {
+        crate::files::parent_exists("--plot", p)?;
+    }
     let (lt, _) = parse_axis("dtheta", &a.dtheta)?;
     let o = a.sweep.options.options()?;
     let axes = (a.dx.as_str(), a.dy.as_str());

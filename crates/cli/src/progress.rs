@@ -33,7 +33,8 @@ fn interval() -> Option<Duration> {
         .and_then(|s| s.trim().parse::<f64>().ok())
         .filter(|s| s.is_finite() && *s >= 0.0)
         .unwrap_or(DEFAULT_SECONDS as f64);
-    (seconds > 0.0).then(|| Duration::from_secs_f64(seconds))
+    // At most a day: an interval beyond it is the same as none in a log.
+    (seconds > 0.0).then(|| Duration::from_secs_f64(seconds.min(86_400.0)))
 }
 
 /// Prints a line every `every` until the bar finishes or is dropped.
@@ -50,7 +51,7 @@ fn log_lines(bar: &ProgressBar, what: String, every: Duration) {
             }
             if Instant::now() >= next {
                 eprintln!("{}", line(&bar, &what, started.elapsed()));
-                next += every;
+                next = Instant::now() + every;
             }
         }
     });
@@ -62,12 +63,14 @@ fn line(bar: &ProgressBar, what: &str, elapsed: Duration) -> String {
     let len = bar.length().unwrap_or(0);
     let mut text = format!("progress: {pos}/{len} {what}");
     if len > 0 {
-        let share = pos as f64 / len as f64;
+        let share = (pos as f64 / len as f64).min(1.0);
         text += &format!(" ({:.1} %)", 100.0 * share);
         text += &format!(", {} elapsed", clock(elapsed));
         if pos > 0 {
             let left = elapsed.as_secs_f64() * (1.0 - share) / share;
-            text += &format!(", about {} left", clock(Duration::from_secs_f64(left)));
+            if let Ok(left) = Duration::try_from_secs_f64(left) {
+                text += &format!(", about {} left", clock(left));
+            }
         }
     } else {
         text += &format!(", {} elapsed", clock(elapsed));
@@ -105,5 +108,12 @@ mod tests {
             "progress: 50/200 points (25.0 %), 30s elapsed, about 1m 30s left"
         );
         assert_eq!(clock(Duration::from_secs(3723)), "1h 02m 03s");
+        // A position past the length (a last row beyond the estimate) is done.
+        bar.set_position(250);
+        let l = line(&bar, "points", Duration::from_secs(30));
+        assert_eq!(
+            l,
+            "progress: 250/200 points (100.0 %), 30s elapsed, about 0s left"
+        );
     }
 }

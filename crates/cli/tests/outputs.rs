@@ -276,3 +276,17 @@ fn figures_made_one_by_one_are_all_listed() {
     assert_eq!(std::fs::read_to_string(d.join("index.json")).unwrap(), "{");
     assert!(!d.join("fig8b.svg").exists());
 }
+
+/// A sweep's plot in a directory that does not exist is refused before the sweep
+/// (a plot that failed after the sweep would have cost the whole computation).
+#[test]
+fn a_plot_in_a_missing_directory_is_refused_before_work() {
+    let d = dir("plot-dir");
+    for command in ["phase", "volume"] {
+        let grid = ["--dx=0:1:3", "--dy=1:2:3", "--out", "z.csv"];
+        let args = [&[command][..], &grid, &["--plot", "nodir/z.svg"]].concat();
+        let o = run_in(&d, &args);
+        refused(&o, &["--plot", "nodir"]);
+        assert!(names(&d).is_empty(), "{command}: {:?}", names(&d));
+    }
+}

@@ -336,3 +336,48 @@ fn every_swimmer_number_is_from_one_to_n() {
         let _ = std::fs::remove_dir_all(p);
     }
 }
+
+/// Row k of `metrics.csv` is at t = k·metrics_dt, computed from k (no accumulated
+/// drift, no extra row before t_end), and a run leaves other files in its
+/// directory alone, even one named like a temporary of another program.
+#[test]
+fn metric_rows_sit_on_their_grid_and_other_files_stay() {
+    let d = dir("grid-rows");
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    std::fs::write(d.join(".notes.txt.42.tmp"), "mine\n").unwrap();
+    let out = d.to_str().unwrap();
+    let args = [
+        "school",
+        "--model",
+        "2d",
+        "--arrangement",
+        "ring",
+        "--n",
+        "3",
+        "--radius",
+        "5",
+        "--metrics-dt",
+        "0.1",
+        "--t-end",
+        "100",
+        "--out",
+        out,
+    ];
+    let o = cohesion(&args);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = std::fs::read_to_string(d.join("metrics.csv")).unwrap();
+    let times: Vec<f64> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').next().unwrap().parse().unwrap())
+        .collect();
+    assert_eq!(times.len(), 1001, "t = 0, 0.1, …, 100");
+    for (k, t) in times.iter().enumerate() {
+        assert_eq!(*t, (k as f64 * 0.1).min(100.0), "row {k}");
+    }
+    assert_eq!(
+        std::fs::read_to_string(d.join(".notes.txt.42.tmp")).unwrap(),
+        "mine\n"
+    );
+}

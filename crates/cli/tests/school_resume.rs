@@ -115,11 +115,25 @@ fn a_run_stopped_anywhere_resumes_into_the_same_files() {
     // Between checkpoints, and at the last row before the end.
     stop_and_resume("between", &r, "13", "20");
     stop_and_resume("late", &r, "19", "20");
-    // Killed before even the t = 0 checkpoint: started afresh, said on stderr.
+    // A run's output without its checkpoint cannot be continued: refused, untouched.
     let d = dir("none");
     let o = school(&d, &BURST, &["--t-end", "20", "--abort-at", "3"]);
     assert_eq!(o.status.code(), Some(2));
     std::fs::remove_file(d.join("checkpoint.json")).unwrap();
+    let before = std::fs::read(d.join("metrics.csv")).unwrap();
+    let o = school(&d, &BURST, &["--t-end", "20", "--resume"]);
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{e}");
+    assert!(
+        e.contains("no checkpoint.json") && e.lines().count() == 1,
+        "{e}"
+    );
+    assert_eq!(std::fs::read(d.join("metrics.csv")).unwrap(), before);
+    // Killed before even the t = 0 checkpoint: started afresh, said on stderr.
+    std::fs::remove_dir_all(&d).unwrap();
+    let o = school(&d, &BURST, &["--t-end", "20", "--abort-at", "0"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(!d.join("checkpoint.json").exists());
     let e = ok(&school(&d, &BURST, &["--t-end", "20", "--resume"]));
     assert!(
         e.contains("no checkpoint") && e.contains("starting from t = 0"),

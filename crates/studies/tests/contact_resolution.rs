@@ -29,3 +29,19 @@ fn a_contact_below_the_resolution_is_the_collision() {
     // The contact is reached later at the smaller distance, never earlier.
     assert!(tiny >= resolved);
 }
+
+/// A step-size underflow far from contact has another cause (here a tolerance the
+/// arithmetic cannot meet) and stays an error: it is not a collision.
+#[test]
+fn an_underflow_far_from_contact_is_not_a_collision() {
+    let o = ClassifyOptions {
+        rtol: 1e-300,
+        ..Default::default()
+    };
+    let c = classify_model(ModelKind::ThreeD, [1.0, 1.0, 0.0], &o);
+    assert!(
+        c.as_ref()
+            .is_err_and(|e| e.to_string().contains("underflow")),
+        "{c:?}"
+    );
+}

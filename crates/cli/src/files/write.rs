@@ -122,27 +122,34 @@ fn replace(
     Ok(())
 }
 
-/// Whether `name` is one of the temporaries `.NAME.PID[.K].tmp` written here.
-pub fn is_temporary(name: &str) -> bool {
-    let Some(stem) = name.strip_prefix('.').and_then(|n| n.strip_suffix(".tmp")) else {
-        return false;
+/// The file a temporary `.NAME.PID[.K].tmp` written here stands for (`NAME`), or
+/// `None` for any other name.
+pub fn temporary_of(name: &str) -> Option<&str> {
+    let stem = name.strip_prefix('.')?.strip_suffix(".tmp")?;
+    let number = |p: &str| !p.is_empty() && p.bytes().all(|b| b.is_ascii_digit());
+    let (rest, last) = stem.rsplit_once('.')?;
+    if !number(last) {
+        return None;
+    }
+    // `.NAME.PID.K.tmp`: a second number before the last one is the PID.
+    let inner = match rest.rsplit_once('.') {
+        Some((inner, pid)) if number(pid) && !inner.is_empty() => inner,
+        _ => rest,
     };
-    let mut parts = stem.rsplit('.');
-    let digits =
-        |p: Option<&str>| p.is_some_and(|p| !p.is_empty() && p.bytes().all(|b| b.is_ascii_digit()));
-    digits(parts.next()) && parts.next().is_some()
+    (!inner.is_empty()).then_some(inner)
 }
 
-/// Removes the temporaries that a killed process left in `dir` (a run directory
-/// that a resumed or replaced run owns); the number removed.
-pub fn remove_temporaries(dir: &Path) -> io::Result<usize> {
+/// Removes the temporaries that a killed process left in `dir` for the files
+/// `ours` accepts (by name); the number removed. Other files are never touched.
+pub fn remove_temporaries(dir: &Path, ours: impl Fn(&str) -> bool) -> io::Result<usize> {
     let mut removed = 0;
     let Ok(entries) = std::fs::read_dir(dir) else {
         return Ok(0);
     };
     for e in entries.flatten() {
         let name = e.file_name();
-        if name.to_str().is_some_and(is_temporary) && e.file_type()?.is_file() {
+        let of = name.to_str().and_then(temporary_of);
+        if of.is_some_and(&ours) && e.file_type()?.is_file() {
             std::fs::remove_file(e.path())?;
             removed += 1;
         }

@@ -56,6 +56,27 @@ pub(super) fn output(dir: &Path) -> Vec<String> {
     found
 }
 
+/// What in `dir` goes beyond what a run killed before its first checkpoint (at
+/// t = 0) leaves: the headers, at most the t = 0 metrics row and snapshot. `None`
+/// if nothing does (a `--resume` may then start afresh).
+pub(super) fn beyond_start(dir: &Path) -> Option<String> {
+    let lines = |name: &str| {
+        std::fs::read(dir.join(name)).map_or(0, |b| b.iter().filter(|&&c| c == b'\n').count())
+    };
+    let snapshots = snapshots(dir);
+    if lines("metrics.csv") > 2 {
+        Some(format!("metrics.csv has {} rows", lines("metrics.csv") - 1))
+    } else if lines("collisions.csv") > 1 {
+        Some("collisions.csv has rows".into())
+    } else if snapshots.iter().any(|(_, t)| *t > 0.0) {
+        Some("snapshots after t = 0".into())
+    } else if dir.join("summary.json").exists() {
+        Some("summary.json".into())
+    } else {
+        None
+    }
+}
+
 /// Removes the run output in `dir` (`--force`, or a run without a checkpoint).
 pub(super) fn remove_output(dir: &Path) -> Result<()> {
     remove_temporaries(dir)?;
@@ -68,10 +89,12 @@ pub(super) fn remove_output(dir: &Path) -> Result<()> {
     Ok(())
 }
 
-/// Removes the temporaries a killed run left (`.NAME.PID.tmp`, `crate::files`).
+/// Removes the temporaries a killed run left of its own files (`.NAME.PID.tmp`,
+/// `crate::files`, for the names of [`FILES`] and the snapshots); nothing else.
 fn remove_temporaries(dir: &Path) -> Result<()> {
+    let ours = |name: &str| FILES.contains(&name) || snapshot_time(name).is_some();
     for d in [dir.to_path_buf(), dir.join("snapshots")] {
-        crate::files::remove_temporaries(&d)
+        crate::files::remove_temporaries(&d, ours)
             .with_context(|| format!("cannot remove the temporaries in {}", d.display()))?;
     }
     Ok(())

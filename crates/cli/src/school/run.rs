@@ -16,7 +16,7 @@ use serde_json::Value;
 use super::args::SchoolArgs;
 use super::checkpoint::{self, Mark, difference, run_key};
 use super::files::{Bar, COLLISIONS_HEADER, HEADER};
-use super::outdir::{output, remove_output, rewind};
+use super::outdir::{beyond_start, output, remove_output, rewind};
 use super::sink::{Csv, Files};
 
 /// Where a run starts and the marks of its two CSV files there.
@@ -32,6 +32,12 @@ fn resume(
 ) -> Result<Option<Begin>> {
     let path = a.out.join("checkpoint.json");
     let Some(c) = checkpoint::read(&a.out)? else {
+        if let Some(what) = beyond_start(&a.out) {
+            bail!(
+                "--resume: {} holds a run's output ({what}) but no checkpoint.json to continue it from; --force replaces it",
+                a.out.display()
+            );
+        }
         eprintln!(
             "school: no checkpoint in {} (the run stopped before its first one): starting from t = 0",
             a.out.display()

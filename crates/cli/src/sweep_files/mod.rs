@@ -104,6 +104,9 @@ where
     }
     let counts = ClassCounts::from_classes(classes.values().copied());
     write_final(&r.out, header, spec, &rows, &counts, shard)?;
+    // The finished sweep survives a later failure of the command (its plot, say).
+    crate::files::keep(&r.out);
+    crate::files::keep(&beside(&r.out, ".json"));
     let _ = std::fs::remove_file(&partial);
     let _ = std::fs::remove_file(&partial_spec);
     outputs.commit();

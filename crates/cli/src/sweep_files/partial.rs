@@ -57,9 +57,10 @@ pub(super) fn prepare(
         std::fs::write(&partial_spec, spec_text)
             .map_err(|e| crate::files::failure(&partial_spec, e))?;
     }
-    // Rewrite the partial file without any torn line before appending.
+    // Rewrite the partial file without any torn line before appending, whole or not
+    // at all (a temporary and a rename: a kill or a full disk loses no resumed row).
     let clean: String = rows.values().map(|v| format!("{v}\n")).collect();
-    std::fs::write(&partial, clean).map_err(|e| crate::files::failure(&partial, e))?;
+    crate::files::write_text(&partial, &clean)?;
     let file = std::fs::OpenOptions::new()
         .append(true)
         .open(&partial)

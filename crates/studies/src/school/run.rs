@@ -70,7 +70,9 @@ fn go<K: Kernel, const D: usize>(
                 total: chunks as usize,
             });
         }
-        let t1 = (s.t + a.metrics_dt).min(a.t_end);
+        // The next row's time from its number, not by accumulation: row k is at
+        // k·metrics_dt exactly as in a run straight through (no drift, no extra row).
+        let t1 = (((s.t / a.metrics_dt).round() + 1.0) * a.metrics_dt).min(a.t_end);
         // One chunk; with `remove`, each collision inside it takes out the pair and
         // the chunk goes on from the collision time.
         while s.t < t1 - 1e-12 && stop.is_none() {
