@@ -86,8 +86,32 @@ pub fn report(n: &FigureNote) {
     );
 }
 
-/// Regenerates figure `id` in `dir`: `<stem>.svg` and its data.
+/// Regenerates figure `id` in `dir`: `<stem>.svg` and its data. A figure whose
+/// computation exceeds the memory budget says so in the figure's terms (its grids
+/// are not flags of `figure`).
 pub fn make(id: &str, dir: &Path, quick: bool) -> Result<FigureNote> {
+    made(id, dir, quick).map_err(|e| {
+        let too_large = e.chain().find_map(|c| match c.downcast_ref() {
+            Some(cohesion_studies::StudyError::TooLarge {
+                requested,
+                unit: "bytes of memory",
+                limit,
+                ..
+            }) => Some((*requested, *limit)),
+            _ => None,
+        });
+        match too_large {
+            Some((requested, limit)) => anyhow::anyhow!(
+                "needs about {} of memory, above this command's budget of {} (80 % of the available memory, or of --max-memory; --quick computes smaller grids)",
+                crate::limits::human(requested),
+                crate::limits::human(limit)
+            ),
+            None => e,
+        }
+    })
+}
+
+fn made(id: &str, dir: &Path, quick: bool) -> Result<FigureNote> {
     let (_, title, paper) = *FIGURES
         .iter()
         .find(|f| f.0 == id)

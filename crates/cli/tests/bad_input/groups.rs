@@ -72,5 +72,10 @@ pub const CASES: &[Case] = &[
     bad(&["bench", "volume", "--m", "100000000"], &["--m"]),
     bad(&["bench", "nosuch"], &["nosuch"]),
     bad(&["figure", "99"], &["99"]),
+    // A figure's grid is no flag of `figure`: the message names the budget's flags.
+    bad(
+        &["figure", "9", "--max-memory", "1K"],
+        &["figure 9", "--max-memory", "--quick"],
+    ),
     bad(&["report", "--model", "foo"], &["foo"]),
 ];
