@@ -55,23 +55,7 @@ pub fn to_cli_with(e: StudyError, extra: &[(&str, &str)]) -> anyhow::Error {
         let (a, b) = (flag_with(option, extra), flag_with(other, extra));
         return anyhow::anyhow!("{a} conflicts with {b}: {reason}");
     }
-    if let StudyError::TooLarge {
-        option,
-        value,
-        requested,
-        unit: "bytes of memory",
-        limit,
-    } = &e
-    {
-        let value = flags_in(value, extra);
-        return anyhow::anyhow!(
-            "{} = {value} needs about {} of memory, above this command's budget of {} \
-             (80 % of the available memory, or of --max-memory)",
-            flag_with(option, extra),
-            crate::limits::human(*requested),
-            crate::limits::human(*limit),
-        );
-    }
+    // A size names the fields it multiplies by their flags, and memory in bytes.
     let e = match e {
         StudyError::TooLarge {
             option,
@@ -88,6 +72,17 @@ pub fn to_cli_with(e: StudyError, extra: &[(&str, &str)]) -> anyhow::Error {
         },
         e => e,
     };
+    if let StudyError::TooLarge {
+        option,
+        value,
+        requested,
+        unit: "bytes of memory",
+        limit,
+    } = &e
+    {
+        let flag = flag_with(option, extra);
+        return anyhow::anyhow!("{flag} = {value} {}", over_budget(*requested, *limit));
+    }
     let msg = e.to_string();
     if let Some(name) = model_parameter(&e)
         && msg.starts_with(name)
@@ -100,6 +95,17 @@ pub fn to_cli_with(e: StudyError, extra: &[(&str, &str)]) -> anyhow::Error {
         }
         _ => anyhow::anyhow!(msg),
     }
+}
+
+/// A memory request above the budget, in words: `needs about 3.0 GiB of memory,
+/// above this command's budget of 1.0 GiB (…)`.
+pub fn over_budget(requested: u128, limit: u128) -> String {
+    format!(
+        "needs about {} of memory, above this command's budget of {} \
+         (80 % of the available memory, or of --max-memory)",
+        crate::limits::human(requested),
+        crate::limits::human(limit),
+    )
 }
 
 /// `value` with every field named in parentheses spelled as its flag: the sizes of a

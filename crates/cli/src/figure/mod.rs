@@ -102,9 +102,8 @@ pub fn make(id: &str, dir: &Path, quick: bool) -> Result<FigureNote> {
         });
         match too_large {
             Some((requested, limit)) => anyhow::anyhow!(
-                "needs about {} of memory, above this command's budget of {} (80 % of the available memory, or of --max-memory; --quick computes smaller grids)",
-                crate::limits::human(requested),
-                crate::limits::human(limit)
+                "{}; --quick computes smaller grids",
+                crate::flags::over_budget(requested, limit)
             ),
             None => e,
         }
