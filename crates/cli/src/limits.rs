@@ -1,13 +1,10 @@
 //! The machine's limits, read before any work: the memory a command may use and the
 //! free space where it writes.
 //!
-//! The memory budget handed to the studies ([`cohesion_studies::Budget`]) is 80 %
-//! of the smallest of: the machine's available memory (`MemAvailable` in
-//! `/proc/meminfo`), the room left under the process's address-space limit
-//! (`ulimit -v`, minus what the process already maps), and `--max-memory` when
-//! given. `--max-memory` can raise the budget above the available memory (swap,
-//! memory that will be freed), never above the address-space limit, which would
-//! abort the process. Where none can be read the budget is 16 GiB.
+//! The memory budget handed to the studies is [`cohesion_studies::Budget::of_machine`]
+//! with `--max-memory`: 80 % of the smallest of the machine's available memory, the
+//! room under `ulimit -v` and `--max-memory` when given (which can raise the budget
+//! above the available memory, never above the address-space limit).
 
 use std::path::Path;
 use std::sync::OnceLock;
@@ -17,29 +14,15 @@ use cohesion_studies::Budget;
 
 static MAX_MEMORY: OnceLock<u128> = OnceLock::new();
 
-/// The share of the available memory a command may plan to use.
-const SHARE: f64 = 0.8;
-/// The budget when the machine's memory cannot be read.
-const FALLBACK: u128 = 16 << 30;
-
 /// Records `--max-memory` (once, from `main`).
 pub fn set_max_memory(bytes: u128) {
     let _ = MAX_MEMORY.set(bytes);
 }
 
-/// The memory budget of this process's command.
+/// The memory budget of this process's command ([`Budget::of_machine`] with
+/// `--max-memory`).
 pub fn budget() -> Budget {
-    let room = address_space_room();
-    let chosen = match MAX_MEMORY.get() {
-        Some(&flag) => flag.min(room.unwrap_or(u128::MAX)),
-        None => match (available_memory(), room) {
-            (Some(a), Some(r)) => a.min(r),
-            (Some(a), None) => a,
-            (None, Some(r)) => r.min(FALLBACK),
-            (None, None) => FALLBACK,
-        },
-    };
-    Budget::bytes((chosen as f64 * SHARE) as u128)
+    Budget::of_machine(MAX_MEMORY.get().copied())
 }
 
 /// Parses a size: bytes, or a number with a suffix K, M, G or T (powers of 1024),
@@ -116,31 +99,6 @@ pub fn human(bytes: u128) -> String {
     }
 }
 
-/// `MemAvailable` of `/proc/meminfo`, in bytes.
-fn available_memory() -> Option<u128> {
-    let info = std::fs::read_to_string("/proc/meminfo").ok()?;
-    kib_field(&info, "MemAvailable:")
-}
-
-/// The address-space limit (`ulimit -v`) less what the process maps now.
-fn address_space_room() -> Option<u128> {
-    let limits = std::fs::read_to_string("/proc/self/limits").ok()?;
-    let line = limits
-        .lines()
-        .find(|l| l.starts_with("Max address space"))?;
-    let soft = line.split_whitespace().nth(3)?;
-    let limit: u128 = soft.parse().ok()?; // "unlimited" does not parse: no limit
-    let status = std::fs::read_to_string("/proc/self/status").ok()?;
-    let used = kib_field(&status, "VmSize:").unwrap_or(0);
-    Some(limit.saturating_sub(used))
-}
-
-fn kib_field(text: &str, key: &str) -> Option<u128> {
-    let line = text.lines().find(|l| l.starts_with(key))?;
-    let kib: u128 = line[key.len()..].split_whitespace().next()?.parse().ok()?;
-    Some(kib * 1024)
-}
-
 fn free_space(dir: &Path) -> Option<u128> {
     let s = rustix::fs::statvfs(dir).ok()?;
     Some(s.f_bavail as u128 * s.f_frsize as u128)
@@ -160,14 +118,5 @@ mod tests {
         assert!(parse_size("4X").is_err());
         assert!(parse_size("G").is_err());
         assert!(parse_size("0.5").is_err());
-    }
-
-    #[test]
-    fn the_budget_is_positive_and_below_the_machine() {
-        let b = budget().bytes;
-        assert!(b > 0);
-        if let Some(a) = available_memory() {
-            assert!(b <= a);
-        }
     }
 }

@@ -6,8 +6,14 @@
 //! `u128` with saturation, so a request of 10¹¹ swimmers or a grid of 10¹⁶ points
 //! is refused with [`StudyError::TooLarge`] naming the option that sets the size,
 //! never attempted. The library sets no budget of its own ([`Budget::UNLIMITED`]
-//! is the default); the CLI reads the machine's available memory (`--max-memory`
-//! overrides it) and passes it in.
+//! is the default); front ends (the CLI, the Python package) pass in
+//! [`Budget::of_machine`]: 80 % of the smallest of the machine's available memory
+//! (`MemAvailable` in `/proc/meminfo`), the room left under the process's
+//! address-space limit (`ulimit -v`, minus what the process already maps) and the
+//! caller's own limit (the CLI's `--max-memory`). The caller's limit can raise the
+//! budget above the available memory (swap, memory that will be freed), never above
+//! the address-space limit, which would abort the process. Where none can be read
+//! the budget is 16 GiB.
 
 use crate::{Result, StudyError};
 
@@ -57,6 +63,54 @@ impl Budget {
     }
 }
 
+/// The share of the available memory a study may plan to use.
+const SHARE: f64 = 0.8;
+/// The budget when the machine's memory cannot be read.
+const FALLBACK: u128 = 16 << 30;
+
+impl Budget {
+    /// The budget of this process on this machine (module docs): 80 % of the
+    /// smallest of the available memory, the room under `ulimit -v` and `limit`.
+    pub fn of_machine(limit: Option<u128>) -> Budget {
+        let room = address_space_room();
+        let chosen = match limit {
+            Some(bytes) => bytes.min(room.unwrap_or(u128::MAX)),
+            None => match (available_memory(), room) {
+                (Some(a), Some(r)) => a.min(r),
+                (Some(a), None) => a,
+                (None, Some(r)) => r.min(FALLBACK),
+                (None, None) => FALLBACK,
+            },
+        };
+        Budget::bytes((chosen as f64 * SHARE) as u128)
+    }
+}
+
+/// `MemAvailable` of `/proc/meminfo`, in bytes.
+pub fn available_memory() -> Option<u128> {
+    let info = std::fs::read_to_string("/proc/meminfo").ok()?;
+    kib_field(&info, "MemAvailable:")
+}
+
+/// The address-space limit (`ulimit -v`) less what the process maps now.
+fn address_space_room() -> Option<u128> {
+    let limits = std::fs::read_to_string("/proc/self/limits").ok()?;
+    let line = limits
+        .lines()
+        .find(|l| l.starts_with("Max address space"))?;
+    let soft = line.split_whitespace().nth(3)?;
+    let limit: u128 = soft.parse().ok()?; // "unlimited" does not parse: no limit
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let used = kib_field(&status, "VmSize:").unwrap_or(0);
+    Some(limit.saturating_sub(used))
+}
+
+fn kib_field(text: &str, key: &str) -> Option<u128> {
+    let line = text.lines().find(|l| l.starts_with(key))?;
+    let kib: u128 = line[key.len()..].split_whitespace().next()?.parse().ok()?;
+    Some(kib * 1024)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -84,5 +138,15 @@ mod tests {
             }
         ));
         assert!(Budget::UNLIMITED.check("n", 1, 1 << 60, 1 << 60).is_ok());
+    }
+
+    #[test]
+    fn the_machine_budget_is_positive_below_the_machine_and_the_limit() {
+        let b = Budget::of_machine(None).bytes;
+        assert!(b > 0);
+        if let Some(a) = available_memory() {
+            assert!(b <= a);
+        }
+        assert_eq!(Budget::of_machine(Some(1000)).bytes, 800);
     }
 }

@@ -1,0 +1,75 @@
+"""cohesion: the dynamics of hydrodynamically interacting inertial swimmers
+(the far-field model of Mabrouk & Floryan) from Python, NumPy in and out.
+
+Each swimmer is a source–sink pair one body length apart (3D kernel r/|r|³, 2D
+kernel r/|r|²); it moves at its self-propelled speed plus the mean velocity the
+others induce at its source and sink, and turns with the crossflow gradient along
+its body. The studies run in Rust (the ``cohesion-studies`` library), in parallel
+where they can, with the GIL released.
+
+Conventions: lengths in body lengths ℓ, velocities in the self-propelled speed U,
+times in ℓ/U; planar angles in radians; the non-planar angles of the paper in
+degrees (arguments ending in ``_deg``); swimmers numbered from 1. A planar pair is
+(dx, dy, dtheta): swimmer 2's centre in swimmer 1's body frame (swimmer 1 at the
+origin heading along +y) and its relative heading.
+
+Errors: a bad value raises ValueError (the CLI's message, the option named as the
+keyword argument); a computation that failed raises RuntimeError. Results are
+plain dataclasses of NumPy arrays, lists and dicts: they pickle.
+
+Studies: :func:`simulate`, :func:`simulate_swimmers`, :func:`classify`,
+:func:`classify_nonplanar`, :func:`phase`, :func:`equilibria`, :func:`boundary`,
+:func:`heteroclinic`, :func:`refine_orbit`, :func:`orbit_family`, :func:`school`,
+:func:`milling`; :func:`defaults` gives the library's default options of each.
+"""
+
+from __future__ import annotations
+
+from . import _core
+from .classification import Classification, classify, classify_nonplanar
+from .orbits import Orbit, OrbitFamily, orbit_family, refine_orbit
+from .pair import Boundary, Branch, Connection, Equilibrium, Heteroclinic, boundary, equilibria, heteroclinic
+from .phase import CLASS_NAMES, PhaseDiagram, axis, phase
+from .schools import MillingTable, School, milling, school
+from .simulation import Simulation, simulate, simulate_swimmers
+
+__version__: str = _core.__version__
+
+
+def defaults(study: str) -> dict:
+    """The library's default options of `study` (``"classify"``, ``"simulate"``,
+    ``"refine_orbit"``, ``"orbit_family"``, ``"boundary"``, ``"heteroclinic"``,
+    ``"school"``, ``"milling"``), as a dict."""
+    return dict(_core.defaults(study))
+
+
+__all__ = [
+    "CLASS_NAMES",
+    "Boundary",
+    "Branch",
+    "Classification",
+    "Connection",
+    "Equilibrium",
+    "Heteroclinic",
+    "MillingTable",
+    "Orbit",
+    "OrbitFamily",
+    "PhaseDiagram",
+    "School",
+    "Simulation",
+    "__version__",
+    "axis",
+    "boundary",
+    "classify",
+    "classify_nonplanar",
+    "defaults",
+    "equilibria",
+    "heteroclinic",
+    "milling",
+    "orbit_family",
+    "phase",
+    "refine_orbit",
+    "school",
+    "simulate",
+    "simulate_swimmers",
+]

@@ -1,0 +1,102 @@
+"""Helpers shared by the modules of the package: argument checks, progress lines,
+complex arrays, short reprs. Not part of the public API."""
+
+from __future__ import annotations
+
+import math
+import sys
+import time
+from typing import Any, Callable, Optional, Union
+
+import numpy as np
+
+ProgressArg = Union[bool, Callable[[int, int], Any], None]
+
+
+def scalar(name: str, value: Any) -> float:
+    """`value` as a float, or a ValueError naming `name`."""
+    try:
+        x = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a number, got {value!r}") from None
+    return x
+
+
+def vector(name: str, values: Any) -> np.ndarray:
+    """A 1-D float64 array of `values` (a scalar counts as one value)."""
+    try:
+        a = np.ascontiguousarray(np.atleast_1d(np.asarray(values, dtype=np.float64)))
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be numbers, got {values!r}") from None
+    if a.ndim != 1:
+        raise ValueError(f"{name} must be 1-D, got an array of shape {a.shape}")
+    if a.size == 0:
+        raise ValueError(f"{name} must have at least one value")
+    return a
+
+
+def rows(name: str, values: Any) -> np.ndarray:
+    """An (N, d) float64 array with d = 2 or 3."""
+    try:
+        a = np.ascontiguousarray(np.asarray(values, dtype=np.float64))
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be numbers, got {values!r}") from None
+    if a.ndim != 2 or a.shape[1] not in (2, 3) or a.shape[0] == 0:
+        raise ValueError(f"{name} must be an (N, 2) or (N, 3) array, got shape {a.shape}")
+    return a
+
+
+def complex_array(pairs: Any) -> np.ndarray:
+    """[[re, im], ...] as a complex128 array."""
+    a = np.asarray(pairs, dtype=np.float64).reshape(-1, 2)
+    return a[:, 0] + 1j * a[:, 1]
+
+
+def optional_float(v: Optional[float]) -> float:
+    """`v`, or NaN for None."""
+    return math.nan if v is None else float(v)
+
+
+def reporter(what: str, progress: ProgressArg) -> Optional[Callable[[int, int], None]]:
+    """The callback of `progress`: None (quiet), a line on sys.stderr that is
+    rewritten in place (True), or the caller's own `callable(done, total)`."""
+    if progress is None or progress is False:
+        return None
+    if callable(progress):
+        return progress
+    start = time.monotonic()
+
+    def line(done: int, total: int) -> None:
+        elapsed = time.monotonic() - start
+        left = ""
+        if 0 < done < total:
+            left = f", about {_clock(elapsed * (total - done) / done)} left"
+        pct = 100.0 * done / total if total else 100.0
+        end = "\n" if total and done >= total else ""
+        sys.stderr.write(
+            f"\r{what}: {done}/{total} ({pct:.0f} %), {_clock(elapsed)} elapsed{left}   {end}"
+        )
+        sys.stderr.flush()
+
+    return line
+
+
+def _clock(seconds: float) -> str:
+    s = int(round(seconds))
+    return f"{s // 3600}:{s // 60 % 60:02d}:{s % 60:02d}" if s >= 3600 else f"{s // 60}:{s % 60:02d}"
+
+
+def short_repr(obj: Any, fields: list[str]) -> str:
+    """`Name(a=..., b=...)` with arrays shown by shape."""
+    parts = []
+    for f in fields:
+        v = getattr(obj, f)
+        if isinstance(v, np.ndarray) and v.size <= 6:
+            parts.append(f"{f}={np.array2string(v, precision=10, separator=', ')}")
+        elif isinstance(v, np.ndarray):
+            parts.append(f"{f}=<array {v.dtype} {v.shape}>")
+        elif isinstance(v, float):
+            parts.append(f"{f}={v:.10g}")
+        else:
+            parts.append(f"{f}={v!r}")
+    return f"{type(obj).__name__}({', '.join(parts)})"

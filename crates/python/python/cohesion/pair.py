@@ -1,0 +1,224 @@
+"""The pair studies: relative equilibria, the cohesion boundary (the Δθ = 0 locus,
+paper eqs. 13–14) and heteroclinic connections (paper §III.B, Fig. 11b)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Optional
+
+import numpy as np
+
+from . import _core
+from ._common import complex_array, scalar, short_repr
+
+
+@dataclass(frozen=True, eq=False)
+class Equilibrium:
+    """A relative equilibrium F(q) = 0 of the reduced pair.
+
+    Attributes:
+        kind: ``"facing"``, ``"facing_away"``, ``"inline"``, ``"boundary"``,
+            ``"boundary_branch_point"``, ``"boundary_axis_crossing"`` or ``"other"``.
+        state: (3,) array (Δx, Δy, Δθ).
+        eigenvalues: (3,) complex array of ∂F/∂q, by decreasing real part.
+        stability: the stability class of the non-zero eigenvalues.
+        zero_eigenvalues, isolated, overlapping, residual (|F|), note.
+    """
+
+    kind: str
+    state: np.ndarray
+    eigenvalues: np.ndarray
+    stability: str
+    zero_eigenvalues: int
+    isolated: bool
+    overlapping: bool
+    residual: float
+    note: str = field(repr=False, default="")
+
+    def __repr__(self) -> str:
+        return short_repr(self, ["kind", "state", "eigenvalues", "stability"])
+
+
+def equilibria(*, model: str = "3d") -> list:
+    """Every relative equilibrium found for `model`: the isolated ones (Newton from a
+    grid of starts) and representatives of the continua (the in-line family and the
+    Δθ = 0 locus with its branch points), each with its eigenvalues."""
+    out = []
+    for e in _core.equilibria(model):
+        out.append(
+            Equilibrium(
+                kind=e["kind"],
+                state=np.asarray(e["state"], dtype=np.float64),
+                eigenvalues=complex_array(e["eigenvalues"]),
+                stability=e["stability"],
+                zero_eigenvalues=e["zero_eigenvalues"],
+                isolated=e["isolated"],
+                overlapping=e["overlapping"],
+                residual=e["residual"],
+                note=e["note"],
+            )
+        )
+    return out
+
+
+@dataclass(frozen=True, eq=False)
+class Branch:
+    """One branch of the cohesion boundary.
+
+    Attributes:
+        name: the quadrant it ends in, ``"I"`` (Δx > 0, Δy > 0) to ``"IV"``.
+        points: (m, 3) array of states (Δx, Δy, Δθ = 0) along the branch, from its start.
+        arclength: (m,) arclength from the start.
+        eigenvalues: (m, 3) complex eigenvalues of ∂F/∂q at each point.
+        stability: (m,) list of stability classes.
+        start: (Δx, Δy) it starts from; start_kind: ``"branch_point"`` or ``"axis_crossing"``.
+        end_slope: |Δy|/|Δx| at the last point; end_separation: its distance.
+        special: folds and branch points met, (Δx, Δy); stop: why it ended.
+    """
+
+    name: str
+    points: np.ndarray
+    arclength: np.ndarray
+    eigenvalues: np.ndarray
+    stability: list
+    start: tuple
+    start_kind: str
+    end_slope: float
+    end_separation: float
+    special: list
+    stop: Any
+
+    def __repr__(self) -> str:
+        return short_repr(self, ["name", "points", "start", "start_kind", "end_slope"])
+
+
+@dataclass(frozen=True, eq=False)
+class Boundary:
+    """The cohesion boundary: a sequence of :class:`Branch` (iterate, index, len)
+    with the branch points on the co-linear line, (0, ±y*), the crossings of the
+    side-by-side axis, (±x*, 0), and the paper's far-field slope (1/2 in 3D, 1/√3
+    in 2D)."""
+
+    branches: list
+    branch_points: list
+    axis_crossings: list
+    paper_slope: float
+    model: str = "3d"
+
+    def __iter__(self):
+        return iter(self.branches)
+
+    def __len__(self) -> int:
+        return len(self.branches)
+
+    def __getitem__(self, k):
+        if isinstance(k, str):
+            for b in self.branches:
+                if b.name == k:
+                    return b
+            raise KeyError(k)
+        return self.branches[k]
+
+
+def _branch(b: dict) -> Branch:
+    p = b["points"]
+    return Branch(
+        name=b["name"],
+        points=np.array([[x["dx"], x["dy"], 0.0] for x in p], dtype=np.float64).reshape(-1, 3),
+        arclength=np.array([x["arclength"] for x in p], dtype=np.float64),
+        eigenvalues=np.array([complex_array(x["eigenvalues"]) for x in p]).reshape(len(p), -1),
+        stability=[x["stability"] for x in p],
+        start=tuple(b["start"]),
+        start_kind=b["start_kind"],
+        end_slope=b["end_slope"],
+        end_separation=b["end_separation"],
+        special=[tuple(s) for s in b["special"]],
+        stop=b["stop"],
+    )
+
+
+def boundary(*, model: str = "3d", max_separation: float = 50.0) -> Boundary:
+    """The locus of relative equilibria at Δθ = 0 (the cohesion boundary, paper eqs.
+    13–14) by pseudo-arclength continuation from its branch points, each branch
+    continued until |Δy| reaches `max_separation` (body lengths, above 1)."""
+    d = _core.boundary(model, {"max_separation": scalar("max_separation", max_separation)})
+    return Boundary(
+        branches=[_branch(b) for b in d["branches"]],
+        branch_points=[tuple(p) for p in d["branch_points"]],
+        axis_crossings=[tuple(p) for p in d["axis_crossings"]],
+        paper_slope=d["paper_slope"],
+        model=model,
+    )
+
+
+@dataclass(frozen=True, eq=False)
+class Connection:
+    """One branch of the source's unstable manifold.
+
+    Attributes:
+        outcome: ``"connection"``, ``"collision"``, ``"divergence"`` or ``"undetermined"``.
+        source: (3,) the source equilibrium; target: (3,) the refined target or None.
+        side: +1 or −1, the side of the unstable eigenvector.
+        path: (k, 3) the path (Δx, Δy, Δθ).
+        time, residual, error_estimate, length, end_distance: of a connection (else None).
+        details: every field of the library's record.
+    """
+
+    outcome: str
+    source: np.ndarray
+    target: Optional[np.ndarray]
+    side: float
+    path: np.ndarray
+    time: Optional[float]
+    residual: Optional[float]
+    error_estimate: Optional[float]
+    details: dict = field(repr=False, default_factory=dict)
+
+    def __repr__(self) -> str:
+        return short_repr(self, ["outcome", "side", "path", "time", "residual"])
+
+
+@dataclass(frozen=True, eq=False)
+class Heteroclinic:
+    """The connections from a source equilibrium: :attr:`branches` (sides +1 and −1),
+    the `curve` the source lies on (``"boundary"`` or ``"in-line"``), and with
+    ``family=n`` the `family` of connections as the source moves (a list of
+    ``{"source_dy", "sides"}``) and where it ends (`family_ends_at_source_dy`)."""
+
+    branches: list
+    curve: str
+    family: Optional[list]
+    family_ends_at_source_dy: Optional[float]
+    model: str = "3d"
+
+
+def heteroclinic(dy: float, *, model: str = "3d", curve: Optional[str] = None, family: Optional[int] = None) -> Heteroclinic:
+    """The heteroclinic connections from the saddle equilibrium at Δy = `dy` on
+    branch I of the boundary (or on the in-line line, ``curve="in-line"``: the
+    rings), along both branches of its unstable manifold, refined by shooting onto
+    the target's stable manifold (Beyn 1990). With `family` (steps), also the
+    family of connections as the source moves down its curve."""
+    o = {"dy": scalar("dy", dy), "curve": curve, "family": family}
+    d = _core.heteroclinic(model, o)
+    conns = []
+    for c in d["branches"]:
+        conns.append(
+            Connection(
+                outcome=c["outcome"],
+                source=np.asarray(c["from"], dtype=np.float64),
+                target=None if c["to"] is None else np.asarray(c["to"], dtype=np.float64),
+                side=c["side"],
+                path=np.asarray(c["path"], dtype=np.float64).reshape(-1, 3),
+                time=c["time"],
+                residual=c["residual"],
+                error_estimate=c["error_estimate"],
+                details=c,
+            )
+        )
+    return Heteroclinic(
+        branches=conns,
+        curve=d["curve"],
+        family=d["family"],
+        family_ends_at_source_dy=d["family_ends_at_source_dy"],
+        model=model,
+    )

@@ -1,0 +1,129 @@
+"""Phase diagrams of the planar pair: the classifier over a grid (paper Figs. 9, 13,
+16, 17), in parallel in Rust with the GIL released."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Optional
+
+import numpy as np
+
+from . import _core
+from ._common import ProgressArg, reporter, vector
+
+#: The class names in code order: ``PhaseDiagram.codes == k`` is class
+#: ``CLASS_NAMES[k]``; the last, ``"error"``, marks a point whose classification failed.
+CLASS_NAMES: list = list(_core.class_names())
+
+
+def axis(start: float, stop: float, count: int) -> np.ndarray:
+    """The CLI's grid axis ``start:stop:count`` with the same bits:
+    x_k = start + (stop − start)·k/(count − 1) (``numpy.linspace`` may differ in the
+    last bit, which can move a point across a class boundary)."""
+    if count < 1:
+        raise ValueError(f"count must be at least 1, got {count}")
+    if count == 1:
+        return np.array([float(start)])
+    k = np.arange(count, dtype=np.float64)
+    return float(start) + (float(stop) - float(start)) * k / float(count - 1)
+
+
+@dataclass(frozen=True, eq=False)
+class PhaseDiagram:
+    """A classified grid.
+
+    Attributes:
+        codes: int16 array of shape (len(dtheta), len(dy), len(dx)), squeezed to
+            (len(dy), len(dx)) for one Δθ: index into :attr:`names`.
+        names: code → class name (``cohesion.CLASS_NAMES``).
+        periods: float array of the codes' shape, the period (ℓ/U) of periodic
+            motions, NaN elsewhere.
+        t_event: float array, the time of the deciding event, NaN where none.
+        dx, dy, dtheta: the axes (body lengths, radians).
+        errors: flat index → message, for points whose classification failed
+            (code ``names.index("error")``).
+        model: the model.
+    """
+
+    codes: np.ndarray
+    names: list
+    periods: np.ndarray
+    t_event: np.ndarray
+    dx: np.ndarray
+    dy: np.ndarray
+    dtheta: np.ndarray
+    errors: dict = field(default_factory=dict)
+    model: str = "3d"
+
+    def mask(self, name: str) -> np.ndarray:
+        """Boolean array: where the class is `name`."""
+        if name not in self.names:
+            raise ValueError(f"name must be a class name ({', '.join(self.names)}), got {name!r}")
+        return self.codes == self.names.index(name)
+
+    def fraction(self, name: str) -> float:
+        """The fraction of the grid's points of class `name`."""
+        return float(np.count_nonzero(self.mask(name))) / self.codes.size
+
+    def counts(self) -> dict:
+        """Class name → number of points, for the classes present."""
+        values, n = np.unique(self.codes, return_counts=True)
+        return {self.names[v]: int(c) for v, c in zip(values, n)}
+
+    def classes(self) -> np.ndarray:
+        """The class names as an array of str of the codes' shape."""
+        return np.asarray(self.names, dtype=object)[self.codes]
+
+    def __repr__(self) -> str:
+        return f"PhaseDiagram(model={self.model!r}, shape={self.codes.shape}, counts={self.counts()})"
+
+
+def phase(
+    dx: Any,
+    dy: Any,
+    dtheta: Any = 0.0,
+    *,
+    model: str = "3d",
+    threads: Optional[int] = None,
+    progress: ProgressArg = False,
+    **options: Any,
+) -> PhaseDiagram:
+    """Classifies every configuration of the grid dx × dy × dtheta (a phase diagram).
+
+    Args:
+        dx, dy: 1-D array-likes of Δx and Δy values (body lengths); any values, not
+            only evenly spaced (:func:`cohesion.axis` gives the CLI's grid exactly).
+        dtheta: one Δθ or a 1-D array-like of them (radians).
+        model: ``"3d"``, ``"2d"`` or ``"ring"``.
+        threads: worker threads (None: one per core).
+        progress: True for a progress line on stderr, or a callable
+            ``progress(done, total)`` called every half second.
+        **options: the classifier's thresholds, as for :func:`cohesion.classify`.
+
+    Returns:
+        A :class:`PhaseDiagram` whose ``codes[i, j, k]`` is the class at
+        (dtheta[i], dy[j], dx[k]) (rows are Δy, columns Δx, as an image).
+
+    Ctrl-C stops the sweep between points and raises KeyboardInterrupt.
+    """
+    xs, ys, ts = vector("dx", dx), vector("dy", dy), vector("dtheta", dtheta)
+    if threads is not None and (isinstance(threads, bool) or not isinstance(threads, (int, np.integer))):
+        raise ValueError(f"threads must be a whole number or None, got {threads!r}")
+    d = _core.phase(model, xs, ys, ts, threads, reporter("phase", progress), options)
+    shape = (ts.size, ys.size, xs.size)
+
+    def grid(a: np.ndarray) -> np.ndarray:
+        a = a.reshape(shape)
+        return a[0] if ts.size == 1 else a
+
+    return PhaseDiagram(
+        codes=grid(d["codes"]),
+        names=list(CLASS_NAMES),
+        periods=grid(d["periods"]),
+        t_event=grid(d["t_event"]),
+        dx=xs,
+        dy=ys,
+        dtheta=ts,
+        errors=dict(d["errors"]),
+        model=model,
+    )

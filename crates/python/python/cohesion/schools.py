@@ -1,0 +1,171 @@
+"""Schools of N swimmers with their group metrics, and milling rings."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Optional
+
+import numpy as np
+
+from . import _core
+from ._common import ProgressArg, reporter, rows
+
+
+@dataclass(frozen=True, eq=False)
+class School:
+    """A school run.
+
+    Attributes:
+        metrics: dict of (m,) arrays, one row per `metrics_dt`: ``t``, ``alive``,
+            ``subgroups`` (connected components at the cohesion distance),
+            ``largest``, ``diverged_fraction`` (1 − largest/N), ``polarisation``
+            (|Σ n|/N), ``milling`` (|Σ r̂ × n|/N).
+        sizes: per row, the subgroup sizes, largest first.
+        collisions: the collisions (t, swimmers numbered from 1, contact, distance).
+        summary: the CLI's summary.json (swimmers, alive, t_final, why it stopped,
+            final metrics).
+        state: (N, 2d) final state, a row per swimmer still in the run: centre then
+            orientation; swimmers: (N,) their numbers (from 1); subgroups: (N,)
+            subgroup of each (0 = the largest).
+        snapshots: with ``snapshots=True``, a list of dicts ``t``, ``state``,
+            ``swimmers``, ``subgroups`` (every `snapshot_dt`), else None.
+    """
+
+    metrics: dict
+    sizes: list
+    collisions: list
+    summary: dict
+    state: np.ndarray
+    swimmers: np.ndarray
+    subgroups: np.ndarray
+    dim: int
+    snapshots: Optional[list] = field(repr=False, default=None)
+
+    @property
+    def t(self) -> np.ndarray:
+        """The times of the metric rows."""
+        return self.metrics["t"]
+
+
+_ARRANGEMENTS = ("triangle", "diamond", "ring", "octahedron", "sphere", "swimmers")
+
+
+def _arrangement(kind: str, rows_: int, spacing: float, n: int, radius: float, density: float, noise: float, seed: int, centres: Any, orientations: Any) -> dict:
+    if kind in ("triangle", "diamond"):
+        return {"kind": kind, "rows": rows_, "spacing": spacing}
+    if kind == "octahedron":
+        return {"kind": kind, "layers": rows_, "spacing": spacing}
+    if kind == "ring":
+        return {"kind": kind, "n": n, "radius": radius}
+    if kind == "sphere":
+        return {"kind": kind, "n": n, "density": density, "noise": noise, "seed": seed}
+    if kind == "swimmers":
+        if centres is None or orientations is None:
+            raise ValueError('arrangement="swimmers" needs centres and orientations')
+        c, o = rows("centres", centres), rows("orientations", orientations)
+        return {"kind": kind, "swimmers": [{"centre": a.tolist(), "orientation": b.tolist()} for a, b in zip(c, o)]}
+    raise ValueError(f"arrangement must be one of {', '.join(_ARRANGEMENTS)}, got {kind!r}")
+
+
+def school(
+    arrangement: str = "triangle",
+    *,
+    model: str = "3d",
+    rows: int = 3,
+    spacing: float = 1.5,
+    n: int = 12,
+    radius: float = 3.0,
+    density: float = 0.05,
+    noise: float = 0.0,
+    seed: int = 1,
+    centres: Any = None,
+    orientations: Any = None,
+    snapshots: bool = False,
+    progress: ProgressArg = False,
+    **options: Any,
+) -> School:
+    """Runs a school of swimmers and records its group metrics.
+
+    Args:
+        arrangement: ``"triangle"`` (`rows` rows, pointing along +y),
+            ``"diamond"`` (widest row `rows`), ``"ring"`` (`n` swimmers tangent to
+            the circle of `radius`), ``"octahedron"`` (3D lattice of `rows` layers),
+            ``"sphere"`` (`n` swimmers in a ball of number `density`, headings +y
+            with `noise` radians, `seed`), or ``"swimmers"`` (`centres` and
+            `orientations`, (N, d) arrays). `spacing`: lattice spacing (ℓ).
+        model: ``"3d"`` or ``"2d"``.
+        snapshots: also keep the state every `snapshot_dt`.
+        progress: True for a progress line on stderr, or ``callable(done, total)``.
+        **options: t_end (default 100), integrator (``"rk4"``, default, or
+            ``"dop853"``), dt (default 0.01), rtol (default 1e-8), metrics_dt
+            (default 1), snapshot_dt (default 10, a multiple of metrics_dt),
+            summation (``"direct"``, default, ``"fmm"`` or ``"tree"``: 3d), accuracy
+            (FMM, default 1e-6), theta (tree, default 0.3), on_collision (``"stop"``,
+            default, or ``"remove"``), cohesion_distance (ℓ, default 3).
+
+    Ctrl-C stops the run between metric rows and raises KeyboardInterrupt.
+    """
+    a = _arrangement(arrangement, rows, spacing, n, radius, density, noise, seed, centres, orientations)
+    d = _core.school(a, dict(options, model=model), snapshots, reporter("school", progress))
+    return School(
+        metrics=d["metrics"],
+        sizes=d["sizes"],
+        collisions=d["collisions"],
+        summary=d["summary"],
+        state=d["state"],
+        swimmers=d["swimmers"],
+        subgroups=d["subgroups"],
+        dim=d["dim"],
+        snapshots=d["snapshots"],
+    )
+
+
+@dataclass(frozen=True, eq=False)
+class MillingTable:
+    """Milling rings by size: (k,) arrays ``n``, ``radius`` (ℓ), ``tilt`` (radians,
+    the headings' tilt towards the centre), ``omega`` (rotation rate), ``period``
+    (2π/Ω), ``residual``, and with stability ``growth_symmetric``,
+    ``growth_asymmetric`` (largest real parts; NaN without) and ``fastest_mode``
+    (Bloch index, −1 without); `failed`: the sizes without a state and why."""
+
+    n: np.ndarray
+    radius: np.ndarray
+    tilt: np.ndarray
+    omega: np.ndarray
+    period: np.ndarray
+    residual: np.ndarray
+    growth_symmetric: np.ndarray
+    growth_asymmetric: np.ndarray
+    fastest_mode: np.ndarray
+    failed: list
+    model: str = "3d"
+
+    def __len__(self) -> int:
+        return len(self.n)
+
+
+def milling(n: Any, *, model: str = "3d", stability: bool = False, progress: ProgressArg = False) -> MillingTable:
+    """The milling state (a rotating ring of swimmers) of each size: `n` is a size or
+    a range ``(lo, hi)`` (both included, 3 ≤ lo ≤ hi); `stability`: also the growth
+    rates of the ring-symmetric and symmetry-breaking modes (up to N = 200)."""
+    lo, hi = (n, n) if np.ndim(n) == 0 else tuple(n)
+    o = {"model": model, "n_min": lo, "n_max": hi, "stability": stability}
+    t = _core.milling(o, reporter("milling", progress))
+    r = t["rows"]
+
+    def col(key: str, missing: float = np.nan) -> np.ndarray:
+        return np.array([missing if x[key] is None else x[key] for x in r], dtype=np.float64)
+
+    return MillingTable(
+        n=np.array([x["n"] for x in r], dtype=np.int64),
+        radius=col("radius"),
+        tilt=col("tilt"),
+        omega=col("omega"),
+        period=col("period"),
+        residual=col("residual"),
+        growth_symmetric=col("growth_symmetric"),
+        growth_asymmetric=col("growth_asymmetric"),
+        fastest_mode=col("fastest_mode", -1).astype(np.int64),
+        failed=t["failed"],
+        model=model,
+    )

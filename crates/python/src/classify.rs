@@ -1,0 +1,78 @@
+//! `classify` and `classify_nonplanar`: the motion classifier of one configuration
+//! (`cohesion_studies::classify`), its evidence as a dict.
+
+use cohesion_model::ModelKind;
+use cohesion_studies::classify::{classify_model, classify_nonplanar as classify_np, paper_state};
+use cohesion_studies::{ClassifyOptions, MotionClass};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+use crate::errors::{study, value};
+use crate::options::{finite, from_kwargs, model, to_object};
+use crate::run::run;
+
+/// The class names in code order: the motion classes, then `error` (a point whose
+/// classification failed).
+#[pyfunction]
+pub fn class_names() -> Vec<&'static str> {
+    MotionClass::ALL
+        .iter()
+        .map(|c| c.as_str())
+        .chain(["error"])
+        .collect()
+}
+
+/// Classifies the planar configuration `q` = (Δx, Δy, Δθ): the `Classification` as
+/// a dict.
+#[pyfunction]
+#[pyo3(signature = (model_name, q, options=None))]
+pub fn classify<'py>(
+    py: Python<'py>,
+    model_name: &str,
+    q: [f64; 3],
+    options: Option<&Bound<'py, PyDict>>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let m = model(model_name)?;
+    let o: ClassifyOptions = from_kwargs(py, options)?;
+    finite("dx, dy, dtheta", &q)?;
+    study(o.validate())?;
+    let c = study(run(py, None, |_| classify_model(m, q, &o))?)?;
+    refuse_overlap(c.class, &o)?;
+    to_object(py, &c)
+}
+
+/// Classifies the non-planar configuration `p` = (Δx, Δy, Δz, Δα°, Δβ°) of the paper
+/// (§III.D; the 3d model): the `NonPlanarClassification` as a dict.
+#[pyfunction]
+#[pyo3(signature = (model_name, p, options=None))]
+pub fn classify_nonplanar<'py>(
+    py: Python<'py>,
+    model_name: &str,
+    p: [f64; 5],
+    options: Option<&Bound<'py, PyDict>>,
+) -> PyResult<Bound<'py, PyAny>> {
+    if model(model_name)? != ModelKind::ThreeD {
+        return Err(value(format!(
+            "non-planar configurations (dz, dalpha_deg, dbeta_deg) need model=\"3d\", got model={model_name:?}"
+        )));
+    }
+    let o: ClassifyOptions = from_kwargs(py, options)?;
+    finite("dx, dy, dz, dalpha_deg, dbeta_deg", &p)?;
+    study(o.validate())?;
+    let x0 = study(paper_state(p))?;
+    let c = study(run(py, None, |_| classify_np(x0, &o))?)?;
+    refuse_overlap(c.class, &o)?;
+    to_object(py, &c)
+}
+
+/// A start in contact has no motion: for one configuration that is an error, not a
+/// class (as in the CLI; `phase` keeps the class `overlap`).
+fn refuse_overlap(class: MotionClass, o: &ClassifyOptions) -> PyResult<()> {
+    if class == MotionClass::Overlap {
+        return Err(value(format!(
+            "the swimmers overlap at the start (charges closer than charge_contact {} or bodies closer than body_contact {}): there is no motion to classify",
+            o.charge_contact, o.body_contact
+        )));
+    }
+    Ok(())
+}

@@ -1,0 +1,31 @@
+//! Errors of the studies as Python exceptions: a bad value is a `ValueError`, a
+//! computation that failed a `RuntimeError`, each with the library's one-line
+//! message (the CLI's, with the option named as the keyword argument).
+
+use cohesion_studies::StudyError;
+use pyo3::PyErr;
+use pyo3::exceptions::{PyKeyboardInterrupt, PyRuntimeError, PyValueError};
+
+/// The exception of a study's error.
+pub fn to_py(e: StudyError) -> PyErr {
+    match e {
+        StudyError::InvalidOption { .. }
+        | StudyError::Conflict { .. }
+        | StudyError::TooLarge { .. }
+        | StudyError::Model(_) => PyValueError::new_err(e.to_string()),
+        StudyError::Cancelled { .. } => PyKeyboardInterrupt::new_err(e.to_string()),
+        StudyError::Failed { .. } | StudyError::Analysis(_) | StudyError::Sink(_) => {
+            PyRuntimeError::new_err(e.to_string())
+        }
+    }
+}
+
+/// A `ValueError` with `message`.
+pub fn value(message: impl Into<String>) -> PyErr {
+    PyValueError::new_err(message.into())
+}
+
+/// `Ok` of a study's result, or its exception.
+pub fn study<T>(r: cohesion_studies::Result<T>) -> pyo3::PyResult<T> {
+    r.map_err(to_py)
+}

@@ -1,0 +1,64 @@
+//! Options from keyword arguments, deserialised (serde, `pythonize`) into the
+//! studies' options structs: every struct denies unknown fields and defaults the
+//! rest, so the defaults are the library's and a misspelt option is refused.
+
+use cohesion_model::ModelKind;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use serde::de::DeserializeOwned;
+
+use crate::errors::value;
+
+/// The options struct `T` from the keyword dict `kw` (`None`: the defaults). An
+/// error names the keyword at fault: `rtol: invalid type: string "a", expected f64`
+/// or `unknown field `rtl`, expected one of ...`.
+pub fn from_kwargs<T: DeserializeOwned>(
+    py: Python<'_>,
+    kw: Option<&Bound<'_, PyDict>>,
+) -> PyResult<T> {
+    let empty = PyDict::new(py);
+    let kw = kw.unwrap_or(&empty);
+    let whole = match pythonize::depythonize::<T>(kw.as_any()) {
+        Ok(t) => return Ok(t),
+        Err(e) => e,
+    };
+    // Find the keyword that fails on its own, to name it.
+    for (k, v) in kw.iter() {
+        let one = PyDict::new(py);
+        one.set_item(&k, &v)?;
+        if let Err(e) = pythonize::depythonize::<T>(one.as_any()) {
+            let e = e.to_string();
+            return Err(if e.starts_with("unknown field") {
+                value(format!("unknown option: {e}"))
+            } else {
+                value(format!("{k}: {e}"))
+            });
+        }
+    }
+    Err(value(whole.to_string()))
+}
+
+/// The model named `name` (`"3d"`, `"2d"` or `"ring"`).
+pub fn model(name: &str) -> PyResult<ModelKind> {
+    name.parse::<ModelKind>().map_err(|e| value(e.to_string()))
+}
+
+/// Checks that every value of `values` (the argument `name`) is finite.
+pub fn finite(name: &str, values: &[f64]) -> PyResult<()> {
+    match values.iter().position(|v| !v.is_finite()) {
+        Some(i) if values.len() == 1 => {
+            Err(value(format!("{name} must be finite, got {}", values[i])))
+        }
+        Some(i) => Err(value(format!(
+            "{name}[{i}] must be finite, got {}",
+            values[i]
+        ))),
+        None => Ok(()),
+    }
+}
+
+/// A Python object of a serialisable result (dicts, lists, floats, str).
+pub fn to_object<'py, T: serde::Serialize>(py: Python<'py>, v: &T) -> PyResult<Bound<'py, PyAny>> {
+    pythonize::pythonize(py, v)
+        .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))
+}
