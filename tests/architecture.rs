@@ -5,7 +5,7 @@
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
-const CRATES: [&str; 5] = ["model", "analysis", "studies", "plot", "cli"];
+const CRATES: [&str; 6] = ["model", "analysis", "studies", "plot", "cli", "python"];
 const MAX_FUNCTION_LINES: usize = 100;
 
 fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {

@@ -65,14 +65,19 @@ def reporter(what: str, progress: ProgressArg) -> Optional[Callable[[int, int], 
     if callable(progress):
         return progress
     start = time.monotonic()
+    ended = []
 
     def line(done: int, total: int) -> None:
+        if ended:
+            return
         elapsed = time.monotonic() - start
         left = ""
         if 0 < done < total:
             left = f", about {_clock(elapsed * (total - done) / done)} left"
         pct = 100.0 * done / total if total else 100.0
         end = "\n" if total and done >= total else ""
+        if end:
+            ended.append(True)
         sys.stderr.write(
             f"\r{what}: {done}/{total} ({pct:.0f} %), {_clock(elapsed)} elapsed{left}   {end}"
         )
