@@ -29,7 +29,7 @@ from . import _core
 from .classification import Classification, classify, classify_nonplanar
 from .orbits import Orbit, OrbitFamily, orbit_family, refine_orbit
 from .pair import Boundary, Branch, Connection, Equilibrium, Heteroclinic, boundary, equilibria, heteroclinic
-from .phase import CLASS_NAMES, PhaseDiagram, axis, phase
+from .sweeps import CLASS_NAMES, PhaseDiagram, axis, phase
 from .schools import MillingTable, School, milling, school
 from .simulation import Simulation, simulate, simulate_swimmers
 

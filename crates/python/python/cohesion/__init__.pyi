@@ -17,7 +17,7 @@ from .pair import (
     Equilibrium as Equilibrium,
     Heteroclinic as Heteroclinic,
 )
-from .phase import PhaseDiagram as PhaseDiagram
+from .sweeps import PhaseDiagram as PhaseDiagram
 from .schools import MillingTable as MillingTable, School as School
 from .simulation import Simulation as Simulation
 
