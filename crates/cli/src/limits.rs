@@ -83,21 +83,7 @@ pub fn check_disk(path: &Path, option: &str, value: &str, bytes: u128) -> Result
     Ok(())
 }
 
-/// A byte count as `1.5 GiB`.
-pub fn human(bytes: u128) -> String {
-    let units = ["bytes", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"];
-    let mut v = bytes as f64;
-    let mut u = 0;
-    while v >= 1024.0 && u + 1 < units.len() {
-        v /= 1024.0;
-        u += 1;
-    }
-    if u == 0 {
-        format!("{bytes} bytes")
-    } else {
-        format!("{v:.1} {}", units[u])
-    }
-}
+pub use cohesion_studies::budget::human;
 
 fn free_space(dir: &Path) -> Option<u128> {
     let s = rustix::fs::statvfs(dir).ok()?;

@@ -3,11 +3,26 @@
 //! message (the CLI's, with the option named as the keyword argument).
 
 use cohesion_studies::StudyError;
+use cohesion_studies::budget::human;
 use pyo3::PyErr;
 use pyo3::exceptions::{PyKeyboardInterrupt, PyRuntimeError, PyValueError};
 
 /// The exception of a study's error.
 pub fn to_py(e: StudyError) -> PyErr {
+    if let StudyError::TooLarge {
+        option,
+        value,
+        requested,
+        unit: "bytes of memory",
+        limit,
+    } = &e
+    {
+        return PyValueError::new_err(format!(
+            "{option} = {value} needs about {} of memory, above the budget of {} (80 % of the available memory)",
+            human(*requested),
+            human(*limit)
+        ));
+    }
     match e {
         StudyError::InvalidOption { .. }
         | StudyError::Conflict { .. }

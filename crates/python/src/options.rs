@@ -28,6 +28,7 @@ pub fn from_kwargs<T: DeserializeOwned>(
         one.set_item(&k, &v)?;
         if let Err(e) = pythonize::depythonize::<T>(one.as_any()) {
             let e = e.to_string();
+            let e = e.strip_prefix("TypeError: ").unwrap_or(&e);
             return Err(if e.starts_with("unknown field") {
                 value(format!("unknown option: {e}"))
             } else {

@@ -63,6 +63,22 @@ impl Budget {
     }
 }
 
+/// A byte count as `1.5 GiB` (binary units).
+pub fn human(bytes: u128) -> String {
+    let units = ["bytes", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"];
+    let mut v = bytes as f64;
+    let mut u = 0;
+    while v >= 1024.0 && u + 1 < units.len() {
+        v /= 1024.0;
+        u += 1;
+    }
+    if u == 0 {
+        format!("{bytes} bytes")
+    } else {
+        format!("{v:.1} {}", units[u])
+    }
+}
+
 /// The share of the available memory a study may plan to use.
 const SHARE: f64 = 0.8;
 /// The budget when the machine's memory cannot be read.
