@@ -36,7 +36,6 @@ out.mkdir(parents=True, exist_ok=True)
 # 1. Classify every start of the grid (in parallel, in Rust; a progress line on stderr).
 axis = cohesion.axis(-5.0, 5.0, args.n)  # the CLI's grid -5:5:N, bit for bit
 diagram = cohesion.phase(axis, axis, 0.0, model=args.model, progress=True)
-print(diagram)
 
 # 2. The cohesion boundary: four branches of relative equilibria, out to |Δy| = 5.
 edge = cohesion.boundary(model=args.model, max_separation=5.0)
@@ -61,7 +60,9 @@ with open(out / "boundary.csv", "w", newline="") as f:
 print(f"{diagram.codes.size} starts of the {args.model} model at Δθ = 0:")
 for name, count in diagram.counts().items():
     print(f"  {name:<14} {count / diagram.codes.size:.4f}")
-print(f"boundary: branch points {edge.branch_points}, axis crossings {edge.axis_crossings}")
+starts = ", ".join(f"({x:.4f}, {y:.4f})" for x, y in sorted({b.start for b in edge}))
+print(f"cohesion boundary: branches {', '.join(b.name for b in edge)} from {starts}; "
+      f"|Δy|/|Δx| = {edge[0].end_slope:.3f} at |Δy| = 5 (far field {edge.paper_slope:.3f})")
 
 # 5. Draw the classes as a categorical image and the boundary branches as lines.
 COLOURS = {

@@ -8,7 +8,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use crate::errors::{study, value};
-use crate::options::{finite, from_kwargs, model, to_object};
+use crate::options::{finite, from_kwargs, model, on_state, to_object};
 use crate::run::run;
 
 /// The class names in code order: the motion classes, then `error` (a point whose
@@ -32,11 +32,14 @@ pub fn classify<'py>(
     q: [f64; 3],
     options: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let m = model(model_name)?;
-    let o: ClassifyOptions = from_kwargs(py, options)?;
-    finite("dx, dy, dtheta", &q)?;
-    study(o.validate())?;
-    let c = study(run(py, None, |_| classify_model(m, q, &o))?)?;
+    let (c, o) = on_state(
+        py,
+        model_name,
+        q,
+        options,
+        ClassifyOptions::validate,
+        classify_model,
+    )?;
     refuse_overlap(c.class, &o)?;
     to_object(py, &c)
 }

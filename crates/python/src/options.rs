@@ -58,6 +58,30 @@ pub fn finite(name: &str, values: &[f64]) -> PyResult<()> {
     }
 }
 
+/// The common shape of a study of one planar state q = (Δx, Δy, Δθ): the model by
+/// name, the options struct `O` from the keyword dict (checked by `check`), a finite
+/// `q`, and the study run off the GIL ([`crate::run::run`]). Returns the result with
+/// the options.
+pub fn on_state<'py, O, R>(
+    py: Python<'py>,
+    model_name: &str,
+    q: [f64; 3],
+    kw: Option<&Bound<'py, PyDict>>,
+    check: fn(&O) -> cohesion_studies::Result<()>,
+    study: impl FnOnce(ModelKind, [f64; 3], &O) -> cohesion_studies::Result<R> + Send,
+) -> PyResult<(R, O)>
+where
+    O: DeserializeOwned + Sync,
+    R: Send,
+{
+    let m = model(model_name)?;
+    let o: O = from_kwargs(py, kw)?;
+    finite("dx, dy, dtheta", &q)?;
+    crate::errors::study(check(&o))?;
+    let r = crate::run::run(py, None, |_| study(m, q, &o))?;
+    Ok((crate::errors::study(r)?, o))
+}
+
 /// A Python object of a serialisable result (dicts, lists, floats, str).
 pub fn to_object<'py, T: serde::Serialize>(py: Python<'py>, v: &T) -> PyResult<Bound<'py, PyAny>> {
     pythonize::pythonize(py, v)

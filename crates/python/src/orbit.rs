@@ -5,9 +5,7 @@ use cohesion_studies::orbit::{FamilyOptions, RefineOptions, family_model, refine
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use crate::errors::study;
-use crate::options::{finite, from_kwargs, model, to_object};
-use crate::run::run;
+use crate::options::{on_state, to_object};
 
 /// Refines the orbit through (or near) `q` = (Δx, Δy, Δθ): the `OrbitReport` dict.
 #[pyfunction]
@@ -18,11 +16,14 @@ pub fn refine_orbit<'py>(
     q: [f64; 3],
     options: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let m = model(model_name)?;
-    let o: RefineOptions = from_kwargs(py, options)?;
-    finite("dx, dy, dtheta", &q)?;
-    study(o.validate())?;
-    let r = study(run(py, None, |_| refine_model(m, q, &o))?)?;
+    let (r, _) = on_state(
+        py,
+        model_name,
+        q,
+        options,
+        RefineOptions::validate,
+        refine_model,
+    )?;
     to_object(py, &r)
 }
 
@@ -36,11 +37,14 @@ pub fn orbit_family<'py>(
     q: [f64; 3],
     options: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let m = model(model_name)?;
-    let o: FamilyOptions = from_kwargs(py, options)?;
-    finite("dx, dy, dtheta", &q)?;
-    study(o.validate())?;
-    let f = study(run(py, None, |_| family_model(m, q, &o))?)?;
+    let (f, _) = on_state(
+        py,
+        model_name,
+        q,
+        options,
+        FamilyOptions::validate,
+        family_model,
+    )?;
     let d = to_object(py, &f)?;
     d.set_item("summary", to_object(py, &f.summary())?)?;
     Ok(d)

@@ -20,13 +20,17 @@ plain dataclasses of NumPy arrays, lists and dicts: they pickle.
 Studies: :func:`simulate`, :func:`simulate_swimmers`, :func:`classify`,
 :func:`classify_nonplanar`, :func:`phase`, :func:`equilibria`, :func:`boundary`,
 :func:`heteroclinic`, :func:`refine_orbit`, :func:`orbit_family`, :func:`school`,
-:func:`milling`; :func:`defaults` gives the library's default options of each.
+:func:`milling`; :func:`defaults` gives the library's default options of each, and
+:class:`ClassifyOptions`, :class:`SimulateOptions`, :class:`SchoolOptions` type
+their keyword options (every argument is annotated; ``_core.pyi`` is the stub of
+the extension module).
 """
 
 from __future__ import annotations
 
 from . import _core
 from .classification import Classification, classify, classify_nonplanar
+from ._options import ClassifyOptions, SchoolOptions, SimulateOptions
 from .orbits import Orbit, OrbitFamily, orbit_family, refine_orbit
 from .pair import Boundary, Branch, Connection, Equilibrium, Heteroclinic, boundary, equilibria, heteroclinic
 from .sweeps import CLASS_NAMES, PhaseDiagram, axis, phase
@@ -48,6 +52,7 @@ __all__ = [
     "Boundary",
     "Branch",
     "Classification",
+    "ClassifyOptions",
     "Connection",
     "Equilibrium",
     "Heteroclinic",
@@ -56,7 +61,9 @@ __all__ = [
     "OrbitFamily",
     "PhaseDiagram",
     "School",
+    "SchoolOptions",
     "Simulation",
+    "SimulateOptions",
     "__version__",
     "axis",
     "boundary",

@@ -3,10 +3,14 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, Optional
+from typing import TYPE_CHECKING, Optional
 
 from . import _core
 from ._common import scalar, short_repr
+from ._options import ClassifyOptions
+
+if TYPE_CHECKING:
+    from typing_extensions import Unpack
 
 _EVIDENCE = (
     "crossings",
@@ -88,7 +92,7 @@ def _of(d: dict, keys: tuple, model: str, state: tuple) -> Classification:
     )
 
 
-def classify(dx: float, dy: float, dtheta: float, *, model: str = "3d", **options: Any) -> Classification:
+def classify(dx: float, dy: float, dtheta: float, *, model: str = "3d", **options: Unpack[ClassifyOptions]) -> Classification:
     """Classifies the motion of a planar pair (paper §III).
 
     Args:
@@ -117,7 +121,7 @@ def classify(dx: float, dy: float, dtheta: float, *, model: str = "3d", **option
 
 
 def classify_nonplanar(
-    dx: float, dy: float, dz: float, dalpha_deg: float, dbeta_deg: float, *, model: str = "3d", **options: Any
+    dx: float, dy: float, dz: float, dalpha_deg: float, dbeta_deg: float, *, model: str = "3d", **options: Unpack[ClassifyOptions]
 ) -> Classification:
     """Classifies the motion of a non-planar pair in the paper's convention (§III.D):
     swimmer 1 at the origin along +x, swimmer 2's centre at (dx, dy, dz) in body

@@ -3,12 +3,16 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, Optional
+from typing import TYPE_CHECKING, Any, Optional
 
 import numpy as np
 
 from . import _core
 from ._common import ProgressArg, reporter, rows
+from ._options import SchoolOptions
+
+if TYPE_CHECKING:
+    from typing_extensions import Unpack
 
 
 @dataclass(frozen=True, eq=False)
@@ -82,7 +86,7 @@ def school(
     orientations: Any = None,
     snapshots: bool = False,
     progress: ProgressArg = False,
-    **options: Any,
+    **options: Unpack[SchoolOptions],
 ) -> School:
     """Runs a school of swimmers and records its group metrics.
 

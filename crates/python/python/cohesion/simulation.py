@@ -3,12 +3,16 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, Optional
+from typing import TYPE_CHECKING, Any, Optional
 
 import numpy as np
 
 from . import _core
 from ._common import rows, scalar, short_repr
+from ._options import SimulateOptions
+
+if TYPE_CHECKING:
+    from typing_extensions import Unpack
 
 
 @dataclass(frozen=True, eq=False)
@@ -86,7 +90,7 @@ def simulate(
     model: str = "3d",
     t_end: float = 60.0,
     integrator: str = "dop853",
-    **options: Any,
+    **options: Unpack[SimulateOptions],
 ) -> Simulation:
     """Simulates a pair in the lab frame until `t_end`, a collision or a divergence.
 
@@ -133,7 +137,7 @@ def simulate_swimmers(
     model: str = "3d",
     t_end: float = 60.0,
     integrator: str = "dop853",
-    **options: Any,
+    **options: Unpack[SimulateOptions],
 ) -> Simulation:
     """Simulates N swimmers from their centres and orientations, (N, 2) or (N, 3)
     array-likes (orientations from sink to source; normalised). The 2d model takes

@@ -4,12 +4,16 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, Optional
+from typing import TYPE_CHECKING, Any, Optional
 
 import numpy as np
 
 from . import _core
 from ._common import ProgressArg, reporter, vector
+from ._options import ClassifyOptions
+
+if TYPE_CHECKING:
+    from typing_extensions import Unpack
 
 #: The class names in code order: ``PhaseDiagram.codes == k`` is class
 #: ``CLASS_NAMES[k]``; the last, ``"error"``, marks a point whose classification failed.
@@ -86,7 +90,7 @@ def phase(
     model: str = "3d",
     threads: Optional[int] = None,
     progress: ProgressArg = False,
-    **options: Any,
+    **options: Unpack[ClassifyOptions],
 ) -> PhaseDiagram:
     """Classifies every configuration of the grid dx × dy × dtheta (a phase diagram).
 
