@@ -4,13 +4,15 @@
 Every start (Δx, Δy) of swimmer 2 in swimmer 1's body frame, both heading the same
 way, is classified (collision, divergence, braid, complex braid, ...), and the locus
 of relative equilibria at Δθ = 0, the boundary between cohesive and divergent
-starts (paper eqs. 13–14, |Δy| ≈ |Δx|/2 far away), is drawn over it: braids fill
-the region above and below its four branches, divergence the wedges beside them.
+starts (paper eqs. 13–14, |Δy| ≈ |Δx|/2 far away), is drawn over it. In the 3d
+model braids fill the region above and below its four branches, divergence the
+wedges beside them, collisions and complex braids the middle.
 
 Run (after ``pip install ./crates/python``; matplotlib is optional):
 
-    python examples/python/phase_diagram.py                  # 101 × 101, 3d model, a few seconds
+    python examples/python/phase_diagram.py                  # 101 × 101, 3d model, seconds
     python examples/python/phase_diagram.py --n 201 --model 2d --out fig13
+    python examples/python/phase_diagram.py --model ring     # vortex rings: about 10 minutes
 
 It writes to ``--out`` (default ``phase-diagram-output``): ``phase.npz`` (codes,
 names, dx, dy, periods), ``boundary.csv`` and, with matplotlib, ``phase.png``.

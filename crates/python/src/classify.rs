@@ -1,14 +1,13 @@
 //! `classify` and `classify_nonplanar`: the motion classifier of one configuration
 //! (`cohesion_studies::classify`), its evidence as a dict.
 
-use cohesion_model::ModelKind;
 use cohesion_studies::classify::{classify_model, classify_nonplanar as classify_np, paper_state};
 use cohesion_studies::{ClassifyOptions, MotionClass};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use crate::errors::{study, value};
-use crate::options::{finite, from_kwargs, model, on_state, to_object};
+use crate::options::{finite, from_kwargs, on_state, three_d, to_object};
 use crate::run::run;
 
 /// The class names in code order: the motion classes, then `error` (a point whose
@@ -54,11 +53,7 @@ pub fn classify_nonplanar<'py>(
     p: [f64; 5],
     options: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    if model(model_name)? != ModelKind::ThreeD {
-        return Err(value(format!(
-            "non-planar configurations (dz, dalpha_deg, dbeta_deg) need model=\"3d\", got model={model_name:?}"
-        )));
-    }
+    three_d(model_name, "non-planar configurations")?;
     let o: ClassifyOptions = from_kwargs(py, options)?;
     finite("dx, dy, dz, dalpha_deg, dbeta_deg", &p)?;
     study(o.validate())?;

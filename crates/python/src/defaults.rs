@@ -3,7 +3,7 @@
 
 use cohesion_studies::ClassifyOptions;
 use cohesion_studies::orbit::{FamilyOptions, RefineOptions};
-use cohesion_studies::pair::{BoundaryOptions, HeteroclinicOptions};
+use cohesion_studies::pair::{BoundaryOptions, HeteroclinicOptions, SpeedOptions};
 use cohesion_studies::school::SchoolOptions;
 use cohesion_studies::school::milling::MillingOptions;
 use cohesion_studies::simulate::RunOptions;
@@ -13,8 +13,7 @@ use crate::errors::value;
 use crate::options::to_object;
 
 /// The studies whose options [`defaults`] knows.
-const STUDIES: &str =
-    "classify, simulate, refine_orbit, orbit_family, boundary, heteroclinic, school, milling";
+const STUDIES: &str = "classify, simulate, refine_orbit, orbit_family, boundary, heteroclinic, school, milling, speed";
 
 /// The default options of `study` as a dict.
 #[pyfunction]
@@ -28,6 +27,7 @@ pub fn defaults<'py>(py: Python<'py>, study: &str) -> PyResult<Bound<'py, PyAny>
         "heteroclinic" => to_object(py, &HeteroclinicOptions::default()),
         "school" => to_object(py, &SchoolOptions::default()),
         "milling" => to_object(py, &MillingOptions::default()),
+        "speed" => to_object(py, &SpeedOptions::default()),
         _ => Err(value(format!(
             "study must be one of {STUDIES}, got {study:?}"
         ))),

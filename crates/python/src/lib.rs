@@ -44,6 +44,9 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(classify::classify_nonplanar, m)?)?;
     m.add_function(wrap_pyfunction!(classify::class_names, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::phase, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::phase_nonplanar, m)?)?;
+    m.add_function(wrap_pyfunction!(pair::speed, m)?)?;
+    m.add_function(wrap_pyfunction!(orbit::refine_orbit_nonplanar, m)?)?;
     m.add_function(wrap_pyfunction!(pair::equilibria, m)?)?;
     m.add_function(wrap_pyfunction!(pair::boundary, m)?)?;
     m.add_function(wrap_pyfunction!(pair::heteroclinic, m)?)?;

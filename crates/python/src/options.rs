@@ -44,6 +44,16 @@ pub fn model(name: &str) -> PyResult<ModelKind> {
     name.parse::<ModelKind>().map_err(|e| value(e.to_string()))
 }
 
+/// Refuses a model other than 3d for a non-planar study (`what`).
+pub fn three_d(model_name: &str, what: &str) -> PyResult<()> {
+    if model(model_name)? != ModelKind::ThreeD {
+        return Err(value(format!(
+            "{what} (dz, dalpha_deg, dbeta_deg) need model=\"3d\", got model={model_name:?}"
+        )));
+    }
+    Ok(())
+}
+
 /// Checks that every value of `values` (the argument `name`) is finite.
 pub fn finite(name: &str, values: &[f64]) -> PyResult<()> {
     match values.iter().position(|v| !v.is_finite()) {

@@ -1,11 +1,16 @@
 //! Relative periodic orbits: refinement with Floquet multipliers and drift, and
 //! families by continuation (`cohesion_studies::orbit`), as dicts.
 
-use cohesion_studies::orbit::{FamilyOptions, RefineOptions, family_model, refine_model};
+use cohesion_studies::classify::PaperParameters;
+use cohesion_studies::orbit::{
+    FamilyOptions, RefineOptions, family_model, refine_model, refine_nonplanar,
+};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use crate::options::{on_state, to_object};
+use crate::errors::study;
+use crate::options::{finite, from_kwargs, on_state, three_d, to_object};
+use crate::run::run;
 
 /// Refines the orbit through (or near) `q` = (Δx, Δy, Δθ): the `OrbitReport` dict.
 #[pyfunction]
@@ -48,4 +53,25 @@ pub fn orbit_family<'py>(
     let d = to_object(py, &f)?;
     d.set_item("summary", to_object(py, &f.summary())?)?;
     Ok(d)
+}
+
+/// Refines the non-planar relative periodic orbit near the paper configuration `p` =
+/// (Δx, Δy, Δz, Δα°, Δβ°) (the 3d model): the `NonPlanarOrbitReport` dict, with
+/// its screw drift.
+#[pyfunction]
+#[pyo3(signature = (model_name, p, options=None))]
+pub fn refine_orbit_nonplanar<'py>(
+    py: Python<'py>,
+    model_name: &str,
+    p: [f64; 5],
+    options: Option<&Bound<'py, PyDict>>,
+) -> PyResult<Bound<'py, PyAny>> {
+    three_d(model_name, "non-planar orbits")?;
+    let o: RefineOptions = from_kwargs(py, options)?;
+    finite("dx, dy, dz, dalpha_deg, dbeta_deg", &p)?;
+    study(o.validate())?;
+    let r = study(run(py, None, |_| {
+        refine_nonplanar(PaperParameters::from(p), &o)
+    })?)?;
+    to_object(py, &r)
 }

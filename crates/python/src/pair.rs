@@ -4,7 +4,8 @@
 use cohesion_studies::pair::boundary::boundary as compute_boundary;
 use cohesion_studies::pair::equilibria::equilibria as find_equilibria;
 use cohesion_studies::pair::heteroclinic::heteroclinic as connect;
-use cohesion_studies::pair::{BoundaryOptions, HeteroclinicOptions};
+use cohesion_studies::pair::speed::speed as inline_speed;
+use cohesion_studies::pair::{BoundaryOptions, HeteroclinicOptions, SpeedOptions};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
@@ -49,4 +50,20 @@ pub fn heteroclinic<'py>(
     study(o.validate())?;
     let h = study(run(py, None, |_| connect(m, &o))?)?;
     to_object(py, &h)
+}
+
+/// The in-line speed of a co-linear pair against its separation, with the paper's
+/// asymptotes: the `SpeedCurve` dict.
+#[pyfunction]
+#[pyo3(signature = (model_name, options=None))]
+pub fn speed<'py>(
+    py: Python<'py>,
+    model_name: &str,
+    options: Option<&Bound<'py, PyDict>>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let m = model(model_name)?;
+    let o: SpeedOptions = from_kwargs(py, options)?;
+    study(o.validate())?;
+    let c = study(run(py, None, |_| inline_speed(m, &o))?)?;
+    to_object(py, &c)
 }

@@ -1,8 +1,12 @@
-//! `phase`: the classifier over a grid of arbitrary Δx, Δy and Δθ values
-//! (`cohesion_studies::sweep::sweep_planar`), in parallel, the classes as an integer
-//! array.
+//! `phase` and `phase_nonplanar`: the classifier over the product of arbitrary value
+//! lists (`cohesion_studies::sweep::{sweep_planar, sweep_nonplanar}`), in parallel,
+//! the classes as an integer array.
 
-use cohesion_studies::sweep::{Discard, SweepOptions, bytes_per_point, sweep_planar};
+use cohesion_studies::classify::{Classification, NonPlanarClassification, PaperParameters};
+use cohesion_studies::sweep::{
+    Discard, SweepItem, SweepOptions, bytes_per_point, describe, product, sweep_nonplanar,
+    sweep_planar,
+};
 use cohesion_studies::{Budget, ClassifyOptions, MotionClass};
 use numpy::{PyArray1, PyReadonlyArray1};
 use pyo3::prelude::*;
@@ -34,23 +38,7 @@ pub fn phase<'py>(
     let o: ClassifyOptions = from_kwargs(py, options)?;
     study(o.validate())?;
     let (xs, ys, ts) = (dx.as_slice()?, dy.as_slice()?, dtheta.as_slice()?);
-    for (name, v) in [("dx", xs), ("dy", ys), ("dtheta", ts)] {
-        finite(name, v)?;
-        study(cohesion_studies::at_least(name, v.len(), 1))?;
-    }
-    let sizes = [ts.len(), ys.len(), xs.len()];
-    let n = study(cohesion_studies::sweep::product(
-        "grid",
-        &["dtheta", "dy", "dx"],
-        &sizes,
-    ))?;
-    let each = bytes_per_point::<[f64; 3], cohesion_studies::classify::Classification>() + 18;
-    study(Budget::of_machine(None).check(
-        "grid",
-        cohesion_studies::sweep::describe(&["dtheta", "dy", "dx"], &sizes),
-        n as u128,
-        each,
-    ))?;
+    let n = grid_size(&[("dtheta", ts), ("dy", ys), ("dx", xs)])?;
     let mut points = Vec::with_capacity(n);
     for &t in ts {
         for &y in ys {
@@ -59,25 +47,134 @@ pub fn phase<'py>(
             }
         }
     }
+    let sweep = sweep_options(threads)?;
+    let result = run(py, progress, |watch| {
+        sweep_planar(m, &points, &o, &sweep, watch, &Discard)
+    })?;
+    arrays(py, &study(result)?.items, n)
+}
+
+/// Classifies every non-planar configuration (paper §III.D, the 3d model) of the
+/// product of the five value lists, Δβ outermost and Δx innermost: point
+/// (a, b, c, d, e) at flat index (((a·nα + b)·nz + c)·ny + d)·nx + e. Returns the
+/// dict of [`phase`].
+#[pyfunction]
+#[pyo3(signature = (dx, dy, dz, dalpha_deg, dbeta_deg, threads=None, progress=None, options=None))]
+#[allow(clippy::too_many_arguments)]
+pub fn phase_nonplanar<'py>(
+    py: Python<'py>,
+    dx: PyReadonlyArray1<'py, f64>,
+    dy: PyReadonlyArray1<'py, f64>,
+    dz: PyReadonlyArray1<'py, f64>,
+    dalpha_deg: PyReadonlyArray1<'py, f64>,
+    dbeta_deg: PyReadonlyArray1<'py, f64>,
+    threads: Option<usize>,
+    progress: Option<&Bound<'py, PyAny>>,
+    options: Option<&Bound<'py, PyDict>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let o: ClassifyOptions = from_kwargs(py, options)?;
+    study(o.validate())?;
+    let (xs, ys, zs) = (dx.as_slice()?, dy.as_slice()?, dz.as_slice()?);
+    let (al, be) = (dalpha_deg.as_slice()?, dbeta_deg.as_slice()?);
+    let axes = [
+        ("dbeta_deg", be),
+        ("dalpha_deg", al),
+        ("dz", zs),
+        ("dy", ys),
+        ("dx", xs),
+    ];
+    let n = grid_size(&axes)?;
+    let mut points = Vec::with_capacity(n);
+    for &b in be {
+        for &a in al {
+            for &z in zs {
+                for &y in ys {
+                    for &x in xs {
+                        points.push(PaperParameters::from([x, y, z, a, b]));
+                    }
+                }
+            }
+        }
+    }
+    let sweep = sweep_options(threads)?;
+    let result = run(py, progress, |watch| {
+        sweep_nonplanar(&points, &o, &sweep, watch, &Discard)
+    })?;
+    arrays(py, &study(result)?.items, n)
+}
+
+/// The number of points of the product of the named value lists: each non-empty and
+/// finite, the product within the sweep's limit and the memory budget.
+fn grid_size(axes: &[(&'static str, &[f64])]) -> PyResult<usize> {
+    for &(name, v) in axes {
+        finite(name, v)?;
+        study(cohesion_studies::at_least(name, v.len(), 1))?;
+    }
+    let names: Vec<&str> = axes.iter().map(|a| a.0).collect();
+    let sizes: Vec<usize> = axes.iter().map(|a| a.1.len()).collect();
+    let n = study(product("grid", &names, &sizes))?;
+    let each = bytes_per_point::<PaperParameters, NonPlanarClassification>() + 18;
+    study(Budget::of_machine(None).check("grid", describe(&names, &sizes), n as u128, each))?;
+    Ok(n)
+}
+
+/// The sweep options of a call: its thread count.
+fn sweep_options(threads: Option<usize>) -> PyResult<SweepOptions> {
     let sweep = SweepOptions {
         threads,
         ..SweepOptions::default()
     };
     study(sweep.validate())?;
-    let result = run(py, progress, |watch| {
-        sweep_planar(m, &points, &o, &sweep, watch, &Discard)
-    })?;
-    let result = study(result)?;
+    Ok(sweep)
+}
+
+/// What the arrays of a diagram read off a classification.
+trait Outcome {
+    fn class(&self) -> MotionClass;
+    fn period(&self) -> Option<f64>;
+    fn t_event(&self) -> Option<f64>;
+}
+
+impl Outcome for Classification {
+    fn class(&self) -> MotionClass {
+        self.class
+    }
+    fn period(&self) -> Option<f64> {
+        self.period
+    }
+    fn t_event(&self) -> Option<f64> {
+        self.t_event
+    }
+}
+
+impl Outcome for NonPlanarClassification {
+    fn class(&self) -> MotionClass {
+        self.class
+    }
+    fn period(&self) -> Option<f64> {
+        self.period
+    }
+    fn t_event(&self) -> Option<f64> {
+        self.t_event
+    }
+}
+
+/// The dict of a diagram of `n` points from the sweep's items.
+fn arrays<'py, P, R: Outcome>(
+    py: Python<'py>,
+    items: &[SweepItem<P, R>],
+    n: usize,
+) -> PyResult<Bound<'py, PyDict>> {
     let (mut codes, mut periods, mut t_event) =
         (vec![0i16; n], vec![f64::NAN; n], vec![f64::NAN; n]);
     let errors = PyDict::new(py);
-    for item in &result.items {
+    for item in items {
         let i = item.index;
         match &item.result {
             Ok(c) => {
-                codes[i] = code(c.class);
-                periods[i] = c.period.unwrap_or(f64::NAN);
-                t_event[i] = c.t_event.unwrap_or(f64::NAN);
+                codes[i] = code(c.class());
+                periods[i] = c.period().unwrap_or(f64::NAN);
+                t_event[i] = c.t_event().unwrap_or(f64::NAN);
             }
             Err(e) => {
                 codes[i] = MotionClass::ALL.len() as i16;

@@ -18,9 +18,10 @@ keyword argument); a computation that failed raises RuntimeError. Results are
 plain dataclasses of NumPy arrays, lists and dicts: they pickle.
 
 Studies: :func:`simulate`, :func:`simulate_swimmers`, :func:`classify`,
-:func:`classify_nonplanar`, :func:`phase`, :func:`equilibria`, :func:`boundary`,
-:func:`heteroclinic`, :func:`refine_orbit`, :func:`orbit_family`, :func:`school`,
-:func:`milling`; :func:`defaults` gives the library's default options of each, and
+:func:`classify_nonplanar`, :func:`phase`, :func:`phase_nonplanar`,
+:func:`equilibria`, :func:`boundary`, :func:`heteroclinic`, :func:`speed`,
+:func:`refine_orbit`, :func:`refine_orbit_nonplanar`, :func:`orbit_family`,
+:func:`school`, :func:`milling`; :func:`defaults` gives the library's default options of each, and
 :class:`ClassifyOptions`, :class:`SimulateOptions`, :class:`SchoolOptions` type
 their keyword options (every argument is annotated; ``_core.pyi`` is the stub of
 the extension module).
@@ -31,9 +32,10 @@ from __future__ import annotations
 from . import _core
 from .classification import Classification, classify, classify_nonplanar
 from ._options import ClassifyOptions, SchoolOptions, SimulateOptions
-from .orbits import Orbit, OrbitFamily, orbit_family, refine_orbit
+from .inline import SpeedCurve, speed
+from .orbits import NonPlanarOrbit, Orbit, OrbitFamily, orbit_family, refine_orbit, refine_orbit_nonplanar
 from .pair import Boundary, Branch, Connection, Equilibrium, Heteroclinic, boundary, equilibria, heteroclinic
-from .sweeps import CLASS_NAMES, PhaseDiagram, axis, phase
+from .sweeps import CLASS_NAMES, NonPlanarDiagram, PhaseDiagram, axis, phase, phase_nonplanar
 from .schools import MillingTable, School, milling, school
 from .simulation import Simulation, simulate, simulate_swimmers
 
@@ -43,7 +45,7 @@ __version__: str = _core.__version__
 def defaults(study: str) -> dict:
     """The library's default options of `study` (``"classify"``, ``"simulate"``,
     ``"refine_orbit"``, ``"orbit_family"``, ``"boundary"``, ``"heteroclinic"``,
-    ``"school"``, ``"milling"``), as a dict."""
+    ``"school"``, ``"milling"``, ``"speed"``), as a dict."""
     return dict(_core.defaults(study))
 
 
@@ -57,6 +59,8 @@ __all__ = [
     "Equilibrium",
     "Heteroclinic",
     "MillingTable",
+    "NonPlanarDiagram",
+    "NonPlanarOrbit",
     "Orbit",
     "OrbitFamily",
     "PhaseDiagram",
@@ -64,6 +68,7 @@ __all__ = [
     "SchoolOptions",
     "Simulation",
     "SimulateOptions",
+    "SpeedCurve",
     "__version__",
     "axis",
     "boundary",
@@ -75,8 +80,11 @@ __all__ = [
     "milling",
     "orbit_family",
     "phase",
+    "phase_nonplanar",
     "refine_orbit",
+    "refine_orbit_nonplanar",
     "school",
     "simulate",
     "simulate_swimmers",
+    "speed",
 ]

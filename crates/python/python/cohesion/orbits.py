@@ -136,3 +136,61 @@ def orbit_family(
         multipliers=mult,
         summary=d["summary"],
     )
+
+
+@dataclass(frozen=True, eq=False)
+class NonPlanarOrbit:
+    """A refined non-planar relative periodic orbit (paper §III.D, Fig. 15).
+
+    Attributes:
+        period: the period T of the reduced motion (ℓ/U).
+        shift: φ (radians) with φ_T(x₀) = R_y(φ) x₀ in the body-frame lift.
+        state: (6,) the orbit's point, body-frame lift (d, n₂).
+        multipliers: (6,) complex Floquet multipliers of the co-moving return map
+            (three are 1: the flow, the S¹ symmetry and |n|).
+        residual: ‖φ_T(x₀) − R_y(φ) x₀‖.
+        screw: the screw drift per period: ``screw_angle`` (radians), ``axis``,
+            ``pitch``, ``helix_radius``, ``periods_per_turn``, ``translation``.
+        guess_class: the classifier's class of the guess; returns: section returns
+            per period.
+        report: every field of the library's report.
+    """
+
+    period: float
+    shift: float
+    state: np.ndarray
+    multipliers: np.ndarray
+    residual: float
+    screw: dict
+    guess_class: str
+    returns: int
+    report: dict = field(repr=False, default_factory=dict)
+
+    def __repr__(self) -> str:
+        return short_repr(self, ["guess_class", "period", "shift", "residual"])
+
+
+_SCREW = ("screw_angle", "screw_angle_deg", "axis", "pitch", "helix_radius", "periods_per_turn", "translation")
+
+
+def refine_orbit_nonplanar(
+    dx: float, dy: float, dz: float, dalpha_deg: float, dbeta_deg: float, *, model: str = "3d", rtol: float = 1e-12
+) -> NonPlanarOrbit:
+    """Refines the non-planar relative periodic orbit near the paper configuration
+    (dx, dy, dz, dalpha_deg, dbeta_deg) (body lengths, degrees; the 3d model) by
+    Newton's method on the co-moving return with its S¹ shift, with its Floquet
+    multipliers and screw drift. Raises RuntimeError if the motion there is not a
+    relative periodic orbit."""
+    p = [scalar(n, v) for n, v in zip(("dx", "dy", "dz", "dalpha_deg", "dbeta_deg"), (dx, dy, dz, dalpha_deg, dbeta_deg))]
+    r = _core.refine_orbit_nonplanar(model, p, {"rtol": scalar("rtol", rtol)})
+    return NonPlanarOrbit(
+        period=r["period"],
+        shift=r["shift"],
+        state=np.asarray(r["body_state"], dtype=np.float64),
+        multipliers=complex_array(r["multipliers"]),
+        residual=r["residual"],
+        screw={k: r.get(k) for k in _SCREW},
+        guess_class=r["guess_class"],
+        returns=r["returns"],
+        report=r,
+    )

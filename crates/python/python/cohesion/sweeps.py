@@ -32,8 +32,34 @@ def axis(start: float, stop: float, count: int) -> np.ndarray:
     return float(start) + (float(stop) - float(start)) * k / float(count - 1)
 
 
+class _Classes:
+    """What a classified grid answers: masks, fractions and counts of its classes."""
+
+    codes: np.ndarray
+    names: list
+
+    def mask(self, name: str) -> np.ndarray:
+        """Boolean array: where the class is `name`."""
+        if name not in self.names:
+            raise ValueError(f"name must be a class name ({', '.join(self.names)}), got {name!r}")
+        return self.codes == self.names.index(name)
+
+    def fraction(self, name: str) -> float:
+        """The fraction of the grid's points of class `name`."""
+        return float(np.count_nonzero(self.mask(name))) / self.codes.size
+
+    def counts(self) -> dict:
+        """Class name → number of points, for the classes present."""
+        values, n = np.unique(self.codes, return_counts=True)
+        return {self.names[v]: int(c) for v, c in zip(values, n)}
+
+    def classes(self) -> np.ndarray:
+        """The class names as an array of str of the codes' shape."""
+        return np.asarray(self.names, dtype=object)[self.codes]
+
+
 @dataclass(frozen=True, eq=False)
-class PhaseDiagram:
+class PhaseDiagram(_Classes):
     """A classified grid.
 
     Attributes:
@@ -58,25 +84,6 @@ class PhaseDiagram:
     dtheta: np.ndarray
     errors: dict = field(default_factory=dict)
     model: str = "3d"
-
-    def mask(self, name: str) -> np.ndarray:
-        """Boolean array: where the class is `name`."""
-        if name not in self.names:
-            raise ValueError(f"name must be a class name ({', '.join(self.names)}), got {name!r}")
-        return self.codes == self.names.index(name)
-
-    def fraction(self, name: str) -> float:
-        """The fraction of the grid's points of class `name`."""
-        return float(np.count_nonzero(self.mask(name))) / self.codes.size
-
-    def counts(self) -> dict:
-        """Class name → number of points, for the classes present."""
-        values, n = np.unique(self.codes, return_counts=True)
-        return {self.names[v]: int(c) for v, c in zip(values, n)}
-
-    def classes(self) -> np.ndarray:
-        """The class names as an array of str of the codes' shape."""
-        return np.asarray(self.names, dtype=object)[self.codes]
 
     def __repr__(self) -> str:
         return f"PhaseDiagram(model={self.model!r}, shape={self.codes.shape}, counts={self.counts()})"
@@ -111,8 +118,7 @@ def phase(
     Ctrl-C stops the sweep between points and raises KeyboardInterrupt.
     """
     xs, ys, ts = vector("dx", dx), vector("dy", dy), vector("dtheta", dtheta)
-    if threads is not None and (isinstance(threads, bool) or not isinstance(threads, (int, np.integer))):
-        raise ValueError(f"threads must be a whole number or None, got {threads!r}")
+    _threads(threads)
     d = _core.phase(model, xs, ys, ts, threads, reporter("phase", progress), options)
     shape = (ts.size, ys.size, xs.size)
 
@@ -131,3 +137,79 @@ def phase(
         errors=dict(d["errors"]),
         model=model,
     )
+
+
+@dataclass(frozen=True, eq=False)
+class NonPlanarDiagram(_Classes):
+    """A classified grid of non-planar configurations (paper §III.D).
+
+    Attributes:
+        codes: int16 array over the axes given as arrays, in the order of
+            :attr:`axes` (a subset of ``("dbeta_deg", "dalpha_deg", "dz", "dy",
+            "dx")``: an argument given as one number is not an axis).
+        names, periods, t_event, errors: as for :class:`PhaseDiagram`.
+        dx, dy, dz, dalpha_deg, dbeta_deg: the values (body lengths, degrees).
+    """
+
+    codes: np.ndarray
+    names: list
+    periods: np.ndarray
+    t_event: np.ndarray
+    axes: tuple
+    dx: np.ndarray
+    dy: np.ndarray
+    dz: np.ndarray
+    dalpha_deg: np.ndarray
+    dbeta_deg: np.ndarray
+    errors: dict = field(default_factory=dict)
+
+    def __repr__(self) -> str:
+        return f"NonPlanarDiagram(axes={self.axes}, shape={self.codes.shape}, counts={self.counts()})"
+
+
+def phase_nonplanar(
+    dx: Any,
+    dy: Any,
+    dz: Any = 0.0,
+    dalpha_deg: Any = 0.0,
+    dbeta_deg: Any = 0.0,
+    *,
+    threads: Optional[int] = None,
+    progress: ProgressArg = False,
+    **options: Unpack[ClassifyOptions],
+) -> NonPlanarDiagram:
+    """Classifies every non-planar configuration of the product of the values (the
+    3d model, paper §III.D: swimmer 1 along +x, swimmer 2's centre at (dx, dy, dz)
+    in body lengths, n₂ = R_z(Δα) R_y(Δβ) n₁ with the angles in degrees). Each
+    argument is one number or a 1-D array-like; the arrays are the axes of the
+    result (:attr:`NonPlanarDiagram.axes`). Classes: relative-periodic,
+    complex-relative-periodic, quasi-periodic, bounded, collision, divergence,
+    undetermined, and the planar classes where the start is planar. Options,
+    threads and progress as for :func:`phase`."""
+    given = {"dbeta_deg": dbeta_deg, "dalpha_deg": dalpha_deg, "dz": dz, "dy": dy, "dx": dx}
+    v = {k: vector(k, a) for k, a in given.items()}
+    _threads(threads)
+    d = _core.phase_nonplanar(
+        v["dx"], v["dy"], v["dz"], v["dalpha_deg"], v["dbeta_deg"], threads, reporter("phase", progress), options
+    )
+    axes = tuple(k for k, a in given.items() if np.ndim(a) > 0)
+    shape = tuple(v[k].size for k in given)
+    keep = tuple(v[k].size for k in axes)
+
+    def grid(a: np.ndarray) -> np.ndarray:
+        return a.reshape(shape).reshape(keep)
+
+    return NonPlanarDiagram(
+        codes=grid(d["codes"]),
+        names=list(CLASS_NAMES),
+        periods=grid(d["periods"]),
+        t_event=grid(d["t_event"]),
+        axes=axes,
+        errors=dict(d["errors"]),
+        **v,
+    )
+
+
+def _threads(threads: Any) -> None:
+    if threads is not None and (isinstance(threads, bool) or not isinstance(threads, (int, np.integer))):
+        raise ValueError(f"threads must be a whole number or None, got {threads!r}")

@@ -1,0 +1,340 @@
+"""Reference values of Mabrouk & Floryan (arXiv 2404.13152) through the Python API.
+
+Expected values: the paper's captions (Figs. 8, 10), its closed forms (co-linear
+speed, facing equilibrium, boundary equations 13–14 and their slopes 1/2 and 1/√3),
+symmetries of the reduced field (mirror M, the invariant line Δx = Δθ = 0,
+reversibility), the reduced field written in conftest from docs/model.md (its
+finite-difference Jacobian), and finite differences of the lab-frame flow.
+"""
+
+import math
+
+import numpy as np
+import pytest
+
+import cohesion
+from conftest import (
+    bisect,
+    facing_root_3d,
+    jacobian_fd,
+    paper_boundary_dx,
+    paper_boundary_residual,
+    reduced_field,
+)
+
+PI = math.pi
+
+# ------------------------------------------------------------------ classify
+
+
+@pytest.mark.parametrize(
+    "q, motion",
+    [
+        ((0.5, 0.0, 0.0), "collision"),  # Fig. 8a
+        ((5.0, 0.5, 0.0), "divergence"),  # Fig. 8b
+        ((1.0, 1.0, 0.0), "braid"),  # Fig. 8c
+        ((0.5, 1.0, 0.0), "complex-braid"),  # Fig. 8d
+        ((-0.5, 1.5, PI / 4), "orbit"),  # Fig. 10a
+        ((10.0, 1.0, 0.0), "divergence"),  # far apart, outside the boundary (slope 1/2)
+        ((0.0, 2.0, 0.0), "following"),  # co-linear, same heading (§III.B)
+        ((0.0, 3.0, PI), "following"),  # facing: converges to the facing equilibrium
+    ],
+)
+def test_paper_configurations_are_classified_as_in_the_paper(q, motion):
+    c = cohesion.classify(*q)
+    assert c.motion == motion, c
+    assert c.cohesive == (motion not in ("collision", "divergence"))
+
+
+def test_fig8c_braid_is_periodic_and_translating():
+    c = cohesion.classify(1.0, 1.0, 0.0)
+    assert c.motion == "braid"
+    assert c.period is not None and c.period > 0
+    # A braid translates: heading change per period within rotation_tol of 0.
+    assert abs(c.evidence["rotation"]) < cohesion.defaults("classify")["rotation_tol"]
+    assert tuple(c.evidence["self_intersections"]) == (0, 0)
+    # Reversibility: the period is twice the time between returns to Δθ = 0.
+    cr = c.evidence["crossings"]
+    assert cr[0] == 0.0 and math.isclose(c.period, 2 * (cr[1] - cr[0]), rel_tol=1e-6)
+
+
+@pytest.mark.parametrize("model, p", [("3d", 3), ("2d", 2)])
+@pytest.mark.parametrize("dy", [3.0, 4.0])
+def test_inside_the_paper_boundary_is_cohesive_outside_diverges(model, p, dy):
+    dx = paper_boundary_dx(p, dy)  # eq. (13)/(14) by bisection
+    inside = cohesion.classify(0.9 * dx, dy, 0.0, model=model, t_max=20000)
+    outside = cohesion.classify(1.1 * dx, dy, 0.0, model=model, t_max=20000)
+    assert inside.motion in ("braid", "complex-braid"), inside
+    assert outside.motion == "divergence", outside
+
+
+XS = np.linspace(-3.9, 3.7, 15) + 0.013
+YS = np.linspace(-3.8, 3.6, 15) + 0.007
+
+
+def test_mirror_maps_classes_to_themselves():
+    # M: (Δx, Δy, Δθ) → (−Δx, Δy, −Δθ) is a symmetry of F; at Δθ = 0 the reversor
+    # M∘T also reflects across Δy = 0.
+    a = cohesion.phase(XS, YS)
+    assert len(a.counts()) >= 3  # a non-trivial diagram
+    b = cohesion.phase(-XS, YS)
+    np.testing.assert_array_equal(a.codes, b.codes)
+    np.testing.assert_allclose(a.periods, b.periods, rtol=1e-8, equal_nan=True)
+    np.testing.assert_array_equal(a.codes, cohesion.phase(XS, -YS).codes)
+    t = PI / 6
+    np.testing.assert_array_equal(cohesion.phase(XS, YS, t).codes, cohesion.phase(-XS, YS, -t).codes)
+
+
+# ---------------------------------------------------------------- equilibria
+
+
+@pytest.mark.parametrize("model, p", [("3d", 3), ("2d", 2)])
+def test_facing_equilibrium(model, p):
+    y = facing_root_3d() if model == "3d" else math.sqrt(2.0)
+    assert model == "2d" or abs(y - 1.684) < 5e-4  # the paper's "≈ 1.684"
+    eqs = cohesion.equilibria(model=model)
+    facing = [e for e in eqs if e.kind == "facing"]
+    assert len(facing) == 1
+    e = facing[0]
+    assert e.isolated
+    np.testing.assert_allclose(e.state, [0.0, y, PI], atol=1e-12)
+    assert e.residual < 1e-13
+    assert np.linalg.norm(reduced_field(e.state, p)) < 1e-12
+    assert e.eigenvalues.dtype == np.complex128 and e.eigenvalues.shape == (3,)
+    # Along the co-linear line: d/dΔy of the paper's approach rate.
+    s = y * y - 1
+    slope = 4 / s**2 - 16 * y * y / s**3 if p == 3 else -4 * y / s**2
+    assert np.min(np.abs(e.eigenvalues - slope)) < 1e-9 * abs(slope)
+    # The whole spectrum: that of the finite-difference Jacobian of F.
+    fd = np.sort_complex(np.linalg.eigvals(jacobian_fd(e.state, p)))
+    np.testing.assert_allclose(np.sort_complex(e.eigenvalues), fd, rtol=1e-6, atol=1e-6)
+    # Time reversal: the facing-away equilibrium at −Δy with negated eigenvalues.
+    away = [x for x in eqs if x.kind == "facing_away"][0]
+    np.testing.assert_allclose(away.state[:2], [0.0, -y], atol=1e-12)
+    np.testing.assert_allclose(np.sort(away.eigenvalues.real), np.sort(-e.eigenvalues.real), rtol=1e-9)
+
+
+def test_equilibria_are_zeros_of_the_field_with_its_eigenvalues():
+    for model, p in (("3d", 3), ("2d", 2)):
+        for e in cohesion.equilibria(model=model):
+            assert np.linalg.norm(reduced_field(e.state, p)) < 1e-10, e
+            if e.kind.startswith("boundary_branch"):
+                continue  # a bifurcation point: eigenvalues ~ 0, not resolved by differences
+            fd = np.linalg.eigvals(jacobian_fd(e.state, p))
+            for z in e.eigenvalues:
+                assert np.min(np.abs(fd - z)) < 1e-5 * max(1.0, abs(z)), (e, fd)
+
+
+# ------------------------------------------------------------------ boundary
+
+
+@pytest.mark.parametrize("model, p, slope", [("3d", 3, 0.5), ("2d", 2, 1 / math.sqrt(3))])
+def test_boundary_branches_slopes_and_branch_points(model, p, slope):
+    if p == 3:
+        y_star = bisect(lambda y: 2 / y**3 - 1 / (1 - y) ** 3 - 1 / (1 + y) ** 3, 0.3, 0.9)
+    else:
+        y_star = 1 / math.sqrt(3)  # 2/y² = 1/(1 − y)² + 1/(1 + y)²: y² = 1/3
+    b = cohesion.boundary(model=model, max_separation=50.0)
+    assert [br.name for br in b] == ["I", "II", "III", "IV"] and len(b) == 4
+    assert b["III"] is b[2]
+    assert math.isclose(b.paper_slope, slope, rel_tol=1e-12)
+    assert sorted(y for _, y in b.branch_points) == pytest.approx([-y_star, y_star], abs=1e-10)
+    assert all(abs(x) < 1e-12 for x, _ in b.branch_points)
+    for br in b:
+        m = br.points.shape[0]
+        assert br.points.shape == (m, 3) and m > 20
+        assert np.all(br.points[:, 2] == 0.0)
+        assert br.eigenvalues.shape == (m, 3) and br.arclength.shape == (m,)
+        assert np.all(np.diff(br.arclength) > 0)
+        for dx, dy, _ in br.points[1:]:
+            r, scale = paper_boundary_residual(p, dx, dy)
+            assert abs(r) < 1e-10 and abs(r) < 1e-7 * scale, (br.name, dx, dy, r)
+        assert abs(abs(br.points[-1, 1]) - 50.0) < 1e-9
+        # Within the tolerance of the Rust tests (1e-3 at |Δy| = 50).
+        assert abs(br.end_slope - slope) < 1e-3, br.end_slope
+        last = br.points[-1]
+        assert math.isclose(br.end_slope, abs(last[1]) / abs(last[0]), rel_tol=1e-9)
+
+
+# -------------------------------------------------------------------- orbits
+
+
+def test_refined_braid_of_fig8c():
+    o = cohesion.refine_orbit(1.0, 1.0, 0.0)
+    assert o.kind == "braid" and o.symmetry == "R"
+    assert o.period > 0 and o.residual < 1e-10
+    # A reversible family: every multiplier is 1 (a Jordan block splits them ~√ε).
+    assert o.multipliers.shape == (3,) and o.multipliers.dtype == np.complex128
+    assert np.all(np.abs(o.multipliers - 1) < 1e-4), o.multipliers
+    assert o.monodromy.shape == (3, 3)
+    np.testing.assert_allclose(np.sort_complex(np.linalg.eigvals(o.monodromy)), np.sort_complex(o.multipliers), atol=1e-6)
+    # det M = exp ∫ div F dt > 0, and reversibility makes M similar to M⁻¹: det M = 1.
+    assert abs(np.linalg.det(o.monodromy) - 1) < 1e-8
+    # The period is the classifier's return time (event location, tighter tolerance).
+    c = cohesion.classify(1.0, 1.0, 0.0, rtol=1e-12)
+    assert abs(o.period - c.period) < 1e-8
+    assert abs(o.period - cohesion.refine_orbit(1.0, 1.0, 0.0, rtol=1e-10).period) < 1e-8
+
+
+def test_monodromy_and_drift_agree_with_the_lab_frame_flow():
+    o = cohesion.refine_orbit(1.0, 1.0, 0.0)
+    T, h, cols = o.period, 1e-5, []
+    tight = dict(t_end=T, rtol=1e-13, atol=1e-15, output_dt=T / 4)
+    for k in range(3):
+        e = np.zeros(3)
+        e[k] = h
+        a = cohesion.simulate(*(o.state + e), **tight).reduced[-1]
+        b = cohesion.simulate(*(o.state - e), **tight).reduced[-1]
+        cols.append((a - b) / (2 * h))
+    np.testing.assert_allclose(o.monodromy, np.column_stack(cols), atol=1e-6)
+    s = cohesion.simulate(*o.state, **tight)
+    assert s.t[-1] == T
+    np.testing.assert_allclose(s.reduced[-1], o.state, atol=1e-9)  # periodic
+    # Swimmer 1 starts at the origin along +y: its lab displacement is the drift.
+    np.testing.assert_allclose(s.positions(1)[-1] - s.positions(1)[0], o.drift["translation"], atol=1e-8)
+    assert abs(o.drift["rotation"]) < 1e-8
+
+
+def test_orbit_family_of_the_braid():
+    f = cohesion.orbit_family(1.0, 1.0, 0.0, points=10, multipliers=True)
+    assert len(f) == 10 and f.states.shape == (10, 3) and f.periods.shape == (10,)
+    assert all(k == "braid" for k in f.kinds)
+    assert np.ptp(f.periods) > 0.1  # the period changes along the family (shear)
+    # R-family: the start moves along Δθ = 0 at fixed Δy.
+    assert np.all(f.states[:, 1] == 1.0) and np.all(f.states[:, 2] == 0.0)
+    assert np.all(np.abs(f.states[:, 0] - 1.0) < 0.2)
+    assert f.periods[np.argmin(np.abs(f.u))] == pytest.approx(f.base.period, abs=1e-9)
+    assert f.multipliers.shape == (10, 3) and np.all(np.abs(f.multipliers - 1) < 1e-3)
+    for k in (0, 9):
+        c = cohesion.classify(*f.states[k], rtol=1e-12)
+        assert c.motion == "braid" and abs(c.period - f.periods[k]) < 1e-7
+
+
+# -------------------------------------------------------------- heteroclinic
+
+
+def test_heteroclinic_connection_joins_mirror_equilibria_of_the_boundary():
+    h = cohesion.heteroclinic(2.0)
+    assert h.curve == "boundary"
+    assert sorted(c.side for c in h.branches) == [-1, 1]
+    conn = [c for c in h.branches if c.outcome == "connection"]
+    assert len(conn) == 1
+    c = conn[0]
+    for q in (c.source, c.target):
+        assert abs(q[2]) < 1e-12  # on Δθ = 0 ...
+        r, scale = paper_boundary_residual(3, q[0], q[1])
+        assert abs(r) < 1e-10 * max(1, scale)  # ... on the paper's eq. (13)
+        assert np.linalg.norm(reduced_field(q)) < 1e-10
+    assert c.source[1] == pytest.approx(2.0, abs=1e-12)
+    np.testing.assert_allclose(c.target[:2], [-c.source[0], c.source[1]], atol=1e-8)  # M(source)
+    assert c.time > 0 and c.path.shape[1] == 3
+    assert np.linalg.norm(c.path[0] - c.source) < 1e-3 and np.linalg.norm(c.path[-1] - c.target) < 1e-3
+    assert any(x.outcome == "divergence" for x in h.branches)
+
+
+# ------------------------------------------------------------- schools, rings
+
+
+def test_milling_rings_grow_and_turn_rigidly():
+    m = cohesion.milling((3, 8))
+    assert list(m.n) == [3, 4, 5, 6, 7, 8] and m.failed == []
+    assert np.all(np.diff(m.radius) > 0)
+    assert np.all(np.abs(m.tilt) < 1e-12)  # tangent headings: the ring's reflection symmetry
+    np.testing.assert_allclose(m.period, 2 * PI / m.omega, rtol=1e-12)
+    # Independent check: the ring simulated in the lab frame turns rigidly by Ω t.
+    n, R, w = 6, m.radius[3], m.omega[3]
+    phi = 2 * PI * np.arange(n) / n
+    c = R * np.column_stack([np.cos(phi), np.sin(phi)])
+    t = m.period[3] / 4
+    s = cohesion.simulate_swimmers(c, np.column_stack([-np.sin(phi), np.cos(phi)]), t_end=t, rtol=1e-12, atol=1e-14)
+    rot = np.array([[math.cos(w * t), -math.sin(w * t)], [math.sin(w * t), math.cos(w * t)]])
+    x = np.stack([s.positions(k)[-1] for k in range(1, n + 1)])
+    np.testing.assert_allclose(x, c @ rot.T, atol=1e-9)
+
+
+def test_school_metrics_of_an_aligned_lattice():
+    s = cohesion.school("triangle", rows=3, spacing=2.0, t_end=5)
+    N = 6
+    m = s.metrics
+    lens = {len(v) for v in m.values()}
+    assert lens == {len(s.sizes)} and len(s.t) >= 2
+    assert m["t"][0] == 0.0 and m["polarisation"][0] == pytest.approx(1.0, abs=1e-15)
+    assert m["milling"][0] == pytest.approx(0.0, abs=1e-12)  # mirror-symmetric lattice
+    assert list(s.swimmers) == list(range(1, len(s.swimmers) + 1)) and s.summary["swimmers"] == N
+    np.testing.assert_allclose(m["diverged_fraction"], 1 - m["largest"] / N, atol=1e-15)
+    assert all(sum(z) == a for z, a in zip(s.sizes, m["alive"]))
+    # The last row's polarisation |Σ n|/N from the final state itself.
+    if m["t"][-1] == s.summary["t_final"]:
+        n = s.state[:, s.dim :]
+        assert m["polarisation"][-1] == pytest.approx(np.linalg.norm(n.sum(0)) / len(n), abs=1e-12)
+    for c in s.collisions:
+        assert all(1 <= k <= N for k in c["swimmers"])
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="bug (cohesion-studies, RK4 school): school('diamond', rows=3, spacing=2, t_end=30) steps "
+    "swimmers 4 and 6 through their charge contact (DOP853 finds it at t = 2.956) and ends at a body "
+    "contact of 6 and 7 with a final state whose orientations 4 and 6 have |n| = 14.86",
+)
+def test_school_final_orientations_are_unit():
+    s = cohesion.school("diamond", rows=3, spacing=2.0, t_end=30)
+    n = s.state[:, s.dim :]
+    np.testing.assert_allclose(np.linalg.norm(n, axis=1), 1.0, atol=1e-6)
+
+
+# ---------------------------------------------------------------- simulate
+
+
+@pytest.mark.parametrize("model, v", [("3d", 1 + 2 * 2 / 9), ("2d", 1 + 1 / 3)])
+def test_inline_pair_stays_on_its_invariant_line_at_the_papers_speed(model, v):
+    s = cohesion.simulate(0.0, 2.0, 0.0, model=model, t_end=10.0)
+    assert s.outcome == "end_time" and s.events == []
+    assert np.max(np.abs(s.reduced[:, 0])) <= 1e-12 and np.max(np.abs(s.reduced[:, 2])) <= 1e-12
+    np.testing.assert_allclose(s.reduced[:, 1], 2.0, atol=1e-10)
+    # v = 1 + 2|Δy|/(Δy² − 1)² (3D), 1 + 1/(Δy² − 1) (2D), paper §III.B/C.
+    np.testing.assert_allclose(s.positions(1)[:, 1], v * s.t, rtol=1e-9, atol=1e-9)
+    np.testing.assert_allclose(s.positions(2)[:, 1], 2.0 + v * s.t, rtol=1e-9, atol=1e-9)
+
+
+def test_shapes_unit_orientations_and_nonplanar_form():
+    s = cohesion.simulate(1.0, 1.0, 0.0, t_end=20.0)
+    assert s.dim == 2 and s.swimmers == 2 and s.states.shape == (len(s.t), 2 * 2 * 2)
+    assert s.reduced.shape == (len(s.t), 3)
+    for k in (1, 2):
+        np.testing.assert_allclose(np.linalg.norm(s.orientations(k), axis=1), 1.0, atol=1e-9)
+    a, b = math.radians(-15), math.radians(-15)
+    n = cohesion.simulate(1.5, 1.0, dz=0.0, dalpha_deg=-15, dbeta_deg=-15, t_end=5.0)
+    assert n.dim == 3 and n.states.shape == (len(n.t), 2 * 3 * 2) and n.reduced is None
+    np.testing.assert_allclose(n.positions(2)[0], [1.5, 1.0, 0.0], atol=1e-15)
+    np.testing.assert_allclose(n.orientations(1)[0], [1.0, 0.0, 0.0], atol=1e-15)
+    # n₂ = R_z(Δα) R_y(Δβ) e_x (paper §III.D).
+    want = [math.cos(a) * math.cos(b), math.sin(a) * math.cos(b), -math.sin(b)]
+    np.testing.assert_allclose(n.orientations(2)[0], want, atol=1e-15)
+    for k in (1, 2):
+        np.testing.assert_allclose(np.linalg.norm(n.orientations(k), axis=1), 1.0, atol=1e-9)
+    three = cohesion.simulate_swimmers([[0, 0], [3, 0], [0, 4]], [[0, 2], [0, 1], [1, 1]], model="2d", t_end=1)
+    assert three.states.shape == (len(three.t), 2 * 2 * 3)
+    np.testing.assert_allclose(three.orientations(3)[0], [1 / math.sqrt(2)] * 2, atol=1e-15)  # normalised
+
+
+def test_simulate_swimmers_equals_simulate_for_the_same_pair():
+    a = cohesion.simulate(1.0, 1.0, 0.0, t_end=5.0)
+    b = cohesion.simulate_swimmers([[0.0, 0.0], [1.0, 1.0]], [[0.0, 1.0], [0.0, 1.0]], t_end=5.0)
+    np.testing.assert_array_equal(a.t, b.t)
+    np.testing.assert_array_equal(a.states, b.states)
+    t = PI / 6
+    c = cohesion.simulate(1.0, 1.0, t, t_end=5.0)
+    d = cohesion.simulate_swimmers([[0, 0], [1, 1]], [[0, 1], [-math.sin(t), math.cos(t)]], t_end=5.0)
+    np.testing.assert_allclose(c.states, d.states, atol=1e-9)
+
+
+@pytest.mark.parametrize("model", ["3d", "2d"])
+def test_time_reversal_returns_to_the_start(model):
+    # Flipping every orientation swaps sources and sinks and reverses the flow.
+    x0 = cohesion.simulate(1.0, 1.0, 0.0, model=model, t_end=1e-3)
+    fwd = cohesion.simulate(1.0, 1.0, 0.0, model=model, t_end=20.0, rtol=1e-12, atol=1e-14)
+    end = fwd.states[-1].reshape(2, 4)
+    back = cohesion.simulate_swimmers(end[:, :2], -end[:, 2:], model=model, t_end=20.0, rtol=1e-12, atol=1e-14)
+    b = back.states[-1].reshape(2, 4)
+    np.testing.assert_allclose(np.hstack([b[:, :2], -b[:, 2:]]).ravel(), x0.states[0], atol=1e-8)
