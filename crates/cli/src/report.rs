@@ -214,7 +214,7 @@ fn connections(md: &mut String, r: &StabilityReport) -> Result<()> {
         &r.heteroclinic.branches,
     );
     writeln!(md, "\n## 4. Heteroclinic connections\n")?;
-    writeln!(md, "From the {curve:?} equilibrium at Δy = {dy}:\n")?;
+    writeln!(md, "From the {curve} equilibrium at Δy = {dy}:\n")?;
     for k in cs {
         writeln!(md, "- side {:+}: {}", k.side, k.describe())?;
     }

@@ -7,7 +7,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use crate::errors::{study, value};
-use crate::options::{finite, from_kwargs, on_state, three_d, to_object};
+use crate::options::{NONPLANAR, finite_each, from_kwargs, on_state, three_d, to_object};
 use crate::run::run;
 
 /// The class names in code order: the motion classes, then `error` (a point whose
@@ -55,7 +55,7 @@ pub fn classify_nonplanar<'py>(
 ) -> PyResult<Bound<'py, PyAny>> {
     three_d(model_name, "non-planar configurations")?;
     let o: ClassifyOptions = from_kwargs(py, options)?;
-    finite("dx, dy, dz, dalpha_deg, dbeta_deg", &p)?;
+    finite_each(&NONPLANAR, &p)?;
     study(o.validate())?;
     let x0 = study(paper_state(p))?;
     let c = study(run(py, None, |_| classify_np(x0, &o))?)?;

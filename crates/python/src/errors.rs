@@ -44,3 +44,33 @@ pub fn value(message: impl Into<String>) -> PyErr {
 pub fn study<T>(r: cohesion_studies::Result<T>) -> pyo3::PyResult<T> {
     r.map_err(to_py)
 }
+
+/// `e` with the option it names spelt `to` if it is one of `from` (a front end's
+/// argument that sets several fields).
+pub fn renamed(e: StudyError, from: &[&str], to: &'static str) -> StudyError {
+    match e {
+        StudyError::InvalidOption {
+            option,
+            value,
+            expected,
+        } if from.contains(&option) => StudyError::InvalidOption {
+            option: to,
+            value,
+            expected,
+        },
+        StudyError::TooLarge {
+            option,
+            value,
+            requested,
+            unit,
+            limit,
+        } if from.contains(&option) => StudyError::TooLarge {
+            option: to,
+            value,
+            requested,
+            unit,
+            limit,
+        },
+        e => e,
+    }
+}

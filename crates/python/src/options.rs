@@ -4,39 +4,92 @@
 
 use cohesion_model::ModelKind;
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyBool, PyDict, PyFloat, PyInt};
 use serde::de::DeserializeOwned;
 
 use crate::errors::value;
 
-/// The options struct `T` from the keyword dict `kw` (`None`: the defaults). An
-/// error names the keyword at fault: `rtol: invalid type: string "a", expected f64`
-/// or `unknown field `rtl`, expected one of ...`.
-pub fn from_kwargs<T: DeserializeOwned>(
-    py: Python<'_>,
-    kw: Option<&Bound<'_, PyDict>>,
-) -> PyResult<T> {
-    let empty = PyDict::new(py);
-    let kw = kw.unwrap_or(&empty);
-    let whole = match pythonize::depythonize::<T>(kw.as_any()) {
-        Ok(t) => return Ok(t),
-        Err(e) => e,
+/// The options struct `T` from the keyword dict `kw` (`None`: the defaults). The
+/// type of each keyword is checked against the type of its default first (Python's
+/// `True` is an integer and every object has a truth value: neither may pass for
+/// the other), then [`from_dict`].
+pub fn from_kwargs<T>(py: Python<'_>, kw: Option<&Bound<'_, PyDict>>) -> PyResult<T>
+where
+    T: DeserializeOwned + Default + serde::Serialize,
+{
+    let Some(kw) = kw else {
+        return Ok(T::default());
     };
-    // Find the keyword that fails on its own, to name it.
+    let defaults = to_object(py, &T::default())?;
+    let defaults = defaults.cast::<PyDict>()?;
     for (k, v) in kw.iter() {
-        let one = PyDict::new(py);
-        one.set_item(&k, &v)?;
-        if let Err(e) = pythonize::depythonize::<T>(one.as_any()) {
-            let e = e.to_string();
-            let e = e.strip_prefix("TypeError: ").unwrap_or(&e);
-            return Err(if e.starts_with("unknown field") {
-                value(format!("unknown option: {e}"))
-            } else {
-                value(format!("{k}: {e}"))
-            });
+        let Some(d) = defaults.get_item(&k)? else {
+            continue;
+        };
+        let (flag, given) = (d.is_instance_of::<PyBool>(), v.is_instance_of::<PyBool>());
+        if flag && !given {
+            return Err(value(format!(
+                "{k} must be True or False, got {}",
+                short(&v)?
+            )));
+        }
+        let number = !flag && (d.is_instance_of::<PyInt>() || d.is_instance_of::<PyFloat>());
+        if number && given {
+            return Err(value(format!("{k} must be a number, got {}", short(&v)?)));
         }
     }
-    Err(value(whole.to_string()))
+    from_dict(kw)
+}
+
+/// `T` from the dict `kw` (serde, `pythonize`). An error names the keyword at fault:
+/// the one whose removal mends the dict (a struct with defaults) or is reported
+/// missing (a required field): `rows = -1: invalid value: integer `-1`, expected
+/// usize`, or `unknown option: unknown field `rtl`, expected one of ...`.
+pub fn from_dict<T: DeserializeOwned>(kw: &Bound<'_, PyDict>) -> PyResult<T> {
+    let whole = match pythonize::depythonize::<T>(kw.as_any()) {
+        Ok(t) => return Ok(t),
+        Err(e) => plain(&e.to_string()),
+    };
+    if whole.starts_with("unknown field") {
+        return Err(value(format!("unknown option: {whole}")));
+    }
+    for (k, v) in kw.iter() {
+        let rest = kw.copy()?;
+        rest.del_item(&k)?;
+        let alone = PyDict::new(kw.py());
+        alone.set_item(&k, &v)?;
+        // Removed, the dict mends (or misses it); or alone, it fails (with defaults).
+        let mends = match pythonize::depythonize::<T>(rest.as_any()) {
+            Ok(_) => true,
+            Err(e) => e.to_string().contains(&format!("missing field `{k}`")),
+        };
+        let fails_alone = match pythonize::depythonize::<T>(alone.as_any()) {
+            Ok(_) => false,
+            Err(e) => !e.to_string().contains("missing field"),
+        };
+        let culprit = mends || fails_alone;
+        if culprit {
+            return Err(value(format!("{k} = {}: {whole}", short(&v)?)));
+        }
+    }
+    Err(value(whole))
+}
+
+/// The repr of `v`, cut to 60 characters.
+fn short(v: &Bound<'_, PyAny>) -> PyResult<String> {
+    let r = v.repr()?.to_string();
+    Ok(match r.char_indices().nth(60) {
+        Some((i, _)) => format!("{}…", &r[..i]),
+        None => r,
+    })
+}
+
+/// A message without the Python exception's name in front (`TypeError: …`).
+fn plain(e: &str) -> String {
+    match e.split_once(": ") {
+        Some((name, rest)) if name.ends_with("Error") && !name.contains(' ') => rest.to_string(),
+        _ => e.to_string(),
+    }
 }
 
 /// The model named `name` (`"3d"`, `"2d"` or `"ring"`).
@@ -53,6 +106,21 @@ pub fn three_d(model_name: &str, what: &str) -> PyResult<()> {
     }
     Ok(())
 }
+
+/// Checks that each value is finite, naming the one that is not.
+pub fn finite_each(names: &[&str], values: &[f64]) -> PyResult<()> {
+    for (name, v) in names.iter().zip(values) {
+        if !v.is_finite() {
+            return Err(value(format!("{name} must be finite, got {v}")));
+        }
+    }
+    Ok(())
+}
+
+/// The names of a planar state's values.
+pub const PLANAR: [&str; 3] = ["dx", "dy", "dtheta"];
+/// The names of a non-planar configuration's values (the paper's parameters).
+pub const NONPLANAR: [&str; 5] = ["dx", "dy", "dz", "dalpha_deg", "dbeta_deg"];
 
 /// Checks that every value of `values` (the argument `name`) is finite.
 pub fn finite(name: &str, values: &[f64]) -> PyResult<()> {
@@ -81,12 +149,12 @@ pub fn on_state<'py, O, R>(
     study: impl FnOnce(ModelKind, [f64; 3], &O) -> cohesion_studies::Result<R> + Send,
 ) -> PyResult<(R, O)>
 where
-    O: DeserializeOwned + Sync,
+    O: DeserializeOwned + Default + serde::Serialize + Sync,
     R: Send,
 {
     let m = model(model_name)?;
     let o: O = from_kwargs(py, kw)?;
-    finite("dx, dy, dtheta", &q)?;
+    finite_each(&PLANAR, &q)?;
     crate::errors::study(check(&o))?;
     let r = crate::run::run(py, None, |_| study(m, q, &o))?;
     Ok((crate::errors::study(r)?, o))

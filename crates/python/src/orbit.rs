@@ -9,7 +9,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use crate::errors::study;
-use crate::options::{finite, from_kwargs, on_state, three_d, to_object};
+use crate::options::{NONPLANAR, finite_each, from_kwargs, on_state, three_d, to_object};
 use crate::run::run;
 
 /// Refines the orbit through (or near) `q` = (Δx, Δy, Δθ): the `OrbitReport` dict.
@@ -68,7 +68,7 @@ pub fn refine_orbit_nonplanar<'py>(
 ) -> PyResult<Bound<'py, PyAny>> {
     three_d(model_name, "non-planar orbits")?;
     let o: RefineOptions = from_kwargs(py, options)?;
-    finite("dx, dy, dz, dalpha_deg, dbeta_deg", &p)?;
+    finite_each(&NONPLANAR, &p)?;
     study(o.validate())?;
     let r = study(run(py, None, |_| {
         refine_nonplanar(PaperParameters::from(p), &o)

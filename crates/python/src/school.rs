@@ -11,8 +11,8 @@ use numpy::{PyArray1, PyArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
-use crate::errors::study;
-use crate::options::{from_kwargs, to_object};
+use crate::errors::{renamed, study};
+use crate::options::{from_dict, from_kwargs, to_object};
 use crate::run::run;
 
 /// What a school run from Python keeps: every metrics row and collision, and the
@@ -53,7 +53,7 @@ pub fn school<'py>(
     snapshots: bool,
     progress: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let a: Arrangement = from_kwargs(py, Some(arrangement))?;
+    let a: Arrangement = from_dict(arrangement)?;
     let o: SchoolOptions = from_kwargs(py, options)?;
     study(o.validate())?;
     let budget = Budget::of_machine(None);
@@ -146,7 +146,11 @@ pub fn milling<'py>(
     progress: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let o: MillingOptions = from_kwargs(py, options)?;
-    study(o.validate())?;
+    // The range is one argument, `n`, in Python (as `--n` in the CLI).
+    study(
+        o.validate()
+            .map_err(|e| renamed(e, &["n_min", "n_max"], "n")),
+    )?;
     let t = study(run(py, progress, |watch| milling_table(&o, watch))?)?;
     to_object(py, &t)
 }

@@ -8,7 +8,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use crate::errors::{study, value};
-use crate::options::{finite, from_kwargs, model, to_object};
+use crate::options::{NONPLANAR, PLANAR, finite_each, from_kwargs, model, to_object};
 use crate::run::run;
 
 /// Simulates from one of: `planar` (Δx, Δy, Δθ), `nonplanar` (Δx, Δy, Δz, Δα°,
@@ -30,11 +30,11 @@ pub fn simulate<'py>(
     let o: RunOptions = from_kwargs(py, options)?;
     let initial = match (planar, nonplanar, centres, orientations) {
         (Some(q), None, None, None) => {
-            finite("dx, dy, dtheta", &q)?;
+            finite_each(&PLANAR, &q)?;
             study(Initial::planar(m, q))?
         }
         (None, Some(p), None, None) => {
-            finite("dx, dy, dz, dalpha_deg, dbeta_deg", &p)?;
+            finite_each(&NONPLANAR, &p)?;
             study(Initial::nonplanar(m, [p[0], p[1], p[2]], p[3], p[4]))?
         }
         (None, None, Some(c), Some(n)) => study(Initial::swimmers(m, &specs(&c, &n)?, "arrays"))?,

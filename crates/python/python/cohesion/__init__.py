@@ -29,6 +29,8 @@ the extension module).
 
 from __future__ import annotations
 
+import inspect
+
 from . import _core
 from .classification import Classification, classify, classify_nonplanar
 from ._options import ClassifyOptions, SchoolOptions, SimulateOptions
@@ -43,10 +45,30 @@ __version__: str = _core.__version__
 
 
 def defaults(study: str) -> dict:
-    """The library's default options of `study` (``"classify"``, ``"simulate"``,
+    """The default options of `study` (``"classify"``, ``"simulate"``,
     ``"refine_orbit"``, ``"orbit_family"``, ``"boundary"``, ``"heteroclinic"``,
-    ``"school"``, ``"milling"``, ``"speed"``), as a dict."""
-    return dict(_core.defaults(study))
+    ``"school"``, ``"milling"``, ``"speed"``), as a dict: the library's, with those
+    that are explicit arguments of the Python function at that function's default
+    (``simulate``'s ``t_end`` is 60, the CLI's 100)."""
+    d = dict(_core.defaults(study))
+    function = _FUNCTIONS.get(study)
+    if function is not None:
+        for name, p in inspect.signature(function).parameters.items():
+            if name in d and p.default is not inspect.Parameter.empty:
+                d[name] = p.default
+    return d
+
+
+_FUNCTIONS = {
+    "classify": classify,
+    "simulate": simulate,
+    "refine_orbit": refine_orbit,
+    "orbit_family": orbit_family,
+    "boundary": boundary,
+    "heteroclinic": heteroclinic,
+    "school": school,
+    "speed": speed,
+}
 
 
 __all__ = [

@@ -4,6 +4,7 @@ complex arrays, short reprs. Not part of the public API."""
 from __future__ import annotations
 
 import math
+import os
 import sys
 import time
 from typing import Any, Callable, Optional, Union
@@ -57,6 +58,18 @@ def optional_float(v: Optional[float]) -> float:
     return math.nan if v is None else float(v)
 
 
+def threads_arg(threads: Any) -> Optional[int]:
+    """`threads` checked: None (one per core) or a whole number from 1 to 64 per core."""
+    if threads is None:
+        return None
+    if isinstance(threads, bool) or not isinstance(threads, (int, np.integer)):
+        raise ValueError(f"threads must be a whole number or None, got {threads!r}")
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+    if not 1 <= threads <= 64 * cores:
+        raise ValueError(f"threads must be between 1 and {64 * cores} (64 per core), got {threads}")
+    return int(threads)
+
+
 def reporter(what: str, progress: ProgressArg) -> Optional[Callable[[int, int], None]]:
     """The callback of `progress`: None (quiet), a line on sys.stderr that is
     rewritten in place (True), or the caller's own `callable(done, total)`."""
@@ -64,6 +77,8 @@ def reporter(what: str, progress: ProgressArg) -> Optional[Callable[[int, int], 
         return None
     if callable(progress):
         return progress
+    if progress is not True:
+        raise ValueError(f"progress must be True, False or a callable(done, total), got {progress!r}")
     start = time.monotonic()
     ended = []
 

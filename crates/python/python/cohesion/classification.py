@@ -125,7 +125,8 @@ def classify_nonplanar(
 ) -> Classification:
     """Classifies the motion of a non-planar pair in the paper's convention (§III.D):
     swimmer 1 at the origin along +x, swimmer 2's centre at (dx, dy, dz) in body
-    lengths, its orientation n₂ = R_z(Δα) R_y(Δβ) n₁ with the angles in degrees.
+    lengths, its orientation n₂ = R_z(Δα) R_y(Δβ) n₁ with the angles `dalpha_deg`
+    and `dbeta_deg` in degrees.
     Classes: relative-periodic, complex-relative-periodic, quasi-periodic, bounded,
     collision, divergence, undetermined (or a planar class for a planar start).
     Options as for :func:`classify`; the model must be ``"3d"``."""

@@ -26,7 +26,8 @@ class SpeedCurve:
 
 def speed(*, model: str = "3d", min_separation: float = 1.001, max_separation: float = 100.0, points: int = 200) -> SpeedCurve:
     """The in-line speed at `points` separations from `min_separation` (above 1) to
-    `max_separation` (body lengths), with the paper's asymptotes."""
+    `max_separation` (body lengths), with the paper's asymptotes; `model`: ``"3d"``,
+    ``"2d"`` or ``"ring"``."""
     o = {"min_separation": scalar("min_separation", min_separation), "max_separation": scalar("max_separation", max_separation), "points": points}
     s = _core.speed(model, o)["samples"]
 

@@ -75,8 +75,10 @@ def refine_orbit(dx: float, dy: float, dtheta: float, *, model: str = "3d", rtol
     """Refines the relative periodic orbit through (or near) (dx, dy, dtheta) by
     half-period shooting on its reversor's fixed set (Newton), with the Floquet
     multipliers from the variational equations (Muñoz-Almaraz et al. 2003), the
-    period shear and the drift per period. `rtol`: integration tolerance. Raises
-    RuntimeError if the motion there is not periodic."""
+    period shear and the drift per period. `model`: ``"3d"``, ``"2d"`` or
+    ``"ring"``; `rtol`: integration tolerance (absolute: 1e-2 of it; rings raise it
+    to the floor of their finite-difference Jacobian). Raises RuntimeError if the
+    motion there is not periodic."""
     return _orbit(_core.refine_orbit(model, _q(dx, dy, dtheta), {"rtol": scalar("rtol", rtol)}))
 
 
@@ -120,7 +122,8 @@ def orbit_family(
     continuation (Keller) in both directions: `points` members (at most 100000),
     `step` along the family, until the half period exceeds `max_half_period` (ℓ/U)
     or the start reaches contact; `multipliers`: also each member's Floquet
-    multipliers."""
+    multipliers. `model`: ``"3d"``, ``"2d"`` or ``"ring"``; `rtol`: integration
+    tolerance of the start's refinement and of the members."""
     o = {"points": points, "step": step, "max_half_period": max_half_period, "rtol": rtol, "multipliers": multipliers}
     d = _core.orbit_family(model, _q(dx, dy, dtheta), o)
     ms = d["members"]
@@ -179,8 +182,9 @@ def refine_orbit_nonplanar(
     """Refines the non-planar relative periodic orbit near the paper configuration
     (dx, dy, dz, dalpha_deg, dbeta_deg) (body lengths, degrees; the 3d model) by
     Newton's method on the co-moving return with its S¹ shift, with its Floquet
-    multipliers and screw drift. Raises RuntimeError if the motion there is not a
-    relative periodic orbit."""
+    multipliers and screw drift. `rtol`: integration tolerance; `model` must be
+    ``"3d"``. Raises RuntimeError if the motion there is not a relative periodic
+    orbit."""
     p = [scalar(n, v) for n, v in zip(("dx", "dy", "dz", "dalpha_deg", "dbeta_deg"), (dx, dy, dz, dalpha_deg, dbeta_deg))]
     r = _core.refine_orbit_nonplanar(model, p, {"rtol": scalar("rtol", rtol)})
     return NonPlanarOrbit(

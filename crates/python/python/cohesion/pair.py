@@ -140,7 +140,9 @@ def _branch(b: dict) -> Branch:
 def boundary(*, model: str = "3d", max_separation: float = 50.0) -> Boundary:
     """The locus of relative equilibria at Δθ = 0 (the cohesion boundary, paper eqs.
     13–14) by pseudo-arclength continuation from its branch points, each branch
-    continued until |Δy| reaches `max_separation` (body lengths, above 1)."""
+    continued until |Δy| reaches `max_separation` (body lengths, above 1).
+    `model`: ``"3d"``, ``"2d"`` or ``"ring"`` (the rings' locus starts from its
+    crossings of the side-by-side axis)."""
     d = _core.boundary(model, {"max_separation": scalar("max_separation", max_separation)})
     return Boundary(
         branches=[_branch(b) for b in d["branches"]],
@@ -197,7 +199,9 @@ def heteroclinic(dy: float, *, model: str = "3d", curve: Optional[str] = None, f
     branch I of the boundary (or on the in-line line, ``curve="in-line"``: the
     rings), along both branches of its unstable manifold, refined by shooting onto
     the target's stable manifold (Beyn 1990). With `family` (steps), also the
-    family of connections as the source moves down its curve."""
+    family of connections as the source moves down its curve. `model`: ``"3d"``,
+    ``"2d"`` or ``"ring"``; `curve`: ``"boundary"``, ``"in-line"`` or None (the
+    one with a saddle at `dy`, the boundary first)."""
     o = {"dy": scalar("dy", dy), "curve": curve, "family": family}
     d = _core.heteroclinic(model, o)
     conns = []

@@ -8,7 +8,7 @@ from typing import TYPE_CHECKING, Any, Optional
 import numpy as np
 
 from . import _core
-from ._common import ProgressArg, reporter, rows
+from ._common import ProgressArg, reporter, rows, scalar
 from ._options import SchoolOptions
 
 if TYPE_CHECKING:
@@ -55,6 +55,9 @@ _ARRANGEMENTS = ("triangle", "diamond", "ring", "octahedron", "sphere", "swimmer
 
 
 def _arrangement(kind: str, rows_: int, spacing: float, n: int, radius: float, density: float, noise: float, seed: int, centres: Any, orientations: Any) -> dict:
+    rows_, n, seed = _whole("rows", rows_), _whole("n", n), _whole("seed", seed)
+    spacing, radius = scalar("spacing", spacing), scalar("radius", radius)
+    density, noise = scalar("density", density), scalar("noise", noise)
     if kind in ("triangle", "diamond"):
         return {"kind": kind, "rows": rows_, "spacing": spacing}
     if kind == "octahedron":
@@ -151,8 +154,10 @@ class MillingTable:
 def milling(n: Any, *, model: str = "3d", stability: bool = False, progress: ProgressArg = False) -> MillingTable:
     """The milling state (a rotating ring of swimmers) of each size: `n` is a size or
     a range ``(lo, hi)`` (both included, 3 ≤ lo ≤ hi); `stability`: also the growth
-    rates of the ring-symmetric and symmetry-breaking modes (up to N = 200)."""
-    lo, hi = (n, n) if np.ndim(n) == 0 else tuple(n)
+    rates of the ring-symmetric and symmetry-breaking modes (up to N = 200); `model`:
+    ``"3d"`` or ``"2d"``; `progress`: True for a progress line on stderr, or
+    ``callable(done, total)`` (one item per ring size). Ctrl-C stops between sizes."""
+    lo, hi = _range(n)
     o = {"model": model, "n_min": lo, "n_max": hi, "stability": stability}
     t = _core.milling(o, reporter("milling", progress))
     r = t["rows"]
@@ -173,3 +178,26 @@ def milling(n: Any, *, model: str = "3d", stability: bool = False, progress: Pro
         failed=t["failed"],
         model=model,
     )
+
+
+def _range(n: Any) -> tuple:
+    """`n` as (lo, hi): a size, or a pair of sizes."""
+    if np.ndim(n) == 0:
+        return _size(n), _size(n)
+    pair = tuple(n)
+    if len(pair) != 2:
+        raise ValueError(f"n must be a ring size or a range (lo, hi), got {n!r}")
+    return _size(pair[0]), _size(pair[1])
+
+
+def _size(n: Any) -> int:
+    if isinstance(n, bool) or not isinstance(n, (int, np.integer)):
+        raise ValueError(f"n must be whole numbers, got {n!r}")
+    return int(n)
+
+
+def _whole(name: str, v: Any) -> int:
+    """`v` if it is a whole number, not negative."""
+    if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v < 0:
+        raise ValueError(f"{name} must be a whole number, at least 0, got {v!r}")
+    return int(v)

@@ -102,7 +102,7 @@ def simulate(
 
     Args:
         model: ``"3d"``, ``"2d"`` or ``"ring"``.
-        t_end: end time, ℓ/U.
+        t_end: end time, ℓ/U (default 60 here; the CLI's is 100).
         integrator: ``"dop853"`` (adaptive, dense output) or ``"rk4"`` (fixed step
             `dt`, the paper's scheme).
         **options: dt (RK4 step, default 0.01), rtol and atol (DOP853, defaults
@@ -141,7 +141,8 @@ def simulate_swimmers(
 ) -> Simulation:
     """Simulates N swimmers from their centres and orientations, (N, 2) or (N, 3)
     array-likes (orientations from sink to source; normalised). The 2d model takes
-    planar swimmers, the ring model 3 components. Options as for :func:`simulate`."""
+    planar swimmers, the ring model 3 components. `model`, `t_end`, `integrator`
+    and the options as for :func:`simulate`."""
     c, n = rows("centres", centres), rows("orientations", orientations)
     o = dict(options, t_end=t_end, integrator=integrator)
     return _of(_core.simulate(model, o, centres=c, orientations=n))

@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING, Any, Optional
 import numpy as np
 
 from . import _core
-from ._common import ProgressArg, reporter, vector
+from ._common import ProgressArg, reporter, threads_arg, vector
 from ._options import ClassifyOptions
 
 if TYPE_CHECKING:
@@ -118,8 +118,7 @@ def phase(
     Ctrl-C stops the sweep between points and raises KeyboardInterrupt.
     """
     xs, ys, ts = vector("dx", dx), vector("dy", dy), vector("dtheta", dtheta)
-    _threads(threads)
-    d = _core.phase(model, xs, ys, ts, threads, reporter("phase", progress), options)
+    d = _core.phase(model, xs, ys, ts, threads_arg(threads), reporter("phase", progress), options)
     shape = (ts.size, ys.size, xs.size)
 
     def grid(a: np.ndarray) -> np.ndarray:
@@ -184,13 +183,18 @@ def phase_nonplanar(
     argument is one number or a 1-D array-like; the arrays are the axes of the
     result (:attr:`NonPlanarDiagram.axes`). Classes: relative-periodic,
     complex-relative-periodic, quasi-periodic, bounded, collision, divergence,
-    undetermined, and the planar classes where the start is planar. Options,
-    threads and progress as for :func:`phase`."""
+    undetermined, and the planar classes where the start is planar.
+
+    Args:
+        dx, dy, dz: swimmer 2's centre (body lengths), each a number or values.
+        dalpha_deg, dbeta_deg: the rotations Δα about z and Δβ about y (degrees),
+            each a number or values.
+        threads, progress, **options: as for :func:`phase`.
+    """
     given = {"dbeta_deg": dbeta_deg, "dalpha_deg": dalpha_deg, "dz": dz, "dy": dy, "dx": dx}
     v = {k: vector(k, a) for k, a in given.items()}
-    _threads(threads)
     d = _core.phase_nonplanar(
-        v["dx"], v["dy"], v["dz"], v["dalpha_deg"], v["dbeta_deg"], threads, reporter("phase", progress), options
+        v["dx"], v["dy"], v["dz"], v["dalpha_deg"], v["dbeta_deg"], threads_arg(threads), reporter("phase", progress), options
     )
     axes = tuple(k for k, a in given.items() if np.ndim(a) > 0)
     shape = tuple(v[k].size for k in given)
@@ -209,7 +213,3 @@ def phase_nonplanar(
         **v,
     )
 
-
-def _threads(threads: Any) -> None:
-    if threads is not None and (isinstance(threads, bool) or not isinstance(threads, (int, np.integer))):
-        raise ValueError(f"threads must be a whole number or None, got {threads!r}")

@@ -146,7 +146,7 @@ pub(super) fn source_on<P: PairModel + Jacobian>(
             .map(|e| format!("{:.4}{:+.4}i", e[0], e[1]))
             .collect();
         format!(
-            "the equilibrium ({:.6}, {:.6}, 0) on the {curve:?} curve is a {} (eigenvalues {}): it has no one-dimensional unstable manifold",
+            "the equilibrium ({:.6}, {:.6}, 0) on the {curve} curve is a {} (eigenvalues {}): it has no one-dimensional unstable manifold",
             pa[0],
             pa[1],
             st.class,

@@ -18,6 +18,22 @@ pub enum SourceCurve {
     InLine,
 }
 
+impl SourceCurve {
+    /// The name as serialised (`"boundary"`, `"in-line"`).
+    pub fn as_str(self) -> &'static str {
+        match self {
+            SourceCurve::Boundary => "boundary",
+            SourceCurve::InLine => "in-line",
+        }
+    }
+}
+
+impl std::fmt::Display for SourceCurve {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
 impl std::str::FromStr for SourceCurve {
     type Err = StudyError;
     fn from_str(s: &str) -> Result<Self> {
