@@ -253,34 +253,58 @@ def test_milling_rings_grow_and_turn_rigidly():
 
 
 def test_school_metrics_of_an_aligned_lattice():
-    s = cohesion.school("triangle", rows=3, spacing=2.0, t_end=5)
+    s = cohesion.school("triangle", rows=3, spacing=2.0, t_end=5, snapshots=True, snapshot_dt=1)
     N = 6
     m = s.metrics
-    lens = {len(v) for v in m.values()}
-    assert lens == {len(s.sizes)} and len(s.t) >= 2
+    assert {len(v) for v in m.values()} == {len(s.sizes)} and len(s.t) >= 3
     assert m["t"][0] == 0.0 and m["polarisation"][0] == pytest.approx(1.0, abs=1e-15)
     assert m["milling"][0] == pytest.approx(0.0, abs=1e-12)  # mirror-symmetric lattice
-    assert list(s.swimmers) == list(range(1, len(s.swimmers) + 1)) and s.summary["swimmers"] == N
+    assert s.summary["swimmers"] == N and list(s.swimmers) == list(range(1, N + 1))
     np.testing.assert_allclose(m["diverged_fraction"], 1 - m["largest"] / N, atol=1e-15)
     assert all(sum(z) == a for z, a in zip(s.sizes, m["alive"]))
-    # The last row's polarisation |Σ n|/N from the final state itself.
-    if m["t"][-1] == s.summary["t_final"]:
-        n = s.state[:, s.dim :]
-        assert m["polarisation"][-1] == pytest.approx(np.linalg.norm(n.sum(0)) / len(n), abs=1e-12)
-    for c in s.collisions:
-        assert all(1 <= k <= N for k in c["swimmers"])
+    assert all(1 <= k <= N for c in s.collisions for k in c["swimmers"])
+    # Polarisation |Σ n|/N and milling |Σ r̂ × n|/N recomputed from the snapshots.
+    rows = {t: i for i, t in enumerate(m["t"])}
+    checked = 0
+    for snap in s.snapshots:
+        assert list(snap["swimmers"]) == list(range(1, N + 1))
+        i = rows.get(snap["t"])
+        if i is None or snap["t"] == s.summary["t_final"]:
+            continue
+        c, n = snap["state"][:, : s.dim], snap["state"][:, s.dim :]
+        assert m["polarisation"][i] == pytest.approx(np.linalg.norm(n.sum(0)) / N, abs=1e-12)
+        r = c - c.mean(0)
+        r /= np.linalg.norm(r, axis=1)[:, None]
+        assert m["milling"][i] == pytest.approx(np.linalg.norm(np.cross(r, n).sum(0)) / N, abs=1e-12)
+        checked += 1
+    assert checked >= 2
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="bug (cohesion-studies, RK4 school): school('diamond', rows=3, spacing=2, t_end=30) steps "
-    "swimmers 4 and 6 through their charge contact (DOP853 finds it at t = 2.956) and ends at a body "
-    "contact of 6 and 7 with a final state whose orientations 4 and 6 have |n| = 14.86",
+RK4_EVENT_BUG = (
+    "bug (cohesion-studies, RK4): states between RK4 steps (dense samples, the state located at a "
+    "collision) are interpolated and not renormalised: school('triangle', rows=3, spacing=2.0, t_end=5) "
+    "ends at the collision of 2 and 3 (t = 2.4735) with |n₂| = |n₃| = 0.99462 (its metrics row uses "
+    "n/|n|: polarisation 0.90524 vs |Σn|/N = 0.90391); simulate(0.5, 0, 0, integrator='rk4') has 372 of "
+    "401 samples with ||n| − 1| > 1e-6, 1.6e-2 at the end; school('diamond', rows=3, spacing=2, t_end=30) "
+    "ends with |n| = 14.86 (swimmers 4 and 6, stepped through their contact)"
 )
+
+
+@pytest.mark.xfail(strict=True, reason=RK4_EVENT_BUG)
 def test_school_final_orientations_are_unit():
-    s = cohesion.school("diamond", rows=3, spacing=2.0, t_end=30)
-    n = s.state[:, s.dim :]
-    np.testing.assert_allclose(np.linalg.norm(n, axis=1), 1.0, atol=1e-6)
+    s = cohesion.school("triangle", rows=3, spacing=2.0, t_end=5)
+    if not s.collisions:
+        pytest.skip("precondition: this run no longer ends at a located collision")
+    np.testing.assert_allclose(np.linalg.norm(s.state[:, s.dim :], axis=1), 1.0, atol=1e-6)
+
+
+@pytest.mark.xfail(strict=True, reason=RK4_EVENT_BUG)
+def test_rk4_orientations_are_unit_up_to_the_collision():
+    s = cohesion.simulate(0.5, 0.0, 0.0, integrator="rk4", t_end=5)
+    if s.outcome != "collision":  # Fig. 8a collides
+        pytest.skip("precondition: Fig. 8a no longer collides under RK4")
+    for k in (1, 2):
+        np.testing.assert_allclose(np.linalg.norm(s.orientations(k), axis=1), 1.0, atol=1e-6)
 
 
 # ---------------------------------------------------------------- simulate
@@ -338,3 +362,62 @@ def test_time_reversal_returns_to_the_start(model):
     back = cohesion.simulate_swimmers(end[:, :2], -end[:, 2:], model=model, t_end=20.0, rtol=1e-12, atol=1e-14)
     b = back.states[-1].reshape(2, 4)
     np.testing.assert_allclose(np.hstack([b[:, :2], -b[:, 2:]]).ravel(), x0.states[0], atol=1e-8)
+
+
+# ------------------------------------------------------- in-line speed, §III.D
+
+needs_speed = pytest.mark.skipif(not hasattr(cohesion, "speed"), reason="no cohesion.speed in this version")
+needs_np = pytest.mark.skipif(not hasattr(cohesion, "phase_nonplanar"), reason="no non-planar studies in this version")
+
+
+@needs_speed
+def test_inline_speed_is_the_papers_closed_form():
+    s = cohesion.speed(points=30)
+    y = s.dy
+    assert y[0] == 1.001 and y[-1] == pytest.approx(100.0, rel=1e-12) and np.all(np.diff(y) > 0)
+    # 3D: v = 1 + 2Δy/(Δy² − 1)², asymptotes of v − 1: 1/(2(Δy − 1)²) and 2/Δy³.
+    np.testing.assert_allclose(s.speed, 1 + 2 * y / (y * y - 1) ** 2, rtol=1e-12)
+    np.testing.assert_allclose(s.near, 1 / (2 * (y - 1) ** 2), rtol=1e-12)
+    np.testing.assert_allclose(s.far, 2 / y**3, rtol=1e-12)
+    s2 = cohesion.speed(model="2d", points=30)
+    np.testing.assert_allclose(s2.speed, 1 + 1 / (s2.dy**2 - 1), rtol=1e-12)  # 2D: 1 + 1/(Δy² − 1)
+    assert np.all(np.isnan(cohesion.speed(model="ring", points=3).near))  # no near-contact form
+
+
+@needs_np
+def test_nonplanar_orbit_of_fig15b():
+    o = cohesion.refine_orbit_nonplanar(1.5, 1.0, 0.0, -15, -15)
+    assert o.guess_class == "relative-periodic" and o.returns == 1  # the paper's three-scale braid
+    assert o.residual < 1e-10 and o.state.shape == (6,) and o.multipliers.shape == (6,)
+    assert np.sum(np.abs(o.multipliers - 1) < 1e-4) >= 3  # the flow, the S¹ symmetry, |n|
+    c = cohesion.classify_nonplanar(1.5, 1.0, 0.0, -15, -15, rtol=1e-12)
+    assert c.motion == "relative-periodic" and abs(c.period - o.period) < 1e-6
+    sc = o.screw
+    assert sc["screw_angle_deg"] == pytest.approx(math.degrees(sc["screw_angle"]), rel=1e-12)
+    assert np.linalg.norm(sc["axis"]) == pytest.approx(1.0, abs=1e-12)
+    assert sc["periods_per_turn"] == pytest.approx(2 * PI / sc["screw_angle"], rel=1e-9)
+    # The lab-frame motion repeats its rotation-invariant shape after T.
+    s = cohesion.simulate(1.5, 1.0, dz=0.0, dalpha_deg=-15, dbeta_deg=-15, t_end=o.period, rtol=1e-12, atol=1e-14)
+
+    def invariants(k):
+        d = s.positions(2)[k] - s.positions(1)[k]
+        n1, n2 = s.orientations(1)[k], s.orientations(2)[k]
+        return np.array([np.linalg.norm(d), n1 @ n2, d @ n1, d @ n2, np.linalg.det(np.array([d, n1, n2]))])
+
+    assert abs(invariants(0)[4]) > 0.1  # not planar
+    np.testing.assert_allclose(invariants(-1), invariants(0), atol=1e-8)
+
+
+@needs_np
+def test_nonplanar_slices_planar_limit_and_z_symmetry():
+    xs, ys, a = np.array([0.7, 1.5, 2.2]), np.array([-1.2, 0.5, 1.3]), 20.0
+    d = cohesion.phase_nonplanar(xs, ys, 0.0, a, 0.0)
+    assert d.axes == ("dy", "dx") and d.codes.shape == (3, 3)
+    # Δz = Δβ = 0 is planar: the planar pair (−Δy, Δx, Δα) (swimmer 1 along +x → +y).
+    want = [[cohesion.classify(-y, x, math.radians(a)).motion for x in xs] for y in ys]
+    assert d.classes().tolist() == want
+    # Z: z → −z maps Δβ to −Δβ.
+    al, be = np.array([-60.0, -20.0, 10.0, 45.0]), np.array([-50.0, -15.0, 15.0, 50.0])
+    e = cohesion.phase_nonplanar(1.5, 1.0, 0.0, al, be)
+    assert e.axes == ("dbeta_deg", "dalpha_deg") and len(e.counts()) >= 2
+    np.testing.assert_array_equal(e.codes, e.codes[::-1])

@@ -65,8 +65,11 @@ def threads_arg(threads: Any) -> Optional[int]:
     if isinstance(threads, bool) or not isinstance(threads, (int, np.integer)):
         raise ValueError(f"threads must be a whole number or None, got {threads!r}")
     cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
-    if not 1 <= threads <= 64 * cores:
-        raise ValueError(f"threads must be between 1 and {64 * cores} (64 per core), got {threads}")
+    # The library's messages (cohesion_studies::sweep::SweepOptions::validate).
+    if threads < 1:
+        raise ValueError(f"threads must be at least 1, got {threads}")
+    if threads > 64 * cores:
+        raise ValueError(f"threads must be at most {64 * cores} (64 per core), got {threads}")
     return int(threads)
 
 

@@ -1,0 +1,144 @@
+"""Long calls from Python: Ctrl-C stops a sweep promptly, progress is reported, the
+thread count does not change the result, and the GIL is released while Rust works.
+"""
+
+import os
+import signal
+import subprocess
+import sys
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import cohesion
+
+# A sweep of several seconds on one thread (the 3d model, 10 201 points).
+LONG = "cohesion.phase(cohesion.axis(-5, 5, 101), cohesion.axis(-5, 5, 101), threads=1, progress=seen.append_pair)"
+
+CHILD = r"""
+import sys, time
+import cohesion
+class Seen(list):
+    def append_pair(self, done, total): self.append((done, total))
+seen = Seen()
+print("START", flush=True)
+t = time.monotonic()
+try:
+    {call}
+    print("FINISHED", time.monotonic() - t, flush=True)
+except KeyboardInterrupt:
+    print("INTERRUPTED", time.monotonic() - t, flush=True)
+    print("SEEN", seen[-1] if seen else None, flush=True)
+    # The library is still usable after the interruption.
+    print("AFTER", cohesion.classify(1.0, 1.0, 0.0).motion, flush=True)
+"""
+
+
+def _start(call: str) -> subprocess.Popen:
+    env = dict(os.environ, OPENBLAS_NUM_THREADS="1", PYTHONFAULTHANDLER="1")
+    return subprocess.Popen(
+        [sys.executable, "-c", CHILD.replace("{call}", call)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        env=env,
+    )
+
+
+@pytest.mark.skipif(not hasattr(signal, "SIGINT") or os.name != "posix", reason="needs POSIX signals")
+def test_ctrl_c_stops_a_sweep_promptly():
+    p = _start(LONG)
+    try:
+        assert p.stdout.readline().strip() == "START"
+        time.sleep(1.0)  # the sweep is under way (progress is reported every 0.5 s)
+        sent = time.monotonic()
+        p.send_signal(signal.SIGINT)
+        out, err = p.communicate(timeout=30)
+        waited = time.monotonic() - sent
+    finally:
+        if p.poll() is None:
+            p.kill()
+            p.wait()
+    assert p.returncode == 0, (p.returncode, err)
+    lines = dict(line.split(" ", 1) for line in out.strip().splitlines())
+    assert "INTERRUPTED" in lines, (out, err)
+    # Promptly: within a few seconds of the signal, not after the whole grid.
+    assert waited < 3.0, waited
+    done, total = eval(lines["SEEN"])
+    assert total == 101 * 101 and done < total, (done, total)
+    assert lines["AFTER"] == "braid"
+    assert "Fatal" not in err and "panicked" not in err
+
+
+@pytest.mark.skipif(os.name != "posix", reason="needs POSIX signals")
+def test_uncaught_ctrl_c_ends_the_interpreter_as_python_does():
+    code = "import cohesion\nprint('START', flush=True)\n" + LONG.replace("progress=seen.append_pair", "progress=None")
+    env = dict(os.environ, OPENBLAS_NUM_THREADS="1")
+    p = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+    try:
+        assert p.stdout.readline().strip() == "START"
+        time.sleep(1.0)
+        p.send_signal(signal.SIGINT)
+        _, err = p.communicate(timeout=30)
+    finally:
+        if p.poll() is None:
+            p.kill()
+            p.wait()
+    # CPython ends an uncaught KeyboardInterrupt by SIGINT (exit status −2), traceback on stderr.
+    assert p.returncode in (-signal.SIGINT, 130, 1), (p.returncode, err)
+    assert "KeyboardInterrupt" in err and "Fatal" not in err and "panicked" not in err, err
+
+
+def test_progress_callable_is_called_with_done_and_total():
+    calls = []
+    g = cohesion.axis(-3, 3, 41)
+    d = cohesion.phase(g, g, threads=1, progress=lambda done, total: calls.append((done, total)))
+    assert calls, "never called"
+    assert all(isinstance(a, int) and isinstance(b, int) for a, b in calls)
+    dones = [a for a, _ in calls]
+    assert dones == sorted(dones)  # non-decreasing
+    assert {b for _, b in calls} == {d.codes.size}
+    assert calls[-1] == (41 * 41, 41 * 41)
+
+
+def test_progress_true_writes_a_line_to_stderr(capsys):
+    cohesion.phase(cohesion.axis(-1, 1, 3), cohesion.axis(1, 2, 2), progress=True)
+    err = capsys.readouterr().err
+    assert "phase: 6/6 (100 %)" in err and err.endswith("\n"), repr(err)
+    cohesion.phase(cohesion.axis(-1, 1, 3), cohesion.axis(1, 2, 2), progress=False)
+    assert capsys.readouterr().err == ""
+
+
+def test_thread_count_does_not_change_the_result():
+    g = cohesion.axis(-3, 3, 21)
+    a = cohesion.phase(g, g, [0.0, 0.4], threads=1)
+    b = cohesion.phase(g, g, [0.0, 0.4], threads=2)
+    np.testing.assert_array_equal(a.codes, b.codes)
+    np.testing.assert_array_equal(a.periods, b.periods)  # bit for bit (NaN where none)
+    np.testing.assert_array_equal(a.t_event, b.t_event)
+
+
+def test_gil_is_released_during_a_sweep():
+    def spin(counter, stop):
+        while not stop.is_set():
+            counter[0] += 1
+
+    def count_during(work):
+        counter, stop = [0], threading.Event()
+        th = threading.Thread(target=spin, args=(counter, stop))
+        th.start()
+        t = time.monotonic()
+        work()
+        elapsed = time.monotonic() - t
+        stop.set()
+        th.join()
+        return counter[0], elapsed
+
+    g = cohesion.axis(-3, 3, 51)
+    during, elapsed = count_during(lambda: cohesion.phase(g, g, threads=1))
+    assert elapsed > 0.3, "the sweep is too short to tell"
+    idle, _ = count_during(lambda: time.sleep(elapsed))  # the GIL free the whole time
+    # Held by the sweep, the loop would run only in the 100 ms polls' gaps, if at all.
+    assert during > 0.2 * idle, (during, idle, elapsed)
