@@ -5,7 +5,10 @@
 //! Reference: E. Hairer, S. P. Nørsett, G. Wanner, *Solving Ordinary Differential
 //! Equations I*, 2nd ed., Springer 1993, §II.1 (Table 1.2, "the" Runge–Kutta method).
 //! Continuous output is the cubic Hermite interpolant through the end points and
-//! their derivatives (HNW I, §II.6), third-order accurate.
+//! their derivatives (HNW I, §II.6), third-order accurate, projected onto the
+//! manifold like the steps (the standard projection method: E. Hairer, C. Lubich,
+//! G. Wanner, *Geometric Numerical Integration*, 2nd ed., 2006, §IV.4), so that
+//! samples between steps and states located at events keep unit orientations.
 //!
 //! The step times are tₖ = t₀ + k·dt, computed from the step count rather than
 //! accumulated (an accumulated sum drifts by rounding, ~10⁻⁵ after 10⁷ steps of
@@ -148,7 +151,7 @@ impl Stepper for Rk4 {
         self.t_prev
     }
 
-    fn dense<F: VectorField + ?Sized>(&mut self, _f: &F, t: f64, out: &mut [f64]) {
+    fn dense<F: VectorField + ?Sized>(&mut self, f: &F, t: f64, out: &mut [f64]) {
         let h = self.t - self.t_prev;
         if h == 0.0 {
             out.copy_from_slice(&self.x);
@@ -166,6 +169,7 @@ impl Stepper for Rk4 {
                 + h01 * self.x[i]
                 + h11 * h * self.f[i];
         }
+        f.project(out);
     }
 
     fn stats(&self) -> Stats {

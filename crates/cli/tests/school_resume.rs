@@ -14,12 +14,13 @@ fn dir(name: &str) -> PathBuf {
     common::dir("school-resume", name)
 }
 
-/// The dense triangle of 21 with `remove`: collisions at t ≈ 2.46, 3.74, 4.43, 6.14.
+/// The dense triangle of 28 with `remove`: collisions at t ≈ 2.36, 3.62, 4.44,
+/// 4.60, 4.62, 6.01, 8.80.
 const BURST: [&str; 10] = [
     "--arrangement",
     "triangle",
     "--rows",
-    "6",
+    "7",
     "--spacing",
     "2",
     "--snapshot-dt",
@@ -101,16 +102,17 @@ fn a_run_stopped_anywhere_resumes_into_the_same_files() {
         .skip(1)
         .map(|l| l.split(',').next().unwrap())
         .collect();
-    assert_eq!(times.len(), 4, "{col}");
+    assert_eq!(times.len(), 7, "{col}");
     // Before the first periodic checkpoint (t = 5): from the one at t = 0.
     assert!(stop_and_resume("early", &r, "2", "20").contains("from t = 0"));
-    // Inside the burst, right after the second and the fourth collision: the
+    // Inside the burst, right after the second and the sixth collision: the
     // collisions after the checkpoint are not written twice.
     stop_and_resume("burst", &r, times[1], "20");
     // The resume starts from the last checkpoint (every 5) at or before the stop.
-    let last: f64 = times[3].parse().unwrap();
+    let last: f64 = times[5].parse().unwrap();
     let from = format!("from t = {}", (last / 5.0).floor() * 5.0);
-    let said = stop_and_resume("burst2", &r, times[3], "20");
+    assert_eq!(from, "from t = 5");
+    let said = stop_and_resume("burst2", &r, times[5], "20");
     assert!(said.contains(&from), "{from:?} not in {said:?}");
     // Between checkpoints, and at the last row before the end.
     stop_and_resume("between", &r, "13", "20");
@@ -142,8 +144,9 @@ fn a_run_stopped_anywhere_resumes_into_the_same_files() {
     same(&d, &r);
     let s: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(d.join("summary.json")).unwrap()).unwrap();
-    assert_eq!(s["swimmers"], 21, "counted from the initial group");
-    assert_eq!(s["alive"], 13);
+    assert_eq!(s["swimmers"], 28, "counted from the initial group");
+    // Each collision takes out its pair.
+    assert_eq!(s["alive"], 28 - 2 * times.len());
     for p in [r, d] {
         let _ = std::fs::remove_dir_all(p);
     }
