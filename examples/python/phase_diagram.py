@@ -12,7 +12,7 @@ Run (after ``pip install ./crates/python``; matplotlib is optional):
 
     python examples/python/phase_diagram.py                  # 101 × 101, 3d model, seconds
     python examples/python/phase_diagram.py --n 201 --model 2d --out fig13
-    python examples/python/phase_diagram.py --model ring     # vortex rings: about 10 minutes
+    python examples/python/phase_diagram.py --model ring     # vortex rings: minutes
 
 It writes to ``--out`` (default ``phase-diagram-output``): ``phase.npz`` (codes,
 names, dx, dy, periods), ``boundary.csv`` and, with matplotlib, ``phase.png``.
@@ -27,20 +27,23 @@ import numpy as np
 
 import cohesion
 
-args = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-args.add_argument("--n", type=int, default=101, help="grid points per axis on [-5, 5] (default 101)")
-args.add_argument("--model", default="3d", choices=["3d", "2d", "ring"])
-args.add_argument("--out", default="phase-diagram-output", help="output directory")
-args = args.parse_args()
-out = Path(args.out)
+# 0. The parameters (in a notebook: n, model, out = 101, "3d", Path("phase-diagram-output")).
+p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+p.add_argument("--n", type=int, default=101, help="grid points per axis on [-5, 5] (default 101)")
+p.add_argument("--model", default="3d", choices=["3d", "2d", "ring"])
+p.add_argument("--out", default="phase-diagram-output", help="output directory")
+a = p.parse_args()
+if a.n < 2:
+    p.error(f"--n must be at least 2, got {a.n}")
+n, model, out = a.n, a.model, Path(a.out)
 out.mkdir(parents=True, exist_ok=True)
 
 # 1. Classify every start of the grid (in parallel, in Rust; a progress line on stderr).
-axis = cohesion.axis(-5.0, 5.0, args.n)  # the CLI's grid -5:5:N, bit for bit
-diagram = cohesion.phase(axis, axis, 0.0, model=args.model, progress=True)
+axis = cohesion.axis(-5.0, 5.0, n)  # the CLI's grid -5:5:N, bit for bit
+diagram = cohesion.phase(axis, axis, 0.0, model=model, progress=True)
 
 # 2. The cohesion boundary: four branches of relative equilibria, out to |Δy| = 5.
-edge = cohesion.boundary(model=args.model, max_separation=5.0)
+edge = cohesion.boundary(model=model, max_separation=5.0)
 
 # 3. Save the data: codes[j, k] is the class of (dx[k], dy[j]), an index into names.
 np.savez(
@@ -59,7 +62,7 @@ with open(out / "boundary.csv", "w", newline="") as f:
             w.writerow([branch.name, repr(float(x)), repr(float(y)), s])
 
 # 4. The class fractions.
-print(f"{diagram.codes.size} starts of the {args.model} model at Δθ = 0:")
+print(f"{diagram.codes.size} starts of the {model} model at Δθ = 0:")
 for name, count in diagram.counts().items():
     print(f"  {name:<14} {count / diagram.codes.size:.4f}")
 starts = ", ".join(f"({x:.4f}, {y:.4f})" for x, y in sorted({b.start for b in edge}))
@@ -86,13 +89,14 @@ else:
     present = np.unique(diagram.codes)  # only the classes that occur, in code order
     image = np.searchsorted(present, diagram.codes)  # codes → 0 .. len(present) − 1
     names = [diagram.names[c] for c in present]
-    h = (axis[-1] - axis[0]) / (len(axis) - 1) / 2  # half a cell: pixels centred on the grid
+    colours = [COLOURS.get(name, "#bcbd22") for name in names]
+    h = (axis[-1] - axis[0]) / (n - 1) / 2  # half a cell: pixels centred on the grid points
     fig, ax = plt.subplots(figsize=(7, 6))
     ax.imshow(
         image,
         origin="lower",  # row j is dy[j], upwards
         extent=(axis[0] - h, axis[-1] + h, axis[0] - h, axis[-1] + h),
-        cmap=ListedColormap([COLOURS.get(n, "#bcbd22") for n in names]),
+        cmap=ListedColormap(colours),
         vmin=-0.5,
         vmax=len(names) - 0.5,
         interpolation="nearest",
@@ -100,12 +104,12 @@ else:
     for branch in edge:
         ax.plot(branch.points[:, 0], branch.points[:, 1], color="white", lw=2.5)
         ax.plot(branch.points[:, 0], branch.points[:, 1], color="black", lw=1.2)
-    handles = [Patch(facecolor=COLOURS.get(n, "#bcbd22"), edgecolor="k", label=n) for n in names]
+    handles = [Patch(facecolor=c, edgecolor="k", label=name) for c, name in zip(colours, names)]
     handles.append(plt.Line2D([], [], color="black", label="cohesion boundary"))
     ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.02, 1), frameon=False)
     ax.set(xlim=(axis[0], axis[-1]), ylim=(axis[0], axis[-1]), aspect="equal",
            xlabel="Δx (body lengths)", ylabel="Δy (body lengths)",
-           title=f"{args.model} model, Δθ = 0, {len(axis)} × {len(axis)}")
+           title=f"{model} model, Δθ = 0, {n} × {n}")
     fig.savefig(out / "phase.png", dpi=150, bbox_inches="tight")
     print(f"wrote {out}/phase.png")
 print(f"wrote {out}/phase.npz and {out}/boundary.csv")

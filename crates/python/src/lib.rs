@@ -43,6 +43,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(classify::classify, m)?)?;
     m.add_function(wrap_pyfunction!(classify::classify_nonplanar, m)?)?;
     m.add_function(wrap_pyfunction!(classify::class_names, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::axis, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::phase, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::phase_nonplanar, m)?)?;
     m.add_function(wrap_pyfunction!(pair::speed, m)?)?;

@@ -37,6 +37,13 @@ where
         if number && given {
             return Err(value(format!("{k} must be a number, got {}", short(&v)?)));
         }
+        let whole = !flag && d.is_instance_of::<PyInt>();
+        if whole && !(v.is_instance_of::<PyInt>() && v.ge(0)?) {
+            return Err(value(format!(
+                "{k} must be a whole number, at least 0, got {}",
+                short(&v)?
+            )));
+        }
     }
     from_dict(kw)
 }

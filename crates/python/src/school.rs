@@ -117,8 +117,9 @@ fn state(
         "state",
         PyArray1::from_slice(py, &s.state).reshape([n, 2 * dim])?,
     )?;
-    d.set_item("swimmers", PyArray1::from_slice(py, &s.swimmers))?;
-    d.set_item("subgroups", PyArray1::from_slice(py, g))?;
+    let signed = |v: &[usize]| PyArray1::from_iter(py, v.iter().map(|&k| k as i64));
+    d.set_item("swimmers", signed(&s.swimmers))?;
+    d.set_item("subgroups", signed(g))?;
     Ok(())
 }
 
@@ -126,7 +127,7 @@ fn state(
 fn metrics<'py>(py: Python<'py>, rows: &[MetricsRow]) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     let f = |g: fn(&MetricsRow) -> f64| PyArray1::from_iter(py, rows.iter().map(g));
-    let u = |g: fn(&MetricsRow) -> usize| PyArray1::from_iter(py, rows.iter().map(g));
+    let u = |g: fn(&MetricsRow) -> usize| PyArray1::from_iter(py, rows.iter().map(|r| g(r) as i64));
     d.set_item("t", f(|r| r.t))?;
     d.set_item("alive", u(|r| r.alive))?;
     d.set_item("subgroups", u(|r| r.subgroups))?;

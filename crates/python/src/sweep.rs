@@ -190,6 +190,21 @@ fn arrays<'py, P, R: Outcome>(
     Ok(d)
 }
 
+/// The values of the grid axis `start:stop:count` (`cohesion_studies::sweep::Axis`,
+/// validated as the CLI validates it), bit for bit the CLI's.
+#[pyfunction]
+pub fn axis<'py>(
+    py: Python<'py>,
+    start: f64,
+    stop: f64,
+    count: usize,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let a = cohesion_studies::sweep::Axis::new(start, stop, count);
+    study(a.validate("axis"))?;
+    study(Budget::of_machine(None).check("count", count, count as u128, 8))?;
+    Ok(PyArray1::from_vec(py, a.values()))
+}
+
 /// The code of a class: its position in `MotionClass::ALL`.
 fn code(c: MotionClass) -> i16 {
     MotionClass::ALL.iter().position(|&a| a == c).unwrap_or(0) as i16

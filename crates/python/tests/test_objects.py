@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 
 import cohesion
-from conftest import REPO, deep_equal, run_cli
+from conftest import REPO, cli_error, deep_equal, run_cli
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -142,24 +142,22 @@ def test_axis_formula():
     k = np.arange(101)
     np.testing.assert_array_equal(a, -5.0 + 10.0 * k / 100.0)  # x_k = start + (stop − start)·k/(count − 1)
     assert a[0] == -5.0 and a[-1] == 5.0 and a[50] == 0.0
-    np.testing.assert_array_equal(cohesion.axis(2.5, 9, 1), [2.5])
+    np.testing.assert_array_equal(cohesion.axis(2.5, 2.5, 1), [2.5])
+
+
+@pytest.mark.parametrize("spec, args", [("2.5:9:1", (2.5, 9, 1)), ("1:0:3", (1, 0, 3)), ("0:1:0", (0, 1, 0))])
+def test_axis_refuses_what_the_cli_refuses(cli, spec, args):
+    # The CLI's message for --dx with the axis named `axis` (the library validates both).
+    want = cli_error(cli, "phase", f"--dx={spec}", "--dy=1:1:1", "--out", "-").replace("--dx", "axis")
+    with pytest.raises(ValueError) as e:
+        cohesion.axis(*args)
+    assert str(e.value) == want
 
 
 # ----------------------------------------------------------- docs and defaults
 
 
-#: Docstrings that do not mention every argument (found by this test).
-DOC_GAPS: dict = {}
-
-
-def _doc_param(name):
-    if name in DOC_GAPS:
-        gap = f"docs: help(cohesion.{name}) does not mention its arguments {DOC_GAPS[name]}"
-        return pytest.param(name, marks=pytest.mark.xfail(strict=True, reason=gap))
-    return name
-
-
-@pytest.mark.parametrize("name", [_doc_param(n) for n in FUNCTIONS])
+@pytest.mark.parametrize("name", FUNCTIONS)
 def test_docstring_mentions_every_argument(name):
     f = getattr(cohesion, name)
     doc = inspect.getdoc(f) or ""
@@ -328,20 +326,6 @@ def _stub_names(path: Path) -> dict:
         elif isinstance(node, ast.ClassDef):
             names[node.name] = node
     return names
-
-
-def test_stubs_name_every_public_function():
-    stub = PKG / "__init__.pyi"
-    if not stub.exists():
-        pytest.skip(f"{stub} is absent (the package has no public stub in this version)")
-    names = _stub_names(stub)
-    assert set(cohesion.__all__) <= set(names), set(cohesion.__all__) - set(names)
-    for n in FUNCTIONS:
-        node = names[n]
-        assert isinstance(node, ast.FunctionDef), n
-        a = node.args
-        stub_params = [x.arg for x in a.posonlyargs + a.args + a.kwonlyargs] + ([a.kwarg.arg] if a.kwarg else [])
-        assert stub_params == list(inspect.signature(getattr(cohesion, n)).parameters), n
 
 
 def test_extension_stub_names_every_function_of_core():

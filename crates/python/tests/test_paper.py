@@ -280,17 +280,10 @@ def test_school_metrics_of_an_aligned_lattice():
     assert checked >= 2
 
 
-RK4_EVENT_BUG = (
-    "bug (cohesion-studies, RK4): states between RK4 steps (dense samples, the state located at a "
-    "collision) are interpolated and not renormalised: school('triangle', rows=3, spacing=2.0, t_end=5) "
-    "ends at the collision of 2 and 3 (t = 2.4735) with |n₂| = |n₃| = 0.99462 (its metrics row uses "
-    "n/|n|: polarisation 0.90524 vs |Σn|/N = 0.90391); simulate(0.5, 0, 0, integrator='rk4') has 372 of "
-    "401 samples with ||n| − 1| > 1e-6, 1.6e-2 at the end; school('diamond', rows=3, spacing=2, t_end=30) "
-    "ends with |n| = 14.86 (swimmers 4 and 6, stepped through their contact)"
-)
+# RK4's samples between steps and the states it locates at events are projected like
+# its steps (HLW, Geometric Numerical Integration, §IV.4): unit orientations.
 
 
-@pytest.mark.xfail(strict=True, reason=RK4_EVENT_BUG)
 def test_school_final_orientations_are_unit():
     s = cohesion.school("triangle", rows=3, spacing=2.0, t_end=5)
     if not s.collisions:
@@ -298,7 +291,6 @@ def test_school_final_orientations_are_unit():
     np.testing.assert_allclose(np.linalg.norm(s.state[:, s.dim :], axis=1), 1.0, atol=1e-6)
 
 
-@pytest.mark.xfail(strict=True, reason=RK4_EVENT_BUG)
 def test_rk4_orientations_are_unit_up_to_the_collision():
     s = cohesion.simulate(0.5, 0.0, 0.0, integrator="rk4", t_end=5)
     if s.outcome != "collision":  # Fig. 8a collides

@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING, Any, Optional
 import numpy as np
 
 from . import _core
-from ._common import ProgressArg, reporter, threads_arg, vector
+from ._common import ProgressArg, reporter, scalar, threads_arg, vector
 from ._options import ClassifyOptions
 
 if TYPE_CHECKING:
@@ -21,15 +21,14 @@ CLASS_NAMES: list = list(_core.class_names())
 
 
 def axis(start: float, stop: float, count: int) -> np.ndarray:
-    """The CLI's grid axis ``start:stop:count`` with the same bits:
-    x_k = start + (stop − start)·k/(count − 1) (``numpy.linspace`` may differ in the
-    last bit, which can move a point across a class boundary)."""
-    if count < 1:
-        raise ValueError(f"count must be at least 1, got {count}")
-    if count == 1:
-        return np.array([float(start)])
-    k = np.arange(count, dtype=np.float64)
-    return float(start) + (float(stop) - float(start)) * k / float(count - 1)
+    """The CLI's grid axis ``start:stop:count``, computed by the library with the
+    same bits: x_k = start + (stop − start)·k/(count − 1) (``numpy.linspace`` may
+    differ in the last bit, which can move a point across a class boundary). As in
+    the CLI, the bounds are finite, not reversed, the values distinct, and one value
+    needs start = stop."""
+    if isinstance(count, bool) or not isinstance(count, (int, np.integer)) or count < 0:
+        raise ValueError(f"count must be a whole number, got {count!r}")
+    return _core.axis(scalar("start", start), scalar("stop", stop), int(count))
 
 
 class _Classes:
