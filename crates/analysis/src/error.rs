@@ -56,6 +56,12 @@ pub enum AnalysisError {
     /// An eigen-decomposition did not converge.
     #[error("eigen-decomposition did not converge")]
     EigenFailed,
+    /// The caller asked the computation to stop ([`crate::cancel`]).
+    #[error("stopped by the caller at t = {t}")]
+    Cancelled {
+        /// Time reached.
+        t: f64,
+    },
     /// A state of the wrong length.
     #[error("state has length {got}, the vector field has dimension {expected}")]
     DimensionMismatch {

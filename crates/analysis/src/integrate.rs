@@ -251,6 +251,9 @@ where
                 steps,
             });
         }
+        if crate::cancel::cancelled() {
+            return Err(AnalysisError::Cancelled { t: stepper.t() });
+        }
         if let Err(e) = stepper.step(f, t_end) {
             return singular_end(e, singular, stepper, events, traj);
         }

@@ -27,6 +27,7 @@
 #![warn(missing_docs)]
 
 pub mod brent;
+pub mod cancel;
 pub mod continuation;
 pub mod dop853;
 mod dop853_tableau;

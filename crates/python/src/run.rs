@@ -2,10 +2,13 @@
 //! with the GIL released, while the calling thread wakes every 100 ms to check for
 //! Ctrl-C (`PyErr_CheckSignals`) and to hand progress to the caller's callback.
 //!
-//! Ctrl-C sets the cancel flag of the study's [`Progress`] observer; studies that run
-//! many items (sweeps, schools, milling tables) stop between items, and the call
+//! Ctrl-C sets the cancel flag, which is both the study's [`Progress`] observer's
+//! (sweeps, schools and milling tables stop between items) and the worker thread's
+//! integration flag (`cohesion_analysis::cancel`: every integration stops within a
+//! step, so shooting, continuation, connections and simulations stop too); the call
 //! raises `KeyboardInterrupt`. A panic of the study is a `RuntimeError`.
 
+use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
@@ -24,7 +27,7 @@ const REPORT: Duration = Duration::from_millis(500);
 pub struct Watch {
     total: AtomicUsize,
     done: AtomicUsize,
-    cancel: AtomicBool,
+    cancel: Arc<AtomicBool>,
 }
 
 impl Progress for Watch {
@@ -60,7 +63,8 @@ pub fn run<T: Send>(
     let (tx, rx) = mpsc::channel::<()>();
     std::thread::scope(|s| {
         let worker = s.spawn(|| {
-            let r = study(&watch);
+            let flag = watch.cancel.clone();
+            let r = cohesion_analysis::cancel::with_cancel(flag, || study(&watch));
             drop(tx);
             r
         });

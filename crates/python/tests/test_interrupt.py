@@ -47,6 +47,32 @@ def _start(call: str) -> subprocess.Popen:
     )
 
 
+#: One integration of minutes: the Fig. 8c braid (bounded) to t = 10⁶ at a tight
+#: tolerance, sampled sparsely.
+ONE_LONG_RUN = "cohesion.simulate(1.0, 1.0, 0.0, t_end=1e6, rtol=1e-13, output_dt=1e3, max_steps=10**9)"
+
+
+@pytest.mark.skipif(not hasattr(signal, "SIGINT") or os.name != "posix", reason="needs POSIX signals")
+def test_ctrl_c_stops_a_single_long_integration_promptly():
+    p = _start(ONE_LONG_RUN)
+    try:
+        assert p.stdout.readline().strip() == "START"
+        time.sleep(1.0)
+        sent = time.monotonic()
+        p.send_signal(signal.SIGINT)
+        out, err = p.communicate(timeout=30)
+        waited = time.monotonic() - sent
+    finally:
+        if p.poll() is None:
+            p.kill()
+            p.wait()
+    assert p.returncode == 0, (p.returncode, err)
+    lines = dict(line.split(" ", 1) for line in out.strip().splitlines())
+    assert "INTERRUPTED" in lines and "FINISHED" not in lines, (out, err)
+    assert waited < 3.0, waited
+    assert lines["AFTER"].strip() == "braid"
+
+
 @pytest.mark.skipif(not hasattr(signal, "SIGINT") or os.name != "posix", reason="needs POSIX signals")
 def test_ctrl_c_stops_a_sweep_promptly():
     p = _start(LONG)
