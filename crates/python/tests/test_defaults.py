@@ -173,9 +173,12 @@ def test_options_typeddicts_match_the_defaults():
 
 
 def test_version_is_the_workspace_version():
-    if tomllib is None:
-        pytest.skip("tomllib needs Python 3.11")
-    ws = tomllib.loads((REPO / "Cargo.toml").read_text())["workspace"]["package"]["version"]
+    text = (REPO / "Cargo.toml").read_text()
+    if tomllib is not None:
+        ws = tomllib.loads(text)["workspace"]["package"]["version"]
+    else:  # Python < 3.11: the [workspace.package] table's version line
+        table = text.split("[workspace.package]", 1)[1].split("\n[", 1)[0]
+        ws = re.search(r'^version = "([^"]+)"', table, re.M).group(1)
     assert cohesion.__version__ == ws
 
 
