@@ -135,29 +135,25 @@ trait Outcome {
     fn t_event(&self) -> Option<f64>;
 }
 
-impl Outcome for Classification {
-    fn class(&self) -> MotionClass {
-        self.class
-    }
-    fn period(&self) -> Option<f64> {
-        self.period
-    }
-    fn t_event(&self) -> Option<f64> {
-        self.t_event
-    }
+/// The [`Outcome`] of a classification type with `class`, `period` and `t_event`
+/// fields.
+macro_rules! outcome {
+    ($t:ty) => {
+        impl Outcome for $t {
+            fn class(&self) -> MotionClass {
+                self.class
+            }
+            fn period(&self) -> Option<f64> {
+                self.period
+            }
+            fn t_event(&self) -> Option<f64> {
+                self.t_event
+            }
+        }
+    };
 }
-
-impl Outcome for NonPlanarClassification {
-    fn class(&self) -> MotionClass {
-        self.class
-    }
-    fn period(&self) -> Option<f64> {
-        self.period
-    }
-    fn t_event(&self) -> Option<f64> {
-        self.t_event
-    }
-}
+outcome!(Classification);
+outcome!(NonPlanarClassification);
 
 /// The dict of a diagram of `n` points from the sweep's items.
 fn arrays<'py, P, R: Outcome>(

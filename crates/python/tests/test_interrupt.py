@@ -52,12 +52,14 @@ def _start(call: str) -> subprocess.Popen:
 ONE_LONG_RUN = "cohesion.simulate(1.0, 1.0, 0.0, t_end=1e6, rtol=1e-13, output_dt=1e3, max_steps=10**9)"
 
 
-@pytest.mark.skipif(not hasattr(signal, "SIGINT") or os.name != "posix", reason="needs POSIX signals")
-def test_ctrl_c_stops_a_single_long_integration_promptly():
-    p = _start(ONE_LONG_RUN)
+def _interrupt(call: str) -> tuple:
+    """Starts `call` in a child, sends SIGINT a second into it; returns the child's
+    output lines (as a dict keyed by their first word), its stderr and the seconds
+    from the signal to its end."""
+    p = _start(call)
     try:
         assert p.stdout.readline().strip() == "START"
-        time.sleep(1.0)
+        time.sleep(1.0)  # under way (progress is reported every 0.5 s)
         sent = time.monotonic()
         p.send_signal(signal.SIGINT)
         out, err = p.communicate(timeout=30)
@@ -67,35 +69,27 @@ def test_ctrl_c_stops_a_single_long_integration_promptly():
             p.kill()
             p.wait()
     assert p.returncode == 0, (p.returncode, err)
-    lines = dict(line.split(" ", 1) for line in out.strip().splitlines())
-    assert "INTERRUPTED" in lines and "FINISHED" not in lines, (out, err)
+    assert "Fatal" not in err and "panicked" not in err, err
+    return dict(line.split(" ", 1) for line in out.strip().splitlines()), err, waited
+
+
+@pytest.mark.skipif(not hasattr(signal, "SIGINT") or os.name != "posix", reason="needs POSIX signals")
+def test_ctrl_c_stops_a_single_long_integration_promptly():
+    lines, err, waited = _interrupt(ONE_LONG_RUN)
+    assert "INTERRUPTED" in lines and "FINISHED" not in lines, (lines, err)
     assert waited < 3.0, waited
     assert lines["AFTER"].strip() == "braid"
 
 
 @pytest.mark.skipif(not hasattr(signal, "SIGINT") or os.name != "posix", reason="needs POSIX signals")
 def test_ctrl_c_stops_a_sweep_promptly():
-    p = _start(LONG)
-    try:
-        assert p.stdout.readline().strip() == "START"
-        time.sleep(1.0)  # the sweep is under way (progress is reported every 0.5 s)
-        sent = time.monotonic()
-        p.send_signal(signal.SIGINT)
-        out, err = p.communicate(timeout=30)
-        waited = time.monotonic() - sent
-    finally:
-        if p.poll() is None:
-            p.kill()
-            p.wait()
-    assert p.returncode == 0, (p.returncode, err)
-    lines = dict(line.split(" ", 1) for line in out.strip().splitlines())
-    assert "INTERRUPTED" in lines, (out, err)
+    lines, err, waited = _interrupt(LONG)
+    assert "INTERRUPTED" in lines, (lines, err)
     # Promptly: within a few seconds of the signal, not after the whole grid.
     assert waited < 3.0, waited
     done, total = eval(lines["SEEN"])
     assert total == 101 * 101 and done < total, (done, total)
-    assert lines["AFTER"] == "braid"
-    assert "Fatal" not in err and "panicked" not in err
+    assert lines["AFTER"].strip() == "braid"
 
 
 @pytest.mark.skipif(os.name != "posix", reason="needs POSIX signals")
