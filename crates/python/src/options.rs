@@ -22,6 +22,7 @@ where
     };
     let defaults = to_object(py, &T::default())?;
     let defaults = defaults.cast::<PyDict>()?;
+    let clean = kw.copy()?;
     for (k, v) in kw.iter() {
         let Some(d) = defaults.get_item(&k)? else {
             continue;
@@ -37,15 +38,20 @@ where
         if number && given {
             return Err(value(format!("{k} must be a number, got {}", short(&v)?)));
         }
-        let whole = !flag && d.is_instance_of::<PyInt>();
-        if whole && !(v.is_instance_of::<PyInt>() && v.ge(0)?) {
-            return Err(value(format!(
-                "{k} must be a whole number, at least 0, got {}",
-                short(&v)?
-            )));
+        // A whole number: a Python int or anything with `__index__` (NumPy's).
+        if !flag && d.is_instance_of::<PyInt>() {
+            match v.extract::<i128>() {
+                Ok(i) if i >= 0 => clean.set_item(&k, i)?,
+                _ => {
+                    return Err(value(format!(
+                        "{k} must be a whole number, at least 0, got {}",
+                        short(&v)?
+                    )));
+                }
+            }
         }
     }
-    from_dict(kw)
+    from_dict(&clean)
 }
 
 /// `T` from the dict `kw` (serde, `pythonize`). An error names the keyword at fault:

@@ -138,3 +138,14 @@ def test_axis_refuses_what_the_cli_refuses(cli, spec, args):
     with pytest.raises(ValueError) as e:
         cohesion.axis(*args)
     assert str(e.value) == want
+
+
+def test_numpy_scalars_are_options_like_python_numbers():
+    # A value taken from an array is a NumPy scalar: it means what the Python number does.
+    plain = cohesion.classify(1.0, 1.0, 0.0, samples_per_period=64, t_max=500)
+    same = cohesion.classify(np.float64(1.0), 1.0, 0.0, samples_per_period=np.int64(64), t_max=np.float32(500))
+    assert same.to_dict() == plain.to_dict()
+    f = cohesion.orbit_family(1.0, 1.0, 0.0, points=np.int64(3))
+    np.testing.assert_array_equal(f.periods, cohesion.orbit_family(1.0, 1.0, 0.0, points=3).periods)
+    with pytest.raises(ValueError, match="points must be a whole number"):
+        cohesion.orbit_family(1.0, 1.0, 0.0, points=np.float64(3.0))
