@@ -231,3 +231,14 @@ def test_nonplanar_slices_planar_limit_and_z_symmetry():
     e = cohesion.phase_nonplanar(1.5, 1.0, 0.0, al, be)
     assert e.axes == ("dbeta_deg", "dalpha_deg") and len(e.counts()) >= 2
     np.testing.assert_array_equal(e.codes, e.codes[::-1])
+
+
+def test_a_planar_ring_pair_has_its_reduced_series_and_stays_in_its_plane():
+    # The mirror z → −z maps the plane z = 0 to itself: a planar ring pair stays in it,
+    # so its reduction starts at the configuration given.
+    s = cohesion.simulate(0.5, 2.0, 0.3, model="ring", t_end=0.5)
+    assert s.dim == 3 and s.reduced is not None and s.reduced.shape == (len(s.t), 3)
+    np.testing.assert_allclose(s.reduced[0], [0.5, 2.0, 0.3], atol=1e-12)
+    for k in (1, 2):
+        assert np.max(np.abs(s.positions(k)[:, 2])) <= 1e-12
+        assert np.max(np.abs(s.orientations(k)[:, 2])) <= 1e-12

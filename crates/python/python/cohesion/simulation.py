@@ -24,8 +24,8 @@ class Simulation:
         states: (n, k) flat states: per swimmer its centre then its unit orientation
             (sink to source), d = 2 or 3 components each, swimmer 1 first
             (k = 2·d·N).
-        reduced: (n, 3) reduced coordinates (Δx, Δy, Δθ) of a planar pair of the 3d
-            or 2d model, else None.
+        reduced: (n, 3) reduced coordinates (Δx, Δy, Δθ) of a planar pair (every
+            model; a pair from `simulate_swimmers` or a non-planar one: None).
         events: [(kind, t)]: ``"collision"`` or ``"divergence"`` and its time.
         event_details: the events with the swimmers involved (numbered from 1),
             the contact (``"charge"``, ``"body"``, ``"core"``) and the distance.

@@ -129,12 +129,19 @@ impl SimOutput {
     }
 
     /// The reduced planar coordinates `[dx, dy, dtheta]` of every sample of a planar
-    /// pair (none for other runs, and for rings, integrated in space).
+    /// pair (none for other runs). Rings are integrated in space; a planar pair of
+    /// them stays in its plane z = 0 (the mirror z → −z is a symmetry), so its
+    /// reduction reads the x, y components.
     pub fn reduced_series(&self) -> Option<Vec<[f64; 3]>> {
-        (self.initial.reduced.is_some() && self.initial.dim == 2).then(|| {
+        self.initial.reduced?;
+        let reduce = match self.initial.dim {
+            2 => reduce_planar::<2>,
+            _ => reduce_planar::<3>,
+        };
+        Some(
             (0..self.traj.len())
-                .map(|k| reduce_planar::<2>(self.traj.state(k)))
-                .collect()
-        })
+                .map(|k| reduce(self.traj.state(k)))
+                .collect(),
+        )
     }
 }
