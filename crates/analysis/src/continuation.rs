@@ -454,7 +454,7 @@ pub fn continue_curve<M: Map + ?Sized>(
     check_options(n, opts)?;
     let d = DVector::from_column_slice(direction);
     let mut x = DVector::from_column_slice(x0);
-    let mut t = null_vector(&jacobian_matrix(map, x0));
+    let mut t = null_vector(&jacobian_matrix(map, x0))?;
     if t.dot(&d) < 0.0 {
         t = -t;
     }
@@ -529,7 +529,7 @@ pub fn branch_directions<M: Map + ?Sized>(
     // smallest singular value.
     let mut sq = DMatrix::zeros(n, n);
     sq.view_mut((0, 0), (m, n)).copy_from(&j);
-    let svd = sq.svd(false, true);
+    let svd = crate::linalg::svd(sq, false, true)?;
     let mut order: Vec<usize> = (0..n).collect();
     order.sort_by(|&a, &b| svd.singular_values[a].total_cmp(&svd.singular_values[b]));
     let vt = svd.v_t.expect("V computed");
@@ -537,7 +537,7 @@ pub fn branch_directions<M: Map + ?Sized>(
     let phi = if m == 0 {
         DVector::zeros(0)
     } else {
-        let s2 = j.clone().svd(true, false);
+        let s2 = crate::linalg::svd(j.clone(), true, false)?;
         let k = (0..m)
             .min_by(|&a, &b| s2.singular_values[a].total_cmp(&s2.singular_values[b]))
             .expect("m > 0");

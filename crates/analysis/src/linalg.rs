@@ -3,7 +3,9 @@
 //! nalgebra lacks for non-symmetric matrices, are in [`crate::stability`](mod@crate::stability) (faer).
 
 use cohesion_model::Map;
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{DMatrix, DVector, SVD};
+
+use crate::AnalysisError;
 
 /// Relative pivot size below which a matrix counts as singular.
 pub const SINGULAR_RCOND: f64 = 1e-14;
@@ -14,6 +16,24 @@ pub fn jacobian_matrix<M: Map + ?Sized>(map: &M, x: &[f64]) -> DMatrix<f64> {
     let mut j = vec![0.0; m * n];
     map.jacobian(x, &mut j);
     DMatrix::from_column_slice(m, n, &j)
+}
+
+/// The singular value decomposition of `a` (with U and/or Vᵀ), or
+/// [`AnalysisError::NonFinite`] if an entry is not finite: nalgebra's SVD panics on
+/// NaN, which a failed integration upstream (a Jacobian of NaN) would otherwise
+/// reach.
+pub fn svd(
+    a: DMatrix<f64>,
+    u: bool,
+    v_t: bool,
+) -> Result<SVD<f64, nalgebra::Dyn, nalgebra::Dyn>, AnalysisError> {
+    if let Some(component) = a.iter().position(|x| !x.is_finite()) {
+        return Err(AnalysisError::NonFinite {
+            t: f64::NAN,
+            component,
+        });
+    }
+    Ok(a.svd(u, v_t))
 }
 
 /// Solves `a x = b` by LU with full pivoting; `None` if the smallest pivot is below
@@ -33,17 +53,17 @@ pub fn solve(a: &DMatrix<f64>, b: &DVector<f64>) -> Option<DVector<f64>> {
 }
 
 /// Unit null vector of an (n − 1) × n matrix of full rank (the right singular vector
-/// of its smallest singular value).
-pub fn null_vector(j: &DMatrix<f64>) -> DVector<f64> {
+/// of its smallest singular value); an error if the matrix is not finite.
+pub fn null_vector(j: &DMatrix<f64>) -> Result<DVector<f64>, AnalysisError> {
     let n = j.ncols();
     let mut sq = DMatrix::zeros(n, n);
     sq.view_mut((0, 0), (j.nrows(), n)).copy_from(j);
-    let svd = sq.svd(false, true);
+    let svd = svd(sq, false, true)?;
     let v_t = svd.v_t.expect("SVD computed with V");
     let k = (0..n)
         .min_by(|&a, &b| svd.singular_values[a].total_cmp(&svd.singular_values[b]))
         .expect("n > 0");
-    v_t.row(k).transpose().normalize()
+    Ok(v_t.row(k).transpose().normalize())
 }
 
 /// The augmented matrix `[J; tᵀ]` of pseudo-arclength continuation.
@@ -62,7 +82,7 @@ mod tests {
     #[test]
     fn null_vector_of_a_row() {
         let j = DMatrix::from_row_slice(1, 2, &[3.0, 4.0]);
-        let v = null_vector(&j);
+        let v = null_vector(&j).unwrap();
         assert!((j * &v)[0].abs() < 1e-14 && (v.norm() - 1.0).abs() < 1e-14);
     }
 

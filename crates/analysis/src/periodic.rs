@@ -109,7 +109,7 @@ pub fn floquet(m: &DMatrix<f64>, f0: &[f64], tol: f64) -> Result<Floquet, Analys
     mult.sort_by(|a, b| b[0].hypot(b[1]).total_cmp(&a[0].hypot(a[1])));
     let f = DVector::from_column_slice(f0);
     let trivial = (m * &f - &f).norm() / f.norm();
-    let sv = (m - DMatrix::identity(n, n)).singular_values();
+    let sv = crate::linalg::svd(m - DMatrix::identity(n, n), false, false)?.singular_values;
     let mut svs: Vec<f64> = sv.iter().copied().collect();
     svs.sort_by(|a, b| b.total_cmp(a));
     // Geometric multiplicity of the multiplier 1: the numerical nullity of M − I.
@@ -245,7 +245,7 @@ pub fn shoot<F: Jacobian + Clone>(
         for (r, &k) in fixed.iter().enumerate() {
             dh[(n + 1 + r, k)] = 1.0;
         }
-        let svd = dh.svd(true, true);
+        let svd = crate::linalg::svd(dh, true, true)?;
         let cut = 1e-9 * svd.singular_values.max();
         let step = svd
             .solve(&(-&h), cut)

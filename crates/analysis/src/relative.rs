@@ -131,7 +131,7 @@ pub fn shoot_relative<F: Jacobian + OneParameterSymmetry + Clone>(
         for (r, &k) in fixed.iter().enumerate() {
             dh[(n + 2 + r, k)] = 1.0;
         }
-        let svd = dh.svd(true, true);
+        let svd = crate::linalg::svd(dh, true, true)?;
         let cut = 1e-9 * svd.singular_values.max();
         let step = svd
             .solve(&(-&h), cut)

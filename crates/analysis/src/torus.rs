@@ -51,7 +51,7 @@ pub fn circle_fit(points: &[Vec<f64>]) -> Option<CircleFit> {
         }
     }
     let centred = nalgebra::DMatrix::from_fn(n, dim, |i, j| points[i][j] - mean[j]);
-    let svd = centred.clone().svd(false, true);
+    let svd = crate::linalg::svd(centred.clone(), false, true).ok()?;
     let vt = svd.v_t?;
     let mut order: Vec<usize> = (0..svd.singular_values.len()).collect();
     order.sort_by(|&a, &b| svd.singular_values[b].total_cmp(&svd.singular_values[a]));

@@ -41,6 +41,9 @@ impl Progress for Watch {
     fn cancelled(&self) -> bool {
         self.cancel.load(Ordering::Relaxed)
     }
+    fn cancel_flag(&self) -> Option<Arc<AtomicBool>> {
+        Some(self.cancel.clone())
+    }
 }
 
 impl Watch {
@@ -64,7 +67,11 @@ pub fn run<T: Send>(
     std::thread::scope(|s| {
         let worker = s.spawn(|| {
             let flag = watch.cancel.clone();
-            let r = cohesion_analysis::cancel::with_cancel(flag, || study(&watch));
+            // A pool of this call's own, so that rayon's global pool never starts: a
+            // process forked after a study (multiprocessing's `fork`) would hang in it.
+            let r = cohesion_studies::with_threads(None, || {
+                cohesion_analysis::cancel::with_cancel(flag, || study(&watch))
+            });
             drop(tx);
             r
         });
@@ -102,7 +109,7 @@ pub fn run<T: Send>(
         if let Some(cb) = report {
             cb.call1(watch.counts())?;
         }
-        result.map_err(|p| {
+        let pooled = result.map_err(|p| {
             let what = p
                 .downcast_ref::<&str>()
                 .map(|s| s.to_string())
@@ -111,6 +118,7 @@ pub fn run<T: Send>(
             PyRuntimeError::new_err(format!(
                 "internal error of cohesion (please report it): {what}"
             ))
-        })
+        })?;
+        pooled.map_err(crate::errors::to_py)
     })
 }

@@ -64,7 +64,6 @@ pub fn school<'py>(
         size.metrics_rows * 100
     };
     study(budget.check("t_end", o.t_end, 1, size.memory.saturating_add(kept)))?;
-    let x = study(initial_group(o.model, &a))?;
     let dim = if o.model == cohesion_model::ModelKind::TwoD {
         2
     } else {
@@ -75,7 +74,9 @@ pub fn school<'py>(
         collisions: Vec::new(),
         snapshots: snapshots.then(Vec::new),
     };
+    // The initial group's contact check is parallel: inside the call's own pool.
     let out = run(py, progress, |watch| {
+        let x = initial_group(o.model, &a)?;
         run_school(Start::Fresh(x), &o, &mut keep, watch)
     })?;
     let out = study(out)?;

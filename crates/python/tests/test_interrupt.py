@@ -162,3 +162,38 @@ def test_gil_is_released_during_a_sweep():
     idle, _ = count_during(lambda: time.sleep(elapsed))  # the GIL free the whole time
     # Held by the sweep, the loop would run only in the 100 ms polls' gaps, if at all.
     assert during > 0.2 * idle, (during, idle, elapsed)
+
+
+@pytest.mark.skipif(not hasattr(signal, "SIGINT") or os.name != "posix", reason="needs POSIX signals")
+def test_ctrl_c_stops_a_family_of_orbits_without_a_panic():
+    # Every integration of the continuation fails once cancelled: the solvers must
+    # stop on it (a NaN Jacobian), not panic in an SVD (checked in _interrupt).
+    lines, err, waited = _interrupt("cohesion.orbit_family(1.0, 1.0, 0.0, points=100000, step=1e-4, rtol=1e-13)")
+    assert "INTERRUPTED" in lines and "FINISHED" not in lines, (lines, err)
+    assert waited < 3.0, waited
+
+
+FORK = r"""
+import multiprocessing as mp
+import cohesion
+
+def work(_):
+    s = cohesion.school("sphere", n=300, t_end=0.2, metrics_dt=0.1, snapshot_dt=0.1)
+    return cohesion.classify(1.0, 1.0, 0.0).motion, int(s.summary["swimmers"])
+
+if __name__ == "__main__":
+    before = work(0)          # the parent uses the parallel sums first
+    with mp.get_context("fork").Pool(2) as pool:
+        print("CHILDREN", pool.map(work, [0, 1]) == [before, before], flush=True)
+"""
+
+
+@pytest.mark.skipif(os.name != "posix", reason="needs fork")
+def test_a_forked_child_runs_studies_after_its_parent(tmp_path):
+    # multiprocessing's `fork` copies a process whose thread pools are gone: every
+    # call has a pool of its own, so the child does not wait for the parent's.
+    script = tmp_path / "fork.py"
+    script.write_text(FORK)
+    p = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0, p.stderr
+    assert p.stdout.strip() == "CHILDREN True", (p.stdout, p.stderr)

@@ -20,6 +20,13 @@ pub trait Progress: Sync {
     fn cancelled(&self) -> bool {
         false
     }
+    /// The flag behind [`Progress::cancelled`], if the observer has one: a sweep
+    /// hands it to the integrations of the items in progress
+    /// (`cohesion_analysis::cancel`), so that they stop within a step too, and
+    /// counts such an item as not done.
+    fn cancel_flag(&self) -> Option<std::sync::Arc<std::sync::atomic::AtomicBool>> {
+        None
+    }
 }
 
 /// The observer that ignores everything.

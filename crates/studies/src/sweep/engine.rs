@@ -13,6 +13,8 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use rayon::prelude::*;
 
 use super::sink::Sink;
+use cohesion_analysis::AnalysisError;
+
 use crate::error::{Result, StudyError, at_least};
 use crate::progress::{Progress, max_threads, with_threads};
 
@@ -154,13 +156,28 @@ where
     progress.start(skipped + todo.len(), skipped);
     let stop = AtomicBool::new(false);
     let failure: Mutex<Option<StudyError>> = Mutex::new(None);
+    let flag = progress.cancel_flag();
     let run = || {
         todo.par_iter()
             .map(|&i| {
                 if stop.load(Ordering::Relaxed) || progress.cancelled() {
                     return None;
                 }
-                let result = job(&points[i]);
+                let result = match &flag {
+                    Some(f) => {
+                        cohesion_analysis::cancel::with_cancel(f.clone(), || job(&points[i]))
+                    }
+                    None => job(&points[i]),
+                };
+                // An item stopped by the caller is not done: not given to the sink.
+                if progress.cancelled()
+                    && matches!(
+                        result,
+                        Err(StudyError::Analysis(AnalysisError::Cancelled { .. }))
+                    )
+                {
+                    return None;
+                }
                 if let Err(e) = sink.accept(i, &points[i], &result) {
                     stop.store(true, Ordering::Relaxed);
                     failure
