@@ -1,7 +1,9 @@
 //! `classify` and `classify_nonplanar`: the motion classifier of one configuration
 //! (`cohesion_studies::classify`), its evidence as a dict.
 
-use cohesion_studies::classify::{classify_model, classify_nonplanar as classify_np, paper_state};
+use cohesion_studies::classify::{
+    PaperParameters, classify_model, classify_nonplanar as classify_np, paper_state,
+};
 use cohesion_studies::{ClassifyOptions, MotionClass};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -19,6 +21,22 @@ pub fn class_names() -> Vec<&'static str> {
         .map(|c| c.as_str())
         .chain(["error"])
         .collect()
+}
+
+/// The names of the cohesive classes (`MotionClass::is_cohesive`).
+#[pyfunction]
+pub fn cohesive_classes() -> Vec<&'static str> {
+    MotionClass::ALL
+        .iter()
+        .filter(|c| c.is_cohesive())
+        .map(|c| c.as_str())
+        .collect()
+}
+
+/// The most worker threads a call may ask for (64 per core).
+#[pyfunction]
+pub fn max_threads() -> usize {
+    cohesion_studies::progress::max_threads()
 }
 
 /// Classifies the planar configuration `q` = (Δx, Δy, Δθ): the `Classification` as
@@ -60,7 +78,13 @@ pub fn classify_nonplanar<'py>(
     let x0 = study(paper_state(p))?;
     let c = study(run(py, None, |_| classify_np(x0, &o))?)?;
     refuse_overlap(c.class, &o)?;
-    to_object(py, &c)
+    let d = to_object(py, &c)?;
+    d.set_item(
+        "paper_parameters",
+        to_object(py, &PaperParameters::from(p))?,
+    )?;
+    d.set_item("body_state", x0.to_vec())?;
+    Ok(d)
 }
 
 /// A start in contact has no motion: for one configuration that is an error, not a

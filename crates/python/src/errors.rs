@@ -18,7 +18,7 @@ pub fn to_py(e: StudyError) -> PyErr {
     } = &e
     {
         return PyValueError::new_err(format!(
-            "{option} = {value} needs about {} of memory, above the budget of {} (80 % of the available memory)",
+            "{option} = {value} needs about {} of memory, above the budget of {} (80 % of the available memory, or of the room under ulimit -v)",
             human(*requested),
             human(*limit)
         ));

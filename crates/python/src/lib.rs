@@ -43,6 +43,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(classify::classify, m)?)?;
     m.add_function(wrap_pyfunction!(classify::classify_nonplanar, m)?)?;
     m.add_function(wrap_pyfunction!(classify::class_names, m)?)?;
+    m.add_function(wrap_pyfunction!(classify::cohesive_classes, m)?)?;
+    m.add_function(wrap_pyfunction!(classify::max_threads, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::axis, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::phase, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::phase_nonplanar, m)?)?;

@@ -28,6 +28,13 @@ where
             continue;
         };
         let (flag, given) = (d.is_instance_of::<PyBool>(), v.is_instance_of::<PyBool>());
+        // No option that defaults to None takes a truth value.
+        if d.is_none() && given {
+            return Err(value(format!(
+                "{k} must be a value or None, got {}",
+                short(&v)?
+            )));
+        }
         if flag && !given {
             return Err(value(format!(
                 "{k} must be True or False, got {}",

@@ -203,5 +203,8 @@ pub fn axis<'py>(
 
 /// The code of a class: its position in `MotionClass::ALL`.
 fn code(c: MotionClass) -> i16 {
-    MotionClass::ALL.iter().position(|&a| a == c).unwrap_or(0) as i16
+    MotionClass::ALL
+        .iter()
+        .position(|&a| a == c)
+        .expect("MotionClass::ALL lists every class") as i16
 }

@@ -36,6 +36,8 @@ def cli() -> Path:
     """The `cohesion` binary ($COHESION_CLI, default <repo>/target/release/cohesion)."""
     p = _cli_path()
     if not (p.is_file() and os.access(p, os.X_OK)):
+        if os.environ.get("COHESION_CLI") or os.environ.get("CI"):
+            pytest.fail(f"COHESION_CLI or CI is set but the cohesion CLI is not at {p}")
         pytest.skip(
             f"the cohesion CLI is not at {p} (build it with `cargo build --release -p cohesion-cli` "
             "or set COHESION_CLI)"

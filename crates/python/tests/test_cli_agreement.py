@@ -104,6 +104,21 @@ def test_classify_json(cli, q, model, opts, flags):
     assert _plain(c.to_dict()) == doc
 
 
+@pytest.mark.parametrize("p", [(1.5, 1.0, 0.0, -15.0, -15.0), (1.0, 1.0, 0.5, 0.0, 0.0)])
+def test_classify_nonplanar_json(cli, p):
+    flags = [f"--{n}={v!r}" for n, v in zip(("dx", "dy", "dz", "dalpha", "dbeta"), p)]
+    doc = cli_json(cli, "classify", *flags)
+    c = cohesion.classify_nonplanar(*p)
+    assert _plain(c.to_dict()) == doc
+
+
+def test_the_model_is_named_as_the_cli_names_it(cli):
+    # The parse is case-blind in both; the name written back is the canonical one.
+    doc = cli_json(cli, "classify", "--model", "2D", "--dx", "1", "--dy", "1")
+    c = cohesion.classify(1.0, 1.0, 0.0, model="2D")
+    assert c.model == doc["model"] == "2d" and _plain(c.to_dict()) == doc
+
+
 def test_orbit_json(cli):
     doc = cli_json(cli, "orbit", "--dx", "1", "--dy", "1", "--dtheta", "0")
     o = cohesion.refine_orbit(1.0, 1.0, 0.0)
@@ -181,10 +196,8 @@ def test_school_json(cli, tmp_path):
     assert _plain(s.summary) == doc
 
 
-needs_np = pytest.mark.skipif(not hasattr(cohesion, "phase_nonplanar"), reason="no non-planar studies in this version")
 
 
-@needs_np
 def test_phase_nonplanar_slice(cli, tmp_path):
     rows = _cli_phase(cli, tmp_path, "--nonplanar", "--dx=-3:3:9", "--dy=-3:3:9", "--dalpha=-15", "--dbeta=-15")
     d = cohesion.phase_nonplanar(cohesion.axis(-3, 3, 9), cohesion.axis(-3, 3, 9), 0.0, -15.0, -15.0)
@@ -198,7 +211,6 @@ def test_phase_nonplanar_slice(cli, tmp_path):
         assert (math.isnan(p) and math.isnan(d.periods[k])) or p == d.periods[k], r
 
 
-@needs_np
 def test_nonplanar_orbit_json(cli):
     doc = cli_json(cli, "orbit", "--dx", "1.5", "--dy", "1", "--dz", "0", "--dalpha=-15", "--dbeta=-15")
     o = cohesion.refine_orbit_nonplanar(1.5, 1.0, 0.0, -15.0, -15.0)
@@ -206,7 +218,6 @@ def test_nonplanar_orbit_json(cli):
     assert o.period == doc["period"] and o.screw["screw_angle"] == doc["screw_angle"]
 
 
-@pytest.mark.skipif(not hasattr(cohesion, "speed"), reason="no cohesion.speed in this version")
 @pytest.mark.parametrize("model", ["3d", "2d"])
 def test_speed_json(cli, model):
     doc = cli_json(cli, "speed", "--model", model, "--points", "20")

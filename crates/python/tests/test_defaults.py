@@ -52,9 +52,8 @@ STUDIES = {
     "heteroclinic": cohesion.heteroclinic,
     "school": cohesion.school,
     "milling": cohesion.milling,
+    "speed": cohesion.speed,
 }
-if hasattr(cohesion, "speed"):
-    STUDIES["speed"] = cohesion.speed
 
 
 #: A cheap call of each study taking options through **options.
@@ -83,20 +82,29 @@ def test_defaults_are_the_options_the_function_accepts(study):
         assert named - set(dflt) <= {"model", "progress", "n", "dx", "dy", "dtheta"}, named - set(dflt)
 
 
+#: The one default of a Python signature that differs from the library's (the issue
+#: fixes `simulate(..., t_end=60.0)`; the library's and the CLI's is 100).
+PYTHON_DEFAULTS = {("simulate", "t_end"): 60.0}
+
+
 @pytest.mark.parametrize("study", sorted(set(STUDIES) - {"classify"}))
 def test_signature_defaults_equal_the_librarys(study):
+    # Against the library's own defaults (cohesion._core), not cohesion.defaults,
+    # which reads the signatures.
     params = inspect.signature(STUDIES[study]).parameters
-    dflt = cohesion.defaults(study)
-    for k, v in dflt.items():
+    for k, v in cohesion._core.defaults(study).items():
         if k in params and params[k].default is not inspect.Parameter.empty:
-            assert params[k].default == v, (study, k, params[k].default, v)
+            want = PYTHON_DEFAULTS.get((study, k), v)
+            assert params[k].default == want, (study, k, params[k].default, want)
 
 
-def test_simulate_t_end_default_is_the_librarys():
+def test_defaults_report_the_python_defaults():
+    assert cohesion._core.defaults("simulate")["t_end"] == 100.0  # the library's
     d = cohesion.defaults("simulate")["t_end"]
+    assert d == 60.0
     for f in (cohesion.simulate, cohesion.simulate_swimmers):
         assert inspect.signature(f).parameters["t_end"].default == d
-    assert len(cohesion.simulate(1, 1, 0).t) == len(cohesion.simulate(1, 1, 0, t_end=d).t)
+    assert cohesion.simulate(1, 1, 0).t[-1] == cohesion.simulate(1, 1, 0, t_end=d).t[-1] == 60.0
 
 
 def test_passing_the_classify_defaults_back_changes_nothing():
@@ -154,9 +162,7 @@ def test_docstring_defaults_match_the_librarys(study, skip):
 
 
 def test_options_typeddicts_match_the_defaults():
-    text = (PKG / "_options.py").read_text() if (PKG / "_options.py").exists() else None
-    if text is None or not hasattr(cohesion, "ClassifyOptions"):
-        pytest.skip("no cohesion._options TypedDicts in this version")
+    text = (PKG / "_options.py").read_text()
     for cls, study, skip in (
         (cohesion.ClassifyOptions, "classify", set()),
         (cohesion.SimulateOptions, "simulate", {"t_end", "integrator"}),
@@ -200,8 +206,6 @@ def _stub_names(path: Path) -> dict:
 
 def test_extension_stub_names_every_function_of_core():
     stub = PKG / "_core.pyi"
-    if not stub.exists():
-        pytest.skip(f"{stub} is absent")
     names = _stub_names(stub)
     core = {n for n in dir(cohesion._core) if not n.startswith("_") and callable(getattr(cohesion._core, n))}
     assert core and core <= set(names), core - set(names)

@@ -122,10 +122,24 @@ def test_invalid_ranges_and_conflicts():
     _raises(ValueError, lambda: cohesion.simulate(1, 1, 0.3, dz=0.0), "dtheta", "dz")
     _raises(ValueError, lambda: cohesion.simulate(1, 1, model="2d", dalpha_deg=10), "2d")
     _raises(ValueError, lambda: cohesion.classify_nonplanar(1.5, 1, 0, -15, -15, model="2d"), "3d", "2d")
-    if hasattr(cohesion, "refine_orbit_nonplanar"):
-        _raises(ValueError, lambda: cohesion.refine_orbit_nonplanar(1.5, 1, 0, -15, -15, model="2d"), "3d", "2d")
-        _raises(ValueError, lambda: cohesion.phase_nonplanar([1.0], [math.nan]), "dy", "finite")
-        _raises(ValueError, lambda: cohesion.speed(min_separation=0.5), "min_separation", "0.5")
+    _raises(ValueError, lambda: cohesion.refine_orbit_nonplanar(1.5, 1, 0, -15, -15, model="2d"), "3d", "2d")
+    _raises(ValueError, lambda: cohesion.phase_nonplanar([1.0], [math.nan]), "dy", "finite")
+    _raises(ValueError, lambda: cohesion.speed(min_separation=0.5), "min_separation", "0.5")
+    # What is not a real number is refused, not converted.
+    _raises(ValueError, lambda: cohesion.phase(None, [1.0]), "dx", "real numbers")
+    _raises(ValueError, lambda: cohesion.phase(["1", "2"], [1.0]), "dx", "real numbers")
+    _raises(ValueError, lambda: cohesion.phase(np.array([1 + 1j]), [1.0]), "dx", "real numbers")
+    _raises(ValueError, lambda: cohesion.classify(1, 1, 0, model=None), "model", "None")
+    _raises(ValueError, lambda: cohesion.milling(-3), "n", "-3")
+    # A school takes the parameters of its arrangement only, and one array shape.
+    _raises(ValueError, lambda: cohesion.school("diamond", rows=2, n=999), "n", "diamond")
+    _raises(ValueError, lambda: cohesion.school("triangle", centres=[[0, 0]], orientations=[[0, 1]]), "centres", "triangle")
+    two = dict(centres=[[0, 0], [3, 0]], orientations=[[0, 1]], model="2d", t_end=1)
+    _raises(ValueError, lambda: cohesion.school("swimmers", **two), "shape")
+    _raises(ValueError, lambda: cohesion.school("triangle", snapshots="yes"), "snapshots")
+    # No option that defaults to None takes a truth value.
+    _raises(ValueError, lambda: cohesion.heteroclinic(2.0, family=True), "family", "True")
+    _raises(ValueError, lambda: cohesion.simulate(1, 1, 0, t_end=3, output_dt=True), "output_dt", "True")
     _raises(ValueError, lambda: cohesion.simulate_swimmers([[0, 0], [1, 1]], [[0, 0], [0, 1]]), "zero length", "swimmer 1")
     _raises(ValueError, lambda: cohesion.simulate_swimmers([[0, 0], [1, 1]], [[0, 1, 0], [0, 1, 0]]), "shape")
     _raises(ValueError, lambda: cohesion.orbit_family(1, 1, 0, points=10**6), "points", "100000")

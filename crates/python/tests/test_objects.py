@@ -36,13 +36,10 @@ RESULTS = {
     "heteroclinic": lambda: cohesion.heteroclinic(2.0),
     "school": lambda: cohesion.school("triangle", t_end=2, snapshots=True, snapshot_dt=1),
     "milling": lambda: cohesion.milling((3, 5), stability=True),
+    "speed": lambda: cohesion.speed(points=5),
+    "phase_nonplanar": lambda: cohesion.phase_nonplanar([1.0, 1.5], [0.5, 1.0], 0.0, -15, [-15, 0]),
+    "refine_orbit_nonplanar": lambda: cohesion.refine_orbit_nonplanar(1.5, 1.0, 0.0, -15, -15),
 }
-if hasattr(cohesion, "speed"):
-    RESULTS["speed"] = lambda: cohesion.speed(points=5)
-if hasattr(cohesion, "phase_nonplanar"):
-    RESULTS["phase_nonplanar"] = lambda: cohesion.phase_nonplanar([1.0, 1.5], [0.5, 1.0], 0.0, -15, [-15, 0])
-if hasattr(cohesion, "refine_orbit_nonplanar"):
-    RESULTS["refine_orbit_nonplanar"] = lambda: cohesion.refine_orbit_nonplanar(1.5, 1.0, 0.0, -15, -15)
 
 
 @pytest.mark.parametrize("name", sorted(RESULTS))

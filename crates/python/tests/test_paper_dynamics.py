@@ -126,15 +126,13 @@ def test_school_metrics_of_an_aligned_lattice():
 
 def test_school_final_orientations_are_unit():
     s = cohesion.school("triangle", rows=3, spacing=2.0, t_end=5)
-    if not s.collisions:
-        pytest.skip("precondition: this run no longer ends at a located collision")
+    assert s.collisions, "precondition: the run ends at a located collision"
     np.testing.assert_allclose(np.linalg.norm(s.state[:, s.dim :], axis=1), 1.0, atol=1e-6)
 
 
 def test_rk4_orientations_are_unit_up_to_the_collision():
     s = cohesion.simulate(0.5, 0.0, 0.0, integrator="rk4", t_end=5)
-    if s.outcome != "collision":  # Fig. 8a collides
-        pytest.skip("precondition: Fig. 8a no longer collides under RK4")
+    assert s.outcome == "collision", "precondition: Fig. 8a collides"
     for k in (1, 2):
         np.testing.assert_allclose(np.linalg.norm(s.orientations(k), axis=1), 1.0, atol=1e-6)
 

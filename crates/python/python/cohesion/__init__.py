@@ -50,6 +50,8 @@ def defaults(study: str) -> dict:
     ``"school"``, ``"milling"``, ``"speed"``), as a dict: the library's, with those
     that are explicit arguments of the Python function at that function's default
     (``simulate``'s ``t_end`` is 60, the CLI's 100)."""
+    if not isinstance(study, str):
+        raise ValueError(f"study must be the name of a study, got {study!r}")
     d = dict(_core.defaults(study))
     function = _FUNCTIONS.get(study)
     if function is not None:

@@ -4,18 +4,54 @@ complex arrays, short reprs. Not part of the public API."""
 from __future__ import annotations
 
 import math
-import os
 import sys
 import time
 from typing import Any, Callable, Optional, Union
 
 import numpy as np
 
+from . import _core
+
 ProgressArg = Union[bool, Callable[[int, int], Any], None]
 
 
+def model_name(model: Any) -> str:
+    """`model` as the library spells it (``"3d"``, ``"2d"``, ``"ring"``; the parse is
+    case-blind, as the CLI's)."""
+    if not isinstance(model, str):
+        raise ValueError(f'model must be "3d", "2d" or "ring", got {model!r}')
+    return model.lower()
+
+
+def flag(name: str, value: Any) -> bool:
+    """`value` if it is True or False."""
+    if not isinstance(value, (bool, np.bool_)):
+        raise ValueError(f"{name} must be True or False, got {value!r}")
+    return bool(value)
+
+
+def whole(name: str, value: Any, least: int = 0) -> int:
+    """`value` if it is a whole number (an int, or anything with ``__index__``) of at
+    least `least` and at most 2⁶³ − 1."""
+    if isinstance(value, (bool, np.bool_)) or not hasattr(value, "__index__"):
+        raise ValueError(f"{name} must be a whole number, got {value!r}")
+    v = int(value.__index__())
+    if not least <= v < 2**63:
+        raise ValueError(f"{name} must be a whole number, at least {least}, got {v}")
+    return v
+
+
+def paper(dx: Any, dy: Any, dz: Any, dalpha_deg: Any, dbeta_deg: Any) -> list:
+    """The paper's five non-planar parameters as floats (body lengths, degrees)."""
+    names = ("dx", "dy", "dz", "dalpha_deg", "dbeta_deg")
+    return [scalar(n, v) for n, v in zip(names, (dx, dy, dz, dalpha_deg, dbeta_deg))]
+
+
 def scalar(name: str, value: Any) -> float:
-    """`value` as a float, or a ValueError naming `name`."""
+    """`value` as a float (a real number, not a bool or a string), or a ValueError
+    naming `name`."""
+    if isinstance(value, (bool, np.bool_, str, bytes)) or np.iscomplexobj(value):
+        raise ValueError(f"{name} must be a number, got {value!r}")
     try:
         x = float(value)
     except (TypeError, ValueError):
@@ -23,12 +59,18 @@ def scalar(name: str, value: Any) -> float:
     return x
 
 
+def _real(name: str, values: Any) -> np.ndarray:
+    """`values` as a float64 array, refusing what is not real numbers (strings,
+    None, complex, objects) rather than converting it."""
+    a = np.asarray(values)
+    if a.dtype.kind not in "biuf" or a.dtype.kind == "b":
+        raise ValueError(f"{name} must be real numbers, got {values!r}")
+    return np.ascontiguousarray(a, dtype=np.float64)
+
+
 def vector(name: str, values: Any) -> np.ndarray:
     """A 1-D float64 array of `values` (a scalar counts as one value)."""
-    try:
-        a = np.ascontiguousarray(np.atleast_1d(np.asarray(values, dtype=np.float64)))
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be numbers, got {values!r}") from None
+    a = np.atleast_1d(_real(name, values))
     if a.ndim != 1:
         raise ValueError(f"{name} must be 1-D, got an array of shape {a.shape}")
     if a.size == 0:
@@ -38,10 +80,7 @@ def vector(name: str, values: Any) -> np.ndarray:
 
 def rows(name: str, values: Any) -> np.ndarray:
     """An (N, d) float64 array with d = 2 or 3."""
-    try:
-        a = np.ascontiguousarray(np.asarray(values, dtype=np.float64))
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be numbers, got {values!r}") from None
+    a = _real(name, values)
     if a.ndim != 2 or a.shape[1] not in (2, 3) or a.shape[0] == 0:
         raise ValueError(f"{name} must be an (N, 2) or (N, 3) array, got shape {a.shape}")
     return a
@@ -62,15 +101,15 @@ def threads_arg(threads: Any) -> Optional[int]:
     """`threads` checked: None (one per core) or a whole number from 1 to 64 per core."""
     if threads is None:
         return None
-    if isinstance(threads, bool) or not isinstance(threads, (int, np.integer)):
+    if isinstance(threads, (bool, np.bool_)) or not hasattr(threads, "__index__"):
         raise ValueError(f"threads must be a whole number or None, got {threads!r}")
-    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
-    # The library's messages (cohesion_studies::sweep::SweepOptions::validate).
+    threads = int(threads.__index__())
+    # The library's limit and messages (cohesion_studies::sweep::SweepOptions::validate).
     if threads < 1:
         raise ValueError(f"threads must be at least 1, got {threads}")
-    if threads > 64 * cores:
-        raise ValueError(f"threads must be at most {64 * cores} (64 per core), got {threads}")
-    return int(threads)
+    if threads > _core.max_threads():
+        raise ValueError(f"threads must be at most {_core.max_threads()} (64 per core), got {threads}")
+    return threads
 
 
 def reporter(what: str, progress: ProgressArg) -> Optional[Callable[[int, int], None]]:

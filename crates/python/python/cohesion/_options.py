@@ -8,6 +8,14 @@ from __future__ import annotations
 
 from typing import Optional, TypedDict
 
+try:  # Python 3.11+
+    from typing import Unpack
+except ImportError:  # pragma: no cover - Python 3.9, 3.10
+    try:
+        from typing_extensions import Unpack
+    except ImportError:  # the annotations stay strings; get_type_hints needs typing_extensions
+        Unpack = None  # type: ignore[assignment]
+
 
 class ClassifyOptions(TypedDict, total=False):
     """The classifier's thresholds (``docs/classifier.md``)."""

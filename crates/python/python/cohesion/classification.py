@@ -3,14 +3,11 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Optional
+from typing import Optional
 
 from . import _core
-from ._common import scalar, short_repr
-from ._options import ClassifyOptions
-
-if TYPE_CHECKING:
-    from typing_extensions import Unpack
+from ._common import model_name, paper, scalar, short_repr
+from ._options import ClassifyOptions, Unpack
 
 _EVIDENCE = (
     "crossings",
@@ -53,7 +50,12 @@ class Classification:
             body lengths, self-intersections, heading reversals, mutual crossings,
             |F(q0)|, field evaluations; non-planar: returns, frequencies, rotation
             number, ...).
-        model, state: the model and the configuration classified.
+        model: the model (``"3d"``, ``"2d"``, ``"ring"``).
+        state: the planar configuration (dx, dy, dtheta) classified; empty for a
+            non-planar one, whose ``configuration`` has the paper's parameters
+            (``paper_parameters``, degrees) and the body-frame lift (``body_state``).
+        configuration: the fields that say what was classified, as the CLI writes
+            them (``state``; or ``paper_parameters`` and ``body_state``).
     """
 
     motion: str
@@ -63,24 +65,29 @@ class Classification:
     evidence: dict = field(repr=False)
     model: str = "3d"
     state: tuple = ()
+    configuration: dict = field(repr=False, default_factory=dict)
 
     @property
     def cohesive(self) -> bool:
-        """Whether the pair stays together (bounded motion)."""
-        return self.motion not in ("collision", "divergence", "overlap", "undetermined")
+        """Whether the pair stays together (the library's cohesive classes)."""
+        return self.motion in _COHESIVE
 
     def to_dict(self) -> dict:
-        """Everything as a plain dict (the CLI's ``classify --json`` fields)."""
+        """Everything as a plain dict: the fields of the CLI's ``classify --json``."""
         d = {"class": self.motion, "t_event": self.t_event, "period": self.period}
         d.update(self.evidence)
-        d.update(reason=self.reason, model=self.model, state=list(self.state))
+        d.update(reason=self.reason, model=self.model)
+        d.update(self.configuration)
         return d
 
     def __repr__(self) -> str:
         return short_repr(self, ["motion", "period", "t_event", "reason"])
 
 
-def _of(d: dict, keys: tuple, model: str, state: tuple) -> Classification:
+_COHESIVE = frozenset(_core.cohesive_classes())
+
+
+def _of(d: dict, keys: tuple, model: str, state: tuple, configuration: dict) -> Classification:
     return Classification(
         motion=d["class"],
         period=d.get("period"),
@@ -89,6 +96,7 @@ def _of(d: dict, keys: tuple, model: str, state: tuple) -> Classification:
         evidence={k: d.get(k) for k in keys},
         model=model,
         state=state,
+        configuration=configuration,
     )
 
 
@@ -116,8 +124,9 @@ def classify(dx: float, dy: float, dtheta: float, *, model: str = "3d", **option
         RuntimeError: the integration failed.
     """
     q = (scalar("dx", dx), scalar("dy", dy), scalar("dtheta", dtheta))
+    model = model_name(model)
     d = _core.classify(model, list(q), options)
-    return _of(d, _EVIDENCE, model, q)
+    return _of(d, _EVIDENCE, model, q, {"state": list(q)})
 
 
 def classify_nonplanar(
@@ -130,6 +139,8 @@ def classify_nonplanar(
     Classes: relative-periodic, complex-relative-periodic, quasi-periodic, bounded,
     collision, divergence, undetermined (or a planar class for a planar start).
     Options as for :func:`classify`; the model must be ``"3d"``."""
-    p = tuple(scalar(n, v) for n, v in zip(("dx", "dy", "dz", "dalpha_deg", "dbeta_deg"), (dx, dy, dz, dalpha_deg, dbeta_deg)))
-    d = _core.classify_nonplanar(model, list(p), options)
-    return _of(d, _NONPLANAR_EVIDENCE, model, p)
+    p = paper(dx, dy, dz, dalpha_deg, dbeta_deg)
+    model = model_name(model)
+    d = _core.classify_nonplanar(model, p, options)
+    configuration = {"paper_parameters": d["paper_parameters"], "body_state": list(d["body_state"])}
+    return _of(d, _NONPLANAR_EVIDENCE, model, (), configuration)

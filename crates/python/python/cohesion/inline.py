@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import _core
-from ._common import scalar
+from ._common import model_name, scalar
 
 
 @dataclass(frozen=True, eq=False)
@@ -29,6 +29,7 @@ def speed(*, model: str = "3d", min_separation: float = 1.001, max_separation: f
     `max_separation` (body lengths), with the paper's asymptotes; `model`: ``"3d"``,
     ``"2d"`` or ``"ring"``."""
     o = {"min_separation": scalar("min_separation", min_separation), "max_separation": scalar("max_separation", max_separation), "points": points}
+    model = model_name(model)
     s = _core.speed(model, o)["samples"]
 
     def col(key: str) -> np.ndarray:

@@ -9,7 +9,7 @@ from typing import Any, Optional
 import numpy as np
 
 from . import _core
-from ._common import complex_array, scalar, short_repr
+from ._common import complex_array, flag, model_name, paper, scalar, short_repr
 
 
 @dataclass(frozen=True, eq=False)
@@ -79,7 +79,7 @@ def refine_orbit(dx: float, dy: float, dtheta: float, *, model: str = "3d", rtol
     ``"ring"``; `rtol`: integration tolerance (absolute: 1e-2 of it; rings raise it
     to the floor of their finite-difference Jacobian). Raises RuntimeError if the
     motion there is not periodic."""
-    return _orbit(_core.refine_orbit(model, _q(dx, dy, dtheta), {"rtol": scalar("rtol", rtol)}))
+    return _orbit(_core.refine_orbit(model_name(model), _q(dx, dy, dtheta), {"rtol": scalar("rtol", rtol)}))
 
 
 @dataclass(frozen=True, eq=False)
@@ -124,8 +124,8 @@ def orbit_family(
     or the start reaches contact; `multipliers`: also each member's Floquet
     multipliers. `model`: ``"3d"``, ``"2d"`` or ``"ring"``; `rtol`: integration
     tolerance of the start's refinement and of the members."""
-    o = {"points": points, "step": step, "max_half_period": max_half_period, "rtol": rtol, "multipliers": multipliers}
-    d = _core.orbit_family(model, _q(dx, dy, dtheta), o)
+    o = {"points": points, "step": step, "max_half_period": max_half_period, "rtol": rtol, "multipliers": flag("multipliers", multipliers)}
+    d = _core.orbit_family(model_name(model), _q(dx, dy, dtheta), o)
     ms = d["members"]
     mult = None
     if multipliers:
@@ -185,8 +185,8 @@ def refine_orbit_nonplanar(
     multipliers and screw drift. `rtol`: integration tolerance; `model` must be
     ``"3d"``. Raises RuntimeError if the motion there is not a relative periodic
     orbit."""
-    p = [scalar(n, v) for n, v in zip(("dx", "dy", "dz", "dalpha_deg", "dbeta_deg"), (dx, dy, dz, dalpha_deg, dbeta_deg))]
-    r = _core.refine_orbit_nonplanar(model, p, {"rtol": scalar("rtol", rtol)})
+    p = paper(dx, dy, dz, dalpha_deg, dbeta_deg)
+    r = _core.refine_orbit_nonplanar(model_name(model), p, {"rtol": scalar("rtol", rtol)})
     return NonPlanarOrbit(
         period=r["period"],
         shift=r["shift"],

@@ -9,7 +9,7 @@ from typing import Any, Optional
 import numpy as np
 
 from . import _core
-from ._common import complex_array, scalar, short_repr
+from ._common import complex_array, model_name, scalar, short_repr
 
 
 @dataclass(frozen=True, eq=False)
@@ -44,7 +44,7 @@ def equilibria(*, model: str = "3d") -> list:
     grid of starts) and representatives of the continua (the in-line family and the
     Δθ = 0 locus with its branch points), each with its eigenvalues."""
     out = []
-    for e in _core.equilibria(model):
+    for e in _core.equilibria(model_name(model)):
         out.append(
             Equilibrium(
                 kind=e["kind"],
@@ -143,6 +143,7 @@ def boundary(*, model: str = "3d", max_separation: float = 50.0) -> Boundary:
     continued until |Δy| reaches `max_separation` (body lengths, above 1).
     `model`: ``"3d"``, ``"2d"`` or ``"ring"`` (the rings' locus starts from its
     crossings of the side-by-side axis)."""
+    model = model_name(model)
     d = _core.boundary(model, {"max_separation": scalar("max_separation", max_separation)})
     return Boundary(
         branches=[_branch(b) for b in d["branches"]],
@@ -203,6 +204,7 @@ def heteroclinic(dy: float, *, model: str = "3d", curve: Optional[str] = None, f
     ``"2d"`` or ``"ring"``; `curve`: ``"boundary"``, ``"in-line"`` or None (the
     one with a saddle at `dy`, the boundary first)."""
     o = {"dy": scalar("dy", dy), "curve": curve, "family": family}
+    model = model_name(model)
     d = _core.heteroclinic(model, o)
     conns = []
     for c in d["branches"]:

@@ -2,17 +2,15 @@
 
 from __future__ import annotations
 
+import inspect
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any, Optional
+from typing import Any, Optional
 
 import numpy as np
 
 from . import _core
-from ._common import ProgressArg, reporter, rows, scalar
-from ._options import SchoolOptions
-
-if TYPE_CHECKING:
-    from typing_extensions import Unpack
+from ._common import flag, model_name, ProgressArg, reporter, rows, scalar, whole
+from ._options import SchoolOptions, Unpack
 
 
 @dataclass(frozen=True, eq=False)
@@ -51,27 +49,51 @@ class School:
         return self.metrics["t"]
 
 
-_ARRANGEMENTS = ("triangle", "diamond", "ring", "octahedron", "sphere", "swimmers")
 
 
-def _arrangement(kind: str, rows_: int, spacing: float, n: int, radius: float, density: float, noise: float, seed: int, centres: Any, orientations: Any) -> dict:
-    rows_, n, seed = _whole("rows", rows_), _whole("n", n), _whole("seed", seed)
-    spacing, radius = scalar("spacing", spacing), scalar("radius", radius)
-    density, noise = scalar("density", density), scalar("noise", noise)
-    if kind in ("triangle", "diamond"):
-        return {"kind": kind, "rows": rows_, "spacing": spacing}
-    if kind == "octahedron":
-        return {"kind": kind, "layers": rows_, "spacing": spacing}
+#: The parameters of each arrangement (the others must keep their defaults).
+_PARAMETERS = {
+    "triangle": ("rows", "spacing"),
+    "diamond": ("rows", "spacing"),
+    "octahedron": ("rows", "spacing"),
+    "ring": ("n", "radius"),
+    "sphere": ("n", "density", "noise", "seed"),
+    "swimmers": ("centres", "orientations"),
+}
+
+
+def _arrangement(kind: str, given: dict) -> dict:
+    """The library's arrangement of `kind` from the keyword arguments `given` (name →
+    value, all of them): a parameter of another arrangement that is not at its
+    default is refused rather than ignored."""
+    if kind not in _PARAMETERS:
+        raise ValueError(f"arrangement must be one of {', '.join(_PARAMETERS)}, got {kind!r}")
+    defaults = {k: p.default for k, p in inspect.signature(school).parameters.items()}
+    for k, v in given.items():
+        if k not in _PARAMETERS[kind] and not (v is defaults[k] or (v is not None and v == defaults[k])):
+            raise ValueError(
+                f"{k} is not a parameter of the {kind} arrangement (it takes {', '.join(_PARAMETERS[kind])}), got {k}={v!r}"
+            )
+    g = given
+    if kind in ("triangle", "diamond", "octahedron"):
+        size = "layers" if kind == "octahedron" else "rows"
+        return {"kind": kind, size: whole("rows", g["rows"]), "spacing": scalar("spacing", g["spacing"])}
     if kind == "ring":
-        return {"kind": kind, "n": n, "radius": radius}
+        return {"kind": kind, "n": whole("n", g["n"]), "radius": scalar("radius", g["radius"])}
     if kind == "sphere":
-        return {"kind": kind, "n": n, "density": density, "noise": noise, "seed": seed}
-    if kind == "swimmers":
-        if centres is None or orientations is None:
-            raise ValueError('arrangement="swimmers" needs centres and orientations')
-        c, o = rows("centres", centres), rows("orientations", orientations)
-        return {"kind": kind, "swimmers": [{"centre": a.tolist(), "orientation": b.tolist()} for a, b in zip(c, o)]}
-    raise ValueError(f"arrangement must be one of {', '.join(_ARRANGEMENTS)}, got {kind!r}")
+        return {
+            "kind": kind,
+            "n": whole("n", g["n"]),
+            "density": scalar("density", g["density"]),
+            "noise": scalar("noise", g["noise"]),
+            "seed": whole("seed", g["seed"]),
+        }
+    if g["centres"] is None or g["orientations"] is None:
+        raise ValueError('arrangement="swimmers" needs centres and orientations')
+    c, o = rows("centres", g["centres"]), rows("orientations", g["orientations"])
+    if c.shape != o.shape:
+        raise ValueError(f"centres and orientations must have one shape, got {c.shape} and {o.shape}")
+    return {"kind": kind, "swimmers": [{"centre": a.tolist(), "orientation": b.tolist()} for a, b in zip(c, o)]}
 
 
 def school(
@@ -112,8 +134,10 @@ def school(
 
     Ctrl-C stops the run between metric rows and raises KeyboardInterrupt.
     """
-    a = _arrangement(arrangement, rows, spacing, n, radius, density, noise, seed, centres, orientations)
-    d = _core.school(a, dict(options, model=model), snapshots, reporter("school", progress))
+    given = {"rows": rows, "spacing": spacing, "n": n, "radius": radius, "density": density, "noise": noise, "seed": seed}
+    a = _arrangement(arrangement, dict(given, centres=centres, orientations=orientations))
+    o = dict(options, model=model_name(model))
+    d = _core.school(a, o, flag("snapshots", snapshots), reporter("school", progress))
     return School(
         metrics=d["metrics"],
         sizes=d["sizes"],
@@ -158,7 +182,8 @@ def milling(n: Any, *, model: str = "3d", stability: bool = False, progress: Pro
     ``"3d"`` or ``"2d"``; `progress`: True for a progress line on stderr, or
     ``callable(done, total)`` (one item per ring size). Ctrl-C stops between sizes."""
     lo, hi = _range(n)
-    o = {"model": model, "n_min": lo, "n_max": hi, "stability": stability}
+    model = model_name(model)
+    o = {"model": model, "n_min": lo, "n_max": hi, "stability": flag("stability", stability)}
     t = _core.milling(o, reporter("milling", progress))
     r = t["rows"]
 
@@ -183,21 +208,8 @@ def milling(n: Any, *, model: str = "3d", stability: bool = False, progress: Pro
 def _range(n: Any) -> tuple:
     """`n` as (lo, hi): a size, or a pair of sizes."""
     if np.ndim(n) == 0:
-        return _size(n), _size(n)
+        return whole("n", n), whole("n", n)
     pair = tuple(n)
     if len(pair) != 2:
         raise ValueError(f"n must be a ring size or a range (lo, hi), got {n!r}")
-    return _size(pair[0]), _size(pair[1])
-
-
-def _size(n: Any) -> int:
-    if isinstance(n, bool) or not isinstance(n, (int, np.integer)):
-        raise ValueError(f"n must be whole numbers, got {n!r}")
-    return int(n)
-
-
-def _whole(name: str, v: Any) -> int:
-    """`v` if it is a whole number, not negative."""
-    if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v < 0:
-        raise ValueError(f"{name} must be a whole number, at least 0, got {v!r}")
-    return int(v)
+    return whole("n", pair[0]), whole("n", pair[1])

@@ -3,16 +3,13 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any, Optional
+from typing import Any, Optional
 
 import numpy as np
 
 from . import _core
-from ._common import rows, scalar, short_repr
-from ._options import SimulateOptions
-
-if TYPE_CHECKING:
-    from typing_extensions import Unpack
+from ._common import model_name, rows, scalar, short_repr, whole
+from ._options import SimulateOptions, Unpack
 
 
 @dataclass(frozen=True, eq=False)
@@ -56,6 +53,7 @@ class Simulation:
         return self.states[:, k : k + self.dim]
 
     def _column(self, swimmer: int) -> int:
+        swimmer = whole("swimmer", swimmer)
         if not 1 <= swimmer <= self.swimmers:
             raise ValueError(f"swimmer must be between 1 and {self.swimmers}, got {swimmer}")
         return 2 * self.dim * (swimmer - 1)
@@ -115,6 +113,7 @@ def simulate(
     Returns:
         A :class:`Simulation`.
     """
+    model = model_name(model)
     given = [v is not None for v in (dz, dalpha_deg, dbeta_deg)]
     o = dict(options, t_end=t_end, integrator=integrator)
     if any(given):
@@ -145,4 +144,4 @@ def simulate_swimmers(
     and the options as for :func:`simulate`."""
     c, n = rows("centres", centres), rows("orientations", orientations)
     o = dict(options, t_end=t_end, integrator=integrator)
-    return _of(_core.simulate(model, o, centres=c, orientations=n))
+    return _of(_core.simulate(model_name(model), o, centres=c, orientations=n))

@@ -4,16 +4,13 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any, Optional
+from typing import Any, Optional
 
 import numpy as np
 
 from . import _core
-from ._common import ProgressArg, reporter, scalar, threads_arg, vector
-from ._options import ClassifyOptions
-
-if TYPE_CHECKING:
-    from typing_extensions import Unpack
+from ._common import model_name, ProgressArg, reporter, scalar, threads_arg, vector, whole
+from ._options import ClassifyOptions, Unpack
 
 #: The class names in code order: ``PhaseDiagram.codes == k`` is class
 #: ``CLASS_NAMES[k]``; the last, ``"error"``, marks a point whose classification failed.
@@ -26,9 +23,7 @@ def axis(start: float, stop: float, count: int) -> np.ndarray:
     differ in the last bit, which can move a point across a class boundary). As in
     the CLI, the bounds are finite, not reversed, the values distinct, and one value
     needs start = stop."""
-    if isinstance(count, bool) or not isinstance(count, (int, np.integer)) or count < 0:
-        raise ValueError(f"count must be a whole number, got {count!r}")
-    return _core.axis(scalar("start", start), scalar("stop", stop), int(count))
+    return _core.axis(scalar("start", start), scalar("stop", stop), whole("count", count))
 
 
 class _Classes:
@@ -117,6 +112,7 @@ def phase(
     Ctrl-C stops the sweep between points and raises KeyboardInterrupt.
     """
     xs, ys, ts = vector("dx", dx), vector("dy", dy), vector("dtheta", dtheta)
+    model = model_name(model)
     d = _core.phase(model, xs, ys, ts, threads_arg(threads), reporter("phase", progress), options)
     shape = (ts.size, ys.size, xs.size)
 
