@@ -72,16 +72,9 @@ pub fn to_cli_with(e: StudyError, extra: &[(&str, &str)]) -> anyhow::Error {
         },
         e => e,
     };
-    if let StudyError::TooLarge {
-        option,
-        value,
-        requested,
-        unit: "bytes of memory",
-        limit,
-    } = &e
-    {
+    if let Some((option, value, requested, limit)) = e.memory_refusal() {
         let flag = flag_with(option, extra);
-        return anyhow::anyhow!("{flag} = {value} {}", over_budget(*requested, *limit));
+        return anyhow::anyhow!("{flag} = {value} {}", over_budget(requested, limit));
     }
     let msg = e.to_string();
     if let Some(name) = model_parameter(&e)

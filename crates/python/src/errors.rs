@@ -9,18 +9,11 @@ use pyo3::exceptions::{PyKeyboardInterrupt, PyRuntimeError, PyValueError};
 
 /// The exception of a study's error.
 pub fn to_py(e: StudyError) -> PyErr {
-    if let StudyError::TooLarge {
-        option,
-        value,
-        requested,
-        unit: "bytes of memory",
-        limit,
-    } = &e
-    {
+    if let Some((option, value, requested, limit)) = e.memory_refusal() {
         return PyValueError::new_err(format!(
             "{option} = {value} needs about {} of memory, above the budget of {} (80 % of the available memory, or of the room under ulimit -v)",
-            human(*requested),
-            human(*limit)
+            human(requested),
+            human(limit)
         ));
     }
     match e {

@@ -96,6 +96,21 @@ impl StudyError {
         }
     }
 
+    /// A refusal of memory ([`StudyError::TooLarge`] in bytes of memory, from a
+    /// [`crate::Budget`]): the option, its value, the bytes asked for and the budget.
+    pub fn memory_refusal(&self) -> Option<(&'static str, &str, u128, u128)> {
+        match self {
+            StudyError::TooLarge {
+                option,
+                value,
+                requested,
+                unit: "bytes of memory",
+                limit,
+            } => Some((option, value, *requested, *limit)),
+            _ => None,
+        }
+    }
+
     /// The option at fault, if the error names one.
     pub fn option(&self) -> Option<&'static str> {
         match self {
