@@ -47,8 +47,14 @@ where
         }
         // A whole number: a Python int or anything with `__index__` (NumPy's).
         if !flag && d.is_instance_of::<PyInt>() {
-            match v.extract::<i128>() {
-                Ok(i) if i >= 0 => clean.set_item(&k, i)?,
+            // A float is not whole, even if Python < 3.10 would convert it (`__int__`).
+            let index = if v.is_instance_of::<PyFloat>() {
+                None
+            } else {
+                v.extract::<i128>().ok()
+            };
+            match index {
+                Some(i) if i >= 0 => clean.set_item(&k, i)?,
                 _ => {
                     return Err(value(format!(
                         "{k} must be a whole number, at least 0, got {}",
