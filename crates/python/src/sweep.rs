@@ -38,7 +38,7 @@ pub fn phase<'py>(
     let o: ClassifyOptions = from_kwargs(py, options)?;
     study(o.validate())?;
     let (xs, ys, ts) = (dx.as_slice()?, dy.as_slice()?, dtheta.as_slice()?);
-    let n = grid_size(&[("dtheta", ts), ("dy", ys), ("dx", xs)])?;
+    let n = grid_size::<[f64; 3], Classification>(&[("dtheta", ts), ("dy", ys), ("dx", xs)])?;
     let mut points = Vec::with_capacity(n);
     for &t in ts {
         for &y in ys {
@@ -83,7 +83,7 @@ pub fn phase_nonplanar<'py>(
         ("dy", ys),
         ("dx", xs),
     ];
-    let n = grid_size(&axes)?;
+    let n = grid_size::<PaperParameters, NonPlanarClassification>(&axes)?;
     let mut points = Vec::with_capacity(n);
     for &b in be {
         for &a in al {
@@ -104,8 +104,10 @@ pub fn phase_nonplanar<'py>(
 }
 
 /// The number of points of the product of the named value lists: each non-empty and
-/// finite, the product within the sweep's limit and the memory budget.
-fn grid_size(axes: &[(&'static str, &[f64])]) -> PyResult<usize> {
+/// finite, the product within the sweep's limit and the memory budget (the sweep's
+/// points `P` and results `R`, and the 18 bytes of the arrays returned per point: a
+/// code, a period, an event time).
+fn grid_size<P, R>(axes: &[(&'static str, &[f64])]) -> PyResult<usize> {
     for &(name, v) in axes {
         finite(name, v)?;
         study(cohesion_studies::at_least(name, v.len(), 1))?;
@@ -113,7 +115,7 @@ fn grid_size(axes: &[(&'static str, &[f64])]) -> PyResult<usize> {
     let names: Vec<&str> = axes.iter().map(|a| a.0).collect();
     let sizes: Vec<usize> = axes.iter().map(|a| a.1.len()).collect();
     let n = study(product("grid", &names, &sizes))?;
-    let each = bytes_per_point::<PaperParameters, NonPlanarClassification>() + 18;
+    let each = bytes_per_point::<P, R>() + 18;
     study(Budget::of_machine(None).check("grid", describe(&names, &sizes), n as u128, each))?;
     Ok(n)
 }

@@ -3,7 +3,6 @@ complex arrays, short reprs. Not part of the public API."""
 
 from __future__ import annotations
 
-import math
 import sys
 import time
 from typing import Any, Callable, Optional, Union
@@ -91,10 +90,6 @@ def complex_array(pairs: Any) -> np.ndarray:
     a = np.asarray(pairs, dtype=np.float64).reshape(-1, 2)
     return a[:, 0] + 1j * a[:, 1]
 
-
-def optional_float(v: Optional[float]) -> float:
-    """`v`, or NaN for None."""
-    return math.nan if v is None else float(v)
 
 
 def threads_arg(threads: Any) -> Optional[int]:
