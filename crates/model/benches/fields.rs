@@ -1,5 +1,6 @@
 //! Benchmarks of the vector fields: the reduced planar pair field (with and without
-//! its Jacobian) and the N-swimmer field at N = 2, 100, 1000.
+//! its Jacobian), the N-swimmer field at N = 2, 100, 1000, and the vortex-ring pair
+//! field (closed form against the discretised double sum).
 //!
 //! Run with `cargo bench -p cohesion-model --bench fields`; criterion reports the time
 //! per evaluation and, through `Throughput::Elements`, evaluations (or swimmers) per
@@ -57,14 +58,42 @@ fn group(c: &mut Criterion) {
     g.finish();
 }
 
+/// The ring pair field: the closed-form model (fitting points by distance) against the
+/// discretised double sum it replaced (M = 64), in one process, with the error of each
+/// against the continuous limit (the closed form fitted over 2048 points) printed
+/// first.
 fn rings(c: &mut Criterion) {
+    use cohesion_model::ring::CoreModel;
+    use cohesion_model::ring::discrete::DiscreteRingPair;
     let pair = cohesion_model::RingPair {
         model: cohesion_model::RingModel::standard(),
     };
+    let discrete = DiscreteRingPair::new(64, 0.1, CoreModel::Uniform).expect("valid model");
+    let limit = cohesion_model::RingPair {
+        model: cohesion_model::RingModel {
+            points: 2048,
+            ..pair.model
+        },
+    };
     let q = [1.6, 0.4, 0.3];
+    let f = limit.field(&q);
+    let err = |g: [f64; 3]| (0..3).map(|k| (g[k] - f[k]).powi(2)).sum::<f64>().sqrt();
+    eprintln!(
+        "ring pair field at {q:?}: error against the continuous limit: closed form {:.2e}, discrete double sum {:.2e}",
+        err(pair.field(&q)),
+        err(discrete.field(&q))
+    );
     let mut g = c.benchmark_group("ring_pair_m64");
     g.throughput(Throughput::Elements(1));
-    g.bench_function("field", |b| b.iter(|| pair.field(black_box(&q))));
+    g.bench_function("closed_form_field", |b| {
+        b.iter(|| pair.field(black_box(&q)))
+    });
+    g.bench_function("closed_form_field_and_jacobian", |b| {
+        b.iter(|| pair.field_and_jacobian(black_box(&q)))
+    });
+    g.bench_function("discrete_field", |b| {
+        b.iter(|| discrete.field(black_box(&q)))
+    });
     g.finish();
 }
 

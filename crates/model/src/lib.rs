@@ -18,7 +18,8 @@
 //! * [`nonplanar`]: the S¹-equivariant non-planar pair field, its invariants and reconstruction;
 //! * [`pair`]: pair configurations (planar and non-planar) and the reduction map;
 //! * [`locus`]: the Δθ = 0 locus of relative equilibria as a continuation problem;
-//! * [`ring`]: short, fat swimmers as thin vortex rings of fixed shape;
+//! * [`ring`]: short, fat swimmers as thin vortex rings of fixed shape, with the
+//!   closed-form ring velocity and a Jacobian by [`dual`] numbers;
 //! * [`school`], [`metrics`], [`tree`]: initial arrangements of schools, their group
 //!   structure, and Barnes–Hut summation for large groups;
 //! * [`contact`]: collision and divergence events;
@@ -28,6 +29,7 @@
 #![warn(missing_docs)]
 
 pub mod contact;
+pub mod dual;
 pub mod dynamics;
 mod error;
 pub mod fmm;

@@ -8,8 +8,7 @@ use nalgebra::Vector2;
 use crate::contact::{Contact, segment_distance};
 use crate::dynamics::VectorField;
 use crate::kernel::Kernel;
-use crate::planar::{PairKinematics, PlanarPair, heading, perp};
-use crate::ring::RingPair;
+use crate::planar::{PairKinematics, PlanarPair, heading};
 
 /// A model of a planar pair in the reduced coordinates (Δx, Δy, Δθ) of
 /// [`crate::planar`].
@@ -22,12 +21,6 @@ pub trait PairModel: VectorField + Copy + Send + Sync {
     fn kinematics(&self, q: &[f64; 3]) -> PairKinematics;
     /// The collision event function at q: positive apart, zero at contact.
     fn gap(&self, contact: &Contact, q: &[f64; 3]) -> f64;
-    /// The smallest relative integration tolerance at which the variational equations
-    /// of this model can be integrated: 0 for an analytic Jacobian; for a
-    /// finite-difference one, the level of its noise.
-    fn variational_rtol_floor(&self) -> f64 {
-        0.0
-    }
 }
 
 impl<K: Kernel> PairModel for PlanarPair<K> {
@@ -52,40 +45,6 @@ impl<K: Kernel> PairModel for PlanarPair<K> {
             .map(|r| r.norm())
             .fold(f64::INFINITY, f64::min);
         let ds = segment_distance(&b1, &f1, &b2, &f2);
-        (dc - contact.charge_distance).min(ds - contact.body_distance)
-    }
-}
-
-impl PairModel for RingPair {
-    fn name(&self) -> &'static str {
-        "ring"
-    }
-    /// The central-difference Jacobian (step 1e-6) carries relative noise of ~1e-10;
-    /// below 1e-9 the variational integration's step size collapses.
-    fn variational_rtol_floor(&self) -> f64 {
-        1e-9
-    }
-    fn field(&self, q: &[f64; 3]) -> [f64; 3] {
-        RingPair::field(self, q)
-    }
-    fn kinematics(&self, q: &[f64; 3]) -> PairKinematics {
-        RingPair::kinematics(self, q)
-    }
-    /// A ring whose normal lies in the plane of motion meets the plane in its diameter
-    /// perpendicular to the normal, with the two vortex cores at its ends; the rings
-    /// touch when their cores come within the charge distance or their discs (closest
-    /// along those diameters, by the symmetry about the plane) within the body distance.
-    fn gap(&self, contact: &Contact, q: &[f64; 3]) -> f64 {
-        let a = self.model.radius;
-        let (t1, t2) = (perp(&Vector2::new(0.0, 1.0)), perp(&heading(q[2])));
-        let d = Vector2::new(q[0], q[1]);
-        let (p1, m1) = (t1 * a, -t1 * a);
-        let (p2, m2) = (d + t2 * a, d - t2 * a);
-        let dc = [p1 - p2, p1 - m2, m1 - p2, m1 - m2]
-            .iter()
-            .map(|r| r.norm())
-            .fold(f64::INFINITY, f64::min);
-        let ds = segment_distance(&m1, &p1, &m2, &p2);
         (dc - contact.charge_distance).min(ds - contact.body_distance)
     }
 }

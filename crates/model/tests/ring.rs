@@ -9,40 +9,50 @@
 //!   motion are exact; n → −n reverses the field.
 
 use cohesion_model::nalgebra::Vector3;
+use cohesion_model::ring::discrete::discrete_self_speed;
 use cohesion_model::ring::{CoreModel, RingModel, kelvin_speed};
 use cohesion_model::{Rings, VectorField};
 
 #[test]
-fn discrete_ring_speed_converges_towards_kelvin() {
-    let core = 0.1;
+fn ring_speed_is_kelvins_within_the_thin_core_error() {
+    // The continuous cut-off ring (closed form) at Γ = 1 against Kelvin's formula: they
+    // differ by the thin-core error O((μ/a)² ln(a/μ)) of the asymptote, which falls
+    // with the core size.
     let mut errs = Vec::new();
-    for m in [16usize, 32, 64, 128, 256] {
-        let mut r = RingModel::new(m, core, CoreModel::Uniform).unwrap();
+    for core in [0.2, 0.1, 0.05, 0.025] {
+        let mut r = RingModel::new(64, core, CoreModel::Uniform).unwrap();
         r.circulation = 1.0;
-        let u = r.self_speed();
         let k = kelvin_speed(1.0, 0.5, core, CoreModel::Uniform);
-        errs.push((m, (u - k) / k));
+        errs.push(((r.self_speed() - k) / k).abs());
     }
-    // Converges (the differences between successive M shrink) to within the thin-core
-    // error O((μ/a)² ln(a/μ)) of Kelvin's formula.
-    for w in errs.windows(3) {
-        let (d1, d2) = ((w[1].1 - w[0].1).abs(), (w[2].1 - w[1].1).abs());
-        assert!(d2 < d1 || d2 < 1e-9, "{errs:?}");
+    eprintln!("relative difference from Kelvin's speed by δ = 0.2 … 0.025: {errs:?}");
+    assert!(errs[1] < 5e-3, "δ = 0.1: {}", errs[1]);
+    for w in errs.windows(2) {
+        assert!(w[1] < 0.5 * w[0], "{errs:?}");
     }
-    // Measured: −18.7 %, −5.5 %, −0.53 %, −0.152 %, −0.151 % for M = 16 … 256: the
-    // discretisation error falls faster than any power once the spacing is below the
-    // cut-off, leaving the O((μ/a)²) thin-core difference from Kelvin's formula.
-    let last = errs.last().unwrap().1;
-    assert!(
-        last.abs() < 5e-3,
-        "relative difference from Kelvin at M = 256: {last}"
-    );
-    let (d128, d256) = (errs[3].1, errs[4].1);
-    assert!(
-        (d128 - d256).abs() < 1e-4,
-        "converged in M: {d128} vs {d256}"
-    );
-    eprintln!("relative difference from Kelvin's speed by M: {errs:?}");
+}
+
+#[test]
+fn discrete_ring_speed_converges_to_the_closed_form() {
+    // The M-point sum is the trapezoidal rule of the ring integral: its self-speed
+    // converges to the continuous one faster than any power once the spacing 2πa/M is
+    // below the cut-off μ ≈ 0.047.
+    let mut r = RingModel::standard();
+    r.circulation = 1.0;
+    let exact = r.self_speed();
+    let errs: Vec<(usize, f64)> = [16usize, 32, 64, 128, 256, 512]
+        .iter()
+        .map(|&m| {
+            let mut d = RingModel::new(m, 0.1, CoreModel::Uniform).unwrap();
+            d.circulation = 1.0;
+            (m, (discrete_self_speed(&d) - exact).abs() / exact)
+        })
+        .collect();
+    eprintln!("discrete self-speed error by M: {errs:?}");
+    for w in errs.windows(2) {
+        assert!(w[1].1 < 0.5 * w[0].1 || w[1].1 < 1e-13, "{errs:?}");
+    }
+    assert!(errs[5].1 < 1e-12, "M = 512: {errs:?}");
 }
 
 #[test]
@@ -52,7 +62,8 @@ fn isolated_calibrated_ring_moves_at_unit_speed() {
     // which the N-ring field relies on.
     let pts = r.points(&Vector3::zeros(), &Vector3::z());
     for (y, _) in &pts {
-        assert!((r.induced(&pts, y) - Vector3::z()).norm() < 1e-12);
+        let u = r.velocity(&Vector3::zeros(), &Vector3::z(), y);
+        assert!((u - Vector3::z()).norm() < 1e-12, "{u:?}");
     }
     let f = Rings { model: r, count: 1 };
     let n = Vector3::new(0.3, -0.8, 0.2).normalize();
@@ -85,7 +96,6 @@ fn rigid_fit_is_exact_for_rigid_fields() {
 #[test]
 fn far_field_is_a_dipole() {
     let r = RingModel::standard();
-    let pts = r.points(&Vector3::zeros(), &Vector3::z());
     let m = Vector3::z() * (r.circulation * std::f64::consts::PI * 0.25);
     for dir in [
         Vector3::new(1.0, 0.0, 0.0),
@@ -96,7 +106,7 @@ fn far_field_is_a_dipole() {
         let x = dir * 40.0;
         let rhat = dir;
         let dip = (rhat * (3.0 * m.dot(&rhat)) - m) / (4.0 * std::f64::consts::PI * 40f64.powi(3));
-        let u = r.induced(&pts, &x);
+        let u = r.velocity(&Vector3::zeros(), &Vector3::z(), &x);
         assert!(
             (u - dip).norm() < 2e-3 * dip.norm(),
             "{u:?} vs dipole {dip:?}"
@@ -300,7 +310,6 @@ fn long_run_keeps_the_normals_unit() {
 fn far_field_matches_a_source_sink_swimmer_of_equal_moment() {
     use cohesion_model::{Kernel3d, Swimmer, flow_velocity};
     let r = RingModel::standard();
-    let pts = r.points(&Vector3::zeros(), &Vector3::z());
     let sw = [Swimmer::new(0, Vector3::zeros(), Vector3::z()).unwrap()];
     let scale = r.circulation * std::f64::consts::PI * 0.25 / (4.0 * std::f64::consts::PI);
     for dir in [
@@ -308,7 +317,7 @@ fn far_field_matches_a_source_sink_swimmer_of_equal_moment() {
         Vector3::new(0.3, 0.4, 0.866).normalize(),
     ] {
         let x = dir * 50.0;
-        let ring = r.induced(&pts, &x);
+        let ring = r.velocity(&Vector3::zeros(), &Vector3::z(), &x);
         let ss = flow_velocity::<Kernel3d, 3>(&sw, &x) * scale;
         assert!((ring - ss).norm() < 2e-3 * ss.norm(), "{ring:?} vs {ss:?}");
     }

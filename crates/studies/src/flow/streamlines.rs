@@ -122,7 +122,6 @@ struct Field {
     swimmer3: [Swimmer<3>; 1],
     swimmer2: [Swimmer<2>; 1],
     ring: RingModel,
-    ring_pts: Vec<(Vector3<f64>, Vector3<f64>)>,
 }
 
 impl Field {
@@ -133,7 +132,6 @@ impl Field {
             plane,
             swimmer3: [Swimmer::new(0, Vector3::zeros(), Vector3::z())?],
             swimmer2: [Swimmer::new(0, Vector2::zeros(), Vector2::new(0.0, 1.0))?],
-            ring_pts: ring.points(&Vector3::zeros(), &Vector3::z()),
             ring,
         })
     }
@@ -150,7 +148,7 @@ impl Field {
                 let w = flow_velocity::<Kernel2d, 2>(&self.swimmer2, &Vector2::new(s, t));
                 Vector3::new(w.x, 0.0, w.y)
             }
-            ModelKind::Ring => self.ring.induced(&self.ring_pts, &p),
+            ModelKind::Ring => self.ring.velocity(&Vector3::zeros(), &Vector3::z(), &p),
         };
         match self.plane {
             Plane::Side => (u.x, u.z),

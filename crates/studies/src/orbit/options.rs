@@ -8,8 +8,7 @@ use crate::error::{Result, at_least, at_most, positive};
 #[serde(default, deny_unknown_fields)]
 pub struct RefineOptions {
     /// Relative tolerance of the shooting integrations and of the monodromy matrix
-    /// (absolute: 1e-2 of it). A model with a finite-difference Jacobian (rings)
-    /// raises it to its floor.
+    /// (absolute: 1e-2 of it).
     pub rtol: f64,
 }
 

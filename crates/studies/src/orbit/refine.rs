@@ -51,8 +51,7 @@ pub fn refine_model(model: ModelKind, guess: [f64; 3], o: &RefineOptions) -> Res
     crate::with_pair!(model, pair => refine_pair(model, pair, guess, o))
 }
 
-/// Refines the orbit through (or near) `guess` for any pair model with a Jacobian
-/// (the vortex rings use a finite-difference one).
+/// Refines the orbit through (or near) `guess` for any pair model with a Jacobian.
 pub fn refine_pair<P: PairModel + Jacobian>(
     model: ModelKind,
     pair: P,
@@ -63,8 +62,7 @@ pub fn refine_pair<P: PairModel + Jacobian>(
         finite(n, v)?;
     }
     o.validate()?;
-    // A finite-difference Jacobian (rings) bounds the attainable tolerance.
-    let rtol = o.rtol.max(pair.variational_rtol_floor());
+    let rtol = o.rtol;
     let (c, symmetry, p) = symmetric_start(&pair, guess, rtol)?;
     let nr = half_period_shooting(&pair, &p, symmetry, c.crossings[1] - c.crossings[0], rtol)?;
     let tau = nr.x[0];

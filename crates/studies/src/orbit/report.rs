@@ -56,8 +56,8 @@ pub struct OrbitReport {
     pub monodromy: Vec<f64>,
     /// Cross-check by full-period shooting (Newton on (x₀, T) with the phase
     /// condition, Δy held as the family coordinate): [period, residual]. It needs no
-    /// symmetry, so it also serves orbits that have none. Not computed for models
-    /// with a finite-difference Jacobian (rings: cost).
+    /// symmetry, so it also serves orbits that have none; `None` when it does not
+    /// converge.
     pub full_period_check: Option<[f64; 2]>,
     /// Floquet analysis (trivial-multiplier check, singular values of M − I, Jordan
     /// block, tolerance on the unit multipliers).

@@ -89,17 +89,13 @@ pub(super) fn period_shear<P: PairModel + Jacobian>(
 }
 
 /// Full-period shooting from (p, T) with Δy held: [period, residual], or `None` if
-/// it fails. Skipped for models with a finite-difference Jacobian (rings), for which
-/// each variational integration takes seconds.
+/// it fails.
 pub(super) fn full_period_check<P: PairModel + Jacobian>(
     pair: &P,
     p: &[f64],
     period: f64,
     rtol: f64,
 ) -> Option<[f64; 2]> {
-    if pair.variational_rtol_floor() != 0.0 {
-        return None;
-    }
     let opts = ShootingOptions {
         rtol,
         tol: 1e-10,
