@@ -59,22 +59,20 @@ fn ring_phase_diagram_has_the_papers_features() {
 }
 
 #[test]
-fn ring_pair_field_converges_in_m() {
-    let q = [1.6, 0.4, 0.3];
-    let f = |m: usize| {
+fn ring_pair_field_does_not_depend_on_the_least_number_of_fitting_points() {
+    // The fit is the trapezoidal rule of the continuous ring's, with as many points as
+    // the distance needs: a larger minimum changes nothing but round-off.
+    let f = |m: usize, q: &[f64; 3]| {
         RingPair {
             model: RingModel::new(m, 0.1, CoreModel::Uniform).unwrap(),
         }
-        .field(&q)
+        .field(q)
     };
-    let (f32_, f64_, f128) = (f(32), f(64), f(128));
-    let d = |a: [f64; 3], b: [f64; 3]| (0..3).map(|k| (a[k] - b[k]).abs()).fold(0.0, f64::max);
-    let (e32, e64) = (d(f32_, f128), d(f64_, f128));
-    // Measured: 7.0e-3 (M = 32) and 4.8e-4 (M = 64) against M = 128.
-    assert!(
-        e64 < 1e-3 && e64 < 0.2 * e32,
-        "M = 32: {e32:e}, M = 64: {e64:e} (against M = 128)"
-    );
+    for q in [[1.6, 0.4, 0.3], [1.1, 0.05, 0.0], [3.0, -4.0, 2.0]] {
+        let (a, b) = (f(16, &q), f(512, &q));
+        let d = (0..3).map(|k| (a[k] - b[k]).abs()).fold(0.0, f64::max);
+        assert!(d < 1e-13, "{q:?}: {a:?} vs {b:?}");
+    }
 }
 
 #[test]

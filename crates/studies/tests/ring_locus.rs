@@ -18,6 +18,11 @@ use cohesion_studies::ring_pair;
 
 /// Distance from `p` to the polyline `line`.
 fn distance_to(line: &[[f64; 2]], p: [f64; 2]) -> f64 {
+    nearest_segment(line, p).0
+}
+
+/// The distance from p to a polyline and the index of the nearest segment.
+fn nearest_segment(line: &[[f64; 2]], p: [f64; 2]) -> (f64, usize) {
     line.windows(2)
         .map(|w| {
             let (a, b) = (w[0], w[1]);
@@ -27,7 +32,11 @@ fn distance_to(line: &[[f64; 2]], p: [f64; 2]) -> f64 {
                 (((p[0] - a[0]) * e[0] + (p[1] - a[1]) * e[1]) / l2.max(1e-300)).clamp(0.0, 1.0);
             (p[0] - a[0] - t * e[0]).hypot(p[1] - a[1] - t * e[1])
         })
-        .fold(f64::INFINITY, f64::min)
+        .enumerate()
+        .fold(
+            (f64::INFINITY, 0),
+            |b, (k, d)| if d < b.0 { (d, k) } else { b },
+        )
 }
 
 #[test]
@@ -65,11 +74,12 @@ fn ring_locus_crosses_the_side_by_side_axis_and_tends_to_the_dipole_slope() {
             let f = ring.field(&[p.dx, p.dy, 0.0]);
             let n = f.iter().map(|v| v * v).sum::<f64>().sqrt();
             assert!(n < 1e-9, "|F| = {n} at ({}, {})", p.dx, p.dy);
-            // Eigenvalues (iω, −iω, 0) up to the finite-difference Jacobian's noise:
-            // the ring boundary consists of centres.
+            // Eigenvalues (iω, −iω, 0), with the exact Jacobian at a point within the
+            // continuation's tolerance of the locus: the ring boundary consists of
+            // centres.
             let re = p.eigenvalues.iter().map(|e| e[0].abs()).fold(0.0, f64::max);
             let im = p.eigenvalues.iter().map(|e| e[1].abs()).fold(0.0, f64::max);
-            assert!(re < 1e-6 * (1.0 + im), "{:?}", p.eigenvalues);
+            assert!(re < 1e-8 * (1.0 + im), "{:?}", p.eigenvalues);
         }
     }
     // The mirror image of branch I is branch II.
@@ -94,13 +104,26 @@ fn ring_in_line_saddles_have_no_connections_and_the_boundary_has_centres() {
         assert!(c.unstable_eigenvalue > 0.1);
     }
     // The two branches are mirror images of each other (M is a symmetry of the flow
-    // and M fixes the source).
+    // and M fixes the source). Their samples are at different times (the integrator's
+    // steps differ at round-off and then by more), so a sample of one is compared
+    // with the polyline of the other, allowing the chord's sagitta there, bounded by a
+    // quarter of the polyline's second difference.
     let a: Vec<[f64; 2]> = cs[0].path.iter().map(|q| [q[0], q[1]]).collect();
+    let sagitta = |k: usize| -> f64 {
+        (k.max(1)..(k + 2).min(a.len() - 1))
+            .map(|i| {
+                (a[i - 1][0] - 2.0 * a[i][0] + a[i + 1][0])
+                    .hypot(a[i - 1][1] - 2.0 * a[i][1] + a[i + 1][1])
+            })
+            .fold(0.0, f64::max)
+            / 4.0
+    };
     for q in cs[1].path.iter().filter(|q| q[1] < 4.0) {
-        let d = distance_to(&a, [-q[0], q[1]]);
+        let (d, k) = nearest_segment(&a, [-q[0], q[1]]);
         assert!(
-            d < 1e-4 * (1.0 + q[0].abs()),
-            "M({q:?}) is {d} from the other branch"
+            d < 1e-4 * (1.0 + q[0].abs()) + sagitta(k),
+            "M({q:?}) is {d} from the other branch (sagitta {})",
+            sagitta(k)
         );
     }
     let e = connections(ModelKind::Ring, ring, 2.0, Some(SourceCurve::Boundary)).unwrap_err();
