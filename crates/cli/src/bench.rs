@@ -55,10 +55,10 @@ pub struct BenchArgs {
 }
 
 fn field_cost(model: ModelKind) -> f64 {
-    // About 0.1 s of work for each model (a ring-pair evaluation costs ~1 700 times
-    // a source–sink one).
+    // About 0.1 s of work for each model (a ring-pair evaluation costs ~100 times a
+    // source–sink one).
     let reps = if model == ModelKind::Ring {
-        3_000
+        50_000
     } else {
         5_000_000
     };
