@@ -26,7 +26,8 @@ macro_rules! with_pair {
     };
 }
 
-/// The vortex-ring pair of `ModelKind::Ring` (M = 64 points, core 0.1, uniform).
+/// The vortex-ring pair of `ModelKind::Ring` (closed-form rings, core 0.1, uniform;
+/// [`RingModel::standard`]).
 pub fn ring_pair() -> RingPair {
     RingPair {
         model: RingModel::standard(),

@@ -76,9 +76,8 @@ def refine_orbit(dx: float, dy: float, dtheta: float, *, model: str = "3d", rtol
     half-period shooting on its reversor's fixed set (Newton), with the Floquet
     multipliers from the variational equations (Muñoz-Almaraz et al. 2003), the
     period shear and the drift per period. `model`: ``"3d"``, ``"2d"`` or
-    ``"ring"``; `rtol`: integration tolerance (absolute: 1e-2 of it; rings raise it
-    to the floor of their finite-difference Jacobian). Raises RuntimeError if the
-    motion there is not periodic."""
+    ``"ring"``; `rtol`: integration tolerance (absolute: 1e-2 of it). Raises
+    RuntimeError if the motion there is not periodic."""
     return _orbit(_core.refine_orbit(model_name(model), _q(dx, dy, dtheta), {"rtol": scalar("rtol", rtol)}))
 
 
