@@ -149,6 +149,7 @@ fn nonplanar(out: &Path) -> Result<()> {
         shard: None,
         threads: None,
         stop_after: None,
+        symmetry: true,
     };
     let spec = crate::npsweep::SliceSpec {
         dx: "1.5",

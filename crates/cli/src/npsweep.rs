@@ -70,6 +70,8 @@ pub fn slice(
         options: *o,
         version: env!("CARGO_PKG_VERSION").into(),
         count: points.len(),
+        // The non-planar sweep computes every point.
+        symmetry: false,
     };
     let outcome = sweep_files::run(
         &description,

@@ -121,6 +121,7 @@ pub fn planar(
         options: *o,
         version: env!("CARGO_PKG_VERSION").into(),
         count: points.len(),
+        symmetry: run.symmetry,
     };
     let outcome = sweep_files::run(
         &spec,

@@ -91,8 +91,13 @@ pub struct SweepArgs {
     /// Stop after this many new points, as if killed (for testing --resume).
     #[arg(long, hide = true)]
     pub stop_after: Option<usize>,
-    /// Print a JSON summary (output, points, computed, resumed, class counts and
-    /// fractions) on stdout.
+    /// Planar sweeps: classify every configuration, not one per symmetry orbit
+    /// (the mirror Δx → −Δx, Δθ → −Δθ and, at Δθ = 0, Δy → −Δy) with the others
+    /// filled from it.
+    #[arg(long)]
+    pub no_symmetry: bool,
+    /// Print a JSON summary (output, points, computed, classified, resumed, class
+    /// counts and fractions) on stdout.
     #[arg(long)]
     pub json: bool,
     /// Classifier thresholds.
@@ -109,6 +114,7 @@ impl SweepArgs {
             shard: self.shard,
             threads: self.threads,
             stop_after: self.stop_after,
+            symmetry: !self.no_symmetry,
         }
     }
 
@@ -126,6 +132,7 @@ impl SweepArgs {
             options,
             version: env!("CARGO_PKG_VERSION").into(),
             count,
+            symmetry: false,
         }
     }
 

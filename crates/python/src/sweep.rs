@@ -20,9 +20,11 @@ use crate::run::run;
 /// (i, j, k) of the result (Δθ index, Δy index, Δx index) is at flat index
 /// (i·ny + j)·nx + k. Returns a dict: `codes` (int16, index into `class_names()`),
 /// `periods` and `t_event` (NaN where there is none), `errors` (flat index →
-/// message of a point whose classification failed).
+/// message of a point whose classification failed). With `symmetry` (the default)
+/// one configuration of each symmetry orbit of the points is classified and the
+/// others are filled from it (`cohesion_studies::sweep::symmetry`).
 #[pyfunction]
-#[pyo3(signature = (model_name, dx, dy, dtheta, threads=None, progress=None, options=None))]
+#[pyo3(signature = (model_name, dx, dy, dtheta, threads=None, progress=None, options=None, symmetry=true))]
 #[allow(clippy::too_many_arguments)]
 pub fn phase<'py>(
     py: Python<'py>,
@@ -33,6 +35,7 @@ pub fn phase<'py>(
     threads: Option<usize>,
     progress: Option<&Bound<'py, PyAny>>,
     options: Option<&Bound<'py, PyDict>>,
+    symmetry: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
     let m = model(model_name)?;
     let o: ClassifyOptions = from_kwargs(py, options)?;
@@ -47,7 +50,10 @@ pub fn phase<'py>(
             }
         }
     }
-    let sweep = sweep_options(threads)?;
+    let sweep = SweepOptions {
+        symmetry,
+        ..sweep_options(threads)?
+    };
     let result = run(py, progress, |watch| {
         sweep_planar(m, &points, &o, &sweep, watch, &Discard)
     })?;

@@ -345,6 +345,7 @@ fn descriptions_serialise_as_the_old_sidecars() {
         options: ClassifyOptions::default(),
         version: "0.1.0".into(),
         count: 6,
+        symmetry: false,
     };
     let text =
         serde_json::to_string_pretty(&serde_json::json!({"spec": spec, "shard": null})).unwrap();

@@ -82,6 +82,7 @@ fn fresh(out: PathBuf) -> RunSweep {
         shard: None,
         threads: None,
         stop_after: None,
+        symmetry: true,
     }
 }
 

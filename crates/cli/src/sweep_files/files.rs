@@ -24,6 +24,9 @@ pub struct RunSweep {
     /// Stop after computing this many new points, leaving the partial file as a kill
     /// would (for testing `--resume`).
     pub stop_after: Option<usize>,
+    /// Planar sweeps: fill points from their symmetry images (the study's
+    /// `SweepOptions::symmetry`; `--no-symmetry` turns it off).
+    pub symmetry: bool,
 }
 
 /// A finished sweep run: its rows, and every point with its class, in index order.
@@ -35,8 +38,10 @@ pub struct Outcome<P> {
     pub classes: Vec<(P, Option<MotionClass>)>,
     /// Class counts of the rows.
     pub counts: ClassCounts,
-    /// Points computed in this run.
+    /// Points done in this run (classified or filled from a symmetry image).
     pub computed: usize,
+    /// Configurations classified in this run (one per symmetry orbit).
+    pub classified: usize,
     /// Points taken from the partial file.
     pub resumed: usize,
     /// Wall time of the computation, seconds.

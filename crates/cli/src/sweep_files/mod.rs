@@ -69,6 +69,7 @@ where
         threads: r.threads,
         shard,
         limit: r.stop_after,
+        symmetry: r.symmetry,
         ..SweepOptions::default()
     };
     options.validate()?;
@@ -118,6 +119,7 @@ where
         rows,
         counts,
         computed: result.items.len(),
+        classified: result.computed,
         resumed: result.skipped,
         seconds,
     })

@@ -26,8 +26,11 @@ pub struct Summary {
     pub count: usize,
     /// The shard computed (`null`: all points).
     pub shard: Option<Shard>,
-    /// Points computed by this run.
+    /// Points done by this run (classified or filled from a symmetry image).
     pub computed: usize,
+    /// Configurations classified by this run: one per symmetry orbit of the points
+    /// (representatives of points done elsewhere included), all with `--no-symmetry`.
+    pub classified: usize,
     /// Points taken from an interrupted run (`--resume`).
     pub resumed: usize,
     /// Wall time of the computation, seconds.
@@ -52,6 +55,7 @@ impl Summary {
         let mut s = Summary::counts(out, model, count, &o.counts);
         s.shard = shard.map(|(k, n)| Shard { k, n });
         (s.computed, s.resumed, s.seconds) = (o.computed, o.resumed, o.seconds);
+        s.classified = o.classified;
         s
     }
 
@@ -67,6 +71,7 @@ impl Summary {
             count,
             shard: None,
             computed: 0,
+            classified: 0,
             resumed: 0,
             seconds: 0.0,
             class_counts: counts.clone(),
@@ -89,10 +94,11 @@ pub fn fractions_line(counts: &ClassCounts) -> String {
 /// Prints where a sweep went, its speed and its class fractions (stderr).
 pub fn report<P>(o: &Outcome<P>, out: &Path) {
     eprintln!(
-        "wrote {}: {} points ({} computed in {:.2} s, {:.0} per second; {} resumed); fractions: {}",
+        "wrote {}: {} points ({} computed, {} classified, in {:.2} s, {:.0} per second; {} resumed); fractions: {}",
         out.display(),
         o.rows.len(),
         o.computed,
+        o.classified,
         o.seconds,
         o.computed as f64 / o.seconds.max(1e-9),
         o.resumed,

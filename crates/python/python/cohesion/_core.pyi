@@ -30,6 +30,7 @@ def phase(
     threads: Optional[int] = None,
     progress: Optional[Callable[[int, int], Any]] = None,
     options: Optional[dict[str, Any]] = None,
+    symmetry: bool = True,
 ) -> dict[str, Any]: ...
 def phase_nonplanar(
     dx: np.ndarray,

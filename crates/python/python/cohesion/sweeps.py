@@ -9,7 +9,7 @@ from typing import Any, Optional
 import numpy as np
 
 from . import _core
-from ._common import model_name, ProgressArg, reporter, scalar, threads_arg, vector, whole
+from ._common import flag, model_name, ProgressArg, reporter, scalar, threads_arg, vector, whole
 from ._options import ClassifyOptions, Unpack
 
 #: The class names in code order: ``PhaseDiagram.codes == k`` is class
@@ -19,7 +19,9 @@ CLASS_NAMES: list = list(_core.class_names())
 
 def axis(start: float, stop: float, count: int) -> np.ndarray:
     """The CLI's grid axis ``start:stop:count``, computed by the library with the
-    same bits: x_k = start + (stop − start)·k/(count − 1) (``numpy.linspace`` may
+    same bits: x_k = start + (stop − start)·k/(count − 1) in the lower half and
+    x_k = stop − (stop − start)·(count − 1 − k)/(count − 1) in the upper half, so
+    that an axis symmetric about 0 is exactly symmetric (``numpy.linspace`` may
     differ in the last bit, which can move a point across a class boundary). As in
     the CLI, the bounds are finite, not reversed, the values distinct, and one value
     needs start = stop."""
@@ -91,6 +93,7 @@ def phase(
     model: str = "3d",
     threads: Optional[int] = None,
     progress: ProgressArg = False,
+    symmetry: bool = True,
     **options: Unpack[ClassifyOptions],
 ) -> PhaseDiagram:
     """Classifies every configuration of the grid dx × dy × dtheta (a phase diagram).
@@ -103,6 +106,10 @@ def phase(
         threads: worker threads (None: one per core).
         progress: True for a progress line on stderr, or a callable
             ``progress(done, total)`` called every half second.
+        symmetry: classify one configuration of each symmetry orbit of the grid
+            (the mirror (Δx, Δy, Δθ) → (−Δx, Δy, −Δθ) and, at Δθ = 0, Δy → −Δy) and
+            fill the others from it, exactly; False classifies every point. Images
+            are found by exact equality, as :func:`cohesion.axis` gives them.
         **options: the classifier's thresholds, as for :func:`cohesion.classify`.
 
     Returns:
@@ -113,7 +120,10 @@ def phase(
     """
     xs, ys, ts = vector("dx", dx), vector("dy", dy), vector("dtheta", dtheta)
     model = model_name(model)
-    d = _core.phase(model, xs, ys, ts, threads_arg(threads), reporter("phase", progress), options)
+    d = _core.phase(
+        model, xs, ys, ts, threads_arg(threads), reporter("phase", progress), options,
+        flag("symmetry", symmetry),
+    )
     shape = (ts.size, ys.size, xs.size)
 
     def grid(a: np.ndarray) -> np.ndarray:

@@ -1,8 +1,14 @@
 //! Grid axes: `count` evenly spaced values from `start` to `stop`, both ends
 //! included.
 //!
-//! The k-th value of an axis with n ≥ 2 points is xₖ = a + (b − a)·k/(n − 1), computed
-//! in this order so that every caller (sweeps, plots, merges) gets the same bits.
+//! The k-th value of an axis with n ≥ 2 points is xₖ = a + (b − a)·k/(n − 1) in the
+//! lower half (2k ≤ n − 1) and xₖ = b − (b − a)·(n − 1 − k)/(n − 1) in the upper half,
+//! computed in this order so that every caller (sweeps, plots, merges) gets the same
+//! bits. Counting from the nearer end makes an axis symmetric about 0 (a = −b)
+//! exactly symmetric, x₍ₙ₋₁₋ₖ₎ = −xₖ bitwise: with u = (b − a)·k/(n − 1) rounded,
+//! fl(b − u) = −fl(−b + u), as rounding commutes with negation. (The one-sided formula
+//! a + (b − a)·k/(n − 1) is not: on −3:3:101, 36 of the 101 values have no exact
+//! negative.) The symmetry sweeps ([`super::symmetry`]) find their images by this.
 
 use crate::error::{Result, StudyError};
 
@@ -69,12 +75,17 @@ impl Axis {
         first > 0.0 && last > 0.0 && first.is_finite() && last.is_finite()
     }
 
-    /// The k-th value (k < `count`).
+    /// The k-th value (k < `count`), counted from the nearer end (module doc).
     pub fn value(&self, k: usize) -> f64 {
-        if self.count <= 1 {
-            self.start
+        let n = self.count;
+        if n <= 1 {
+            return self.start;
+        }
+        let step = |j: usize| (self.stop - self.start) * j as f64 / (n - 1) as f64;
+        if 2 * k <= n - 1 {
+            self.start + step(k)
         } else {
-            self.start + (self.stop - self.start) * k as f64 / (self.count - 1) as f64
+            self.stop - step(n - 1 - k)
         }
     }
 
@@ -153,6 +164,18 @@ mod tests {
     fn values_and_checks() {
         assert_eq!(Axis::new(-1.0, 1.0, 3).values(), [-1.0, 0.0, 1.0]);
         assert_eq!(Axis::single(2.0).values(), [2.0]);
+        // Symmetric about 0: every value's negative is a value, bit for bit.
+        for (b, n) in [
+            (3.0, 101),
+            (5.0, 101),
+            (3.0, 40),
+            (std::f64::consts::PI, 25),
+        ] {
+            let v = Axis::new(-b, b, n).values();
+            assert!((0..n).all(|k| v[n - 1 - k] == -v[k]), "-{b}:{b}:{n}");
+            assert_eq!((v[0], v[n - 1]), (-b, b));
+            assert!(v.windows(2).all(|w| w[0] < w[1]));
+        }
         assert!(Axis::new(0.0, 1.0, 0).validate("dx").is_err());
         assert!(Axis::new(1.0, 0.0, 3).validate("dx").is_err());
         assert!(Axis::new(f64::NAN, 0.0, 3).validate("dx").is_err());

@@ -9,6 +9,9 @@
 //! planar sweeps still resume and their sidecars still merge; non-planar slices name
 //! their degree fields `dalpha_deg`, `dbeta_deg` (`docs/data.md`), so a non-planar run
 //! interrupted by an older version is recomputed (its old names are still read).
+//! A planar sweep that fills points from their symmetry images records
+//! `"symmetry": true` (its results differ from computed ones by rounding): a resume
+//! or merge with the other choice is refused.
 
 use cohesion_model::ModelKind;
 
@@ -27,6 +30,11 @@ pub struct SweepDescription {
     pub version: String,
     /// Number of points.
     pub count: usize,
+    /// Points filled from their symmetry images ([`super::SweepOptions::symmetry`]
+    /// of a planar sweep); absent (`false`) when every point is computed, as in the
+    /// sidecars written before, so that their runs resume with `symmetry` off.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub symmetry: bool,
 }
 
 /// An axis or a single value of a sweep, as the caller wrote it (`-5:5:101`,

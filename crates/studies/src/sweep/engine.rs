@@ -2,21 +2,17 @@
 //! selection, a skip list (resume), a budget, cancellation and a sink that sees
 //! every result as it finishes.
 //!
-//! Every result is a pure function of its point, and the results are returned in
+//! Every result is a pure function of its point (or, filled from a symmetry image,
+//! of the point list: [`super::sweep_orbits`]), and the results are returned in
 //! index order, so nothing depends on the number of threads. The sink is called from
-//! the worker threads, once per computed point, in no particular order.
+//! the worker threads, once per point done (computed or filled), in no particular
+//! order. The loop itself is in `run.rs`.
 
 use std::collections::BTreeSet;
-use std::sync::Mutex;
-use std::sync::atomic::{AtomicBool, Ordering};
-
-use rayon::prelude::*;
 
 use super::sink::Sink;
-use cohesion_analysis::AnalysisError;
-
 use crate::error::{Result, StudyError, at_least};
-use crate::progress::{Progress, max_threads, with_threads};
+use crate::progress::{Progress, max_threads};
 
 /// Part `k` of `n` (1 ≤ k ≤ n) of a sweep: the points whose index is k − 1 modulo n.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -47,7 +43,7 @@ impl Shard {
 }
 
 /// How a sweep runs.
-#[derive(Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct SweepOptions {
     /// Worker threads (`None`: one per core).
@@ -59,6 +55,22 @@ pub struct SweepOptions {
     /// Compute at most this many points (the first in index order of those still to
     /// do); the others are left for a later call ([`SweepResult::remaining`]).
     pub limit: Option<usize>,
+    /// Planar sweeps ([`super::sweep_planar`]): compute one point of each symmetry
+    /// orbit of the point list and fill the others from it ([`super::symmetry`]);
+    /// `false` computes every point. Default `true`.
+    pub symmetry: bool,
+}
+
+impl Default for SweepOptions {
+    fn default() -> Self {
+        SweepOptions {
+            threads: None,
+            shard: None,
+            skip: BTreeSet::new(),
+            limit: None,
+            symmetry: true,
+        }
+    }
 }
 
 impl SweepOptions {
@@ -121,11 +133,15 @@ pub struct SweepResult<P, R> {
     pub skipped: usize,
     /// Points of the shard left undone by [`SweepOptions::limit`].
     pub remaining: usize,
+    /// Points computed by this call (the others of `items` were filled from their
+    /// symmetry images; representatives outside `items` are counted).
+    pub computed: usize,
 }
 
 /// Runs `job` on the points selected by `options` (the shard, minus the skip list,
 /// up to the limit), on `options.threads` workers, telling `progress` and `sink`
-/// about each finished point.
+/// about each finished point. Every point is computed ([`SweepOptions::symmetry`]
+/// is for [`super::sweep_planar`]; [`super::sweep_orbits`] fills points from others).
 ///
 /// Errors: invalid options or no points; the first error of the sink; or
 /// [`StudyError::Cancelled`] when `progress` cancels (the points finished before
@@ -140,11 +156,17 @@ pub fn sweep<P, R>(
 ) -> Result<SweepResult<P, R>>
 where
     P: Clone + Send + Sync,
-    R: Send,
+    R: Clone + Send,
 {
+    super::run::sweep_orbits(points, &super::run::Identity, job, options, progress, sink)
+}
+
+/// The indices to do of a sweep of `count` points (the shard, minus the skip list,
+/// up to the limit), with the numbers skipped and left undone.
+pub(super) fn todo(count: usize, options: &SweepOptions) -> Result<(Vec<usize>, usize, usize)> {
     options.validate()?;
-    at_least("points", points.len(), 1)?;
-    let selected: Vec<usize> = options.selected(points.len()).collect();
+    at_least("points", count, 1)?;
+    let selected: Vec<usize> = options.selected(count).collect();
     let mut todo: Vec<usize> = selected
         .iter()
         .copied()
@@ -153,68 +175,5 @@ where
     let skipped = selected.len() - todo.len();
     let remaining = options.limit.map_or(0, |n| todo.len().saturating_sub(n));
     todo.truncate(todo.len() - remaining);
-    progress.start(skipped + todo.len(), skipped);
-    let stop = AtomicBool::new(false);
-    let failure: Mutex<Option<StudyError>> = Mutex::new(None);
-    let flag = progress.cancel_flag();
-    let run = || {
-        todo.par_iter()
-            .map(|&i| {
-                if stop.load(Ordering::Relaxed) || progress.cancelled() {
-                    return None;
-                }
-                let result = match &flag {
-                    Some(f) => {
-                        cohesion_analysis::cancel::with_cancel(f.clone(), || job(&points[i]))
-                    }
-                    None => job(&points[i]),
-                };
-                // An item stopped by the caller is not done: not given to the sink.
-                if progress.cancelled()
-                    && matches!(
-                        result,
-                        Err(StudyError::Analysis(AnalysisError::Cancelled { .. }))
-                    )
-                {
-                    return None;
-                }
-                if let Err(e) = sink.accept(i, &points[i], &result) {
-                    stop.store(true, Ordering::Relaxed);
-                    failure
-                        .lock()
-                        .unwrap_or_else(std::sync::PoisonError::into_inner)
-                        .get_or_insert(e);
-                    return None;
-                }
-                progress.advance(1);
-                Some(SweepItem {
-                    index: i,
-                    point: points[i].clone(),
-                    result,
-                })
-            })
-            .collect::<Vec<_>>()
-    };
-    let done = with_threads(options.threads, run);
-    progress.finish();
-    let done = done?;
-    if let Some(e) = failure
-        .into_inner()
-        .unwrap_or_else(std::sync::PoisonError::into_inner)
-    {
-        return Err(e);
-    }
-    let total = done.len();
-    let items: Vec<SweepItem<P, R>> = done.into_iter().flatten().collect();
-    if items.len() < total {
-        return Err(StudyError::Cancelled {
-            done: items.len(),
-            total,
-        });
-    }
-    Ok(SweepResult {
-        items,
-        skipped,
-        remaining,
-    })
+    Ok((todo, skipped, remaining))
 }

@@ -14,9 +14,11 @@ use crate::error::{Result, StudyError, at_least, finite};
 /// The memory a sweep holds per point of type `P` with results `R`: an upper
 /// estimate, counting the point, its result item twice (the engine gathers the
 /// results before returning them in order), the heap of a result (its reason and
-/// crossing times, ~256 bytes) and the index lists.
+/// crossing times, ~256 bytes), the index lists and the symmetry orbits of a planar
+/// sweep (a hash of the points while they are grouped, then a representative per
+/// point: 96 bytes).
 pub fn bytes_per_point<P, R>() -> u128 {
-    (std::mem::size_of::<P>() + 2 * std::mem::size_of::<SweepItem<P, R>>() + 256 + 32) as u128
+    (std::mem::size_of::<P>() + 2 * std::mem::size_of::<SweepItem<P, R>>() + 256 + 32 + 96) as u128
 }
 
 /// The number of points of a planar grid of `dtheta` slices of `dx` × `dy`, checked

@@ -13,6 +13,13 @@
 //!   a pure function of its point: nothing depends on the number of threads.
 //! * [`sweep_planar`] and [`sweep_nonplanar`] are the engine with the classifier
 //!   ([`crate::classify`]); [`ClassCounts`] counts the classes of a result set.
+//! * [`sweep_orbits`] is the engine over orbits: a point is computed or filled from
+//!   the result of its representative ([`Orbits`]). [`sweep_planar`] does so with
+//!   the symmetries of the planar pair ([`symmetry`]: the mirror, and on Δθ = 0 the
+//!   time reversal) unless [`SweepOptions::symmetry`] is off; the filled points go to
+//!   the sink and the results like computed ones, and every result is still a pure
+//!   function of the point list (a representative outside the shard, or done by an
+//!   interrupted run, is computed again).
 //! * [`SweepDescription`] describes a sweep (model, points, options, version,
 //!   count): the identity of a sweep for resuming and merging.
 
@@ -21,7 +28,9 @@ mod counts;
 mod description;
 mod engine;
 mod grid;
+mod run;
 mod sink;
+pub mod symmetry;
 
 pub use axis::{Axis, MAX_POINTS, describe, product};
 pub use counts::{ClassCounts, ClassFractions, Classified};
@@ -33,6 +42,7 @@ pub use engine::{Shard, SweepItem, SweepOptions, SweepResult, sweep};
 pub use grid::{
     NonPlanarSlice, PlanarGrid, SliceParameter, bytes_per_point, dtheta_slices, planar_size,
 };
+pub use run::{Identity, Orbits, sweep_orbits};
 pub use sink::{Discard, Sink};
 
 use cohesion_model::ModelKind;
@@ -45,7 +55,9 @@ use crate::error::Result;
 use crate::progress::Progress;
 
 /// Classifies planar points [Δx, Δy, Δθ] of `model` ([`classify_model`]) with
-/// [`sweep`].
+/// [`sweep`], or, with [`SweepOptions::symmetry`] (the default), with
+/// [`sweep_orbits`] over the symmetry orbits of the points
+/// ([`symmetry::PlanarOrbits`]): [`SweepResult::computed`] counts the orbits.
 ///
 /// ```
 /// use cohesion_model::ModelKind;
@@ -76,13 +88,14 @@ pub fn sweep_planar(
     sink: &dyn Sink<[f64; 3], Classification>,
 ) -> Result<SweepResult<[f64; 3], Classification>> {
     classify.validate()?;
-    sweep(
-        points,
-        |q| classify_model(model, *q, classify),
-        options,
-        progress,
-        sink,
-    )
+    options.validate()?;
+    let job = |q: &[f64; 3]| classify_model(model, *q, classify);
+    if options.symmetry {
+        let orbits = symmetry::PlanarOrbits::new(model, points);
+        sweep_orbits(points, &orbits, job, options, progress, sink)
+    } else {
+        sweep(points, job, options, progress, sink)
+    }
 }
 
 /// Classifies non-planar points of the 3D model, in the paper's parameters
