@@ -1,7 +1,8 @@
 //! The files of sweeps against those of the code before the sweeps became a study
 //! (`tests/data/sweep_baseline`, written by the old binary): the same CSV and
 //! sidecar bytes, a resume from an old partial file, and the `--json` summaries of
-//! `phase`, `volume` and `merge`.
+//! `phase`, `volume` and `merge`. The old code classified every point: its planar
+//! files are those of `--no-symmetry`.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -70,7 +71,14 @@ fn files_are_those_of_the_old_code() {
     std::fs::copy(Path::new(BASELINE).join("pts.csv"), d.join("pts.csv")).unwrap();
     for (args, out) in [
         (
-            &["phase", "--dx=-2:2:3", "--dy=-1:1:2", "--dtheta", "pi/12"][..],
+            &[
+                "phase",
+                "--dx=-2:2:3",
+                "--dy=-1:1:2",
+                "--dtheta",
+                "pi/12",
+                "--no-symmetry",
+            ][..],
             "grid.csv",
         ),
         (
@@ -82,16 +90,21 @@ fn files_are_those_of_the_old_code() {
                 "2",
                 "--shard",
                 "2/3",
+                "--no-symmetry",
             ],
             "slices.csv",
         ),
-        (&["phase", "--points", "pts.csv"], "pts_out.csv"),
+        (
+            &["phase", "--points", "pts.csv", "--no-symmetry"],
+            "pts_out.csv",
+        ),
         (
             &[
                 "volume",
                 "--dx=-1:1:2",
                 "--dy=-1:1:2",
                 "--dtheta=-pi/4:pi/4:2",
+                "--no-symmetry",
             ],
             "vol.csv",
         ),
@@ -129,6 +142,7 @@ fn an_old_partial_file_resumes() {
             "--dy=-1:1:2",
             "--dtheta",
             "pi/12",
+            "--no-symmetry",
             "--resume",
             "--out",
             "part.csv",
