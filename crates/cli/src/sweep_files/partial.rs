@@ -45,8 +45,11 @@ pub(super) fn prepare(
         }
         let old = std::fs::read_to_string(&partial_spec).unwrap_or_default();
         if old.trim() != spec_text.trim() {
+            if let Some(hint) = symmetry_hint(&old, spec_text) {
+                bail!("{} {hint}", partial_spec.display());
+            }
             bail!(
-                "{} describes a different sweep (model, grid, options, shard or version differ): delete it or run the same sweep",
+                "{} describes a different sweep (model, grid, options, symmetry, shard or version differ): delete it or run the same sweep",
                 partial_spec.display()
             );
         }
@@ -66,6 +69,29 @@ pub(super) fn prepare(
         .open(&partial)
         .with_context(|| format!("cannot open {}", partial.display()))?;
     Ok((rows, file))
+}
+
+/// Why a partial file's description `old` is not this run's `new`, if only the
+/// symmetry choice differs: how to resume it.
+fn symmetry_hint(old: &str, new: &str) -> Option<String> {
+    let parse = |t: &str| serde_json::from_str::<serde_json::Value>(t).ok();
+    let (mut old, mut new) = (parse(old)?, parse(new)?);
+    let take = |v: &mut serde_json::Value| {
+        let spec = v.get_mut("spec")?.as_object_mut()?;
+        Some(
+            spec.remove("symmetry")
+                .and_then(|s| s.as_bool())
+                .unwrap_or(false),
+        )
+    };
+    let (was, is) = (take(&mut old)?, take(&mut new)?);
+    (was != is && old == new).then(|| {
+        if was {
+            "is a run that fills points from their symmetry images: resume it without --no-symmetry, or delete it".to_string()
+        } else {
+            "is a run that classifies every point (as older versions did): resume it with --no-symmetry, or delete it".to_string()
+        }
+    })
 }
 
 /// Finished rows of a partial file: complete lines with the right number of fields,
