@@ -14,8 +14,9 @@ import pytest
 
 import cohesion
 
-# A sweep of several seconds on one thread (the 3d model, 10 201 points).
-LONG = "cohesion.phase(cohesion.axis(-5, 5, 101), cohesion.axis(-5, 5, 101), threads=1, progress=seen.append_pair)"
+# A sweep of several seconds on one thread (the 3d model, 10 201 points, every one
+# classified: with the symmetry, a quarter of them, it takes about a second).
+LONG = "cohesion.phase(cohesion.axis(-5, 5, 101), cohesion.axis(-5, 5, 101), threads=1, symmetry=False, progress=seen.append_pair)"
 
 CHILD = r"""
 import sys, time

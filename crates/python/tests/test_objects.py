@@ -123,8 +123,11 @@ def test_names_and_axis_bits_are_the_clis(diagram, cli, tmp_path):
 def test_axis_formula():
     a = cohesion.axis(-5, 5, 101)
     k = np.arange(101)
-    np.testing.assert_array_equal(a, -5.0 + 10.0 * k / 100.0)  # x_k = start + (stop − start)·k/(count − 1)
+    # x_k = start + (stop − start)·k/(count − 1) in the lower half, counted from stop above.
+    want = np.where(2 * k <= 100, -5.0 + 10.0 * k / 100.0, 5.0 - 10.0 * (100 - k) / 100.0)
+    np.testing.assert_array_equal(a, want)
     assert a[0] == -5.0 and a[-1] == 5.0 and a[50] == 0.0
+    assert (a[::-1] == -a).all()  # symmetric about 0, bit for bit
     np.testing.assert_array_equal(cohesion.axis(2.5, 2.5, 1), [2.5])
 
 
@@ -146,3 +149,12 @@ def test_numpy_scalars_are_options_like_python_numbers():
     np.testing.assert_array_equal(f.periods, cohesion.orbit_family(1.0, 1.0, 0.0, points=3).periods)
     with pytest.raises(ValueError, match="points must be a whole number"):
         cohesion.orbit_family(1.0, 1.0, 0.0, points=np.float64(3.0))
+
+
+def test_phase_symmetry_is_a_flag():
+    g = cohesion.axis(-2, 2, 5)
+    filled = cohesion.phase(g, g, [0.0, 0.5, -0.5])
+    computed = cohesion.phase(g, g, [0.0, 0.5, -0.5], symmetry=False)
+    assert (filled.codes == computed.codes).all()
+    with pytest.raises(ValueError, match="symmetry must be True or False"):
+        cohesion.phase(g, g, symmetry=1)

@@ -71,12 +71,12 @@ fn groups<R>(todo: &[usize], orbits: &dyn Orbits<R>) -> (Vec<usize>, Vec<Group>)
 }
 
 /// What every group shares: the points, the job, the observers and the stop state.
-pub(super) struct Loop<'a, P, R, J> {
-    pub points: &'a [P],
-    pub job: J,
-    pub orbits: &'a dyn Orbits<R>,
-    pub progress: &'a dyn Progress,
-    pub sink: &'a dyn Sink<P, R>,
+struct Loop<'a, P, R, J> {
+    points: &'a [P],
+    job: J,
+    orbits: &'a dyn Orbits<R>,
+    progress: &'a dyn Progress,
+    sink: &'a dyn Sink<P, R>,
     stop: AtomicBool,
     failure: Mutex<Option<StudyError>>,
     computed: AtomicUsize,
@@ -89,7 +89,7 @@ where
     J: Fn(&P) -> Result<R> + Sync,
 {
     /// The loop of `job` over `points`, filled by `orbits`.
-    pub fn new(
+    fn new(
         points: &'a [P],
         job: J,
         orbits: &'a dyn Orbits<R>,
@@ -111,7 +111,7 @@ where
     /// Runs the points `todo` (on the current rayon pool); returns the items done,
     /// in index order, and the number of points computed. Errors: the first of the
     /// sink, or [`StudyError::Cancelled`].
-    pub fn run(self, todo: &[usize]) -> Result<(Vec<SweepItem<P, R>>, usize)> {
+    fn run(self, todo: &[usize]) -> Result<(Vec<SweepItem<P, R>>, usize)> {
         let (members, groups) = groups(todo, self.orbits);
         let done: Vec<Vec<SweepItem<P, R>>> = groups
             .par_iter()
