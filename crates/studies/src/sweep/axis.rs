@@ -82,7 +82,7 @@ impl Axis {
             return self.start;
         }
         let step = |j: usize| (self.stop - self.start) * j as f64 / (n - 1) as f64;
-        if 2 * k <= n - 1 {
+        if 2 * k < n {
             self.start + step(k)
         } else {
             self.stop - step(n - 1 - k)
