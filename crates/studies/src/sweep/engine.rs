@@ -6,13 +6,12 @@
 //! of the point list: [`super::sweep_orbits`]), and the results are returned in
 //! index order, so nothing depends on the number of threads. The sink is called from
 //! the worker threads, once per point done (computed or filled), in no particular
-//! order. The loop itself is in `run.rs`.
+//! order. The loop itself, and [`super::sweep`], are in `run.rs`.
 
 use std::collections::BTreeSet;
 
-use super::sink::Sink;
 use crate::error::{Result, StudyError, at_least};
-use crate::progress::{Progress, max_threads};
+use crate::progress::max_threads;
 
 /// Part `k` of `n` (1 ≤ k ≤ n) of a sweep: the points whose index is k − 1 modulo n.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -136,29 +135,6 @@ pub struct SweepResult<P, R> {
     /// Points computed by this call (the others of `items` were filled from their
     /// symmetry images; representatives outside `items` are counted).
     pub computed: usize,
-}
-
-/// Runs `job` on the points selected by `options` (the shard, minus the skip list,
-/// up to the limit), on `options.threads` workers, telling `progress` and `sink`
-/// about each finished point. Every point is computed ([`SweepOptions::symmetry`]
-/// is for [`super::sweep_planar`]; [`super::sweep_orbits`] fills points from others).
-///
-/// Errors: invalid options or no points; the first error of the sink; or
-/// [`StudyError::Cancelled`] when `progress` cancels (the points finished before
-/// were given to the sink). A failed point is not an error of the sweep: its
-/// result is an `Err`.
-pub fn sweep<P, R>(
-    points: &[P],
-    job: impl Fn(&P) -> Result<R> + Sync,
-    options: &SweepOptions,
-    progress: &dyn Progress,
-    sink: &dyn Sink<P, R>,
-) -> Result<SweepResult<P, R>>
-where
-    P: Clone + Send + Sync,
-    R: Clone + Send,
-{
-    super::run::sweep_orbits(points, &super::run::Identity, job, options, progress, sink)
 }
 
 /// The indices to do of a sweep of `count` points (the shard, minus the skip list,

@@ -28,6 +28,7 @@ mod counts;
 mod description;
 mod engine;
 mod grid;
+mod orbits;
 mod run;
 mod sink;
 pub mod symmetry;
@@ -38,11 +39,12 @@ pub use description::{
     AxisLabel, DthetaDescription, GridDescription, ListDescription, NONPLANAR_CONVENTION,
     NonPlanarDescription, PointsDescription, SweepDescription,
 };
-pub use engine::{Shard, SweepItem, SweepOptions, SweepResult, sweep};
+pub use engine::{Shard, SweepItem, SweepOptions, SweepResult};
 pub use grid::{
     NonPlanarSlice, PlanarGrid, SliceParameter, bytes_per_point, dtheta_slices, planar_size,
 };
-pub use run::{Identity, Orbits, sweep_orbits};
+pub use orbits::{Identity, Orbits};
+pub use run::{sweep, sweep_orbits};
 pub use sink::{Discard, Sink};
 
 use cohesion_model::ModelKind;

@@ -16,59 +16,12 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 use rayon::prelude::*;
 
-use super::engine::{SweepItem, SweepResult};
+use super::engine::{SweepItem, SweepOptions, SweepResult, todo};
+use super::orbits::{Identity, Orbits, groups};
 use super::sink::Sink;
 use crate::error::{Result, StudyError};
 use crate::progress::Progress;
 use cohesion_analysis::AnalysisError;
-
-/// How the points of a sweep map onto the points computed.
-pub trait Orbits<R>: Sync {
-    /// The point whose result determines that of point `index` (`index` itself:
-    /// computed).
-    fn representative(&self, index: usize) -> usize;
-    /// The result of point `index` from the result of its representative.
-    fn fill(&self, index: usize, representative: &R) -> R;
-}
-
-/// Every point its own representative: everything computed.
-#[derive(Clone, Copy, Debug, Default)]
-pub struct Identity;
-
-impl<R: Clone> Orbits<R> for Identity {
-    fn representative(&self, index: usize) -> usize {
-        index
-    }
-    fn fill(&self, _: usize, representative: &R) -> R {
-        representative.clone()
-    }
-}
-
-/// The points of one group: `members[range]` are filled from `rep`.
-struct Group {
-    rep: usize,
-    range: std::ops::Range<usize>,
-}
-
-/// The members `todo`, sorted by (representative, index), and their groups.
-fn groups<R>(todo: &[usize], orbits: &dyn Orbits<R>) -> (Vec<usize>, Vec<Group>) {
-    let mut pairs: Vec<(usize, usize)> = todo
-        .iter()
-        .map(|&i| (orbits.representative(i), i))
-        .collect();
-    pairs.sort_unstable();
-    let mut groups: Vec<Group> = Vec::new();
-    for (k, &(rep, _)) in pairs.iter().enumerate() {
-        match groups.last_mut() {
-            Some(g) if g.rep == rep => g.range.end = k + 1,
-            _ => groups.push(Group {
-                rep,
-                range: k..k + 1,
-            }),
-        }
-    }
-    (pairs.into_iter().map(|p| p.1).collect(), groups)
-}
 
 /// What every group shares: the points, the job, the observers and the stop state.
 struct Loop<'a, P, R, J> {
@@ -201,13 +154,13 @@ where
     }
 }
 
-/// [`super::sweep`] over orbits: the points selected by `options` are computed
+/// [`sweep`] over orbits: the points selected by `options` are computed
 /// or filled as `orbits` says (see the module doc).
 pub fn sweep_orbits<P, R>(
     points: &[P],
     orbits: &dyn Orbits<R>,
     job: impl Fn(&P) -> Result<R> + Sync,
-    options: &super::SweepOptions,
+    options: &SweepOptions,
     progress: &dyn Progress,
     sink: &dyn Sink<P, R>,
 ) -> Result<SweepResult<P, R>>
@@ -215,7 +168,7 @@ where
     P: Clone + Send + Sync,
     R: Send,
 {
-    let (todo, skipped, remaining) = super::engine::todo(points.len(), options)?;
+    let (todo, skipped, remaining) = todo(points.len(), options)?;
     progress.start(skipped + todo.len(), skipped);
     let run = || Loop::new(points, &job, orbits, progress, sink).run(&todo);
     let done = crate::progress::with_threads(options.threads, run);
@@ -227,4 +180,27 @@ where
         remaining,
         computed,
     })
+}
+
+/// Runs `job` on the points selected by `options` (the shard, minus the skip list,
+/// up to the limit), on `options.threads` workers, telling `progress` and `sink`
+/// about each finished point. Every point is computed ([`SweepOptions::symmetry`]
+/// is for [`super::sweep_planar`]; [`sweep_orbits`] fills points from others).
+///
+/// Errors: invalid options or no points; the first error of the sink; or
+/// [`StudyError::Cancelled`] when `progress` cancels (the points finished before
+/// were given to the sink). A failed point is not an error of the sweep: its
+/// result is an `Err`.
+pub fn sweep<P, R>(
+    points: &[P],
+    job: impl Fn(&P) -> Result<R> + Sync,
+    options: &SweepOptions,
+    progress: &dyn Progress,
+    sink: &dyn Sink<P, R>,
+) -> Result<SweepResult<P, R>>
+where
+    P: Clone + Send + Sync,
+    R: Clone + Send,
+{
+    sweep_orbits(points, &Identity, job, options, progress, sink)
 }

@@ -53,7 +53,7 @@ use std::f64::consts::PI;
 
 use cohesion_model::ModelKind;
 
-use super::run::Orbits;
+use super::orbits::Orbits;
 use crate::classify::Classification;
 
 /// The image of a point under one element of the group.
