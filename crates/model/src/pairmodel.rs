@@ -20,6 +20,13 @@ pub trait PairModel: VectorField + Copy + Send + Sync {
     fn field(&self, q: &[f64; 3]) -> [f64; 3];
     /// Centre and angular velocities in swimmer 1's body frame.
     fn kinematics(&self, q: &[f64; 3]) -> PairKinematics;
+    /// F(q) and the kinematics at q together (what the lab-frame reconstruction
+    /// evaluates): the values of [`field`](Self::field) and
+    /// [`kinematics`](Self::kinematics), bit for bit; a model overrides it to share
+    /// the work of the two.
+    fn field_and_kinematics(&self, q: &[f64; 3]) -> ([f64; 3], PairKinematics) {
+        (self.field(q), self.kinematics(q))
+    }
     /// The collision event function at q: positive apart, zero at contact.
     fn gap(&self, contact: &Contact, q: &[f64; 3]) -> f64;
     /// The smallest relative integration tolerance at which the variational equations
@@ -39,6 +46,9 @@ impl<K: Kernel> PairModel for PlanarPair<K> {
     }
     fn kinematics(&self, q: &[f64; 3]) -> PairKinematics {
         PlanarPair::kinematics(self, q)
+    }
+    fn field_and_kinematics(&self, q: &[f64; 3]) -> ([f64; 3], PairKinematics) {
+        PlanarPair::field_and_kinematics(self, q)
     }
     /// Charges within the charge distance, or bodies (sink-to-source segments) within
     /// the body distance.
@@ -87,5 +97,33 @@ impl PairModel for RingPair {
             .fold(f64::INFINITY, f64::min);
         let ds = segment_distance(&m1, &p1, &m2, &p2);
         (dc - contact.charge_distance).min(ds - contact.body_distance)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::PairModel;
+    use crate::kernel::{Kernel2d, Kernel3d};
+    use crate::planar::PlanarPair;
+
+    fn same<P: PairModel>(p: P) {
+        for k in 0..2000 {
+            let t = k as f64;
+            let q = [
+                5.0 * (0.37 * t).sin(),
+                5.0 * (0.91 * t + 1.0).cos(),
+                3.2 * (1.7 * t).sin(),
+            ];
+            let (f, kin) = p.field_and_kinematics(&q);
+            // Bit for bit: the reference is the two separate evaluations.
+            assert_eq!(f.map(f64::to_bits), p.field(&q).map(f64::to_bits), "{q:?}");
+            assert_eq!(kin, p.kinematics(&q), "{q:?}");
+        }
+    }
+
+    #[test]
+    fn field_and_kinematics_are_the_separate_evaluations() {
+        same(PlanarPair::<Kernel3d>::new());
+        same(PlanarPair::<Kernel2d>::new());
     }
 }

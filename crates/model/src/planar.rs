@@ -121,6 +121,27 @@ impl<K: Kernel> PlanarPair<K> {
         }
     }
 
+    /// F(q) and the kinematics at q from one set of the four interactions: the
+    /// values of [`field`](Self::field) and [`kinematics`](Self::kinematics), bit for
+    /// bit (the same expressions), at the cost of one of them (the lab-frame
+    /// reconstruction needs both at every evaluation).
+    #[inline]
+    pub fn field_and_kinematics(&self, q: &[f64; 3]) -> ([f64; 3], PairKinematics) {
+        let g = Geometry::new(q);
+        let [kff, kfb, kbf, kbb] = g.r.map(|r| K::velocity(&r));
+        let s = g.n2 - N1 - kff + kbb;
+        let delta1 = kff - kfb - kbf + kbb;
+        let w1 = delta1.dot(&T1);
+        let w2 = -delta1.dot(&g.t2);
+        let kin = PairKinematics {
+            v1: N1 + (kff - kfb + kbf - kbb) * 0.5,
+            v2: g.n2 + (kbf - kff + kbb - kfb) * 0.5,
+            omega1: w1,
+            omega2: w2,
+        };
+        ([s.x + w1 * g.d.y, s.y - w1 * g.d.x, w2 - w1], kin)
+    }
+
     /// F(q).
     #[inline]
     pub fn field(&self, q: &[f64; 3]) -> [f64; 3] {

@@ -54,8 +54,8 @@ impl<P: PairModel> VectorField for ReconstructedPair<P> {
     }
     fn eval(&self, _t: f64, x: &[f64], dxdt: &mut [f64]) {
         let q = [x[0], x[1], x[2]];
-        dxdt[..3].copy_from_slice(&self.field.field(&q));
-        let k = self.field.kinematics(&q);
+        let (f, k) = self.field.field_and_kinematics(&q);
+        dxdt[..3].copy_from_slice(&f);
         let (s, c) = x[3].sin_cos();
         dxdt[3] = k.omega1;
         dxdt[4] = c * k.v1.x - s * k.v1.y;
