@@ -1,4 +1,13 @@
-//! Plane geometry for the classifier: self-intersections of a polyline.
+//! Plane geometry for the classifier: self-intersections of a polyline and crossings
+//! of two polylines.
+//!
+//! Two segments cross when each one's end points lie strictly on opposite sides of
+//! the other's line (orientation tests). Segments that cross have overlapping
+//! bounding boxes, so only the pairs of overlapping boxes are tested, found by a
+//! bounding-box tree over each path ([`super::boxtree`]); the count is that of a test
+//! of every pair.
+
+use super::boxtree::{BoxTree, overlapping_pairs, overlapping_self_pairs};
 
 /// Whether the segments [a, b] and [c, d] cross at a point interior to both
 /// (orientation tests; touching and collinear overlaps do not count, so a crossing
@@ -13,59 +22,138 @@ fn cross(a: (f64, f64), b: (f64, f64), c: (f64, f64), d: (f64, f64)) -> bool {
         && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))
 }
 
-/// Number of crossings between non-adjacent segments of the polyline `p`
-/// (sort-and-sweep on the segments' x extents).
+/// Number of crossings between non-adjacent segments of the polyline `p` (the
+/// candidate pairs from a box tree, [`super::boxtree`]: about O(n) for a sampled
+/// path).
 pub fn self_intersections(p: &[(f64, f64)]) -> usize {
     if p.len() < 4 {
         return 0;
     }
-    let mut segs: Vec<(usize, f64, f64)> = (0..p.len() - 1)
-        .map(|k| (k, p[k].0.min(p[k + 1].0), p[k].0.max(p[k + 1].0)))
-        .collect();
-    segs.sort_by(|a, b| a.1.total_cmp(&b.1));
     let mut count = 0;
-    for (u, &(i, _, hi)) in segs.iter().enumerate() {
-        for &(j, lo, _) in &segs[u + 1..] {
-            if lo > hi {
-                break;
-            }
-            if i.abs_diff(j) > 1 && cross(p[i], p[i + 1], p[j], p[j + 1]) {
-                count += 1;
-            }
+    overlapping_self_pairs(&BoxTree::new(p), |i, j| {
+        if j - i > 1 && cross(p[i], p[i + 1], p[j], p[j + 1]) {
+            count += 1;
         }
-    }
+    });
     count
 }
 
-/// Number of crossings between the polylines `a` and `b`.
+/// Number of crossings between the polylines `a` and `b` (candidates as in
+/// [`self_intersections`]).
 pub fn crossings_between(a: &[(f64, f64)], b: &[(f64, f64)]) -> usize {
-    let mut segs: Vec<(bool, usize, f64, f64)> = Vec::with_capacity(a.len() + b.len());
-    for (first, p) in [(true, a), (false, b)] {
-        for k in 0..p.len().saturating_sub(1) {
-            segs.push((first, k, p[k].0.min(p[k + 1].0), p[k].0.max(p[k + 1].0)));
-        }
-    }
-    segs.sort_by(|x, y| x.2.total_cmp(&y.2));
     let mut count = 0;
-    for (u, &(fi, i, _, hi)) in segs.iter().enumerate() {
-        for &(fj, j, lo, _) in &segs[u + 1..] {
-            if lo > hi {
-                break;
-            }
-            if fi != fj {
-                let (s, t) = if fi { (i, j) } else { (j, i) };
-                if cross(a[s], a[s + 1], b[t], b[t + 1]) {
-                    count += 1;
-                }
-            }
+    overlapping_pairs(&BoxTree::new(a), &BoxTree::new(b), |i, j| {
+        if cross(a[i], a[i + 1], b[j], b[j + 1]) {
+            count += 1;
         }
-    }
+    });
     count
 }
 
 #[cfg(test)]
 mod tests {
-    use super::{crossings_between, self_intersections};
+    use super::{cross, crossings_between, self_intersections};
+
+    /// The reference: every pair of non-adjacent segments tested, O(n²).
+    fn brute_self(p: &[(f64, f64)]) -> usize {
+        let n = p.len().saturating_sub(1);
+        let mut c = 0;
+        for i in 0..n {
+            for j in i + 2..n {
+                c += usize::from(cross(p[i], p[i + 1], p[j], p[j + 1]));
+            }
+        }
+        c
+    }
+
+    fn brute_between(a: &[(f64, f64)], b: &[(f64, f64)]) -> usize {
+        let mut c = 0;
+        for i in 0..a.len().saturating_sub(1) {
+            for j in 0..b.len().saturating_sub(1) {
+                c += usize::from(cross(a[i], a[i + 1], b[j], b[j + 1]));
+            }
+        }
+        c
+    }
+
+    /// A deterministic pseudo-random polyline: `n` points, each a step of length up to
+    /// `step` from the last (a random walk), or uniform in the unit square (`step` 0).
+    fn polyline(seed: u64, n: usize, step: f64) -> Vec<(f64, f64)> {
+        let mut s = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        let mut next = move || {
+            // xorshift64*
+            s ^= s >> 12;
+            s ^= s << 25;
+            s ^= s >> 27;
+            (s.wrapping_mul(2685821657736338717) >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut p = vec![(next(), next())];
+        for _ in 1..n {
+            let last = p[p.len() - 1];
+            p.push(if step == 0.0 {
+                (next(), next())
+            } else {
+                (
+                    last.0 + step * (next() - 0.5),
+                    last.1 + step * (next() - 0.3),
+                )
+            });
+        }
+        p
+    }
+
+    #[test]
+    fn the_box_tree_counts_as_every_pair_does_on_random_polylines() {
+        let mut total = 0;
+        for seed in 0..40u64 {
+            for (n, step) in [
+                (2, 0.0),
+                (5, 0.0),
+                (60, 0.0),
+                (300, 0.1),
+                (513, 0.4),
+                (200, 3.0),
+            ] {
+                let (a, b) = (polyline(seed, n, step), polyline(seed + 1000, n + 7, step));
+                let s = brute_self(&a);
+                total += s;
+                assert_eq!(self_intersections(&a), s, "seed {seed}, n {n}");
+                assert_eq!(
+                    crossings_between(&a, &b),
+                    brute_between(&a, &b),
+                    "seed {seed}, n {n}"
+                );
+            }
+        }
+        // The polylines do cross themselves (the test is not vacuous).
+        assert!(total > 1000, "{total}");
+    }
+
+    #[test]
+    fn degenerate_polylines() {
+        let vertical: Vec<(f64, f64)> = (0..50).map(|k| (1.0, k as f64)).collect();
+        assert_eq!(self_intersections(&vertical), 0);
+        let zigzag: Vec<(f64, f64)> = (0..50)
+            .map(|k| ((k % 2) as f64, (k / 2) as f64 * 0.1))
+            .collect();
+        assert_eq!(self_intersections(&zigzag), brute_self(&zigzag));
+        assert_eq!(self_intersections(&[(0.0, 0.0); 9]), 0);
+        let mut p = polyline(7, 100, 0.0);
+        assert!(brute_self(&p) > 0);
+        // A NaN crosses nothing, for the orientation tests either.
+        p[40] = (f64::NAN, 0.5);
+        assert_eq!(self_intersections(&p), brute_self(&p));
+        assert_eq!(
+            crossings_between(&p, &vertical),
+            brute_between(&p, &vertical)
+        );
+        assert_eq!(crossings_between(&[], &p), 0);
+        // An infinite point: no panic.
+        p[70] = (f64::INFINITY, 0.5);
+        let _ = (self_intersections(&p), crossings_between(&p, &vertical));
+    }
 
     #[test]
     fn two_lines_cross_once() {
