@@ -195,6 +195,23 @@ fn singular_end<S: Stepper>(
     Ok(traj)
 }
 
+/// The number of samples a sampling keeps over a span, when it is known in advance
+/// (the trajectory's storage is reserved once), at most 2¹⁶ (beyond, it grows).
+fn expected_samples(sampling: Sampling, span: f64) -> usize {
+    match sampling {
+        Sampling::Ends => 2,
+        Sampling::Steps => 16,
+        Sampling::Every(dt) => {
+            let n = (span / dt).abs();
+            if n.is_finite() {
+                n.min(65_536.0) as usize + 2
+            } else {
+                16
+            }
+        }
+    }
+}
+
 // Long: the one driver loop (step, sample the dense output, locate events, stop);
 // its phases share the interpolant borrowed from the stepper.
 #[allow(clippy::too_many_arguments)]
@@ -227,10 +244,11 @@ where
     }
     let dim = f.dim();
     let dir = if t_end >= t0 { 1.0 } else { -1.0 };
+    let samples = expected_samples(opts.sampling, t_end - t0);
     let mut traj = Trajectory {
         dim,
-        t: Vec::new(),
-        x: Vec::new(),
+        t: Vec::with_capacity(samples),
+        x: Vec::with_capacity(samples * dim),
         events: Vec::new(),
         termination: Termination::EndTime,
         stats: Stats::default(),
