@@ -1,7 +1,7 @@
 //! The lab-frame evidence of a periodic orbit and its final class (criteria 5 of the
 //! module doc of [`super`]).
 
-use cohesion_analysis::{IntegrateOptions, Sampling, integrate};
+use cohesion_analysis::integrate_samples;
 use cohesion_model::pair::wrap_angle;
 use cohesion_model::{PairModel, ReconstructedPair};
 
@@ -9,7 +9,26 @@ use super::classification::{Classification, solver};
 use crate::error::Result;
 use crate::{ClassifyOptions, MotionClass};
 
-/// Lab-frame evidence over two periods and the final class of a periodic orbit.
+/// The lab frame over the second period: the samples of the first, `first` (after
+/// t = 0), moved by the drift over one period, the lab state `end` at T. The reduced
+/// state is periodic and the reconstruction equation left-invariant, so
+/// g(t + T) = g(T) g(t): each centre **X**(t + T) = **X**₁(T) + R(θ₁(T)) **X**(t),
+/// each heading θ(t + T) = θ₁(T) + θ(t) (module doc of
+/// [`cohesion_model::reconstruction`]).
+fn second_period<'a>(
+    first: &'a [[f64; 6]],
+    end: &'a [f64; 6],
+) -> impl Iterator<Item = [f64; 6]> + 'a {
+    let (s, c) = end[2].sin_cos();
+    let moved = move |x: f64, y: f64| (end[0] + c * x - s * y, end[1] + s * x + c * y);
+    first.iter().map(move |l| {
+        let ((x1, y1), (x2, y2)) = (moved(l[0], l[1]), moved(l[3], l[4]));
+        [x1, y1, end[2] + l[2], x2, y2, end[2] + l[5]]
+    })
+}
+
+/// Lab-frame evidence over two periods and the final class of a periodic orbit: one
+/// period integrated, the second its image under the drift ([`second_period`]).
 pub(super) fn evidence<P: PairModel>(
     model: P,
     q0: [f64; 3],
@@ -21,20 +40,17 @@ pub(super) fn evidence<P: PairModel>(
     let ext = ReconstructedPair::new(model);
     let n = o.samples_per_period;
     let mut s = solver(o)?;
-    let tr = integrate(
+    // The step control aims at 2T, as when the second period was integrated too.
+    let tr = integrate_samples(
         &ext,
         &mut s,
-        0.0,
-        &[q0[0], q0[1], q0[2], 0.0, 0.0, 0.0],
+        (0.0, &[q0[0], q0[1], q0[2], 0.0, 0.0, 0.0]),
         2.0 * period,
-        &[],
-        IntegrateOptions {
-            max_steps: 2_000_000,
-            sampling: Sampling::Every(period / n as f64),
-        },
+        (period / n as f64, n),
+        2_000_000,
     )?;
     let evaluations = tr.stats.evaluations;
-    let lab: Vec<[f64; 6]> = (0..tr.len())
+    let mut lab: Vec<[f64; 6]> = (0..tr.len())
         .map(|k| cohesion_model::reconstruction::lab(tr.state(k)))
         .collect();
     let at_period = n.min(lab.len() - 1);
@@ -45,6 +61,8 @@ pub(super) fn evidence<P: PairModel>(
     ];
     let rotation = wrap_angle(l1[2] - l0[2]);
     let translation = [l1[0] - l0[0], l1[1] - l0[1]];
+    let second: Vec<[f64; 6]> = second_period(&lab[1..=at_period], &l1).collect();
+    lab.extend(second);
     // dθ/dt of each swimmer from the kinematics, over one period.
     let field = model;
     let mut reversals = [0usize; 2];
