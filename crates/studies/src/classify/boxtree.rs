@@ -13,8 +13,10 @@
 //! allocation but the tree (about n/2 boxes).
 //!
 //! Every pair of segments whose closed boxes overlap is reported exactly once, with
-//! the earlier segment first within one path. A box with a coordinate that is not
-//! finite (NaN) overlaps nothing.
+//! the earlier segment first within one path (where adjacent segments, which always
+//! touch, are left out). The two lowest levels are compared by direct loops over
+//! their segments. (A NaN end point drops out of the boxes, whose `min`/`max` ignore
+//! it; the crossing test of its segment fails.)
 
 /// Segments per leaf.
 pub(crate) const LEAF: usize = 4;
@@ -102,10 +104,10 @@ struct Node {
     index: usize,
 }
 
-/// Calls `visit(i, j)` for every pair of segments i < j of one polyline whose boxes
-/// overlap (adjacent segments included).
+/// Calls `visit(i, j)` for every pair of non-adjacent segments i + 1 < j of one
+/// polyline whose boxes overlap.
 pub(crate) fn overlapping_self_pairs(t: &BoxTree, mut visit: impl FnMut(usize, usize)) {
-    if t.segments() > 1 {
+    if t.segments() > 2 {
         within(t, t.root(), &mut visit);
     }
 }
@@ -113,12 +115,29 @@ pub(crate) fn overlapping_self_pairs(t: &BoxTree, mut visit: impl FnMut(usize, u
 /// Calls `visit(i, j)` for every segment i of `a` and j of `b` whose boxes overlap.
 pub(crate) fn overlapping_pairs(a: &BoxTree, b: &BoxTree, mut visit: impl FnMut(usize, usize)) {
     if a.segments() > 0 && b.segments() > 0 {
-        between((a, a.root()), (b, b.root()), &mut visit);
+        between((a, a.root()), (b, b.root()), 0, &mut visit);
     }
 }
 
+/// The segments under a node of the two lowest levels.
+fn segments(t: &BoxTree, n: Node) -> std::ops::Range<usize> {
+    match n.level {
+        0 => n.index..n.index + 1,
+        _ => n.index * LEAF..((n.index + 1) * LEAF).min(t.segments()),
+    }
+}
+
+/// The pairs within a subtree: those within each child and between two children.
 fn within(t: &BoxTree, n: Node, visit: &mut impl FnMut(usize, usize)) {
-    if n.level == 0 {
+    if n.level <= 1 {
+        let r = segments(t, n);
+        for i in r.clone() {
+            for j in i + 2..r.end {
+                if t.levels[0][i].overlaps(&t.levels[0][j]) {
+                    visit(i, j);
+                }
+            }
+        }
         return;
     }
     let (level, kids) = t.children(n);
@@ -126,30 +145,41 @@ fn within(t: &BoxTree, n: Node, visit: &mut impl FnMut(usize, usize)) {
         let k = Node { level, index: k };
         within(t, k, visit);
         for l in k.index + 1..kids.end {
-            between((t, k), (t, Node { level, index: l }), visit);
+            between((t, k), (t, Node { level, index: l }), 2, visit);
         }
     }
 }
 
+/// The pairs between two subtrees whose segments i of `a` and j of `b` satisfy
+/// j ≥ i + `gap` (0 for two trees; 2 within one tree, where `a` precedes `b`).
 fn between(
     (ta, a): (&BoxTree, Node),
     (tb, b): (&BoxTree, Node),
+    gap: usize,
     visit: &mut impl FnMut(usize, usize),
 ) {
     if !ta.bounds(a).overlaps(tb.bounds(b)) {
         return;
     }
-    if a.level == 0 && b.level == 0 {
-        visit(a.index, b.index);
+    if a.level <= 1 && b.level <= 1 {
+        let rb = segments(tb, b);
+        for i in segments(ta, a) {
+            let boxi = &ta.levels[0][i];
+            for j in rb.clone() {
+                if (gap == 0 || j >= i + gap) && boxi.overlaps(&tb.levels[0][j]) {
+                    visit(i, j);
+                }
+            }
+        }
     } else if a.level >= b.level {
         let (level, kids) = ta.children(a);
         for index in kids {
-            between((ta, Node { level, index }), (tb, b), visit);
+            between((ta, Node { level, index }), (tb, b), gap, visit);
         }
     } else {
         let (level, kids) = tb.children(b);
         for index in kids {
-            between((ta, a), (tb, Node { level, index }), visit);
+            between((ta, a), (tb, Node { level, index }), gap, visit);
         }
     }
 }

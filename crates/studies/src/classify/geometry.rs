@@ -31,7 +31,7 @@ pub fn self_intersections(p: &[(f64, f64)]) -> usize {
     }
     let mut count = 0;
     overlapping_self_pairs(&BoxTree::new(p), |i, j| {
-        if j - i > 1 && cross(p[i], p[i + 1], p[j], p[j + 1]) {
+        if cross(p[i], p[i + 1], p[j], p[j + 1]) {
             count += 1;
         }
     });
