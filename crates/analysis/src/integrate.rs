@@ -128,46 +128,7 @@ where
     F: VectorField + ?Sized,
     S: Stepper,
 {
-    drive(f, stepper, t0, x0, t_end, events, opts, Ends::default())
-}
-
-/// The first `count` samples every `dt` after `t0` (and the start) of the
-/// integration of `f` towards `t_end`, which ends at the step that reaches the last
-/// of them: the same steps and samples as [`integrate`] to `t_end` with
-/// [`Sampling::Every`]`(dt)` (the step control sees the same end time), without the
-/// steps beyond (e.g. one period of an integration over two, when the second follows
-/// from the first by a symmetry). Reaching `t_end` first ends it as [`integrate`]
-/// does.
-pub fn integrate_samples<F, S>(
-    f: &F,
-    stepper: &mut S,
-    (t0, x0): (f64, &[f64]),
-    t_end: f64,
-    (dt, count): (f64, usize),
-    max_steps: usize,
-) -> Result<Trajectory, AnalysisError>
-where
-    F: VectorField + ?Sized,
-    S: Stepper,
-{
-    let opts = IntegrateOptions {
-        max_steps,
-        sampling: Sampling::Every(dt),
-    };
-    let ends = Ends {
-        samples: Some(count),
-        ..Ends::default()
-    };
-    drive(f, stepper, t0, x0, t_end, &[], opts, ends)
-}
-
-/// What besides the end time and the terminal events ends [`drive`].
-#[derive(Clone, Copy, Debug, Default)]
-struct Ends {
-    /// A step-size underflow near this terminal event's zero stands for it.
-    singular: Option<usize>,
-    /// The step that reaches the sample of this index ends the integration.
-    samples: Option<usize>,
+    drive(f, stepper, t0, x0, t_end, events, opts, None)
 }
 
 /// [`integrate`] for a field whose only singularities are the zeros of the terminal
@@ -191,11 +152,7 @@ where
     F: VectorField + ?Sized,
     S: Stepper,
 {
-    let ends = Ends {
-        singular: Some(singular),
-        ..Ends::default()
-    };
-    drive(f, stepper, t0, x0, t_end, events, opts, ends)
+    drive(f, stepper, t0, x0, t_end, events, opts, Some(singular))
 }
 
 /// How close to its zero the singular event must be for a step-size underflow to
@@ -266,7 +223,7 @@ fn drive<F, S>(
     t_end: f64,
     events: &[&dyn EventFunction],
     opts: IntegrateOptions,
-    ends: Ends,
+    singular: Option<usize>,
 ) -> Result<Trajectory, AnalysisError>
 where
     F: VectorField + ?Sized,
@@ -287,8 +244,7 @@ where
     }
     let dim = f.dim();
     let dir = if t_end >= t0 { 1.0 } else { -1.0 };
-    let samples =
-        expected_samples(opts.sampling, t_end - t0).min(ends.samples.map_or(usize::MAX, |m| m + 1));
+    let samples = expected_samples(opts.sampling, t_end - t0);
     let mut traj = Trajectory {
         dim,
         t: Vec::with_capacity(samples),
@@ -317,7 +273,7 @@ where
             return Err(AnalysisError::Cancelled { t: stepper.t() });
         }
         if let Err(e) = stepper.step(f, t_end) {
-            return singular_end(e, ends.singular, stepper, events, traj);
+            return singular_end(e, singular, stepper, events, traj);
         }
         steps += 1;
         let (ta, tb) = (stepper.t_prev(), stepper.t());
@@ -344,11 +300,10 @@ where
         let t_stop = stop.map_or(tb, |(ts, _)| ts);
 
         // Sampled output up to the end of the step (or the terminal event).
-        let last_sample = ends.samples.unwrap_or(usize::MAX);
         match opts.sampling {
             Sampling::Every(dt) => loop {
                 let ts = t0 + dir * dt * next_sample as f64;
-                if (ts - t_stop) * dir > 0.0 || next_sample > last_sample {
+                if (ts - t_stop) * dir > 0.0 {
                     break;
                 }
                 stepper.dense(f, ts, &mut buf);
@@ -377,10 +332,6 @@ where
                 traj.push(ts, &buf);
             }
             traj.termination = Termination::Event(k);
-            traj.stats = stepper.stats();
-            return Ok(traj);
-        }
-        if next_sample > last_sample {
             traj.stats = stepper.stats();
             return Ok(traj);
         }

@@ -57,7 +57,7 @@ pub use error::AnalysisError;
 pub use heteroclinic::{ConnectionProblem, real_eigenpairs};
 pub use integrate::{
     EventRecord, IntegrateOptions, SINGULAR_REACH, Sampling, Termination, Trajectory, integrate,
-    integrate_samples, integrate_to_singularity,
+    integrate_to_singularity,
 };
 pub use newton::{NewtonOptions, NewtonReport, NewtonStop, newton, newton_report};
 pub use periodic::{

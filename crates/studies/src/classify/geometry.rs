@@ -50,9 +50,30 @@ pub fn crossings_between(a: &[(f64, f64)], b: &[(f64, f64)]) -> usize {
     count
 }
 
+/// The self-intersections of the polylines `a` and `b` and their crossings with each
+/// other: [`self_intersections`] of each and [`crossings_between`], one box tree per
+/// path.
+pub fn path_crossings(a: &[(f64, f64)], b: &[(f64, f64)]) -> ([usize; 2], usize) {
+    let (ta, tb) = (BoxTree::new(a), BoxTree::new(b));
+    let own = |p: &[(f64, f64)], t: &BoxTree| {
+        let mut count = 0;
+        if p.len() >= 4 {
+            overlapping_self_pairs(t, |i, j| {
+                count += usize::from(cross(p[i], p[i + 1], p[j], p[j + 1]));
+            });
+        }
+        count
+    };
+    let mut mutual = 0;
+    overlapping_pairs(&ta, &tb, |i, j| {
+        mutual += usize::from(cross(a[i], a[i + 1], b[j], b[j + 1]));
+    });
+    ([own(a, &ta), own(b, &tb)], mutual)
+}
+
 #[cfg(test)]
 mod tests {
-    use super::{cross, crossings_between, self_intersections};
+    use super::{cross, crossings_between, path_crossings, self_intersections};
 
     /// The reference: every pair of non-adjacent segments tested, O(n²).
     fn brute_self(p: &[(f64, f64)]) -> usize {
@@ -120,6 +141,8 @@ mod tests {
                 let s = brute_self(&a);
                 total += s;
                 assert_eq!(self_intersections(&a), s, "seed {seed}, n {n}");
+                let m = brute_between(&a, &b);
+                assert_eq!(path_crossings(&a, &b), ([s, brute_self(&b)], m));
                 assert_eq!(
                     crossings_between(&a, &b),
                     brute_between(&a, &b),
