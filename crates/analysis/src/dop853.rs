@@ -57,8 +57,9 @@ impl Default for Dop853Options {
 const SAFE: f64 = 0.9;
 const FAC1: f64 = 0.333;
 const FAC2: f64 = 6.0;
-const BETA: f64 = 0.0;
-const EXPO1: f64 = 1.0 / 8.0 - BETA * 0.2;
+/// The controller's exponent 1/8 − 0.2 β with `dop853.f`'s default β = 0: no Lund
+/// stabilization, so the previous error does not enter (its factor err_old^β is 1).
+const EXPO1: f64 = 1.0 / 8.0;
 
 /// The DOP853 integrator (see the module documentation).
 #[derive(Clone, Debug)]
@@ -69,12 +70,11 @@ pub struct Dop853 {
     t_prev: f64,
     h: f64,
     h_did: f64,
-    fac_old: f64,
     rejected_last: bool,
     x: Vec<f64>,
     x_prev: Vec<f64>,
     /// Stages 1..=16 (index 12 is f at the new point, the FSAL stage).
-    k: Vec<Vec<f64>>,
+    k: [Vec<f64>; 16],
     tmp: Vec<f64>,
     cont: [Vec<f64>; 8],
     dense_ready: bool,
@@ -107,11 +107,10 @@ impl Dop853 {
             t_prev: 0.0,
             h: 0.0,
             h_did: 0.0,
-            fac_old: 1e-4,
             rejected_last: false,
             x: Vec::new(),
             x_prev: Vec::new(),
-            k: Vec::new(),
+            k: Default::default(),
             tmp: Vec::new(),
             cont: Default::default(),
             dense_ready: false,
@@ -174,9 +173,9 @@ impl Dop853 {
     // Hairer, Nørsett & Wanner; a loop over the tableau would hide the structure.
     fn attempt<F: VectorField + ?Sized>(&mut self, f: &F, h: f64) -> f64 {
         let (n, t) = (self.n, self.t);
-        let x = &self.x;
+        let x = &self.x[..n];
         let k = &mut self.k;
-        let tmp = &mut self.tmp;
+        let tmp = &mut self.tmp[..n];
         macro_rules! stage {
             ($dst:expr, $c:expr, [$(($a:expr, $j:expr)),*]) => {{
                 for i in 0..n {
@@ -280,9 +279,9 @@ impl Dop853 {
 
     fn prepare_dense<F: VectorField + ?Sized>(&mut self, f: &F) {
         let (n, t, h) = (self.n, self.t_prev, self.h_did);
-        let x = &self.x_prev;
+        let x = &self.x_prev[..n];
         let k = &mut self.k;
-        let tmp = &mut self.tmp;
+        let tmp = &mut self.tmp[..n];
         macro_rules! stage {
             ($dst:expr, $c:expr, [$(($a:expr, $j:expr)),*]) => {{
                 for i in 0..n {
@@ -342,13 +341,18 @@ impl Dop853 {
             self.cont[1][i] = ydiff;
             self.cont[2][i] = bspl;
             self.cont[3][i] = ydiff - h * k[12][i] - bspl;
-            for (r, row) in D.iter().enumerate() {
-                let mut s = 0.0;
-                for (w, &j) in row.iter().zip(STAGES.iter()) {
-                    s += w * k[j][i];
+        }
+        // cont[4 + r] = h Σ_j D[r][j] k[STAGES[j]], summed in the order of j for each
+        // component (a loop over the components innermost).
+        for (r, row) in D.iter().enumerate() {
+            let c = &mut self.cont[4 + r][..n];
+            c.fill(0.0);
+            for (w, &j) in row.iter().zip(STAGES.iter()) {
+                for (ci, kj) in c.iter_mut().zip(&k[j][..n]) {
+                    *ci += w * kj;
                 }
-                self.cont[4 + r][i] = h * s;
             }
+            c.iter_mut().for_each(|ci| *ci *= h);
         }
         self.dense_ready = true;
     }
@@ -378,11 +382,10 @@ impl Stepper for Dop853 {
         self.t_prev = t0;
         self.x = x0.to_vec();
         self.x_prev = x0.to_vec();
-        self.k = vec![vec![0.0; n]; 16];
+        self.k = std::array::from_fn(|_| vec![0.0; n]);
         self.tmp = vec![0.0; n];
         self.cont = std::array::from_fn(|_| vec![0.0; n]);
         self.stats = Stats::default();
-        self.fac_old = 1e-4;
         self.rejected_last = false;
         self.dense_ready = false;
         self.fsal_pending = false;
@@ -427,11 +430,8 @@ impl Stepper for Dop853 {
             }
             if self.opts.fixed_step.is_some() || err <= 1.0 {
                 // Accepted.
-                let fac11 = err.powf(EXPO1);
-                let mut fac = fac11 / self.fac_old.powf(BETA);
-                fac = (1.0 / FAC2).max((1.0 / FAC1).min(fac / SAFE));
+                let fac = (1.0 / FAC2).max((1.0 / FAC1).min(err.powf(EXPO1) / SAFE));
                 let mut h_new = h / fac;
-                self.fac_old = err.max(1e-4);
                 std::mem::swap(&mut self.x_prev, &mut self.x);
                 std::mem::swap(&mut self.x, &mut self.tmp);
                 self.t_prev = self.t;
@@ -483,13 +483,13 @@ impl Stepper for Dop853 {
         }
         let s = (t - self.t_prev) / self.h_did;
         let s1 = 1.0 - s;
-        let c = &self.cont;
-        for i in 0..self.n {
-            out[i] = c[0][i]
-                + s * (c[1][i]
-                    + s1 * (c[2][i]
-                        + s * (c[3][i]
-                            + s1 * (c[4][i] + s * (c[5][i] + s1 * (c[6][i] + s * c[7][i]))))));
+        let n = self.n;
+        let [c0, c1, c2, c3, c4, c5, c6, c7] = self.cont.each_ref().map(|c| &c[..n]);
+        for (i, o) in out[..n].iter_mut().enumerate() {
+            *o = c0[i]
+                + s * (c1[i]
+                    + s1 * (c2[i]
+                        + s * (c3[i] + s1 * (c4[i] + s * (c5[i] + s1 * (c6[i] + s * c7[i]))))));
         }
     }
 
