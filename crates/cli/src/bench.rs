@@ -4,7 +4,9 @@
 //! `cohesion bench phase` sweeps the Δθ = 0 diagram on an n × n grid over
 //! [−5, 5]² in memory (no files) on all cores and reports configurations per
 //! second, field evaluations, and the share of the CPU time spent evaluating the
-//! reduced field (evaluations × baseline cost / (wall time × threads)).
+//! reduced field (evaluations × baseline cost / (wall time × threads)), and the same
+//! share of the process's CPU time over the sweep (`cpu_seconds`: the measure that
+//! holds when other processes share the cores, and wall time × threads does not).
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -156,12 +158,13 @@ fn grid(a: &BenchArgs, t_eval: f64) -> Result<()> {
         }
     }
     let opts = ClassifyOptions::default();
-    let start = Instant::now();
+    let (start, cpu_start) = (Instant::now(), process_cpu_seconds());
     let evals: usize = points
         .par_iter()
         .map(|&q| classify_model(a.model, q, &opts).map_or(0, |c| c.evaluations))
         .sum();
     let wall = start.elapsed().as_secs_f64();
+    let cpu = process_cpu_seconds() - cpu_start;
     let threads = rayon::current_num_threads();
     crate::json::print_json(&json!({
         "benchmark": a.what,
@@ -173,8 +176,16 @@ fn grid(a: &BenchArgs, t_eval: f64) -> Result<()> {
         "field_evaluation_ns": t_eval * 1e9,
         "field_evaluations": evals,
         "field_share_of_cpu_time": evals as f64 * t_eval / (wall * threads as f64),
+        "cpu_seconds": cpu,
+        "field_share_of_process_cpu_time": evals as f64 * t_eval / cpu,
         "seconds_per_configuration_over_field_evaluation": (wall * threads as f64 / points.len() as f64) / t_eval,
     }))
+}
+
+/// The CPU time of the process so far, all threads (`CLOCK_PROCESS_CPUTIME_ID`).
+fn process_cpu_seconds() -> f64 {
+    let t = rustix::time::clock_gettime(rustix::time::ClockId::ProcessCPUTime);
+    t.tv_sec as f64 + 1e-9 * t.tv_nsec as f64
 }
 
 /// Refuses, before any work, a grid of `n × n × slices` points of `dim` numbers
@@ -217,7 +228,7 @@ fn nonplanar(a: &BenchArgs, t_planar: f64) -> Result<()> {
         .flat_map(|&px| axis.iter().map(move |&py| [px, py, 0.0, -15.0, -15.0]))
         .collect();
     let opts = ClassifyOptions::default();
-    let start = Instant::now();
+    let (start, cpu_start) = (Instant::now(), process_cpu_seconds());
     let evals: usize = points
         .par_iter()
         .map(|&p| {
@@ -230,6 +241,7 @@ fn nonplanar(a: &BenchArgs, t_planar: f64) -> Result<()> {
         })
         .sum();
     let wall = start.elapsed().as_secs_f64();
+    let cpu = process_cpu_seconds() - cpu_start;
     let threads = rayon::current_num_threads();
     let out = json!({
         "benchmark": "nonplanar",
@@ -242,6 +254,8 @@ fn nonplanar(a: &BenchArgs, t_planar: f64) -> Result<()> {
         "nonplanar_over_planar_field": t_eval / t_planar,
         "field_evaluations": evals,
         "field_share_of_cpu_time": evals as f64 * t_eval / (wall * threads as f64),
+        "cpu_seconds": cpu,
+        "field_share_of_process_cpu_time": evals as f64 * t_eval / cpu,
         "seconds_per_configuration_over_field_evaluation": (wall * threads as f64 / points.len() as f64) / t_eval,
     });
     println!("{}", serde_json::to_string_pretty(&out)?);
