@@ -380,11 +380,20 @@ impl Stepper for Dop853 {
         self.n = n;
         self.t = t0;
         self.t_prev = t0;
-        self.x = x0.to_vec();
-        self.x_prev = x0.to_vec();
-        self.k = std::array::from_fn(|_| vec![0.0; n]);
-        self.tmp = vec![0.0; n];
-        self.cont = std::array::from_fn(|_| vec![0.0; n]);
+        // The buffers of a previous integration are reused (a new start of the same
+        // stepper is a fresh integrator: every value is set here or before it is read).
+        let reset = |v: &mut Vec<f64>| {
+            v.clear();
+            v.resize(n, 0.0);
+        };
+        for v in self.k.iter_mut().chain(self.cont.iter_mut()) {
+            reset(v);
+        }
+        reset(&mut self.tmp);
+        for v in [&mut self.x, &mut self.x_prev] {
+            v.clear();
+            v.extend_from_slice(x0);
+        }
         self.stats = Stats::default();
         self.rejected_last = false;
         self.dense_ready = false;

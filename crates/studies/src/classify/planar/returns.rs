@@ -51,6 +51,9 @@ pub(super) fn two_returns<P: PairModel>(
         }
     }
     let (mut t, mut q) = (0.0, q0);
+    // One integrator for every chunk: each chunk starts it afresh (a new starting
+    // step), on the buffers of the last.
+    let mut stepper = solver(o)?;
     let (mut evaluations, mut chunk) = (0, 10.0);
     let decided = |class, t_event, reason: String, hits: &[Vec<f64>; 2], evaluations| {
         Outcome::Decided(Classification {
@@ -80,8 +83,7 @@ pub(super) fn two_returns<P: PairModel>(
         let t_end = (t + chunk).min(o.t_max);
         chunk *= 1.5;
         // A contact closer than the integrator resolves is the collision (event 0).
-        let tr =
-            integrate_to_singularity(&field, &mut solver(o)?, (t, &q), t_end, &events, iopts, 0)?;
+        let tr = integrate_to_singularity(&field, &mut stepper, (t, &q), t_end, &events, iopts, 0)?;
         evaluations += tr.stats.evaluations;
         for e in tr.events.iter().filter(|e| e.index >= 2) {
             hits[e.index - 2].push(e.t);
