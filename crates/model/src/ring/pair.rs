@@ -80,7 +80,11 @@ impl RingPair {
 
     /// F(q) over any [`Real`]: f64 for the field, duals for its Jacobian.
     fn reduced<T: Real>(&self, q: [T; 3]) -> [T; 3] {
-        let k = self.motions(q);
+        Self::from_motions(q, &self.motions(q))
+    }
+
+    /// F(q) from the rings' motions at q.
+    fn from_motions<T: Real>(q: [T; 3], k: &(Motion<T>, Motion<T>)) -> [T; 3] {
         let dv = [k.1.v[0] - k.0.v[0], k.1.v[1] - k.0.v[1]];
         [
             dv[0] + k.0.omega * q[1],
@@ -112,7 +116,17 @@ impl RingPair {
 
     /// Body-frame kinematics of the ring pair at q.
     pub fn kinematics(&self, q: &[f64; 3]) -> PairKinematics {
-        let (m1, m2) = self.motions(*q);
+        Self::kinematics_of(&self.motions(*q))
+    }
+
+    /// F(q) and the kinematics at q from one evaluation of the rings' motions.
+    pub fn field_and_kinematics(&self, q: &[f64; 3]) -> ([f64; 3], PairKinematics) {
+        let k = self.motions(*q);
+        (Self::from_motions(*q, &k), Self::kinematics_of(&k))
+    }
+
+    /// The kinematics from the rings' motions.
+    fn kinematics_of((m1, m2): &(Motion<f64>, Motion<f64>)) -> PairKinematics {
         PairKinematics {
             v1: Vector2::new(m1.v[0], m1.v[1]),
             v2: Vector2::new(m2.v[0], m2.v[1]),
@@ -164,6 +178,9 @@ impl PairModel for RingPair {
     }
     fn kinematics(&self, q: &[f64; 3]) -> PairKinematics {
         RingPair::kinematics(self, q)
+    }
+    fn field_and_kinematics(&self, q: &[f64; 3]) -> ([f64; 3], PairKinematics) {
+        RingPair::field_and_kinematics(self, q)
     }
     /// A ring whose normal lies in the plane of motion meets the plane in its diameter
     /// perpendicular to the normal, with the two vortex cores at its ends; the rings

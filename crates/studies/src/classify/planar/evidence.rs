@@ -1,13 +1,33 @@
 //! The lab-frame evidence of a periodic orbit and its final class (criteria 5 of the
 //! module doc of [`super`]).
 
-use cohesion_analysis::{IntegrateOptions, Sampling, integrate};
+use cohesion_analysis::{IntegrateOptions, Sampling, Trajectory, integrate};
 use cohesion_model::pair::wrap_angle;
 use cohesion_model::{PairModel, ReconstructedPair};
 
 use super::classification::{Classification, solver};
 use crate::error::Result;
 use crate::{ClassifyOptions, MotionClass};
+
+/// Sign changes of dθ/dt of each swimmer (from the kinematics) over the samples
+/// `0..=last` of `tr`.
+fn heading_reversals<P: PairModel>(model: P, tr: &Trajectory, last: usize) -> [usize; 2] {
+    let mut reversals = [0usize; 2];
+    let mut previous = [0.0f64; 2];
+    for k in 0..=last {
+        let x = tr.state(k);
+        let kin = model.kinematics(&[x[0], x[1], x[2]]);
+        for (i, w) in [kin.omega1, kin.omega2].into_iter().enumerate() {
+            if w.abs() > 1e-12 {
+                if previous[i] != 0.0 && (w > 0.0) != (previous[i] > 0.0) {
+                    reversals[i] += 1;
+                }
+                previous[i] = w;
+            }
+        }
+    }
+    reversals
+}
 
 /// Lab-frame evidence over two periods and the final class of a periodic orbit.
 pub(super) fn evidence<P: PairModel>(
@@ -45,29 +65,15 @@ pub(super) fn evidence<P: PairModel>(
     ];
     let rotation = wrap_angle(l1[2] - l0[2]);
     let translation = [l1[0] - l0[0], l1[1] - l0[1]];
-    // dθ/dt of each swimmer from the kinematics, over one period.
-    let field = model;
-    let mut reversals = [0usize; 2];
-    let mut last = [0.0f64; 2];
-    for k in 0..=at_period {
-        let x = tr.state(k);
-        let kin = field.kinematics(&[x[0], x[1], x[2]]);
-        for (i, w) in [kin.omega1, kin.omega2].into_iter().enumerate() {
-            if w.abs() > 1e-12 {
-                if last[i] != 0.0 && (w > 0.0) != (last[i] > 0.0) {
-                    reversals[i] += 1;
-                }
-                last[i] = w;
-            }
-        }
+    let reversals = heading_reversals(model, &tr, at_period);
+    // The swimmers' paths over two periods.
+    let mut paths: [Vec<(f64, f64)>; 2] = std::array::from_fn(|_| Vec::with_capacity(lab.len()));
+    for l in &lab {
+        paths[0].push((l[0], l[1]));
+        paths[1].push((l[3], l[4]));
     }
-    let path =
-        |i: usize| -> Vec<(f64, f64)> { lab.iter().map(|l| (l[3 * i], l[3 * i + 1])).collect() };
-    let self_intersections = [
-        crate::classify::geometry::self_intersections(&path(0)),
-        crate::classify::geometry::self_intersections(&path(1)),
-    ];
-    let mutual = crate::classify::geometry::crossings_between(&path(0), &path(1));
+    let (self_intersections, mutual) =
+        crate::classify::geometry::path_crossings(&paths[0], &paths[1]);
     let translating = rotation.abs() <= o.rotation_tol;
     let (class, reason) = if translating {
         if self_intersections.iter().any(|&c| c > 0) {
