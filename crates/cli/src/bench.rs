@@ -2,11 +2,13 @@
 //! the same process (the cost of one reduced-field evaluation).
 //!
 //! `cohesion bench phase` sweeps the Δθ = 0 diagram on an n × n grid over
-//! [−5, 5]² in memory (no files) on all cores and reports configurations per
-//! second, field evaluations, and the share of the CPU time spent evaluating the
-//! reduced field (evaluations × baseline cost / (wall time × threads)), and the same
-//! share of the process's CPU time over the sweep (`cpu_seconds`: the measure that
-//! holds when other processes share the cores, and wall time × threads does not).
+//! [−5, 5]² in memory (no files) on all cores, as `cohesion phase` does (one
+//! configuration per symmetry orbit classified, the others filled; `--no-symmetry`
+//! classifies all), and reports configurations per second, field evaluations, and
+//! the share of the CPU time spent evaluating the reduced field (evaluations ×
+//! baseline cost / (wall time × threads)), and the same share of the process's CPU
+//! time over the sweep (`cpu_seconds`: the measure that holds when other processes
+//! share the cores, and wall time × threads does not).
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -17,7 +19,6 @@ use rayon::prelude::*;
 use serde_json::json;
 
 use cohesion_studies::ClassifyOptions;
-use cohesion_studies::classify::classify_model;
 
 /// Arguments of `cohesion bench`.
 #[derive(Clone, Debug, clap::Args)]
@@ -54,6 +55,10 @@ pub struct BenchArgs {
     /// JSON on stdout: what every benchmark prints anyway (accepted for uniformity).
     #[arg(long)]
     pub json: bool,
+    /// `phase`, `volume`: classify every configuration (by default one per symmetry
+    /// orbit is classified and the rest filled, as `cohesion phase` does).
+    #[arg(long)]
+    pub no_symmetry: bool,
 }
 
 fn field_cost(model: ModelKind) -> f64 {
@@ -90,7 +95,7 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         "fmm" => crate::schoolbench::calibrate(a.theta),
         "orbit" => orbit(a, field_cost(a.model)),
         "nonplanar" => nonplanar(a, field_cost(a.model)),
-        "phase" | "volume" => grid(a, field_cost(a.model)),
+        "phase" | "volume" => crate::benchgrid::grid(a, field_cost(a.model)),
         other => anyhow::bail!(
             "unknown benchmark {other:?} (phase, volume, orbit, nonplanar, school or fmm)"
         ),
@@ -125,72 +130,15 @@ fn orbit(a: &BenchArgs, t_eval: f64) -> Result<()> {
     }))
 }
 
-/// `cohesion bench phase|volume`: the Δθ = 0 diagram on an n × n grid over [−5, 5]²,
-/// or n × n × m voxels over [−3, 3]² × [−π/2, π/2], classified in memory on all
-/// cores.
-fn grid(a: &BenchArgs, t_eval: f64) -> Result<()> {
-    let slices = if a.what == "volume" { a.m } else { 1 };
-    check_points(a, slices, 3)?;
-    let scale = if a.what == "volume" { 0.6 } else { 1.0 };
-    let axis: Vec<f64> = (0..a.n)
-        .map(|k| scale * (-5.0 + 10.0 * k as f64 / (a.n - 1) as f64))
-        .collect();
-    let thetas: Vec<f64> = if a.what == "phase" {
-        vec![0.0]
-    } else {
-        (0..a.m)
-            .map(|k| {
-                if a.m == 1 {
-                    0.0
-                } else {
-                    -std::f64::consts::FRAC_PI_2
-                        + std::f64::consts::PI * k as f64 / (a.m - 1) as f64
-                }
-            })
-            .collect()
-    };
-    let mut points: Vec<[f64; 3]> = Vec::with_capacity(thetas.len() * axis.len() * axis.len());
-    for &t in &thetas {
-        for &x in &axis {
-            for &y in &axis {
-                points.push([x, y, t]);
-            }
-        }
-    }
-    let opts = ClassifyOptions::default();
-    let (start, cpu_start) = (Instant::now(), process_cpu_seconds());
-    let evals: usize = points
-        .par_iter()
-        .map(|&q| classify_model(a.model, q, &opts).map_or(0, |c| c.evaluations))
-        .sum();
-    let wall = start.elapsed().as_secs_f64();
-    let cpu = process_cpu_seconds() - cpu_start;
-    let threads = rayon::current_num_threads();
-    crate::json::print_json(&json!({
-        "benchmark": a.what,
-        "model": a.model,
-        "configurations": points.len(),
-        "threads": threads,
-        "wall_seconds": wall,
-        "configurations_per_second": points.len() as f64 / wall,
-        "field_evaluation_ns": t_eval * 1e9,
-        "field_evaluations": evals,
-        "field_share_of_cpu_time": evals as f64 * t_eval / (wall * threads as f64),
-        "cpu_seconds": cpu,
-        "field_share_of_process_cpu_time": evals as f64 * t_eval / cpu,
-        "seconds_per_configuration_over_field_evaluation": (wall * threads as f64 / points.len() as f64) / t_eval,
-    }))
-}
-
 /// The CPU time of the process so far, all threads (`CLOCK_PROCESS_CPUTIME_ID`).
-fn process_cpu_seconds() -> f64 {
+pub(crate) fn process_cpu_seconds() -> f64 {
     let t = rustix::time::clock_gettime(rustix::time::ClockId::ProcessCPUTime);
     t.tv_sec as f64 + 1e-9 * t.tv_nsec as f64
 }
 
 /// Refuses, before any work, a grid of `n × n × slices` points of `dim` numbers
 /// that does not fit in the memory budget (`docs/cli.md`, "Limits").
-fn check_points(a: &BenchArgs, slices: usize, dim: u128) -> Result<()> {
+pub(crate) fn check_points(a: &BenchArgs, slices: usize, dim: u128) -> Result<()> {
     let points = (a.n as u128)
         .saturating_mul(a.n as u128)
         .saturating_mul(slices as u128);

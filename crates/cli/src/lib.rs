@@ -7,6 +7,7 @@
 pub mod angle;
 pub mod args;
 pub mod bench;
+pub mod benchgrid;
 pub mod boundary;
 pub mod classify;
 pub mod config;

@@ -106,10 +106,10 @@ pub fn ring_integrals<T: Real>(rho2: T, z2: T, a: f64, mu2: f64) -> (T, T) {
 
 /// The elliptic-integral branch (x ≥ 0.05, so ρ > 0): the AGM of √S and √S′.
 ///
-/// Five AGM steps take cₙ below 10⁻¹⁵ aₙ for every S′/S ≥ μ²/(4a² + μ²) of the
-/// default core (√(S′/S) ≥ 0.047), without a data-dependent exit (whose mispredicted
-/// branches would cost more than the steps); further steps run only for thinner
-/// cores.
+/// Four AGM steps take cₙ below 10⁻¹⁵ aₙ for √(S′/S) ≥ 0.4, without a data-dependent
+/// exit (whose mispredicted branches would cost more than the steps); one or two
+/// further steps run for smaller ratios, nearer the core (√(S′/S) ≥ 0.047 for the
+/// default core).
 fn elliptic<T: Real>(rho2: T, z2: T, a: f64, mu2: f64, big_a: T, b2: T) -> (T, T) {
     let rho = rho2.sqrt();
     let b = rho * (2.0 * a);
@@ -126,7 +126,7 @@ fn elliptic<T: Real>(rho2: T, z2: T, a: f64, mu2: f64, big_a: T, b2: T) -> (T, T
         weight *= 2.0;
         (*an, *bn) = ((*an + *bn) * 0.5, (*an * *bn).sqrt());
     };
-    for _ in 0..5 {
+    for _ in 0..4 {
         step(&mut an, &mut bn);
     }
     for _ in 0..32 {

@@ -43,12 +43,15 @@ impl RingModel {
     }
 }
 
+/// A table of (cos φⱼ, sin φⱼ).
+type Table = Box<[(f64, f64)]>;
+
 /// (cos φⱼ, sin φⱼ), φⱼ = 2πj/M, for 0 ≤ j < M: computed once per even M up to
 /// [`MAX_FIT_POINTS`] and kept, on each call for any other M.
 pub fn circle(m: usize) -> Cow<'static, [(f64, f64)]> {
-    static TABLES: [OnceLock<Box<[(f64, f64)]>>; MAX_FIT_POINTS / 2 + 1] =
+    static TABLES: [OnceLock<Table>; MAX_FIT_POINTS / 2 + 1] =
         [const { OnceLock::new() }; MAX_FIT_POINTS / 2 + 1];
-    let make = || -> Box<[(f64, f64)]> {
+    let make = || -> Table {
         (0..m)
             .map(|j| {
                 let (s, c) = (std::f64::consts::TAU * j as f64 / m as f64).sin_cos();
@@ -56,7 +59,7 @@ pub fn circle(m: usize) -> Cow<'static, [(f64, f64)]> {
             })
             .collect()
     };
-    if m % 2 == 0 && m <= MAX_FIT_POINTS {
+    if m.is_multiple_of(2) && m <= MAX_FIT_POINTS {
         Cow::Borrowed(&TABLES[m / 2].get_or_init(make)[..])
     } else {
         Cow::Owned(make().into_vec())

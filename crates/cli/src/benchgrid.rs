@@ -1,0 +1,83 @@
+//! `cohesion bench phase|volume`: the Δθ = 0 diagram on an n × n grid over [−5, 5]²,
+//! or n × n × m voxels over [−3, 3]² × [−π/2, π/2], classified in memory on all cores
+//! by the studies' sweep engine, with the symmetry reduction of `cohesion phase`
+//! unless `--no-symmetry` (`cohesion_studies::sweep::symmetry`). The axes are the
+//! studies' [`Axis`] values, symmetric about 0 to the bit, so every image is found.
+
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::Instant;
+
+use anyhow::Result;
+use serde_json::json;
+
+use crate::bench::{BenchArgs, check_points, process_cpu_seconds};
+use cohesion_studies::classify::classify_model;
+use cohesion_studies::sweep::symmetry::PlanarOrbits;
+use cohesion_studies::sweep::{Axis, Discard, SweepOptions, sweep, sweep_orbits};
+use cohesion_studies::{ClassifyOptions, Silent};
+
+/// The points of the benchmark grid, Δθ outermost, then Δx, then Δy.
+fn points(a: &BenchArgs) -> Vec<[f64; 3]> {
+    let half = if a.what == "volume" { 3.0 } else { 5.0 };
+    let axis = Axis::new(-half, half, a.n).values();
+    let thetas = if a.what == "phase" || a.m == 1 {
+        vec![0.0]
+    } else {
+        let h = std::f64::consts::FRAC_PI_2;
+        Axis::new(-h, h, a.m).values()
+    };
+    let mut points = Vec::with_capacity(thetas.len() * axis.len() * axis.len());
+    for &t in &thetas {
+        for &x in &axis {
+            for &y in &axis {
+                points.push([x, y, t]);
+            }
+        }
+    }
+    points
+}
+
+/// Runs the benchmark and prints its JSON; `t_eval` is the cost of one reduced-field
+/// evaluation measured in this process.
+pub fn grid(a: &BenchArgs, t_eval: f64) -> Result<()> {
+    let slices = if a.what == "volume" { a.m } else { 1 };
+    check_points(a, slices, 3)?;
+    let points = points(a);
+    let opts = ClassifyOptions::default();
+    let evaluations = AtomicUsize::new(0);
+    let job = |q: &[f64; 3]| {
+        let c = classify_model(a.model, *q, &opts);
+        if let Ok(c) = &c {
+            evaluations.fetch_add(c.evaluations, Ordering::Relaxed);
+        }
+        c
+    };
+    let so = SweepOptions::default();
+    let (start, cpu_start) = (Instant::now(), process_cpu_seconds());
+    let result = if a.no_symmetry {
+        sweep(&points, job, &so, &Silent, &Discard)?
+    } else {
+        let orbits = PlanarOrbits::new(a.model, &points);
+        sweep_orbits(&points, &orbits, job, &so, &Silent, &Discard)?
+    };
+    let wall = start.elapsed().as_secs_f64();
+    let cpu = process_cpu_seconds() - cpu_start;
+    let threads = so.threads.unwrap_or_else(rayon::current_num_threads);
+    let evals = evaluations.into_inner();
+    crate::json::print_json(&json!({
+        "benchmark": a.what,
+        "model": a.model,
+        "configurations": points.len(),
+        "classified": result.computed,
+        "symmetry": !a.no_symmetry,
+        "threads": threads,
+        "wall_seconds": wall,
+        "configurations_per_second": points.len() as f64 / wall,
+        "field_evaluation_ns": t_eval * 1e9,
+        "field_evaluations": evals,
+        "field_share_of_cpu_time": evals as f64 * t_eval / (wall * threads as f64),
+        "cpu_seconds": cpu,
+        "field_share_of_process_cpu_time": evals as f64 * t_eval / cpu,
+        "seconds_per_configuration_over_field_evaluation": (wall * threads as f64 / result.computed.max(1) as f64) / t_eval,
+    }))
+}
