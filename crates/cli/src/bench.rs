@@ -11,6 +11,8 @@
 //! share the cores, and wall time × threads does not).
 
 use std::hint::black_box;
+
+use crate::benchgrid::check_points;
 use std::time::Instant;
 
 use anyhow::Result;
@@ -95,7 +97,16 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         "fmm" => crate::schoolbench::calibrate(a.theta),
         "orbit" => orbit(a, field_cost(a.model)),
         "nonplanar" => nonplanar(a, field_cost(a.model)),
-        "phase" | "volume" => crate::benchgrid::grid(a, field_cost(a.model)),
+        "phase" | "volume" => crate::benchgrid::grid(
+            &crate::benchgrid::Grid {
+                what: &a.what,
+                model: a.model,
+                n: a.n,
+                m: a.m,
+                symmetry: !a.no_symmetry,
+            },
+            field_cost(a.model),
+        ),
         other => anyhow::bail!(
             "unknown benchmark {other:?} (phase, volume, orbit, nonplanar, school or fmm)"
         ),
@@ -130,33 +141,11 @@ fn orbit(a: &BenchArgs, t_eval: f64) -> Result<()> {
     }))
 }
 
-/// The CPU time of the process so far, all threads (`CLOCK_PROCESS_CPUTIME_ID`).
-pub(crate) fn process_cpu_seconds() -> f64 {
-    let t = rustix::time::clock_gettime(rustix::time::ClockId::ProcessCPUTime);
-    t.tv_sec as f64 + 1e-9 * t.tv_nsec as f64
-}
-
-/// Refuses, before any work, a grid of `n × n × slices` points of `dim` numbers
-/// that does not fit in the memory budget (`docs/cli.md`, "Limits").
-pub(crate) fn check_points(a: &BenchArgs, slices: usize, dim: u128) -> Result<()> {
-    let points = (a.n as u128)
-        .saturating_mul(a.n as u128)
-        .saturating_mul(slices as u128);
-    let (option, value) = if slices > 1 && a.m > a.n {
-        ("m", a.m)
-    } else {
-        ("n", a.n)
-    };
-    crate::limits::budget()
-        .check(option, value, points, dim * 8)
-        .map_err(crate::flags::to_cli)
-}
-
 /// `cohesion bench nonplanar`: the (Δx, Δy) ∈ [−3, 3]² slice at Δz = 0,
 /// Δα = Δβ = −15° (the Fig. 15b angles), classified in memory on all cores; the
 /// baseline is one evaluation of the non-planar field in this process.
 fn nonplanar(a: &BenchArgs, t_planar: f64) -> Result<()> {
-    check_points(a, 1, 5)?;
+    check_points(a.n, a.m, 1, 5)?;
     let reps = 2_000_000;
     let x = cohesion_studies::classify::nonplanar::paper_state([1.5, 1.0, 0.0, -15.0, -15.0])?;
     let start = Instant::now();
@@ -176,7 +165,7 @@ fn nonplanar(a: &BenchArgs, t_planar: f64) -> Result<()> {
         .flat_map(|&px| axis.iter().map(move |&py| [px, py, 0.0, -15.0, -15.0]))
         .collect();
     let opts = ClassifyOptions::default();
-    let (start, cpu_start) = (Instant::now(), process_cpu_seconds());
+    let (start, cpu_start) = (Instant::now(), crate::benchgrid::process_cpu_seconds());
     let evals: usize = points
         .par_iter()
         .map(|&p| {
@@ -189,7 +178,7 @@ fn nonplanar(a: &BenchArgs, t_planar: f64) -> Result<()> {
         })
         .sum();
     let wall = start.elapsed().as_secs_f64();
-    let cpu = process_cpu_seconds() - cpu_start;
+    let cpu = crate::benchgrid::process_cpu_seconds() - cpu_start;
     let threads = rayon::current_num_threads();
     let out = json!({
         "benchmark": "nonplanar",

@@ -10,14 +10,50 @@ use std::time::Instant;
 use anyhow::Result;
 use serde_json::json;
 
-use crate::bench::{BenchArgs, check_points, process_cpu_seconds};
 use cohesion_studies::classify::classify_model;
 use cohesion_studies::sweep::symmetry::PlanarOrbits;
 use cohesion_studies::sweep::{Axis, Discard, SweepOptions, sweep, sweep_orbits};
 use cohesion_studies::{ClassifyOptions, Silent};
 
+/// What `cohesion bench phase|volume` measures (the flags of `cohesion bench`).
+pub struct Grid<'a> {
+    /// `phase` or `volume`.
+    pub what: &'a str,
+    /// The model.
+    pub model: cohesion_model::ModelKind,
+    /// Points per axis (Δx, Δy).
+    pub n: usize,
+    /// Δθ slices of the volume.
+    pub m: usize,
+    /// One configuration per symmetry orbit classified, the rest filled.
+    pub symmetry: bool,
+}
+
+/// The CPU time of the process so far, all threads (`CLOCK_PROCESS_CPUTIME_ID`).
+pub fn process_cpu_seconds() -> f64 {
+    let t = rustix::time::clock_gettime(rustix::time::ClockId::ProcessCPUTime);
+    t.tv_sec as f64 + 1e-9 * t.tv_nsec as f64
+}
+
+/// Refuses, before any work, a grid of `n × n × slices` points of `dim` numbers
+/// that does not fit in the memory budget (`docs/cli.md`, "Limits"), naming `--n`
+/// or `--m`.
+pub fn check_points(n: usize, m: usize, slices: usize, dim: u128) -> Result<()> {
+    let points = (n as u128)
+        .saturating_mul(n as u128)
+        .saturating_mul(slices as u128);
+    let (option, value) = if slices > 1 && m > n {
+        ("m", m)
+    } else {
+        ("n", n)
+    };
+    crate::limits::budget()
+        .check(option, value, points, dim * 8)
+        .map_err(crate::flags::to_cli)
+}
+
 /// The points of the benchmark grid, Δθ outermost, then Δx, then Δy.
-fn points(a: &BenchArgs) -> Vec<[f64; 3]> {
+fn points(a: &Grid) -> Vec<[f64; 3]> {
     let half = if a.what == "volume" { 3.0 } else { 5.0 };
     let axis = Axis::new(-half, half, a.n).values();
     let thetas = if a.what == "phase" || a.m == 1 {
@@ -39,9 +75,9 @@ fn points(a: &BenchArgs) -> Vec<[f64; 3]> {
 
 /// Runs the benchmark and prints its JSON; `t_eval` is the cost of one reduced-field
 /// evaluation measured in this process.
-pub fn grid(a: &BenchArgs, t_eval: f64) -> Result<()> {
+pub fn grid(a: &Grid, t_eval: f64) -> Result<()> {
     let slices = if a.what == "volume" { a.m } else { 1 };
-    check_points(a, slices, 3)?;
+    check_points(a.n, a.m, slices, 3)?;
     let points = points(a);
     let opts = ClassifyOptions::default();
     let evaluations = AtomicUsize::new(0);
@@ -54,11 +90,11 @@ pub fn grid(a: &BenchArgs, t_eval: f64) -> Result<()> {
     };
     let so = SweepOptions::default();
     let (start, cpu_start) = (Instant::now(), process_cpu_seconds());
-    let result = if a.no_symmetry {
-        sweep(&points, job, &so, &Silent, &Discard)?
-    } else {
+    let result = if a.symmetry {
         let orbits = PlanarOrbits::new(a.model, &points);
         sweep_orbits(&points, &orbits, job, &so, &Silent, &Discard)?
+    } else {
+        sweep(&points, job, &so, &Silent, &Discard)?
     };
     let wall = start.elapsed().as_secs_f64();
     let cpu = process_cpu_seconds() - cpu_start;
@@ -69,7 +105,7 @@ pub fn grid(a: &BenchArgs, t_eval: f64) -> Result<()> {
         "model": a.model,
         "configurations": points.len(),
         "classified": result.computed,
-        "symmetry": !a.no_symmetry,
+        "symmetry": a.symmetry,
         "threads": threads,
         "wall_seconds": wall,
         "configurations_per_second": points.len() as f64 / wall,
