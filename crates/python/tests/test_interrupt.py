@@ -157,8 +157,9 @@ def test_gil_is_released_during_a_sweep():
         th.join()
         return counter[0], elapsed
 
-    g = cohesion.axis(-3, 3, 51)
-    during, elapsed = count_during(lambda: cohesion.phase(g, g, threads=1))
+    # Every configuration classified (no symmetry fill), about a second of work.
+    g = cohesion.axis(-3, 3, 71)
+    during, elapsed = count_during(lambda: cohesion.phase(g, g, threads=1, symmetry=False))
     assert elapsed > 0.3, "the sweep is too short to tell"
     idle, _ = count_during(lambda: time.sleep(elapsed))  # the GIL free the whole time
     # Held by the sweep, the loop would run only in the 100 ms polls' gaps, if at all.
