@@ -25,7 +25,7 @@ use crate::pairmodel::PairModel;
 use crate::planar::{heading, perp};
 use nalgebra::Vector2;
 
-/// The reduced planar field F(Δx, Δy, Δθ) of a pair of rings ([`self`](crate::ring)).
+/// The reduced planar field F(Δx, Δy, Δθ) of a pair of vortex rings ([`crate::ring`]).
 #[derive(Clone, Copy, Debug)]
 pub struct RingPair {
     /// The ring model.
