@@ -142,16 +142,11 @@ impl<K: Kernel> PlanarPair<K> {
         ([s.x + w1 * g.d.y, s.y - w1 * g.d.x, w2 - w1], kin)
     }
 
-    /// F(q).
+    /// F(q): the first part of [`field_and_kinematics`](Self::field_and_kinematics)
+    /// (inlined, the kinematics it does not use are not computed).
     #[inline]
     pub fn field(&self, q: &[f64; 3]) -> [f64; 3] {
-        let g = Geometry::new(q);
-        let [kff, kfb, kbf, kbb] = g.r.map(|r| K::velocity(&r));
-        let s = g.n2 - N1 - kff + kbb;
-        let delta1 = kff - kfb - kbf + kbb;
-        let w1 = delta1.dot(&T1);
-        let w2 = -delta1.dot(&g.t2);
-        [s.x + w1 * g.d.y, s.y - w1 * g.d.x, w2 - w1]
+        self.field_and_kinematics(q).0
     }
 
     /// F(q) and its Jacobian `jac[i][j] = ∂F_i/∂q_j` (row-major).
