@@ -5,7 +5,9 @@
 //! sign change in the event's direction is located on the stepper's continuous
 //! output by Brent's method ([`crate::brent`]) to the resolution of `t`. Events in a
 //! step are processed in time order; the first terminal one ends the integration at
-//! the event time, with the state interpolated there. An event function that changes
+//! the event time, with the state interpolated there (a terminal event whose
+//! [`terminal_occurrence`](EventFunction::terminal_occurrence) is n ends it at its
+//! n-th crossing; the earlier ones are recorded as non-terminal). An event function that changes
 //! sign twice inside one step is not seen: bound the step (`h_max`) where that
 //! matters.
 
@@ -261,6 +263,7 @@ where
     let mut next_sample = 1usize;
     let mut steps = 0usize;
     let mut found: Vec<(f64, usize)> = Vec::new();
+    let mut occurrences = vec![0usize; events.len()];
 
     while (t_end - stepper.t()) * dir > 0.0 {
         if steps >= opts.max_steps {
@@ -295,7 +298,10 @@ where
         found.sort_by(|a, b| ((a.0 - b.0) * dir).total_cmp(&0.0));
         let stop = found
             .iter()
-            .position(|&(_, k)| events[k].terminal())
+            .position(|&(_, k)| {
+                occurrences[k] += 1;
+                events[k].terminal() && occurrences[k] >= events[k].terminal_occurrence()
+            })
             .map(|p| found[p]);
         let t_stop = stop.map_or(tb, |(ts, _)| ts);
 
@@ -323,7 +329,7 @@ where
                 index: k,
                 t: ts,
                 state: buf.clone(),
-                terminal: events[k].terminal(),
+                terminal: Some((ts, k)) == stop,
             });
         }
         if let Some((ts, k)) = stop {

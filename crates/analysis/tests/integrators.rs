@@ -216,6 +216,50 @@ fn non_terminal_events_are_all_recorded() {
     assert_eq!(tr.t_final(), 10.0);
 }
 
+/// x = 0, terminal at its second crossing.
+struct SecondZero;
+impl EventFunction for SecondZero {
+    fn name(&self) -> &str {
+        "second x=0"
+    }
+    fn value(&self, _t: f64, x: &[f64]) -> f64 {
+        x[0]
+    }
+    fn terminal_occurrence(&self) -> usize {
+        2
+    }
+}
+
+#[test]
+fn a_terminal_event_can_stop_at_its_second_crossing() {
+    // x = cos t: zeros at π/2 (recorded) and 3π/2 (the stop), with x' = −sin t = 1 there.
+    let f = HarmonicOscillator { omega: 1.0 };
+    let mut s = Dop853::with_tolerances(1e-12, 1e-14).unwrap();
+    let tr = integrate(
+        &f,
+        &mut s,
+        0.0,
+        &[1.0, 0.0],
+        10.0,
+        &[&Position, &SecondZero],
+        IntegrateOptions::default(),
+    )
+    .unwrap();
+    assert_eq!(tr.termination, Termination::Event(1));
+    let pi = std::f64::consts::PI;
+    let stops: Vec<(usize, bool)> = tr.events.iter().map(|e| (e.index, e.terminal)).collect();
+    assert_eq!(stops, [(0, false), (1, false), (0, false), (1, true)]);
+    for (e, exact) in tr
+        .events
+        .iter()
+        .zip([0.5 * pi, 0.5 * pi, 1.5 * pi, 1.5 * pi])
+    {
+        assert!((e.t - exact).abs() < 1e-10, "{} vs {exact}", e.t);
+    }
+    assert!((tr.t_final() - 1.5 * pi).abs() < 1e-10);
+    assert!((tr.final_state()[1] - 1.0).abs() < 1e-10);
+}
+
 #[test]
 fn rk4_hermite_output_locates_events_to_its_order() {
     // Cubic Hermite output is third order: with dt = 1e-3 the crossing is good to ~1e-10.

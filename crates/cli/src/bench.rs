@@ -8,15 +8,18 @@
 //! the share of the CPU time spent evaluating the reduced field (evaluations ×
 //! baseline cost / (wall time × threads)), and the same share of the process's CPU
 //! time over the sweep (`cpu_seconds`: the measure that holds when other processes
-//! share the cores, and wall time × threads does not).
+//! share the cores, and wall time × threads does not). The baseline cost is measured
+//! two ways ([`crate::fieldcost`]): chained, the cost inside an integrator, for the
+//! shares, and independent, the field's throughput, for the lower bounds.
 
 use std::hint::black_box;
 
 use crate::benchgrid::check_points;
 use std::time::Instant;
 
+use crate::fieldcost::FieldCost;
 use anyhow::Result;
-use cohesion_model::{Kernel2d, Kernel3d, ModelKind, PlanarPair};
+use cohesion_model::ModelKind;
 use rayon::prelude::*;
 use serde_json::json;
 
@@ -63,29 +66,6 @@ pub struct BenchArgs {
     pub no_symmetry: bool,
 }
 
-fn field_cost(model: ModelKind) -> f64 {
-    // About 0.1 s of work for each model (a ring-pair evaluation costs ~100 times a
-    // source–sink one).
-    let reps = if model == ModelKind::Ring {
-        50_000
-    } else {
-        5_000_000
-    };
-    let q = [0.7, 1.3, 0.2];
-    let start = Instant::now();
-    let mut acc = 0.0;
-    for k in 0..reps {
-        let qq = [q[0] + 1e-9 * k as f64, q[1], q[2]];
-        acc += match model {
-            ModelKind::ThreeD => PlanarPair::<Kernel3d>::new().field(black_box(&qq))[0],
-            ModelKind::TwoD => PlanarPair::<Kernel2d>::new().field(black_box(&qq))[0],
-            ModelKind::Ring => cohesion_studies::ring_pair().field(black_box(&qq))[0],
-        };
-    }
-    black_box(acc);
-    start.elapsed().as_secs_f64() / reps as f64
-}
-
 /// `cohesion bench`: the measurements are printed as one JSON document on stdout
 /// (with or without `--json`: a benchmark's output is its data).
 pub fn run(a: &BenchArgs) -> Result<()> {
@@ -95,8 +75,8 @@ pub fn run(a: &BenchArgs) -> Result<()> {
     match a.what.as_str() {
         "school" => crate::schoolbench::run(a.min_swimmers, a.max_swimmers, a.accuracy),
         "fmm" => crate::schoolbench::calibrate(a.theta),
-        "orbit" => orbit(a, field_cost(a.model)),
-        "nonplanar" => nonplanar(a, field_cost(a.model)),
+        "orbit" => orbit(a, FieldCost::measure(a.model).independent),
+        "nonplanar" => nonplanar(a, FieldCost::measure(a.model).independent),
         "phase" | "volume" => crate::benchgrid::grid(
             &crate::benchgrid::Grid {
                 what: &a.what,
@@ -105,7 +85,7 @@ pub fn run(a: &BenchArgs) -> Result<()> {
                 m: a.m,
                 symmetry: !a.no_symmetry,
             },
-            field_cost(a.model),
+            FieldCost::measure(a.model),
         ),
         other => anyhow::bail!(
             "unknown benchmark {other:?} (phase, volume, orbit, nonplanar, school or fmm)"

@@ -4,13 +4,15 @@
 //! unless `--no-symmetry` (`cohesion_studies::sweep::symmetry`). The axes are the
 //! studies' [`Axis`] values, symmetric about 0 to the bit, so every image is found.
 
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
 use std::time::Instant;
 
+use crate::fieldcost::FieldCost;
 use anyhow::Result;
 use serde_json::json;
 
-use cohesion_studies::classify::classify_model;
+use crate::counted::{Counted, Counts};
+use cohesion_studies::classify::classify_pair;
 use cohesion_studies::sweep::symmetry::PlanarOrbits;
 use cohesion_studies::sweep::{Axis, Discard, SweepOptions, sweep, sweep_orbits};
 use cohesion_studies::{ClassifyOptions, Silent};
@@ -73,16 +75,26 @@ fn points(a: &Grid) -> Vec<[f64; 3]> {
     points
 }
 
-/// Runs the benchmark and prints its JSON; `t_eval` is the cost of one reduced-field
+/// Runs the benchmark and prints its JSON; `cost` is that of one reduced-field
 /// evaluation measured in this process.
-pub fn grid(a: &Grid, t_eval: f64) -> Result<()> {
+pub fn grid(a: &Grid, cost: FieldCost) -> Result<()> {
     let slices = if a.what == "volume" { a.m } else { 1 };
     check_points(a.n, a.m, slices, 3)?;
     let points = points(a);
     let opts = ClassifyOptions::default();
     let evaluations = AtomicUsize::new(0);
+    let calls: [AtomicU64; 3] = Default::default();
     let job = |q: &[f64; 3]| {
-        let c = classify_model(a.model, *q, &opts);
+        let before = Counts::of_this_thread();
+        let c =
+            cohesion_studies::with_pair!(a.model, pair => classify_pair(&Counted(pair), *q, &opts));
+        let n = Counts::of_this_thread().since(before);
+        for (total, n) in calls
+            .iter()
+            .zip([n.field, n.field_and_kinematics, n.kinematics])
+        {
+            total.fetch_add(n, Ordering::Relaxed);
+        }
         if let Ok(c) = &c {
             evaluations.fetch_add(c.evaluations, Ordering::Relaxed);
         }
@@ -100,6 +112,12 @@ pub fn grid(a: &Grid, t_eval: f64) -> Result<()> {
     let cpu = process_cpu_seconds() - cpu_start;
     let threads = so.threads.unwrap_or_else(rayon::current_num_threads);
     let evals = evaluations.into_inner();
+    let [field, field_and_kinematics, kinematics] = calls.map(AtomicU64::into_inner);
+    let calls = Counts {
+        field,
+        field_and_kinematics,
+        kinematics,
+    };
     crate::json::print_json(&json!({
         "benchmark": a.what,
         "model": a.model,
@@ -109,11 +127,20 @@ pub fn grid(a: &Grid, t_eval: f64) -> Result<()> {
         "threads": threads,
         "wall_seconds": wall,
         "configurations_per_second": points.len() as f64 / wall,
-        "field_evaluation_ns": t_eval * 1e9,
+        "field_evaluation_ns": cost.independent * 1e9,
+        "field_evaluation_chained_ns": cost.chained * 1e9,
+        "reconstruction_chained_ns": cost.reconstruction * 1e9,
+        "kinematics_chained_ns": cost.kinematics * 1e9,
         "field_evaluations": evals,
-        "field_share_of_cpu_time": evals as f64 * t_eval / (wall * threads as f64),
+        "model_calls": {
+            "field": calls.field,
+            "field_and_kinematics": calls.field_and_kinematics,
+            "kinematics": calls.kinematics,
+        },
+        "field_share_of_cpu_time": cost.seconds(calls) / (wall * threads as f64),
         "cpu_seconds": cpu,
-        "field_share_of_process_cpu_time": evals as f64 * t_eval / cpu,
-        "seconds_per_configuration_over_field_evaluation": (wall * threads as f64 / result.computed.max(1) as f64) / t_eval,
+        "field_share_of_process_cpu_time": cost.seconds(calls) / cpu,
+        "field_share_of_process_cpu_time_throughput_bound": cost.seconds_throughput_bound(calls) / cpu,
+        "seconds_per_configuration_over_field_evaluation": (wall * threads as f64 / result.computed.max(1) as f64) / cost.independent,
     }))
 }

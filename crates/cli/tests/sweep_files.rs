@@ -33,10 +33,18 @@ fn run(cwd: &Path, args: &[&str]) -> Output {
     o
 }
 
-/// The file equals the old code's, but for the two intended changes (docs/data.md):
-/// the degree columns and fields of non-planar sweeps are named `_deg`, and numbers
-/// are written in the shortest form with exponents (`1.2e-12` where the old code
-/// wrote `0.0000000000012`): every CSV field is the same text, or the same `f64`.
+/// The file equals the old code's, but for the intended changes:
+/// - the degree columns and fields of non-planar sweeps are named `_deg`, and numbers
+///   are written in the shortest form with exponents (`1.2e-12` where the old code
+///   wrote `0.0000000000012`) (docs/data.md);
+/// - the lab-frame evidence of a periodic orbit is integrated over one period and
+///   its second period is mapped by the drift, and the integration stops at the
+///   second return (docs/classifier.md): in a row with a period, the period,
+///   rotation, windings and translation agree with the old values to 1e-6, and
+///   `t_event` (now the second return, before: the last crossing of the chunk in
+///   which it came) is no later than the old one.
+///
+/// Every other CSV field is the same text, or the same `f64`.
 fn same(cwd: &Path, file: &str) {
     let new = std::fs::read_to_string(cwd.join(file)).unwrap();
     let old = std::fs::read_to_string(Path::new(BASELINE).join(file)).unwrap();
@@ -50,13 +58,37 @@ fn same(cwd: &Path, file: &str) {
     }
     let (new, old): (Vec<&str>, Vec<&str>) = (new.lines().collect(), old.lines().collect());
     assert_eq!(new.len(), old.len(), "{file}: rows");
+    let header: Vec<&str> = old[0].split(',').collect();
     for (k, (n, o)) in new.iter().zip(&old).enumerate() {
         let (nf, of): (Vec<&str>, Vec<&str>) = (n.split(',').collect(), o.split(',').collect());
         assert_eq!(nf.len(), of.len(), "{file} line {}", k + 1);
-        for (a, b) in nf.iter().zip(&of) {
+        let periodic = header
+            .iter()
+            .position(|&h| h == "period")
+            .is_some_and(|p| k > 0 && !of[p].is_empty());
+        for ((a, b), column) in nf.iter().zip(&of).zip(&header) {
             let numbers = a.parse::<f64>().ok().zip(b.parse::<f64>().ok());
             let equal = a == b || numbers.is_some_and(|(x, y)| x.to_bits() == y.to_bits());
-            assert!(equal, "{file} line {}: {a} is not {b}", k + 1);
+            let evidence = [
+                "period",
+                "rotation",
+                "winding1",
+                "winding2",
+                "translation_x",
+                "translation_y",
+            ];
+            let close = match numbers {
+                Some((x, y)) if periodic && evidence.contains(column) => {
+                    (x - y).abs() <= 1e-6 * (1.0 + y.abs())
+                }
+                Some((x, y)) if periodic && *column == "t_event" => x > 0.0 && x <= y,
+                _ => false,
+            };
+            assert!(
+                equal || close,
+                "{file} line {} {column}: {a} is not {b}",
+                k + 1
+            );
         }
     }
 }

@@ -100,6 +100,12 @@ pub trait EventFunction {
     fn terminal(&self) -> bool {
         true
     }
+    /// For a terminal event, the occurrence within one integration that stops it
+    /// (default 1, the first; 2 stops at the second crossing, the earlier ones being
+    /// recorded as non-terminal events).
+    fn terminal_occurrence(&self) -> usize {
+        1
+    }
 }
 
 /// A map of phase space that is its own inverse, `S(S(x)) = x`.

@@ -32,6 +32,40 @@ fn papers_configurations_are_classified_as_in_the_paper() {
     assert!(d.self_intersections.unwrap().iter().all(|&n| n > 0));
 }
 
+/// A periodic class is decided at the second return to the fixed set of a reversor
+/// (the integration stops there), and its period T = 2(t_b − t_a) closes the orbit:
+/// the reduced state integrated over T (at a tighter tolerance) returns to its start.
+#[test]
+fn periodic_orbits_are_decided_at_the_second_return_and_close() {
+    use cohesion_analysis::{Dop853, IntegrateOptions, integrate};
+    use cohesion_model::PlanarPair;
+    let pi = std::f64::consts::PI;
+    for q0 in [[1.0, 1.0, 0.0], [0.5, 1.0, 0.0], [-0.5, 1.5, pi / 4.0]] {
+        let c = classify::<Kernel3d>(q0, &ClassifyOptions::default()).unwrap();
+        assert_eq!(c.crossings.len(), 2, "{q0:?}: {:?}", c.crossings);
+        assert_eq!(c.t_event, Some(c.crossings[1]), "{q0:?}");
+        let period = c.period.unwrap();
+        assert_eq!(period, 2.0 * (c.crossings[1] - c.crossings[0]));
+        if q0[2] == 0.0 {
+            assert_eq!(c.crossings[0], 0.0, "{q0:?} starts on Fix(R)");
+        }
+        let mut s = Dop853::with_tolerances(1e-12, 1e-14).unwrap();
+        let pair = PlanarPair::<Kernel3d>::new();
+        let tr = integrate(
+            &pair,
+            &mut s,
+            0.0,
+            &q0,
+            period,
+            &[],
+            IntegrateOptions::default(),
+        );
+        let end = tr.unwrap().final_state().to_vec();
+        let miss = (0..3).map(|i| (end[i] - q0[i]).abs()).fold(0.0, f64::max);
+        assert!(miss < 1e-6, "{q0:?}: the orbit misses its start by {miss}");
+    }
+}
+
 #[test]
 fn colinear_configurations_follow() {
     let pi = std::f64::consts::PI;

@@ -33,8 +33,10 @@ impl EventFunction for DivergenceEv {
     }
 }
 
-/// Crossings of a reversor's fixed set (recorded, not terminal).
-pub(super) struct Section(pub(super) FixedSet);
+/// Crossings of a reversor's fixed set: recorded, and terminal at the `.1`-th
+/// crossing (the second return, which proves periodicity, counting those before this
+/// integration).
+pub(super) struct Section(pub(super) FixedSet, pub(super) usize);
 impl EventFunction for Section {
     fn name(&self) -> &str {
         match self.0 {
@@ -42,8 +44,8 @@ impl EventFunction for Section {
             FixedSet::MR => "Fix(MR)",
         }
     }
-    fn terminal(&self) -> bool {
-        false
+    fn terminal_occurrence(&self) -> usize {
+        self.1
     }
     fn value(&self, _t: f64, x: &[f64]) -> f64 {
         self.0.sigma(x).0

@@ -3,6 +3,7 @@
 
 use cohesion_analysis::{IntegrateOptions, Sampling, Trajectory, integrate};
 use cohesion_model::pair::wrap_angle;
+use cohesion_model::reconstruction::lab;
 use cohesion_model::{PairModel, ReconstructedPair};
 
 use super::classification::{Classification, solver};
@@ -29,7 +30,26 @@ fn heading_reversals<P: PairModel>(model: P, tr: &Trajectory, last: usize) -> [u
     reversals
 }
 
-/// Lab-frame evidence over two periods and the final class of a periodic orbit.
+/// The extended state `x` of the first period moved by the drift over one period:
+/// the state `end` reached at T, with swimmer 1 at heading θ₁(T) and position
+/// **X**₁(T) (both zero at t = 0). On a relative periodic orbit, x(T + t) is this
+/// image of x(t): the reduced state repeats, θ₁ gains θ₁(T), **X**₁ is rotated by it
+/// and moved by **X**₁(T) (the group action of SE(2); module doc of
+/// [`cohesion_model::reconstruction`]).
+fn drifted(end: &[f64], x: &[f64]) -> [f64; 6] {
+    let (s, c) = end[3].sin_cos();
+    [
+        x[0],
+        x[1],
+        x[2],
+        end[3] + x[3],
+        end[4] + c * x[4] - s * x[5],
+        end[5] + s * x[4] + c * x[5],
+    ]
+}
+
+/// Lab-frame evidence over two periods and the final class of a periodic orbit: the
+/// motion is integrated over one period, the second is its image under the drift.
 pub(super) fn evidence<P: PairModel>(
     model: P,
     q0: [f64; 3],
@@ -46,7 +66,7 @@ pub(super) fn evidence<P: PairModel>(
         &mut s,
         0.0,
         &[q0[0], q0[1], q0[2], 0.0, 0.0, 0.0],
-        2.0 * period,
+        period,
         &[],
         IntegrateOptions {
             max_steps: 2_000_000,
@@ -54,11 +74,9 @@ pub(super) fn evidence<P: PairModel>(
         },
     )?;
     let evaluations = tr.stats.evaluations;
-    let lab: Vec<[f64; 6]> = (0..tr.len())
-        .map(|k| cohesion_model::reconstruction::lab(tr.state(k)))
-        .collect();
-    let at_period = n.min(lab.len() - 1);
-    let (l0, l1) = (lab[0], lab[at_period]);
+    let first: Vec<[f64; 6]> = (0..tr.len()).map(|k| lab(tr.state(k))).collect();
+    let at_period = first.len() - 1;
+    let (l0, l1) = (first[0], first[at_period]);
     let windings = [
         (l1[2] - l0[2]) / std::f64::consts::TAU,
         (l1[5] - l0[5]) / std::f64::consts::TAU,
@@ -66,9 +84,13 @@ pub(super) fn evidence<P: PairModel>(
     let rotation = wrap_angle(l1[2] - l0[2]);
     let translation = [l1[0] - l0[0], l1[1] - l0[1]];
     let reversals = heading_reversals(model, &tr, at_period);
-    // The swimmers' paths over two periods.
-    let mut paths: [Vec<(f64, f64)>; 2] = std::array::from_fn(|_| Vec::with_capacity(lab.len()));
-    for l in &lab {
+    // The swimmers' paths over two periods: the second is the first moved by the
+    // drift over one period.
+    let drift = tr.final_state();
+    let second = (1..tr.len()).map(|k| lab(&drifted(drift, tr.state(k))));
+    let mut paths: [Vec<(f64, f64)>; 2] =
+        std::array::from_fn(|_| Vec::with_capacity(2 * first.len()));
+    for l in first.iter().copied().chain(second) {
         paths[0].push((l[0], l[1]));
         paths[1].push((l[3], l[4]));
     }
@@ -113,4 +135,49 @@ pub(super) fn evidence<P: PairModel>(
         evaluations,
         reason: reason.to_string(),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::drifted;
+    use crate::ClassifyOptions;
+    use cohesion_analysis::{Dop853, IntegrateOptions, Sampling, integrate};
+    use cohesion_model::reconstruction::lab;
+    use cohesion_model::{Kernel3d, PlanarPair, ReconstructedPair};
+
+    /// The second period mapped by the drift equals the second period integrated (an
+    /// independent computation, at a tighter tolerance), for the Fig. 8c braid and a
+    /// complex braid and a rotating orbit of the Δθ = 0.7 slice.
+    #[test]
+    fn the_drift_maps_the_first_period_onto_the_second() {
+        let pair = PlanarPair::<Kernel3d>::new();
+        for q0 in [[1.0, 1.0, 0.0], [-1.0, 0.75, 0.0], [-0.6, 1.4, 0.7]] {
+            // The period at the tolerance of the check (the map is exact for the exact
+            // period; an error δT in it moves the second period by about |v| δT).
+            let o = ClassifyOptions {
+                rtol: 1e-13,
+                ..ClassifyOptions::default()
+            };
+            let c = super::super::classify_pair(&pair, q0, &o).unwrap();
+            let period = c.period.expect("periodic");
+            let mut s = Dop853::with_tolerances(1e-13, 1e-15).unwrap();
+            let n = 64;
+            let x0 = [q0[0], q0[1], q0[2], 0.0, 0.0, 0.0];
+            let opts = IntegrateOptions {
+                max_steps: 1_000_000,
+                sampling: Sampling::Every(period / n as f64),
+            };
+            let ext = ReconstructedPair::new(pair);
+            let tr = integrate(&ext, &mut s, 0.0, &x0, 2.0 * period, &[], opts).unwrap();
+            assert!(tr.len() > 2 * n);
+            let end = tr.state(n);
+            let scale = 1.0 + end[4].hypot(end[5]);
+            for k in 0..=n {
+                let (mapped, integrated) = (lab(&drifted(end, tr.state(k))), lab(tr.state(n + k)));
+                for (a, b) in mapped.iter().zip(integrated) {
+                    assert!((a - b).abs() < 1e-8 * scale, "{q0:?} k = {k}: {a} vs {b}");
+                }
+            }
+        }
+    }
 }

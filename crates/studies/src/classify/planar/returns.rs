@@ -24,7 +24,8 @@ pub(super) enum Outcome {
 }
 
 /// Integrates from `q0` in growing chunks (10, 15, 22.5, … time units) until an
-/// outcome. The section events are not terminal: the integration never restarts on a
+/// outcome. A section event stops the integration only at the second return to its
+/// fixed set (counting the chunks before): the integration never restarts on a
 /// section, where the sign of the event function is ambiguous.
 pub(super) fn two_returns<P: PairModel>(
     field: P,
@@ -34,19 +35,15 @@ pub(super) fn two_returns<P: PairModel>(
     residual: f64,
     o: &ClassifyOptions,
 ) -> Result<Outcome> {
-    let events: [&dyn EventFunction; 4] = [
-        &CollisionEv(contact, field),
-        &DivergenceEv(radius, 2),
-        &Section(FixedSet::R),
-        &Section(FixedSet::MR),
-    ];
+    let (collision, divergence) = (CollisionEv(contact, field), DivergenceEv(radius, 2));
+    let sets = [FixedSet::R, FixedSet::MR];
     let iopts = IntegrateOptions {
         max_steps: 2_000_000,
         sampling: Sampling::Ends,
     };
     let mut hits: [Vec<f64>; 2] = [Vec::new(), Vec::new()];
-    for (k, ev) in events[2..].iter().enumerate() {
-        if ev.value(0.0, &q0) == 0.0 {
+    for (k, set) in sets.into_iter().enumerate() {
+        if Section(set, 2).value(0.0, &q0) == 0.0 {
             hits[k].push(0.0);
         }
     }
@@ -82,6 +79,8 @@ pub(super) fn two_returns<P: PairModel>(
         }
         let t_end = (t + chunk).min(o.t_max);
         chunk *= 1.5;
+        let sections = [0, 1].map(|k| Section(sets[k], 2 - hits[k].len()));
+        let events: [&dyn EventFunction; 4] = [&collision, &divergence, &sections[0], &sections[1]];
         // A contact closer than the integrator resolves is the collision (event 0).
         let tr = integrate_to_singularity(&field, &mut stepper, (t, &q), t_end, &events, iopts, 0)?;
         evaluations += tr.stats.evaluations;
@@ -100,6 +99,7 @@ pub(super) fn two_returns<P: PairModel>(
                 );
                 return Ok(c);
             }
+            Termination::Event(2 | 3) => {} // the second return: periodic
             Termination::Event(_) => {
                 let reason = format!("separation above {radius} and growing");
                 return Ok(decided(
