@@ -69,6 +69,16 @@ pub enum ModelError {
     /// An unknown model name.
     #[error("unknown model {0:?} (expected \"3d\", \"2d\" or \"ring\")")]
     UnknownModel(String),
+    /// A parameter outside its range.
+    #[error("{name} must be {range}, got {value}")]
+    OutOfRange {
+        /// Which parameter.
+        name: &'static str,
+        /// Its value.
+        value: f64,
+        /// The range, in words.
+        range: &'static str,
+    },
     /// A contact or divergence distance that is not positive and finite.
     #[error("{name} must be positive and finite, got {value}")]
     BadParameter {
