@@ -27,6 +27,7 @@ pub mod npsweep;
 pub mod num;
 pub mod orbit;
 pub mod output;
+pub mod pairflags;
 pub mod phase;
 pub mod plot;
 pub mod points_file;

@@ -49,6 +49,7 @@ pub mod school;
 pub mod swimmer;
 pub mod symmetry;
 pub mod tree;
+pub mod unequal;
 
 /// The linear-algebra crate of the model's vector types, re-exported so that users
 /// get the matching version.

@@ -43,13 +43,15 @@ impl<K: Kernel> PairModel for PlanarPair<K> {
     fn field_and_kinematics(&self, q: &[f64; 3]) -> ([f64; 3], PairKinematics) {
         PlanarPair::field_and_kinematics(self, q)
     }
-    /// Charges within the charge distance, or bodies (sink-to-source segments) within
-    /// the body distance.
+    /// Charges within the charge distance, or bodies (sink-to-source segments, each of
+    /// its own length) within the body distance.
     fn gap(&self, contact: &Contact, q: &[f64; 3]) -> f64 {
         let n2 = heading(q[2]);
         let d = Vector2::new(q[0], q[1]);
         let (f1, b1) = (Vector2::new(0.0, 0.5), Vector2::new(0.0, -0.5));
-        let (f2, b2) = (d + n2 * 0.5, d - n2 * 0.5);
+        // Swimmer 2's charges are λ/2 from its centre (λ = 1: 0.5, as for swimmer 1).
+        let half = 0.5 * self.parameters().length_ratio;
+        let (f2, b2) = (d + n2 * half, d - n2 * half);
         let dc = [f1 - f2, f1 - b2, b1 - f2, b1 - b2]
             .iter()
             .map(|r| r.norm())

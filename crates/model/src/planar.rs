@@ -36,6 +36,8 @@ use nalgebra::{Matrix2, Vector2};
 
 use crate::dynamics::{Jacobian, VectorField};
 use crate::kernel::Kernel;
+use crate::parameters::PairParameters;
+use crate::unequal;
 
 /// Quarter turn counter-clockwise: J(x, y) = (−y, x).
 #[inline]
@@ -51,9 +53,12 @@ pub fn heading(theta: f64) -> Vector2<f64> {
     Vector2::new(-s + 0.0, c)
 }
 
-/// The reduced planar field of a pair of source–sink swimmers with kernel `K`.
+/// The reduced planar field of a pair of source–sink swimmers with kernel `K`:
+/// identical ones ([`new`](Self::new)), or swimmer 2 of its own speed and length
+/// ([`with_parameters`](Self::with_parameters), the field of [`crate::unequal`]).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct PlanarPair<K: Kernel> {
+    params: PairParameters,
     _kernel: PhantomData<K>,
 }
 
@@ -100,16 +105,36 @@ const N1: Vector2<f64> = Vector2::new(0.0, 1.0);
 const T1: Vector2<f64> = Vector2::new(-1.0, 0.0);
 
 impl<K: Kernel> PlanarPair<K> {
-    /// The reduced field for kernel `K`.
+    /// The reduced field of identical swimmers for kernel `K`.
     pub fn new() -> Self {
+        Self::with_parameters(PairParameters::IDENTICAL)
+    }
+
+    /// The reduced field with swimmer 2's speed and length ratios `params`.
+    pub fn with_parameters(params: PairParameters) -> Self {
         PlanarPair {
+            params,
             _kernel: PhantomData,
         }
+    }
+
+    /// Swimmer 2's speed and length relative to swimmer 1.
+    pub fn parameters(&self) -> PairParameters {
+        self.params
+    }
+
+    /// The general field of [`crate::unequal`] at these parameters.
+    fn unequal(&self, q: &[f64; 3]) -> ([f64; 3], unequal::Kin<f64>) {
+        let p = self.params;
+        unequal::field_and_kinematics::<K, f64>(*q, p.speed_ratio, p.length_ratio)
     }
 
     /// Centre velocities and angular velocities of both swimmers, in swimmer 1's
     /// body frame.
     pub fn kinematics(&self, q: &[f64; 3]) -> PairKinematics {
+        if !self.params.is_identical() {
+            return self.unequal(q).1.to_pair();
+        }
         let g = Geometry::new(q);
         let [kff, kfb, kbf, kbb] = g.r.map(|r| K::velocity(&r));
         let delta1 = kff - kfb - kbf + kbb;
@@ -127,6 +152,10 @@ impl<K: Kernel> PlanarPair<K> {
     /// reconstruction needs both at every evaluation).
     #[inline]
     pub fn field_and_kinematics(&self, q: &[f64; 3]) -> ([f64; 3], PairKinematics) {
+        if !self.params.is_identical() {
+            let (f, k) = self.unequal(q);
+            return (f, k.to_pair());
+        }
         let g = Geometry::new(q);
         let [kff, kfb, kbf, kbb] = g.r.map(|r| K::velocity(&r));
         let s = g.n2 - N1 - kff + kbb;
@@ -149,8 +178,23 @@ impl<K: Kernel> PlanarPair<K> {
         self.field_and_kinematics(q).0
     }
 
-    /// F(q) and its Jacobian `jac[i][j] = ∂F_i/∂q_j` (row-major).
+    /// F(q), its Jacobian `jac[i][j] = ∂F_i/∂q_j` and its derivatives
+    /// [∂F/∂u, ∂F/∂λ] in the speed and length ratios, by dual numbers
+    /// ([`crate::unequal::derivatives`]; at any parameters, identical ones included).
+    pub fn field_and_parameter_derivatives(
+        &self,
+        q: &[f64; 3],
+    ) -> ([f64; 3], [[f64; 3]; 3], [[f64; 3]; 2]) {
+        unequal::derivatives::<K>(q, &self.params)
+    }
+
+    /// F(q) and its Jacobian `jac[i][j] = ∂F_i/∂q_j` (row-major): analytic for
+    /// identical swimmers, by dual numbers otherwise.
     pub fn field_and_jacobian(&self, q: &[f64; 3]) -> ([f64; 3], [[f64; 3]; 3]) {
+        if !self.params.is_identical() {
+            let (f, j, _) = self.field_and_parameter_derivatives(q);
+            return (f, j);
+        }
         let g = Geometry::new(q);
         let [kff, kfb, kbf, kbb] = g.r.map(|r| K::velocity(&r));
         let [gff, gfb, gbf, gbb] = g.r.map(|r| K::gradient(&r));
