@@ -17,6 +17,8 @@
 pub mod boundary;
 pub mod equilibria;
 pub mod heteroclinic;
+pub mod parameter;
+pub mod persistence;
 pub mod speed;
 pub mod state_space;
 
@@ -25,5 +27,7 @@ pub use equilibria::{Equilibrium, EquilibriumKind};
 pub use heteroclinic::{
     Connection, ConnectionOutcome, Heteroclinic, HeteroclinicOptions, SourceCurve,
 };
+pub use parameter::PairParameter;
+pub use persistence::{Persistence, PersistenceOptions, Persistent};
 pub use speed::{SpeedCurve, SpeedOptions, SpeedSample};
 pub use state_space::{OrbitCurve, StateSpace, StateSpaceOptions};
