@@ -45,10 +45,10 @@ pub fn melnikov<K: Kernel>(
 ) -> (f64, [f64; 3], f64) {
     let (_, jac, dp) = PlanarPair::<K>::new().field_and_parameter_derivatives(q);
     let (mut psi, rank) = left_null_vector(&jac);
-    if let Some(r) = reference {
-        if psi.iter().zip(r).map(|(a, b)| a * b).sum::<f64>() < 0.0 {
-            psi = psi.map(|v| -v);
-        }
+    if let Some(r) = reference
+        && psi.iter().zip(r).map(|(a, b)| a * b).sum::<f64>() < 0.0
+    {
+        psi = psi.map(|v| -v);
     }
     let d = dp[parameter.index()];
     (psi.iter().zip(d).map(|(a, b)| a * b).sum(), psi, rank)
