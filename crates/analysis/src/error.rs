@@ -62,6 +62,28 @@ pub enum AnalysisError {
         /// Time reached.
         t: f64,
     },
+    /// A parameter interval that is empty or not finite.
+    #[error("invalid {name} [{lo}, {hi}]: must be finite with lower < upper")]
+    EmptyInterval {
+        /// Which interval.
+        name: &'static str,
+        /// Its lower end.
+        lo: f64,
+        /// Its upper end.
+        hi: f64,
+    },
+    /// A value outside its interval.
+    #[error("{name} = {value} is outside [{lo}, {hi}]")]
+    OutsideInterval {
+        /// Which value.
+        name: &'static str,
+        /// The value.
+        value: f64,
+        /// The interval's lower end.
+        lo: f64,
+        /// The interval's upper end.
+        hi: f64,
+    },
     /// A state of the wrong length.
     #[error("state has length {got}, the vector field has dimension {expected}")]
     DimensionMismatch {

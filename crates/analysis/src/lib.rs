@@ -14,6 +14,9 @@
 //! * [`newton()`]: damped Newton for square systems, with a convergence report;
 //! * [`continue_curve`]: pseudo-arclength continuation with folds, branch points and
 //!   branch switching;
+//! * [`bifurcation`]: continuation of equilibria and periodic orbits in a parameter
+//!   F(x, μ) with located, labelled folds, branch points, Hopf points, folds of
+//!   cycles, period doublings and Neimark–Sacker points;
 //! * [`periodic`]: monodromy matrices, Floquet multipliers, shooting, symmetric
 //!   orbits by their return to a fixed set;
 //! * [`relative`]: relative periodic orbits φ_T(x) = g_φ x of fields with a
@@ -26,6 +29,7 @@
 //! * [`problems`]: test problems with exact solutions.
 #![warn(missing_docs)]
 
+pub mod bifurcation;
 pub mod brent;
 pub mod cancel;
 pub mod continuation;
@@ -47,6 +51,10 @@ pub mod stepper;
 pub mod torus;
 pub mod variational;
 
+pub use bifurcation::{
+    Bifurcation, BifurcationKind, Branch, BranchOptions, BranchPoint, CycleOptions, ParameterField,
+    continue_cycles, continue_equilibria,
+};
 pub use continuation::{
     ContinuationOptions, ContinuationStop, Curve, CurvePoint, SpecialKind, SpecialPoint,
     branch_directions, continue_curve,
