@@ -11,6 +11,7 @@ pub mod benchgrid;
 pub mod boundary;
 pub mod classify;
 pub mod config;
+pub mod continuation;
 pub mod counted;
 pub mod demo;
 pub mod ensemble;

@@ -8,8 +8,8 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 use cohesion_cli::{
-    bench, boundary, classify, demo, ensemble, equilibria, figure, heteroclinic, milling, orbit,
-    phase, report, school, simulate, speed, streamlines,
+    bench, boundary, classify, continuation, demo, ensemble, equilibria, figure, heteroclinic,
+    milling, orbit, phase, report, school, simulate, speed, streamlines,
 };
 
 /// Dynamics of hydrodynamically interacting inertial swimmers (Mabrouk & Floryan's
@@ -61,6 +61,9 @@ enum Command {
     /// The Δθ = 0 locus of relative equilibria (cohesion boundary), by continuation.
     #[command(allow_negative_numbers = true)]
     Boundary(boundary::BoundaryArgs),
+    /// Continue a relative equilibrium or orbit in the speed or length ratio, with its bifurcations.
+    #[command(name = "continue", allow_negative_numbers = true)]
+    Continue(Box<continuation::ContinueArgs>),
     /// In-line speed of a co-linear pair against separation, with its asymptotes.
     #[command(allow_negative_numbers = true)]
     Speed(speed::SpeedArgs),
@@ -174,6 +177,7 @@ fn dispatch(command: &Command) -> anyhow::Result<()> {
         Command::StateSpace(a) => heteroclinic::run_state_space(a),
         Command::Equilibria(a) => equilibria::run(a),
         Command::Boundary(a) => boundary::run(a),
+        Command::Continue(a) => continuation::run(a),
         Command::Speed(a) => speed::run(a),
         Command::Streamlines(a) => streamlines::run(a),
         Command::Bench(a) => bench::run(a),

@@ -9,6 +9,7 @@
 //! crate exists.
 #![warn(missing_docs)]
 
+pub mod bifurcation;
 pub mod chart;
 pub mod classes;
 mod error;

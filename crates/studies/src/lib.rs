@@ -22,6 +22,7 @@
 
 pub mod budget;
 pub mod classify;
+pub mod continuation;
 mod error;
 pub mod flow;
 pub mod orbit;

@@ -1,0 +1,185 @@
+//! Bifurcation diagrams in the AUTO convention: a branch continued in a parameter,
+//! stable parts solid and unstable parts dashed, its special points marked and
+//! labelled (LP fold, BP branch point, H Hopf, LPC fold of cycles, PD period
+//! doubling, NS Neimark–Sacker), each with its parameter value in the legend.
+//!
+//! The vertical axis is the separation |d| = √(Δx² + Δy²) of an equilibrium, or the
+//! period T of an orbit; a second panel shows the branch in (Δx, Δy).
+
+use cohesion_analysis::bifurcation::{BifurcationKind, BranchPoint};
+use cohesion_studies::continuation::PairBranch;
+use plotters::style::RGBColor;
+
+use crate::chart::{Axes, Panel, Series, panels};
+use crate::error::Result;
+
+/// AUTO's label of a special point, and its colour.
+pub fn code(kind: BifurcationKind) -> (&'static str, RGBColor) {
+    match kind {
+        BifurcationKind::Fold => ("LP", RGBColor(213, 94, 0)),
+        BifurcationKind::BranchPoint => ("BP", RGBColor(0, 158, 115)),
+        BifurcationKind::Hopf => ("H", RGBColor(204, 121, 167)),
+        BifurcationKind::CycleFold => ("LPC", RGBColor(213, 94, 0)),
+        BifurcationKind::PeriodDoubling => ("PD", RGBColor(230, 159, 0)),
+        BifurcationKind::NeimarkSacker => ("NS", RGBColor(86, 180, 233)),
+    }
+}
+
+/// The runs of consecutive points of equal stability (a point where it changes
+/// belongs to both runs, so the curve is unbroken), with whether each is stable.
+fn runs(points: &[&BranchPoint]) -> Vec<(bool, Vec<usize>)> {
+    let mut out: Vec<(bool, Vec<usize>)> = Vec::new();
+    for (k, p) in points.iter().enumerate() {
+        let stable = p.unstable == 0;
+        match out.last_mut() {
+            Some((s, run)) if *s == stable => run.push(k),
+            Some((_, run)) => {
+                let last = *run.last().unwrap_or(&k);
+                out.push((stable, vec![last, k]));
+            }
+            None => out.push((stable, vec![k])),
+        }
+    }
+    out
+}
+
+/// The measure plotted against the parameter: |d|, or the period of an orbit.
+fn measure(p: &BranchPoint) -> f64 {
+    p.period.unwrap_or_else(|| p.x[0].hypot(p.x[1]))
+}
+
+fn curves(points: &[&BranchPoint], f: &dyn Fn(&BranchPoint) -> (f64, f64)) -> Vec<Series> {
+    let blue = RGBColor(0, 114, 178);
+    let (mut named_stable, mut named_unstable) = (false, false);
+    let mut out = Vec::new();
+    for (stable, run) in runs(points) {
+        let named = if stable {
+            &mut named_stable
+        } else {
+            &mut named_unstable
+        };
+        let name = if *named {
+            String::new()
+        } else {
+            (if stable { "stable" } else { "unstable" }).to_string()
+        };
+        *named = true;
+        out.push(Series {
+            name,
+            points: run.iter().map(|&k| f(points[k])).collect(),
+            colour: blue,
+            dashed: !stable,
+            markers: false,
+        });
+    }
+    out
+}
+
+fn specials(
+    points: &[&BranchPoint],
+    f: &dyn Fn(&BranchPoint) -> (f64, f64),
+    symbol: &str,
+) -> Vec<Series> {
+    let mut count = std::collections::HashMap::new();
+    points
+        .iter()
+        .filter_map(|p| p.special.as_ref().map(|s| (p, s.kind)))
+        .map(|(p, kind)| {
+            let (label, colour) = code(kind);
+            let n = count.entry(label).or_insert(0);
+            *n += 1;
+            Series {
+                name: format!("{label}{n}: {kind} at {symbol} = {:.6}", p.parameter),
+                points: vec![f(p)],
+                colour,
+                dashed: false,
+                markers: true,
+            }
+        })
+        .collect()
+}
+
+/// The bifurcation diagram of a continued pair branch.
+pub fn diagram(b: &PairBranch) -> Result<String> {
+    let points: Vec<&BranchPoint> = b.branch.points.iter().collect();
+    let parameter = b.options.parameter;
+    let symbol = parameter.symbol().split(' ').next().unwrap_or("μ");
+    let orbit = b.options.orbit;
+    let against = |p: &BranchPoint| (p.parameter, measure(p));
+    let plane = |p: &BranchPoint| (p.x[0], p.x[1]);
+    let mut left = curves(&points, &against);
+    left.extend(specials(&points, &against, symbol));
+    let mut right = curves(&points, &plane);
+    right.extend(specials(&points, &plane, symbol));
+    let what = if orbit {
+        "relative periodic orbits"
+    } else {
+        "relative equilibria"
+    };
+    let y = if orbit {
+        "period T / (ℓ/U)"
+    } else {
+        "separation |d| / ℓ"
+    };
+    panels(
+        &format!(
+            "{} model: {what} continued in {}",
+            b.model,
+            parameter.symbol()
+        ),
+        &[
+            Panel {
+                title: "bifurcation diagram (stable solid, unstable dashed)".into(),
+                labels: (parameter.symbol().into(), y.into()),
+                series: left,
+                axes: Axes::Linear(false),
+            },
+            Panel {
+                title: if orbit {
+                    "the orbits' points on the phase condition"
+                } else {
+                    "the branch in the plane"
+                }
+                .into(),
+                labels: ("Δx / ℓ".into(), "Δy / ℓ".into()),
+                series: right,
+                axes: Axes::Linear(true),
+            },
+        ],
+        (1300, 560),
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::runs;
+    use cohesion_analysis::bifurcation::BranchPoint;
+
+    fn point(unstable: usize) -> BranchPoint {
+        BranchPoint {
+            parameter: 0.0,
+            x: vec![0.0; 3],
+            s: 0.0,
+            unstable,
+            eigenvalues: vec![],
+            period: None,
+            multipliers: None,
+            special: None,
+        }
+    }
+
+    #[test]
+    fn runs_split_at_changes_of_stability_and_share_the_point_between() {
+        let pts: Vec<BranchPoint> = [0, 0, 1, 1, 0].into_iter().map(point).collect();
+        let refs: Vec<&BranchPoint> = pts.iter().collect();
+        let r = runs(&refs);
+        assert_eq!(
+            r,
+            vec![
+                (true, vec![0, 1]),
+                (false, vec![1, 2, 3]),
+                (true, vec![3, 4])
+            ]
+        );
+    }
+}
