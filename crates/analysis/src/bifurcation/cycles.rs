@@ -98,7 +98,7 @@ pub fn continue_cycles<P: ParameterField + Clone>(
     for sp in curve
         .special
         .iter()
-        .filter(|s| matches!(s.kind, crate::SpecialKind::Fold { .. }))
+        .filter(|s| matches!(s.kind, crate::continuation::SpecialKind::Fold { .. }))
     {
         match super::floquet::cycle_fold(&map, &sp.x, sp.s, tol)? {
             Ok(p) => special.push(p),

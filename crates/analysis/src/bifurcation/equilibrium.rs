@@ -6,7 +6,7 @@
 //! Newton corrector on the bordered system [F; tᵀ(z − z₀) − h], step adaptation,
 //! exit exactly on the ends of the parameter interval). Its test functions are
 //! located there by Brent's method on the arclength: folds by the μ-component of the
-//! tangent, branch points by det[[F_x, F_μ], [tᵀ]] (Keller 1977; Allgower & Georg
+//! tangent, branch points by det \[\[F_x, F_μ\], \[tᵀ\]\] (Keller 1977; Allgower & Georg
 //! §8.1). Each is then refined on its regular defining system
 //! ([`super::defining`]); Hopf points are detected afterwards from the eigenvalues
 //! at the accepted points ([`super::hopf`]).

@@ -5,7 +5,7 @@
 //! * equilibria, F(x, μ) = 0 ([`continue_equilibria`]): Keller's pseudo-arclength
 //!   method on (x, μ) (Keller 1977, through [`crate::continue_curve`]), every point
 //!   labelled by the eigenvalues of F_x; folds (μ-component of the tangent), branch
-//!   points (det [[F_x, F_μ], [tᵀ]]) and Hopf points (ψ_H = Π_{i<j}(λᵢ + λⱼ),
+//!   points (det \[\[F_x, F_μ\], \[tᵀ\]\]) and Hopf points (ψ_H = Π_{i<j}(λᵢ + λⱼ),
 //!   neutral saddles rejected) are detected, refined by Newton on their defining
 //!   systems (Govaerts 2000; Kuznetsov, *Elements of Applied Bifurcation Theory*,
 //!   3rd ed., §10.2) and reported with ω and the first Lyapunov coefficient l₁
