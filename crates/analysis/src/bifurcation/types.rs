@@ -47,8 +47,9 @@ impl std::fmt::Display for BifurcationKind {
 pub struct Bifurcation {
     /// What it is.
     pub kind: BifurcationKind,
-    /// The residual of its defining system after refinement (for orbits: the
-    /// |test function| at the located point).
+    /// The residual of its defining system after refinement; for period doublings
+    /// and Neimark–Sacker points |ψ| at the located point, for folds of cycles the
+    /// distance of the second multiplier from 1.
     pub residual: f64,
     /// Hopf: the frequency ω of the critical pair ±iω. Neimark–Sacker: the angle
     /// θ ∈ (0, π) of the critical multipliers e^{±iθ}.
