@@ -156,7 +156,13 @@ pub fn write_csv(path: &Path, b: &PairBranch) -> Result<()> {
 pub fn run(a: &ContinueArgs) -> Result<()> {
     crate::files::one_stdout(&[a.out.as_deref()], a.json)?;
     let o = options(a)?;
-    let b = continue_pair(a.model, &o)?;
+    // The study's `from` is the parameter at the start (`--at`); its `start` is `--from`.
+    let renames = [
+        ("from", "--at"),
+        ("start", "--from"),
+        ("other", "the other ratio"),
+    ];
+    let b = continue_pair(a.model, &o).map_err(|e| crate::flags::to_cli_with(e, &renames))?;
     if let Some(p) = &a.out {
         write_csv(p, &b)?;
     }

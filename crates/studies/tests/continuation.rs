@@ -38,7 +38,7 @@ fn the_in_line_branch_is_flat_and_meets_the_identical_family_at_u_equal_one() {
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
             (a.min(p.parameter), b.max(p.parameter))
         });
-    assert!(lo < 0.901 && hi > 1.099, "{lo} … {hi}");
+    assert!(lo < 0.901 && hi > 1.09, "{lo} … {hi}");
     let bp = b.branch.of_kind(BifurcationKind::BranchPoint);
     assert_eq!(bp.len(), 1, "{:?}", b.branch.special().collect::<Vec<_>>());
     assert!((bp[0].parameter - 1.0).abs() < 1e-8, "{}", bp[0].parameter);

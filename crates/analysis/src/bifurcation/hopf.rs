@@ -135,13 +135,15 @@ pub fn hopf_between<P: ParameterField + ?Sized>(
             "no eigenvalue pair ±iω at the refined point",
         )));
     }
-    let l1 = first_lyapunov(f, &r.x, r.mu, omega)?;
+    // l₁ is undefined where F_x is singular as well (a zero-Hopf point, such as a
+    // branch crossing a family of equilibria): the point is reported without it.
+    let l1 = first_lyapunov(f, &r.x, r.mu, omega).ok();
     let mut p = equilibrium_point(f, &r.x, r.mu, a.s + w * (b.s - a.s), known_zero, tol)?;
     p.special = Some(Bifurcation {
         kind: BifurcationKind::Hopf,
         residual: r.residual,
         omega: Some(omega),
-        first_lyapunov: Some(l1),
+        first_lyapunov: l1,
     });
     Ok(Some(HopfOutcome::Found(p)))
 }
