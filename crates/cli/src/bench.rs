@@ -133,7 +133,7 @@ fn nonplanar(a: &BenchArgs, t_planar: f64) -> Result<()> {
     for k in 0..reps {
         let mut y = x;
         y[0] += 1e-9 * k as f64;
-        acc += cohesion_model::NonPlanarPair.field(black_box(&y))[0];
+        acc += cohesion_model::NonPlanarPair::IDENTICAL.field(black_box(&y))[0];
     }
     black_box(acc);
     let t_eval = start.elapsed().as_secs_f64() / reps as f64;

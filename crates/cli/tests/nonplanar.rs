@@ -26,7 +26,7 @@ fn reconstruction_reproduces_the_full_simulation() {
         &sw[1].centre,
         &sw[1].orientation,
     );
-    let ext = run(&ReconstructedNonPlanar, &ext0, 20.0);
+    let ext = run(&ReconstructedNonPlanar::IDENTICAL, &ext0, 20.0);
     let lab = lab_state(&ext);
     let err = lab
         .iter()

@@ -15,6 +15,11 @@
 //!   `radius` while growing (event function `max |x_i − x_j| − radius`, increasing).
 //!   Default [`Divergence::DEFAULT_RADIUS`] body lengths.
 //!
+//! Unequal lengths ([`Contact::gap_of`], [`Contact::check_of`], [`Contact::event_of`]):
+//! each body is the segment from its own sink to its own source (ℓᵢ long), the
+//! charges are its ends, and the two distances are the same (in units of the
+//! reference length), whatever the lengths.
+//!
 //! The segment distance is the classical closest-point computation between two
 //! segments (C. Ericson, *Real-Time Collision Detection*, 2005, §5.1.9).
 
@@ -118,8 +123,13 @@ impl Contact {
         })
     }
 
-    fn pair_gap<const D: usize>(&self, a: &Swimmer<D>, b: &Swimmer<D>) -> (f64, &'static str, f64) {
-        let (fa, ba, fb, bb) = (a.source(), a.sink(), b.source(), b.sink());
+    fn pair_gap<const D: usize>(
+        &self,
+        (a, ha): (&Swimmer<D>, f64),
+        (b, hb): (&Swimmer<D>, f64),
+    ) -> (f64, &'static str, f64) {
+        let (fa, ba) = (a.centre + a.orientation * ha, a.centre - a.orientation * ha);
+        let (fb, bb) = (b.centre + b.orientation * hb, b.centre - b.orientation * hb);
         let dc = [fa - fb, fa - bb, ba - fb, ba - bb]
             .iter()
             .map(|r| r.norm())
@@ -140,18 +150,40 @@ impl Contact {
     /// of that size, O(N)); when no pair is, the value returned is ½, a lower bound of
     /// the gap, which keeps the event's sign.
     pub fn gap<const D: usize>(&self, x: &[f64]) -> Gap {
-        if x.len() / (2 * D) >= CELL_LIST_FROM {
-            return self.gap_cells::<D>(x);
-        }
-        self.gap_all::<D>(x)
+        self.gap_with::<D>(x, |_| 0.5, 1.0)
     }
 
-    fn gap_cells<const D: usize>(&self, x: &[f64]) -> Gap {
+    /// [`Contact::gap`] for swimmers of lengths `lengths` (the reach of the cell
+    /// list is then ℓ_max + ½ + the largest contact distance).
+    pub fn gap_of<const D: usize>(&self, x: &[f64], lengths: &[f64]) -> Gap {
+        let longest = lengths.iter().copied().fold(0.0, f64::max);
+        self.gap_with::<D>(x, |i| 0.5 * lengths[i], longest)
+    }
+
+    fn gap_with<const D: usize>(
+        &self,
+        x: &[f64],
+        half: impl Fn(usize) -> f64 + Sync,
+        longest: f64,
+    ) -> Gap {
+        if x.len() / (2 * D) >= CELL_LIST_FROM {
+            return self.gap_cells::<D>(x, half, longest);
+        }
+        self.gap_all::<D>(x, half)
+    }
+
+    fn gap_cells<const D: usize>(
+        &self,
+        x: &[f64],
+        half: impl Fn(usize) -> f64 + Sync,
+        longest: f64,
+    ) -> Gap {
         let n = x.len() / (2 * D);
-        // Centres farther apart than 1 + d + ½ put every charge and body more than
-        // d + ½ apart: their gap exceeds ½, the bound returned when no pair is nearer.
+        // Centres farther apart than ℓ_max + d + ½ put every charge and body more
+        // than d + ½ apart: their gap exceeds ½, the bound returned when no pair is
+        // nearer.
         let d = self.charge_distance.max(self.body_distance);
-        let reach = 1.5 + d;
+        let reach = longest + 0.5 + d;
         let best = Gap {
             value: 0.5,
             i: 0,
@@ -209,7 +241,8 @@ impl Contact {
                             if (sj.centre - si.centre).norm() > reach {
                                 continue;
                             }
-                            let (value, what, distance) = self.pair_gap(si, sj);
+                            let (value, what, distance) =
+                                self.pair_gap((si, half(*i)), (sj, half(*j)));
                             let g = Gap {
                                 value,
                                 i: (*i).min(*j),
@@ -228,7 +261,7 @@ impl Contact {
             .reduce(|| best, |p, q| if order(&q) < order(&p) { q } else { p })
     }
 
-    fn gap_all<const D: usize>(&self, x: &[f64]) -> Gap {
+    fn gap_all<const D: usize>(&self, x: &[f64], half: impl Fn(usize) -> f64) -> Gap {
         let n = x.len() / (2 * D);
         let mut best = Gap {
             value: f64::INFINITY,
@@ -240,7 +273,8 @@ impl Contact {
         for i in 0..n {
             let si = swimmer_at::<D>(x, i);
             for j in (i + 1)..n {
-                let (value, what, distance) = self.pair_gap(&si, &swimmer_at::<D>(x, j));
+                let sj = swimmer_at::<D>(x, j);
+                let (value, what, distance) = self.pair_gap((&si, half(i)), (&sj, half(j)));
                 if value < best.value {
                     best = Gap {
                         value,
@@ -258,7 +292,15 @@ impl Contact {
     /// An error if the swimmers of `x` are in contact (used to reject initial
     /// configurations that overlap).
     pub fn check<const D: usize>(&self, x: &[f64]) -> Result<(), ModelError> {
-        let g = self.gap::<D>(x);
+        self.refuse(self.gap::<D>(x))
+    }
+
+    /// [`Contact::check`] for swimmers of lengths `lengths`.
+    pub fn check_of<const D: usize>(&self, x: &[f64], lengths: &[f64]) -> Result<(), ModelError> {
+        self.refuse(self.gap_of::<D>(x, lengths))
+    }
+
+    fn refuse(&self, g: Gap) -> Result<(), ModelError> {
         if g.value <= 0.0 {
             let limit = if g.what == "charge" {
                 self.charge_distance
@@ -279,6 +321,35 @@ impl Contact {
     /// The collision event for states of dimension `D`.
     pub fn event<const D: usize>(self) -> Collision<D> {
         Collision { contact: self }
+    }
+
+    /// The collision event of swimmers of lengths `lengths`.
+    pub fn event_of<const D: usize>(self, lengths: Vec<f64>) -> UnequalCollision<D> {
+        UnequalCollision {
+            contact: self,
+            lengths,
+        }
+    }
+}
+
+/// Collision event of swimmers of unequal lengths (terminal, decreasing through zero).
+#[derive(Clone, Debug)]
+pub struct UnequalCollision<const D: usize> {
+    /// The contact distances.
+    pub contact: Contact,
+    /// The swimmers' lengths.
+    pub lengths: Vec<f64>,
+}
+
+impl<const D: usize> EventFunction for UnequalCollision<D> {
+    fn name(&self) -> &str {
+        "collision"
+    }
+    fn value(&self, _t: f64, x: &[f64]) -> f64 {
+        self.contact.gap_of::<D>(x, &self.lengths).value
+    }
+    fn direction(&self) -> Direction {
+        Direction::Decreasing
     }
 }
 

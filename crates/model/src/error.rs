@@ -79,6 +79,19 @@ pub enum ModelError {
         /// The range, in words.
         range: &'static str,
     },
+    /// A per-swimmer parameter (speed, length) outside its range; the message
+    /// numbers the swimmer from 1.
+    #[error("{what} of swimmer {} must be {range}, got {value}", .index + 1)]
+    SwimmerOutOfRange {
+        /// Position of the swimmer in its list (0-based; messages print it + 1).
+        index: usize,
+        /// `"speed"` or `"length"`.
+        what: &'static str,
+        /// Its value.
+        value: f64,
+        /// The range, in words.
+        range: &'static str,
+    },
     /// A contact or divergence distance that is not positive and finite.
     #[error("{name} must be positive and finite, got {value}")]
     BadParameter {

@@ -28,31 +28,53 @@
 //! motion of three-dimensional swimmers, which is an invariant subspace) and the
 //! two-dimensional model (`Kernel2d`, `D = 2`).
 //!
+//! Unequal swimmers ([`crate::species`]): swimmer j's source and sink carry the
+//! strengths ±s_j and sit at ±(ℓ_j/2) **n**_j from its centre, swimmer i propels
+//! itself at U_i **n**_i and turns at (1/ℓ_i) of the rate above. The sums are written
+//! once, generic over [`Bodies`]; for identical swimmers ([`Identical`]: s = U = ℓ = 1,
+//! ℓ/2 = ½) every extra factor is an exact 1, so the results are those of the
+//! identical model to the bit (tested in `crates/model/tests/unequal.rs`).
+//!
 //! Cost: each unordered pair needs the four displacements source–source,
 //! source–sink, sink–source and sink–sink; oddness of the kernel gives the reverse
 //! interaction for free, so a field evaluation costs 4·N(N−1)/2 kernel calls. From
 //! [`PARALLEL_FROM`] swimmers on the sum runs in parallel over the receivers.
 
 use std::marker::PhantomData;
+use std::sync::Arc;
 
 use nalgebra::SVector;
 
 use crate::dynamics::VectorField;
 use crate::kernel::Kernel;
+use crate::species::{Bodies, BodyTable, Identical, Species};
 use crate::swimmer::{Swimmer, swimmer_at};
 
 /// N swimmers interacting through kernel `K` in `D` dimensions.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 pub struct FreeSwimmers<K: Kernel, const D: usize> {
     n: usize,
+    /// Per-swimmer numbers; `None`: identical swimmers.
+    table: Option<Arc<BodyTable>>,
     _kernel: PhantomData<K>,
 }
 
 impl<K: Kernel, const D: usize> FreeSwimmers<K, D> {
-    /// A group of `n` swimmers.
+    /// A group of `n` identical swimmers.
     pub fn new(n: usize) -> Self {
         FreeSwimmers {
             n,
+            table: None,
+            _kernel: PhantomData,
+        }
+    }
+
+    /// A group of `species.len()` swimmers, swimmer i of speed and length
+    /// `species[i]` (checked by [`Species::new`]).
+    pub fn with_species(species: &[Species]) -> Self {
+        FreeSwimmers {
+            n: species.len(),
+            table: Some(Arc::new(BodyTable::new::<K>(species))),
             _kernel: PhantomData,
         }
     }
@@ -62,35 +84,49 @@ impl<K: Kernel, const D: usize> FreeSwimmers<K, D> {
         self.n
     }
 
+    /// The per-swimmer numbers, `None` for identical swimmers.
+    pub fn table(&self) -> Option<&BodyTable> {
+        self.table.as_deref()
+    }
+
     /// The unconstrained bead velocities of every swimmer (self-propulsion included),
     /// written in the flat layout: `out[2Di..2Di+D] = v_f,i`, `out[2Di+D..2D(i+1)] = v_b,i`.
     pub fn bead_velocities(&self, x: &[f64], out: &mut [f64]) {
+        match self.table() {
+            None => self.beads_serial(&Identical, x, out),
+            Some(t) => self.beads_serial(t, x, out),
+        }
+    }
+
+    fn beads_serial<B: Bodies>(&self, bodies: &B, x: &[f64], out: &mut [f64]) {
         debug_assert_eq!(x.len(), self.dim());
         debug_assert_eq!(out.len(), self.dim());
         for i in 0..self.n {
             let o = 2 * D * i;
-            let n = unit_orientation::<D>(x, i);
-            out[o..o + D].copy_from_slice(n.as_slice());
-            out[o + D..o + 2 * D].copy_from_slice(n.as_slice());
+            let v = unit_orientation::<D>(x, i) * bodies.speed(i);
+            out[o..o + D].copy_from_slice(v.as_slice());
+            out[o + D..o + 2 * D].copy_from_slice(v.as_slice());
         }
         for i in 0..self.n {
-            let si = unit_swimmer_at::<D>(x, i);
-            let (fi, bi) = (si.source(), si.sink());
-            let (mut vfi, mut vbi) = (SVector::<f64, D>::zeros(), SVector::<f64, D>::zeros());
+            let (fi, bi) = charges_of::<D>(x, i, bodies.half_length(i));
+            let (qi, mut vfi, mut vbi) = (bodies.strength(i), SVector::zeros(), SVector::zeros());
             for j in (i + 1)..self.n {
-                let sj = unit_swimmer_at::<D>(x, j);
-                let (fj, bj) = (sj.source(), sj.sink());
+                let (fj, bj) = charges_of::<D>(x, j, bodies.half_length(j));
+                let qj = bodies.strength(j);
                 let kff = K::velocity(&(fi - fj));
                 let kfb = K::velocity(&(fi - bj));
                 let kbf = K::velocity(&(bi - fj));
                 let kbb = K::velocity(&(bi - bj));
-                // Induced by j on i: w_j(p) = u(p − f_j) − u(p − b_j).
-                vfi += kff - kfb;
-                vbi += kbf - kbb;
+                // Induced by j on i: w_j(p) = s_j [u(p − f_j) − u(p − b_j)].
+                vfi += (kff - kfb) * qj;
+                vbi += (kbf - kbb) * qj;
                 // Induced by i on j, using oddness u(−r) = −u(r):
-                // w_i(f_j) = −u(f_i − f_j) + u(b_i − f_j), w_i(b_j) = −u(f_i − b_j) + u(b_i − b_j).
-                add(&mut out[2 * D * j..2 * D * j + D], &(kbf - kff));
-                add(&mut out[2 * D * j + D..2 * D * (j + 1)], &(kbb - kfb));
+                // w_i(f_j) = s_i [−u(f_i − f_j) + u(b_i − f_j)], w_i(b_j) likewise.
+                add(&mut out[2 * D * j..2 * D * j + D], &((kbf - kff) * qi));
+                add(
+                    &mut out[2 * D * j + D..2 * D * (j + 1)],
+                    &((kbb - kfb) * qi),
+                );
             }
             add(&mut out[2 * D * i..2 * D * i + D], &vfi);
             add(&mut out[2 * D * i + D..2 * D * (i + 1)], &vbi);
@@ -105,12 +141,16 @@ fn unit_orientation<const D: usize>(x: &[f64], i: usize) -> SVector<f64, D> {
     SVector::<f64, D>::from_column_slice(&x[o..o + D]).normalize()
 }
 
-/// Swimmer `i` with its orientation normalised to unit length.
+/// Source and sink of swimmer `i` (unit orientation), `half` from its centre.
 #[inline]
-fn unit_swimmer_at<const D: usize>(x: &[f64], i: usize) -> Swimmer<D> {
-    let mut s = swimmer_at::<D>(x, i);
-    s.orientation = s.orientation.normalize();
-    s
+fn charges_of<const D: usize>(
+    x: &[f64],
+    i: usize,
+    half: f64,
+) -> (SVector<f64, D>, SVector<f64, D>) {
+    let s = swimmer_at::<D>(x, i);
+    let n = s.orientation.normalize();
+    (s.centre + n * half, s.centre - n * half)
 }
 
 #[inline]
@@ -132,6 +172,19 @@ pub fn rigid_motion<const D: usize>(
     ((vf + vb) * 0.5, dv - n * dv.dot(n))
 }
 
+/// [`rigid_motion`] of a swimmer of length `length`: dn/dt divided by ℓ (paper
+/// eq. 10 with its own ℓ; at ℓ = 1 the same bits).
+#[inline]
+pub fn rigid_motion_of<const D: usize>(
+    n: &SVector<f64, D>,
+    vf: &SVector<f64, D>,
+    vb: &SVector<f64, D>,
+    length: f64,
+) -> (SVector<f64, D>, SVector<f64, D>) {
+    let (v, dn) = rigid_motion(n, vf, vb);
+    (v, dn / length)
+}
+
 /// From this many swimmers on, [`FreeSwimmers`] sums in parallel (rayon).
 pub const PARALLEL_FROM: usize = 256;
 
@@ -141,23 +194,44 @@ impl<K: Kernel, const D: usize> FreeSwimmers<K, D> {
     /// kernel calls of the pair-symmetric serial sum, but the work splits over the
     /// cores; the result does not depend on the number of threads).
     pub fn bead_velocities_parallel(&self, x: &[f64], out: &mut [f64]) {
+        match self.table() {
+            None => self.beads_parallel(&Identical, x, out),
+            Some(t) => self.beads_parallel(t, x, out),
+        }
+    }
+
+    fn beads_parallel<B: Bodies>(&self, bodies: &B, x: &[f64], out: &mut [f64]) {
         use rayon::prelude::*;
-        let swimmers: Vec<Swimmer<D>> = (0..self.n).map(|i| unit_swimmer_at::<D>(x, i)).collect();
-        let beads: Vec<(SVector<f64, D>, SVector<f64, D>)> =
-            swimmers.iter().map(|s| (s.source(), s.sink())).collect();
+        let beads: Vec<(SVector<f64, D>, SVector<f64, D>)> = (0..self.n)
+            .map(|i| charges_of::<D>(x, i, bodies.half_length(i)))
+            .collect();
         out.par_chunks_mut(2 * D).enumerate().for_each(|(i, o)| {
             let (fi, bi) = beads[i];
-            let n = swimmers[i].orientation;
+            let n = unit_orientation::<D>(x, i) * bodies.speed(i);
             let (mut vf, mut vb) = (n, n);
             for (j, &(fj, bj)) in beads.iter().enumerate() {
                 if j != i {
-                    vf += K::velocity(&(fi - fj)) - K::velocity(&(fi - bj));
-                    vb += K::velocity(&(bi - fj)) - K::velocity(&(bi - bj));
+                    let q = bodies.strength(j);
+                    vf += (K::velocity(&(fi - fj)) - K::velocity(&(fi - bj))) * q;
+                    vb += (K::velocity(&(bi - fj)) - K::velocity(&(bi - bj))) * q;
                 }
             }
             o[..D].copy_from_slice(vf.as_slice());
             o[D..].copy_from_slice(vb.as_slice());
         });
+    }
+
+    /// Bead velocities to (dx_c/dt, dn/dt) in place.
+    fn to_rigid<B: Bodies>(&self, bodies: &B, x: &[f64], dxdt: &mut [f64]) {
+        for i in 0..self.n {
+            let o = 2 * D * i;
+            let n = unit_orientation::<D>(x, i);
+            let vf = SVector::<f64, D>::from_column_slice(&dxdt[o..o + D]);
+            let vb = SVector::<f64, D>::from_column_slice(&dxdt[o + D..o + 2 * D]);
+            let (v, dn) = rigid_motion_of(&n, &vf, &vb, bodies.length(i));
+            dxdt[o..o + D].copy_from_slice(v.as_slice());
+            dxdt[o + D..o + 2 * D].copy_from_slice(dn.as_slice());
+        }
     }
 }
 
@@ -173,14 +247,9 @@ impl<K: Kernel, const D: usize> VectorField for FreeSwimmers<K, D> {
         } else {
             self.bead_velocities(x, dxdt);
         }
-        for i in 0..self.n {
-            let o = 2 * D * i;
-            let n = unit_orientation::<D>(x, i);
-            let vf = SVector::<f64, D>::from_column_slice(&dxdt[o..o + D]);
-            let vb = SVector::<f64, D>::from_column_slice(&dxdt[o + D..o + 2 * D]);
-            let (v, dn) = rigid_motion(&n, &vf, &vb);
-            dxdt[o..o + D].copy_from_slice(v.as_slice());
-            dxdt[o + D..o + 2 * D].copy_from_slice(dn.as_slice());
+        match self.table() {
+            None => self.to_rigid(&Identical, x, dxdt),
+            Some(t) => self.to_rigid(t, x, dxdt),
         }
     }
 
@@ -195,8 +264,8 @@ impl<K: Kernel, const D: usize> VectorField for FreeSwimmers<K, D> {
     }
 }
 
-/// The velocity induced by a set of swimmers at a point `p` (the flow field, without
-/// any self-propulsion): `u(p) = Σ_j [u(p − x_f,j) − u(p − x_b,j)]`.
+/// The velocity induced by a set of identical swimmers at a point `p` (the flow
+/// field, without any self-propulsion): `u(p) = Σ_j [u(p − x_f,j) − u(p − x_b,j)]`.
 ///
 /// Singular at the sources and sinks; used for streamline plots.
 pub fn flow_velocity<K: Kernel, const D: usize>(
@@ -206,4 +275,21 @@ pub fn flow_velocity<K: Kernel, const D: usize>(
     swimmers.iter().fold(SVector::zeros(), |acc, s| {
         acc + K::velocity(&(p - s.source())) - K::velocity(&(p - s.sink()))
     })
+}
+
+/// The flow field of unequal swimmers: swimmer j (of `species[j]`) contributes
+/// `s_j [u(p − x_f,j) − u(p − x_b,j)]` with its charges ±ℓ_j/2 from its centre.
+pub fn flow_velocity_of<K: Kernel, const D: usize>(
+    swimmers: &[Swimmer<D>],
+    species: &[Species],
+    p: &SVector<f64, D>,
+) -> SVector<f64, D> {
+    swimmers
+        .iter()
+        .zip(species)
+        .fold(SVector::zeros(), |acc, (s, sp)| {
+            let h = s.orientation * (0.5 * sp.length);
+            let w = K::velocity(&(p - (s.centre + h))) - K::velocity(&(p - (s.centre - h)));
+            acc + w * sp.strength::<K>()
+        })
 }

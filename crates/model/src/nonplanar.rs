@@ -50,12 +50,18 @@
 use nalgebra::{Matrix3, Rotation3, Vector3};
 
 use crate::dynamics::{Jacobian, VectorField};
-use crate::kernel::{Kernel, Kernel3d};
+use crate::nonplanar_terms::{self as terms, Coefficients, EY, Geometry, Terms, cross_matrix};
+use crate::parameters::PairParameters;
 
 /// The S¹-equivariant body-frame field of a non-planar pair of 3D source–sink
-/// swimmers; state (d_x, d_y, d_z, n_x, n_y, n_z).
-#[derive(Clone, Copy, Debug, Default)]
-pub struct NonPlanarPair;
+/// swimmers; state (d_x, d_y, d_z, n_x, n_y, n_z). Swimmer 2 has speed u and length
+/// λ relative to swimmer 1 ([`NonPlanarPair::IDENTICAL`], the default: u = λ = 1;
+/// the expressions for unequal swimmers are in [`crate::nonplanar_terms`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct NonPlanarPair {
+    /// Swimmer 2's speed and length relative to swimmer 1.
+    pub params: PairParameters,
+}
 
 /// Body-frame kinematics: what the lab-frame reconstruction needs.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -66,76 +72,24 @@ pub struct NonPlanarKinematics {
     pub omega1: Vector3<f64>,
 }
 
-const EY: Vector3<f64> = Vector3::new(0.0, 1.0, 0.0);
-
-struct Geometry {
-    d: Vector3<f64>,
-    n: Vector3<f64>,
-    nh: Vector3<f64>,
-    /// ∂n̂/∂n = (I − n̂n̂ᵀ)/|n|.
-    p: Matrix3<f64>,
-    /// ff, fb, bf, bb.
-    r: [Vector3<f64>; 4],
-}
-
-impl Geometry {
-    fn new(x: &[f64]) -> Self {
-        let d = Vector3::new(x[0], x[1], x[2]);
-        let n = Vector3::new(x[3], x[4], x[5]);
-        let len = n.norm();
-        let nh = n / len;
-        let (f1, b1) = (EY * 0.5, -EY * 0.5);
-        let (f2, b2) = (d + nh * 0.5, d - nh * 0.5);
-        Geometry {
-            d,
-            n,
-            nh,
-            p: (Matrix3::identity() - nh * nh.transpose()) / len,
-            r: [f1 - f2, f1 - b2, b1 - f2, b1 - b2],
-        }
-    }
-}
-
-/// The terms of the field from the four kernel velocities K_ff, K_fb, K_bf, K_bb.
-struct Terms {
-    delta1: Vector3<f64>,
-    omega1: Vector3<f64>,
-    fd: Vector3<f64>,
-    fnn: Vector3<f64>,
-}
-
-impl Terms {
-    #[inline]
-    fn new(g: &Geometry, k: &[Vector3<f64>; 4]) -> Self {
-        let [kff, kfb, kbf, kbb] = *k;
-        let dv = g.nh - EY - kff + kbb;
-        let delta1 = kff - kfb - kbf + kbb;
-        let omega1 = Vector3::new(delta1.z, 0.0, -delta1.x);
-        let dn2 = -delta1 + g.nh * delta1.dot(&g.nh);
-        Terms {
-            delta1,
-            omega1,
-            fd: dv - omega1.cross(&g.d),
-            fnn: dn2 - omega1.cross(&g.n),
-        }
-    }
-
-    #[inline]
-    fn field(&self) -> [f64; 6] {
-        let (a, b) = (self.fd, self.fnn);
-        [a.x, a.y, a.z, b.x, b.y, b.z]
-    }
-}
-
-#[inline]
-fn cross_matrix(v: &Vector3<f64>) -> Matrix3<f64> {
-    Matrix3::new(0.0, -v.z, v.y, v.z, 0.0, -v.x, -v.y, v.x, 0.0)
-}
-
 impl NonPlanarPair {
-    /// The field.
+    /// Identical swimmers.
+    pub const IDENTICAL: NonPlanarPair = NonPlanarPair {
+        params: PairParameters::IDENTICAL,
+    };
+
+    /// The field of identical swimmers.
     pub fn new() -> Self {
-        NonPlanarPair
+        Self::IDENTICAL
+    }
+
+    /// The field with swimmer 2 of speed ratio u and length ratio λ.
+    pub fn with_parameters(params: PairParameters) -> Self {
+        NonPlanarPair { params }
+    }
+
+    fn coefficients(&self) -> Coefficients {
+        Coefficients::of(&self.params)
     }
 
     /// Swimmer 1's velocity and angular velocity in its body frame.
@@ -150,14 +104,13 @@ impl NonPlanarPair {
 
     /// dx/dt at `x` and swimmer 1's kinematics, from one set of kernel evaluations.
     pub fn field_and_kinematics(&self, x: &[f64]) -> ([f64; 6], NonPlanarKinematics) {
-        let g = Geometry::new(x);
-        let k = g.r.map(|r| Kernel3d::velocity(&r));
-        let t = Terms::new(&g, &k);
-        let [kff, kfb, kbf, kbb] = k;
+        let c = self.coefficients();
+        let g = Geometry::new(x, c.lambda);
+        let t = Terms::new(&g, &g.velocities(), &c);
         (
             t.field(),
             NonPlanarKinematics {
-                v1: EY + (kff - kfb + kbf - kbb) * 0.5,
+                v1: t.v1,
                 omega1: t.omega1,
             },
         )
@@ -165,52 +118,13 @@ impl NonPlanarPair {
 
     /// The field and its Jacobian, `jac[i + 6 j] = ∂F_i/∂x_j` (column-major).
     pub fn field_and_jacobian(&self, x: &[f64]) -> ([f64; 6], [f64; 36]) {
-        let g = Geometry::new(x);
-        let t = Terms::new(&g, &g.r.map(|r| Kernel3d::velocity(&r)));
-        let [gff, gfb, gbf, gbb] = g.r.map(|r| Kernel3d::gradient(&r));
-        let (delta1, omega1) = (t.delta1, t.omega1);
-        // Ω₁ = L Δ₁.
-        let l = Matrix3::new(0.0, 0.0, 1.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0);
-        let (cd, cn, co) = (
-            cross_matrix(&g.d),
-            cross_matrix(&g.n),
-            cross_matrix(&omega1),
-        );
-        let mut jac = [0.0; 36];
-        // Column blocks: derivatives with respect to d (block 0) and n (block 1).
-        for block in 0..2 {
-            // ∂f₂/∂z and ∂b₂/∂z (r = a₁ − charge₂, so ∂r/∂z = −∂charge₂/∂z).
-            let (df2, db2, dnh) = if block == 0 {
-                (Matrix3::identity(), Matrix3::identity(), Matrix3::zeros())
-            } else {
-                (g.p * 0.5, -g.p * 0.5, g.p)
-            };
-            let dkff = -gff * df2;
-            let dkfb = -gfb * db2;
-            let dkbf = -gbf * df2;
-            let dkbb = -gbb * db2;
-            let ddv = dnh - dkff + dkbb;
-            let ddelta = dkff - dkfb - dkbf + dkbb;
-            let domega = l * ddelta;
-            let ddn2 = -ddelta
-                + g.nh * (g.nh.transpose() * ddelta + delta1.transpose() * dnh)
-                + dnh * delta1.dot(&g.nh);
-            let (dd_dz, dn_dz) = if block == 0 {
-                (Matrix3::identity(), Matrix3::zeros())
-            } else {
-                (Matrix3::zeros(), Matrix3::identity())
-            };
-            // ∂(Ω × v) = −[v]× ∂Ω + [Ω]× ∂v.
-            let jd = ddv - (-cd * domega + co * dd_dz);
-            let jn = ddn2 - (-cn * domega + co * dn_dz);
-            for c in 0..3 {
-                for r in 0..3 {
-                    jac[r + 6 * (3 * block + c)] = jd[(r, c)];
-                    jac[3 + r + 6 * (3 * block + c)] = jn[(r, c)];
-                }
-            }
-        }
-        (t.field(), jac)
+        terms::field_and_jacobian(x, &self.coefficients())
+    }
+
+    /// The derivatives of the field with respect to the parameters at `x`:
+    /// `[∂F/∂u, ∂F/∂λ]`.
+    pub fn parameter_derivatives(&self, x: &[f64]) -> [[f64; 6]; 2] {
+        terms::parameter_derivatives(x, &self.coefficients())
     }
 }
 
@@ -420,7 +334,7 @@ impl VectorField for ReducedChart {
     }
     fn eval(&self, _t: f64, c: &[f64], dcdt: &mut [f64]) {
         let x = Self::embed(c);
-        let f = NonPlanarPair.field(&x);
+        let f = NonPlanarPair::IDENTICAL.field(&x);
         let n2 = x[3] * x[3] + x[5] * x[5];
         dcdt[0] = f[0];
         dcdt[1] = f[1];
@@ -451,15 +365,25 @@ impl Jacobian for ReducedChart {
 /// coordinates), X₁ (3)]`, with dR/dt = R \[Ω₁\]× and dX₁/dt = R v₁ (the reconstruction
 /// equation for SE(3); cf. [`crate::reconstruction`]). Swimmer 2 is at X₁ + R d with
 /// orientation R n.
-#[derive(Clone, Copy, Debug, Default)]
-pub struct ReconstructedNonPlanar;
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ReconstructedNonPlanar {
+    /// The reduced field (and so the parameters u, λ).
+    pub pair: NonPlanarPair,
+}
+
+impl ReconstructedNonPlanar {
+    /// Identical swimmers.
+    pub const IDENTICAL: ReconstructedNonPlanar = ReconstructedNonPlanar {
+        pair: NonPlanarPair::IDENTICAL,
+    };
+}
 
 impl VectorField for ReconstructedNonPlanar {
     fn dim(&self) -> usize {
         18
     }
     fn eval(&self, _t: f64, x: &[f64], dxdt: &mut [f64]) {
-        let (f, k) = NonPlanarPair.field_and_kinematics(&x[..6]);
+        let (f, k) = self.pair.field_and_kinematics(&x[..6]);
         dxdt[..6].copy_from_slice(&f);
         let r = Matrix3::from_column_slice(&x[6..15]);
         let dr = r * cross_matrix(&k.omega1);
@@ -468,7 +392,7 @@ impl VectorField for ReconstructedNonPlanar {
         dxdt[15..18].copy_from_slice(v.as_slice());
     }
     fn project(&self, x: &mut [f64]) {
-        NonPlanarPair.project(&mut x[..6]);
+        self.pair.project(&mut x[..6]);
     }
 }
 

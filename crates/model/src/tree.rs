@@ -18,11 +18,20 @@
 //! charges are excluded exactly: a cell that contains the partner charge of the
 //! target is always opened. The error falls like θ³ (the first neglected term is the
 //! octupole); `crates/model/tests/school.rs` measures it against the direct sum.
+//!
+//! The moments are linear in the charges, so unequal swimmers
+//! ([`crate::species`]) need nothing but their charges ±sᵢ at ±(ℓᵢ/2) **n**ᵢ
+//! ([`TreeSwimmers::with_species`]; `crates/model/tests/unequal.rs` checks them
+//! against the direct sum).
 
 use nalgebra::{Matrix3, Vector3};
 use rayon::prelude::*;
 
+use std::sync::Arc;
+
 use crate::dynamics::VectorField;
+use crate::kernel::Kernel3d;
+use crate::species::{Bodies, BodyTable, Identical, Species};
 
 /// Largest number of charges in a leaf.
 pub const LEAF: usize = 16;
@@ -207,12 +216,66 @@ impl Tree {
 /// The N-swimmer field of the 3D model (state layout of
 /// [`crate::group::FreeSwimmers`], D = 3) with the induced velocities summed by
 /// Barnes–Hut at opening angle `theta`.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 pub struct TreeSwimmers {
     /// Number of swimmers.
     pub n: usize,
     /// Opening angle θ (cell side / distance below which a cell is not opened).
     pub theta: f64,
+    /// Per-swimmer numbers; `None`: identical swimmers.
+    pub table: Option<Arc<BodyTable>>,
+}
+
+impl TreeSwimmers {
+    /// `n` identical swimmers.
+    pub fn new(n: usize, theta: f64) -> Self {
+        TreeSwimmers {
+            n,
+            theta,
+            table: None,
+        }
+    }
+
+    /// Swimmers of the given speeds and lengths.
+    pub fn with_species(species: &[Species], theta: f64) -> Self {
+        TreeSwimmers {
+            n: species.len(),
+            theta,
+            table: Some(Arc::new(BodyTable::new::<Kernel3d>(species))),
+        }
+    }
+
+    fn eval_with<B: Bodies>(&self, bodies: &B, x: &[f64], dxdt: &mut [f64]) {
+        let n = self.n;
+        let nh: Vec<Vector3<f64>> = (0..n)
+            .map(|i| Vector3::new(x[6 * i + 3], x[6 * i + 4], x[6 * i + 5]).normalize())
+            .collect();
+        let c = |i: usize| Vector3::new(x[6 * i], x[6 * i + 1], x[6 * i + 2]);
+        let ends = |i: usize| {
+            let h = nh[i] * bodies.half_length(i);
+            (c(i) + h, c(i) - h)
+        };
+        let mut pos = Vec::with_capacity(2 * n);
+        let mut charge = Vec::with_capacity(2 * n);
+        let mut owner = Vec::with_capacity(2 * n);
+        for i in 0..n {
+            let (f, b) = ends(i);
+            let q = bodies.strength(i);
+            pos.extend([f, b]);
+            charge.extend([q, -q]);
+            owner.extend([i, i]);
+        }
+        let tree = Tree::new(pos, charge, owner);
+        dxdt.par_chunks_mut(6).enumerate().for_each(|(i, o)| {
+            let (f, b) = ends(i);
+            let u = nh[i] * bodies.speed(i);
+            let vf = u + tree.velocity(&f, i, &b, self.theta);
+            let vb = u + tree.velocity(&b, i, &f, self.theta);
+            let (v, dn) = crate::group::rigid_motion_of(&nh[i], &vf, &vb, bodies.length(i));
+            o[..3].copy_from_slice(v.as_slice());
+            o[3..].copy_from_slice(dn.as_slice());
+        });
+    }
 }
 
 impl VectorField for TreeSwimmers {
@@ -220,31 +283,10 @@ impl VectorField for TreeSwimmers {
         6 * self.n
     }
     fn eval(&self, _t: f64, x: &[f64], dxdt: &mut [f64]) {
-        let n = self.n;
-        let nh: Vec<Vector3<f64>> = (0..n)
-            .map(|i| Vector3::new(x[6 * i + 3], x[6 * i + 4], x[6 * i + 5]).normalize())
-            .collect();
-        let c = |i: usize| Vector3::new(x[6 * i], x[6 * i + 1], x[6 * i + 2]);
-        let mut pos = Vec::with_capacity(2 * n);
-        let mut charge = Vec::with_capacity(2 * n);
-        let mut owner = Vec::with_capacity(2 * n);
-        for i in 0..n {
-            pos.push(c(i) + nh[i] * 0.5);
-            charge.push(1.0);
-            owner.push(i);
-            pos.push(c(i) - nh[i] * 0.5);
-            charge.push(-1.0);
-            owner.push(i);
+        match self.table.as_deref() {
+            None => self.eval_with(&Identical, x, dxdt),
+            Some(t) => self.eval_with(t, x, dxdt),
         }
-        let tree = Tree::new(pos, charge, owner);
-        dxdt.par_chunks_mut(6).enumerate().for_each(|(i, o)| {
-            let (f, b) = (c(i) + nh[i] * 0.5, c(i) - nh[i] * 0.5);
-            let vf = nh[i] + tree.velocity(&f, i, &b, self.theta);
-            let vb = nh[i] + tree.velocity(&b, i, &f, self.theta);
-            let (v, dn) = crate::group::rigid_motion(&nh[i], &vf, &vb);
-            o[..3].copy_from_slice(v.as_slice());
-            o[3..].copy_from_slice(dn.as_slice());
-        });
     }
     fn project(&self, x: &mut [f64]) {
         // The same state layout and normalisation as the direct sum.

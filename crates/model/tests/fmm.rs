@@ -77,10 +77,7 @@ fn fmm_meets_the_requested_accuracy() {
         let n = x.len() / 6;
         let d = direct_induced(x);
         for eps in [1e-3, 1e-6, 1e-9] {
-            let f = FmmSwimmers {
-                n,
-                params: FmmParams::for_accuracy(eps),
-            };
+            let f = FmmSwimmers::new(n, FmmParams::for_accuracy(eps));
             let e = relative_error(&f.induced(x), &d);
             eprintln!("{name} (N = {n}): requested {eps:e}, error {e:.2e}");
             assert!(e < eps, "{name}: requested {eps}, got {e}");
@@ -95,15 +92,15 @@ fn error_falls_with_the_expansion_degree() {
     let errs: Vec<f64> = [4, 8, 12]
         .iter()
         .map(|&order| {
-            let f = FmmSwimmers {
-                n: 2000,
-                params: FmmParams {
+            let f = FmmSwimmers::new(
+                2000,
+                FmmParams {
                     order,
                     theta: 0.5,
                     leaf: 64,
                     newton: 2,
                 },
-            };
+            );
             relative_error(&f.induced(&x), &d)
         })
         .collect();
@@ -131,11 +128,7 @@ fn two_swimmers_reproduce_the_pair_field() {
     let mut a = vec![0.0; 12];
     let mut b = vec![0.0; 12];
     FreeSwimmers::<Kernel3d, 3>::new(2).eval(0.0, &x, &mut a);
-    FmmSwimmers {
-        n: 2,
-        params: FmmParams::for_accuracy(1e-6),
-    }
-    .eval(0.0, &x, &mut b);
+    FmmSwimmers::new(2, FmmParams::for_accuracy(1e-6)).eval(0.0, &x, &mut b);
     for (p, q) in a.iter().zip(&b) {
         assert!((p - q).abs() < 1e-14, "{p} vs {q}");
     }
@@ -299,10 +292,7 @@ fn fmm_trajectory_follows_the_direct_one() {
     let (mut a, mut b) = (x0.clone(), x0);
     rk4(&FreeSwimmers::<Kernel3d, 3>::new(n), &mut a, 0.01, 20);
     rk4(
-        &FmmSwimmers {
-            n,
-            params: FmmParams::for_accuracy(1e-6),
-        },
+        &FmmSwimmers::new(n, FmmParams::for_accuracy(1e-6)),
         &mut b,
         0.01,
         20,
@@ -337,10 +327,7 @@ fn fmm_trajectory_follows_the_direct_one() {
 #[test]
 fn result_is_independent_of_the_thread_count() {
     let x = pack(&sphere(4000, 0.05, 1.05, 0.5, 4).unwrap());
-    let f = FmmSwimmers {
-        n: 4000,
-        params: FmmParams::for_accuracy(1e-6),
-    };
+    let f = FmmSwimmers::new(4000, FmmParams::for_accuracy(1e-6));
     let run = |threads: usize| {
         rayon::ThreadPoolBuilder::new()
             .num_threads(threads)

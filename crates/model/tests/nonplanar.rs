@@ -36,7 +36,7 @@ fn state(d: [f64; 3], a: f64, b: f64) -> Option<[f64; 6]> {
 type Symmetry = Box<dyn Fn(&[f64]) -> [f64; 6]>;
 
 fn field(x: &[f64]) -> [f64; 6] {
-    NonPlanarPair.field(x)
+    NonPlanarPair::IDENTICAL.field(x)
 }
 
 fn dist(a: &[f64], b: &[f64]) -> f64 {
@@ -66,7 +66,7 @@ proptest! {
     ) {
         let Some(x) = state([dx, dy, dz], a, b) else { return Ok(()) };
         let mut jac = [0.0; 36];
-        NonPlanarPair.jacobian(0.0, &x, &mut jac);
+        NonPlanarPair::IDENTICAL.jacobian(0.0, &x, &mut jac);
         let scale = jac.iter().fold(1.0f64, |m, v| m.max(v.abs()));
         for j in 0..6 {
             let mut e = [0.0; 6];

@@ -111,7 +111,7 @@ fn tree_sum_converges_to_the_direct_sum() {
     let mut errs = Vec::new();
     for theta in [0.8, 0.4, 0.2] {
         let mut t = vec![0.0; x.len()];
-        TreeSwimmers { n, theta }.eval(0.0, &x, &mut t);
+        TreeSwimmers::new(n, theta).eval(0.0, &x, &mut t);
         let e = induced(&t)
             .iter()
             .zip(&d)

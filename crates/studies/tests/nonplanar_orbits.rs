@@ -69,8 +69,8 @@ fn planar_braid_is_neutral_to_tilt_and_its_odd_block_matches_differences() {
         p[k] += h;
         m[k] -= h;
         let (fp, fm) = (
-            common::flow(&NonPlanarPair, &p, r.period),
-            common::flow(&NonPlanarPair, &m, r.period),
+            common::flow(&NonPlanarPair::IDENTICAL, &p, r.period),
+            common::flow(&NonPlanarPair::IDENTICAL, &m, r.period),
         );
         for (row, i) in [(0, 2), (1, 5)] {
             let fd = (fp[i] - fm[i]) / (2.0 * h);

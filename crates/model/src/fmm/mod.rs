@@ -38,12 +38,15 @@ mod translate;
 pub mod traverse;
 
 use std::collections::HashMap;
+use std::sync::Arc;
 
 use nalgebra::Vector3;
 use rayon::prelude::*;
 
 use crate::dynamics::VectorField;
 use crate::hash::CellHash;
+use crate::kernel::Kernel3d;
+use crate::species::{Bodies, BodyTable, Identical, Species};
 use harmonics::{C, idx, len};
 use kernels::Sources;
 use octree::Octree;
@@ -384,47 +387,95 @@ impl Down<'_> {
 
 /// The N-swimmer field of the 3D model (state layout of
 /// [`crate::group::FreeSwimmers`], D = 3) with the induced velocities summed by the
-/// FMM; a swimmer's own pair is removed exactly after the sum.
-#[derive(Clone, Copy, Debug)]
+/// FMM; a swimmer's own pair is removed exactly after the sum. Unequal swimmers
+/// ([`FmmSwimmers::with_species`]) are charges ±sᵢ at ±(ℓᵢ/2) **n**ᵢ: the expansions
+/// are linear in the charges.
+#[derive(Clone, Debug)]
 pub struct FmmSwimmers {
     /// Number of swimmers.
     pub n: usize,
     /// FMM parameters.
     pub params: FmmParams,
+    /// Per-swimmer numbers; `None`: identical swimmers.
+    pub table: Option<Arc<BodyTable>>,
 }
 
 /// The charges of a packed 3D swimmer state: the source (+1) and sink (−1) of
 /// swimmer i at indices 2i and 2i + 1 (orientations normalised).
 pub fn charges(x: &[f64]) -> (Vec<[f64; 3]>, Vec<f64>) {
+    charges_of(x, &Identical)
+}
+
+/// The charges of unequal swimmers: the source (+sᵢ) and sink (−sᵢ) of swimmer i,
+/// ℓᵢ/2 ahead of and behind its centre, at indices 2i and 2i + 1.
+pub fn charges_of<B: Bodies>(x: &[f64], bodies: &B) -> (Vec<[f64; 3]>, Vec<f64>) {
     let pos = x
         .chunks(6)
-        .flat_map(|s| {
+        .enumerate()
+        .flat_map(|(i, s)| {
             let c = Vector3::new(s[0], s[1], s[2]);
             let nh = Vector3::new(s[3], s[4], s[5]).normalize();
-            let (f, b) = (c + nh * 0.5, c - nh * 0.5);
+            let h = nh * bodies.half_length(i);
+            let (f, b) = (c + h, c - h);
             [[f.x, f.y, f.z], [b.x, b.y, b.z]]
         })
         .collect::<Vec<_>>();
     let q = (0..pos.len())
-        .map(|k| if k % 2 == 0 { 1.0 } else { -1.0 })
+        .map(|k| {
+            let s = bodies.strength(k / 2);
+            if k % 2 == 0 { s } else { -s }
+        })
         .collect();
     (pos, q)
 }
 
 impl FmmSwimmers {
+    /// `n` identical swimmers.
+    pub fn new(n: usize, params: FmmParams) -> Self {
+        FmmSwimmers {
+            n,
+            params,
+            table: None,
+        }
+    }
+
+    /// Swimmers of the given speeds and lengths.
+    pub fn with_species(species: &[Species], params: FmmParams) -> Self {
+        FmmSwimmers {
+            n: species.len(),
+            params,
+            table: Some(Arc::new(BodyTable::new::<Kernel3d>(species))),
+        }
+    }
+
     /// The induced velocities (without self-propulsion) at the sources and sinks,
     /// `[v_f,0, v_b,0, v_f,1, …]`.
     pub fn induced(&self, x: &[f64]) -> Vec<Vector3<f64>> {
-        let (pos, q) = charges(x);
+        let (pos, q) = match self.table.as_deref() {
+            None => charges(x),
+            Some(t) => charges_of(x, t),
+        };
         let u = velocities(&pos, &q, &self.params);
         (0..2 * self.n)
             .map(|k| {
                 let (me, other) = (Vector3::from(pos[k]), Vector3::from(pos[k ^ 1]));
                 let s = me - other;
-                // The partner charge q[k ^ 1] at distance 1, removed exactly.
+                // The partner charge q[k ^ 1] at distance ℓ, removed exactly.
                 Vector3::from(u[k]) - s * (q[k ^ 1] / s.norm().powi(3))
             })
             .collect()
+    }
+
+    fn eval_with<B: Bodies>(&self, bodies: &B, x: &[f64], dxdt: &mut [f64]) {
+        let w = self.induced(x);
+        dxdt.par_chunks_mut(6).enumerate().for_each(|(i, o)| {
+            let nh = Vector3::new(x[6 * i + 3], x[6 * i + 4], x[6 * i + 5]).normalize();
+            let u = nh * bodies.speed(i);
+            let (vf, vb) = (u + w[2 * i], u + w[2 * i + 1]);
+            let (v, dn) = crate::group::rigid_motion_of(&nh, &vf, &vb, bodies.length(i));
+            o[..3].copy_from_slice(v.as_slice());
+            o[3..].copy_from_slice(dn.as_slice());
+        });
     }
 }
 
@@ -433,14 +484,10 @@ impl VectorField for FmmSwimmers {
         6 * self.n
     }
     fn eval(&self, _t: f64, x: &[f64], dxdt: &mut [f64]) {
-        let w = self.induced(x);
-        dxdt.par_chunks_mut(6).enumerate().for_each(|(i, o)| {
-            let nh = Vector3::new(x[6 * i + 3], x[6 * i + 4], x[6 * i + 5]).normalize();
-            let (vf, vb) = (nh + w[2 * i], nh + w[2 * i + 1]);
-            let (v, dn) = crate::group::rigid_motion(&nh, &vf, &vb);
-            o[..3].copy_from_slice(v.as_slice());
-            o[3..].copy_from_slice(dn.as_slice());
-        });
+        match self.table.as_deref() {
+            None => self.eval_with(&Identical, x, dxdt),
+            Some(t) => self.eval_with(t, x, dxdt),
+        }
     }
     fn project(&self, x: &mut [f64]) {
         // The same state layout and normalisation as the direct sum.

@@ -119,7 +119,7 @@ pub fn refine_nonplanar(p: PaperParameters, o: &RefineOptions) -> Result<NonPlan
     let mut s = super::shooting::stepper(copts.rtol)?;
     let horizon = c.period.unwrap_or(10.0) * (k as f64 + 3.0) + 50.0;
     let tr = integrate(
-        &NonPlanarPair,
+        &NonPlanarPair::IDENTICAL,
         &mut s,
         0.0,
         &x0,
@@ -153,8 +153,9 @@ pub fn refine_nonplanar(p: PaperParameters, o: &RefineOptions) -> Result<NonPlan
         max_iter: 30,
         fixed: [None; 4],
     };
-    let orbit = cohesion_analysis::shoot_relative(&NonPlanarPair, xa, b.t - a.t, phi, shooting)
-        .map_err(|e| StudyError::failed("refining the relative periodic orbit", e))?;
+    let orbit =
+        cohesion_analysis::shoot_relative(&NonPlanarPair::IDENTICAL, xa, b.t - a.t, phi, shooting)
+            .map_err(|e| StudyError::failed("refining the relative periodic orbit", e))?;
     let x: [f64; 6] = orbit
         .x0
         .clone()

@@ -74,7 +74,7 @@ pub fn screw_of(q: &Matrix3<f64>, x: &Vector3<f64>, centre: &Vector3<f64>) -> Sc
 pub fn screw(x0: [f64; 6], period: f64, shift: f64, rtol: f64) -> Result<Screw> {
     let mut s = Dop853::with_tolerances(rtol, rtol * 1e-2)?;
     let tr = integrate(
-        &ReconstructedNonPlanar,
+        &ReconstructedNonPlanar::IDENTICAL,
         &mut s,
         0.0,
         &extended(x0),

@@ -161,7 +161,7 @@ fn precession(x: &[f64; 6], b: [f64; 4]) -> Option<f64> {
 pub fn transverse_orbit(q0: [f64; 3], period: f64, rtol: f64) -> Result<TransverseOrbit> {
     positive("period", period)?;
     positive("rtol", rtol)?;
-    let (_, m) = flow_with_derivative(&NonPlanarPair, &lift(q0), period, rtol)?;
+    let (_, m) = flow_with_derivative(&NonPlanarPair::IDENTICAL, &lift(q0), period, rtol)?;
     let b = odd_block(m.as_slice());
     let det = b[0] * b[3] - b[1] * b[2];
     let accuracy = (b[0] + b[3] - 1.0 - det).abs();
@@ -181,7 +181,7 @@ pub fn transverse_orbit(q0: [f64; 3], period: f64, rtol: f64) -> Result<Transver
 pub fn transverse_equilibrium(q: [f64; 3]) -> TransverseEquilibrium {
     let x = lift(q);
     let mut j = [0.0; 36];
-    NonPlanarPair.jacobian(0.0, &x, &mut j);
+    NonPlanarPair::IDENTICAL.jacobian(0.0, &x, &mut j);
     let b = odd_block(&j);
     let eigenvalues = eig2(b);
     let xi = (x[0] * x[0] + x[3] * x[3]).sqrt();

@@ -159,17 +159,11 @@ fn chunk<K: Kernel, const D: usize>(
     let count = s.state.len() / (2 * D);
     match a.summation {
         Summation::Fmm => {
-            let field = FmmSwimmers {
-                n: count,
-                params: FmmParams::for_accuracy(a.accuracy),
-            };
+            let field = FmmSwimmers::new(count, FmmParams::for_accuracy(a.accuracy));
             step(a, &field, s.t, &s.state, t1, contact)
         }
         Summation::Tree => {
-            let field = TreeSwimmers {
-                n: count,
-                theta: a.theta,
-            };
+            let field = TreeSwimmers::new(count, a.theta);
             step(a, &field, s.t, &s.state, t1, contact)
         }
         Summation::Direct => step(

@@ -40,7 +40,7 @@ impl EventFunction for SectionEv {
         false
     }
     fn value(&self, _t: f64, x: &[f64]) -> f64 {
-        let f = NonPlanarPair.field(&x[..6]);
+        let f = NonPlanarPair::IDENTICAL.field(&x[..6]);
         x[0] * f[0] + x[1] * f[1] + x[2] * f[2]
     }
     fn direction(&self) -> Direction {
@@ -81,7 +81,7 @@ pub fn lab_trajectory(
     let ev_col = CollisionEv(Contact::default());
     let mut s = Dop853::with_tolerances(rtol, rtol * 1e-2)?;
     Ok(integrate(
-        &ReconstructedNonPlanar,
+        &ReconstructedNonPlanar::IDENTICAL,
         &mut s,
         0.0,
         &extended(x0),

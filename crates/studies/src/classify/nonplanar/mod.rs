@@ -77,7 +77,7 @@ pub fn classify_nonplanar(x0: [f64; 6], o: &ClassifyOptions) -> Result<NonPlanar
         out.evaluations = c.evaluations;
         return Ok(out);
     }
-    let f0 = NonPlanarPair.field(&x0);
+    let f0 = NonPlanarPair::IDENTICAL.field(&x0);
     if f0.iter().map(|v| v * v).sum::<f64>().sqrt() <= o.equilibrium_tol {
         return Ok(NonPlanarClassification::new(
             MotionClass::Following,
@@ -109,7 +109,7 @@ fn integrate_sections(
         let mut s = cohesion_analysis::Dop853::with_tolerances(o.rtol, o.rtol * 1e-2)?;
         // A contact closer than the integrator resolves is the collision (event 0).
         let tr = integrate_to_singularity(
-            &ReconstructedNonPlanar,
+            &ReconstructedNonPlanar::IDENTICAL,
             &mut s,
             (t, &state),
             t_end,

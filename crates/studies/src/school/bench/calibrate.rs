@@ -74,7 +74,7 @@ pub fn calibrate_fmm(
         };
         let mut errs = Vec::new();
         for x in &groups {
-            let w = FmmSwimmers { n, params }.induced(x);
+            let w = FmmSwimmers::new(n, params).induced(x);
             let e = error(x, &w, None);
             let (p, y) = (order as f64, e.ln());
             (sp, sy, spp, spy, m) = (sp + p, sy + y, spp + p * p, spy + p * y, m + 1.0);

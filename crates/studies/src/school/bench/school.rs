@@ -136,7 +136,7 @@ fn measure(
         .map(|f| rk4_step(f, &x, steps))
         .transpose()?
         .map(|(_, step)| step);
-    let fmm = FmmSwimmers { n, params: prm };
+    let fmm = FmmSwimmers::new(n, prm);
     let start = Instant::now();
     let w = fmm.induced(&x);
     let tf = start.elapsed().as_secs_f64();
@@ -152,7 +152,7 @@ fn measure(
     let pos = cohesion_model::fmm::charges(&x).0;
     let (cells, m2l, pairs, computed) = cohesion_model::fmm::census(&pos, &prm);
     let (tt, et) = if n <= 100_000 {
-        let tf_tree = TreeSwimmers { n, theta };
+        let tf_tree = TreeSwimmers::new(n, theta);
         let t = time(&|| {
             let mut o = vec![0.0; x.len()];
             tf_tree.eval(0.0, black_box(&x), &mut o);
