@@ -9,6 +9,8 @@
 //! [[swimmer]]
 //! centre = [1.0, 1.0, 0.0]
 //! orientation = [0.0, 1.0, 0.0]
+//! speed = 1.2                   # optional: U in units of the reference swimmer (1)
+//! length = 0.8                  # optional: ℓ likewise (1); each in [0.01, 100]
 //! ```
 //!
 //! The JSON form is `{"model": "3d", "swimmers": [{"centre": [...], "orientation": [...]}, ...]}`.
@@ -22,7 +24,7 @@ use std::fmt;
 use std::path::Path;
 
 use anyhow::{Result, bail};
-use cohesion_model::ModelKind;
+use cohesion_model::{ModelKind, PairParameters};
 use serde::de::{self, Deserializer, SeqAccess, Visitor};
 
 use crate::text_file::{json_error, read_text, toml_error};
@@ -131,6 +133,47 @@ struct Raw {
     centre: Vector,
     /// Orientation, which must have a direction.
     orientation: Orientation,
+    /// Speed U, in [0.01, 100].
+    #[serde(default)]
+    speed: Option<Ratio<Speed>>,
+    /// Length ℓ, in [0.01, 100].
+    #[serde(default)]
+    length: Option<Ratio<Length>>,
+}
+
+/// What a [`Ratio`] is.
+trait Named {
+    const NAME: &'static str;
+}
+/// The speed of a swimmer.
+struct Speed;
+impl Named for Speed {
+    const NAME: &'static str = "speed";
+}
+/// The length of a swimmer.
+struct Length;
+impl Named for Length {
+    const NAME: &'static str = "length";
+}
+
+/// A speed or length in the range of `cohesion_model::Species::new`, checked where it
+/// stands (any number, also `nan` or `inf`, reaches the check, whose message names
+/// the swimmer and the value).
+struct Ratio<N>(f64, std::marker::PhantomData<N>);
+
+impl<'de, N: Named> serde::Deserialize<'de> for Ratio<N> {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let x = f64::deserialize(d)?;
+        let (lo, hi) = (PairParameters::MIN_RATIO, PairParameters::MAX_RATIO);
+        if !(lo..=hi).contains(&x) {
+            return Err(de::Error::custom(format!(
+                "{} of swimmer {} must be between {lo} and {hi}, got {x}",
+                N::NAME,
+                CURRENT.get()
+            )));
+        }
+        Ok(Ratio(x, std::marker::PhantomData))
+    }
 }
 
 /// A vector of 2 or 3 finite components.
@@ -198,6 +241,8 @@ impl<'de> serde::Deserialize<'de> for Checked {
         let Raw {
             centre: Vector(centre),
             orientation: Orientation(orientation),
+            speed,
+            length,
         } = Raw::deserialize(d)?;
         if centre.len() != orientation.len() {
             return Err(de::Error::custom(format!(
@@ -209,6 +254,8 @@ impl<'de> serde::Deserialize<'de> for Checked {
         Ok(Checked(SwimmerSpec {
             centre,
             orientation,
+            speed: speed.map(|r| r.0),
+            length: length.map(|r| r.0),
         }))
     }
 }

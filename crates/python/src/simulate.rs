@@ -90,6 +90,8 @@ fn specs(
         .map(|(c, n)| SwimmerSpec {
             centre: c.to_vec(),
             orientation: n.to_vec(),
+            speed: None,
+            length: None,
         })
         .collect())
 }

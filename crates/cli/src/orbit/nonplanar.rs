@@ -33,6 +33,7 @@ pub fn run(a: &OrbitArgs) -> Result<()> {
             x0: lab.to_vec(),
             reduced: None,
             label: format!("relative periodic orbit near {p:?}"),
+            species: None,
         };
         let run = cohesion_studies::simulate::RunOptions {
             t_end: a.plot_periods()? * r.period,

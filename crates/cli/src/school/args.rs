@@ -169,9 +169,20 @@ impl SchoolArgs {
                     .file
                     .as_ref()
                     .context("--arrangement file needs --file")?;
-                Arrangement::Swimmers {
-                    swimmers: crate::swimmer_file::read(path)?.swimmers,
+                let swimmers = crate::swimmer_file::read(path)?.swimmers;
+                // The school study runs identical swimmers (its tree, FMM, removal on
+                // collision and checkpoints carry no per-swimmer speed or length).
+                if let Some(i) = swimmers
+                    .iter()
+                    .position(|s| s.speed.is_some() || s.length.is_some())
+                {
+                    bail!(
+                        "swimmer file {}: swimmer {} has a speed or length; `cohesion school` runs identical swimmers only (unequal swimmers: `cohesion simulate --swimmers`)",
+                        path.display(),
+                        i + 1
+                    );
                 }
+                Arrangement::Swimmers { swimmers }
             }
             other => bail!(
                 "unknown arrangement {other:?}: triangle, diamond, ring, octahedron, sphere or file"

@@ -55,6 +55,8 @@ fn swimmers() -> impl Strategy<Value = Vec<SwimmerSpec>> {
             SwimmerSpec {
                 centre,
                 orientation,
+                speed: None,
+                length: None,
             }
         });
         prop::collection::vec(one, 2..6)

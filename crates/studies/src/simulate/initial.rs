@@ -3,12 +3,14 @@
 //! (`cohesion_model::pack`: per swimmer its centre, then its orientation).
 
 use cohesion_model::nalgebra::SVector;
-use cohesion_model::{ModelError, ModelKind, Swimmer, nonplanar_pair, pack, planar_pair};
+use cohesion_model::{ModelError, ModelKind, Species, Swimmer, nonplanar_pair, pack, planar_pair};
 
 use crate::error::{Result, StudyError};
 
 /// One swimmer as given by a caller (a file, a notebook): centre and orientation
 /// (from sink to source), 2 or 3 components each; the orientation is normalised.
+/// Optional speed U and length ℓ in units of the reference swimmer (default 1;
+/// `docs/model.md`, "Unequal swimmers").
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SwimmerSpec {
@@ -16,6 +18,12 @@ pub struct SwimmerSpec {
     pub centre: Vec<f64>,
     /// Orientation (from sink to source).
     pub orientation: Vec<f64>,
+    /// Self-propelled speed U (default 1).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub speed: Option<f64>,
+    /// Length ℓ (default 1).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub length: Option<f64>,
 }
 
 /// An initial configuration, ready to integrate.
@@ -33,6 +41,9 @@ pub struct Initial {
     pub reduced: Option<[f64; 3]>,
     /// A one-line description of the configuration.
     pub label: String,
+    /// Per-swimmer speed and length, when any swimmer is not the reference one.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub species: Option<Vec<Species>>,
 }
 
 impl Initial {
@@ -50,6 +61,7 @@ impl Initial {
             count: 2,
             x0,
             reduced: Some(q),
+            species: None,
             label: format!("{model}: Δx = {}, Δy = {}, Δθ = {:.6}", q[0], q[1], q[2]),
         })
     }
@@ -70,6 +82,7 @@ impl Initial {
             count: 2,
             x0: pack(&nonplanar_pair(d[0], d[1], d[2], alpha_deg, beta_deg)?),
             reduced: None,
+            species: None,
             label: format!(
                 "{model}: Δx = {}, Δy = {}, Δz = {}, Δα = {alpha_deg}°, Δβ = {beta_deg}°",
                 d[0], d[1], d[2]
@@ -124,6 +137,14 @@ impl Initial {
             }
             x0.extend(swimmer_values(i, &s.centre[..dim], &s.orientation[..dim])?);
         }
+        let species = species_of(swimmers)?;
+        if species.is_some() && model == ModelKind::Ring {
+            return Err(StudyError::invalid(
+                "swimmers",
+                "a speed or length",
+                "identical swimmers: the ring model takes no per-swimmer speed or length",
+            ));
+        }
         Ok(Initial {
             model,
             dim,
@@ -131,8 +152,20 @@ impl Initial {
             x0,
             reduced: None,
             label: format!("{model}: {} swimmers from {name}", swimmers.len()),
+            species,
         })
     }
+}
+
+/// The swimmers' speeds and lengths (checked by `Species::new`), `None` when every
+/// swimmer is the reference one.
+fn species_of(swimmers: &[SwimmerSpec]) -> Result<Option<Vec<Species>>> {
+    let species = swimmers
+        .iter()
+        .enumerate()
+        .map(|(i, s)| Species::new(i, s.speed.unwrap_or(1.0), s.length.unwrap_or(1.0)))
+        .collect::<std::result::Result<Vec<_>, _>>()?;
+    Ok((!species.iter().all(Species::is_unit)).then_some(species))
 }
 
 /// Checks and normalises one swimmer given as slices of length 2 or 3.

@@ -35,19 +35,37 @@ fn go<K: Kernel, const D: usize>(
     output_dt: f64,
 ) -> Result<SimOutput> {
     let contact = Contact::new(run.charge_contact, run.body_contact)?;
-    contact.check::<D>(&initial.x0)?;
-    let collision = contact.event::<D>();
+    let lengths: Option<Vec<f64>> = initial
+        .species
+        .as_ref()
+        .map(|s| s.iter().map(|s| s.length).collect());
+    let (field, collision): (FreeSwimmers<K, D>, Box<dyn EventFunction>) =
+        match (&initial.species, &lengths) {
+            (Some(sp), Some(l)) => {
+                contact.check_of::<D>(&initial.x0, l)?;
+                (
+                    FreeSwimmers::with_species(sp),
+                    Box::new(contact.event_of::<D>(l.clone())),
+                )
+            }
+            _ => {
+                contact.check::<D>(&initial.x0)?;
+                (
+                    FreeSwimmers::new(initial.count),
+                    Box::new(contact.event::<D>()),
+                )
+            }
+        };
     let divergence = Divergence::<D>::new(run.divergence_radius)?;
-    let mut events: Vec<&dyn EventFunction> = vec![&collision];
+    let mut events: Vec<&dyn EventFunction> = vec![collision.as_ref()];
     if !run.no_divergence {
         events.push(&divergence);
     }
-    let field = FreeSwimmers::<K, D>::new(initial.count);
     let traj = integrate_with(&field, &initial.x0, run, &events, output_dt)?;
     let events = traj
         .events
         .iter()
-        .map(|e| describe::<D>(&contact, e))
+        .map(|e| describe::<D>(&contact, lengths.as_deref(), e))
         .collect();
     Ok(finish::<D>(initial, run.integrator, traj, events))
 }
@@ -191,9 +209,16 @@ fn kind_of(e: &EventRecord) -> EventKind {
 }
 
 /// The event with its details; the swimmers numbered from 1.
-fn describe<const D: usize>(contact: &Contact, e: &EventRecord) -> SimEvent {
+fn describe<const D: usize>(
+    contact: &Contact,
+    lengths: Option<&[f64]>,
+    e: &EventRecord,
+) -> SimEvent {
     if e.kind == "collision" {
-        let g = contact.gap::<D>(&e.state);
+        let g = match lengths {
+            Some(l) => contact.gap_of::<D>(&e.state, l),
+            None => contact.gap::<D>(&e.state),
+        };
         SimEvent {
             kind: EventKind::Collision,
             t: e.t,

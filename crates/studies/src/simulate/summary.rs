@@ -10,6 +10,12 @@ pub struct SwimmerState {
     pub centre: Vec<f64>,
     /// Orientation (unit vector from sink to source).
     pub orientation: Vec<f64>,
+    /// Speed U, for runs of unequal swimmers.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub speed: Option<f64>,
+    /// Length ℓ, for runs of unequal swimmers.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub length: Option<f64>,
 }
 
 /// The swimmers of a flat state in `dim` dimensions.
@@ -18,8 +24,25 @@ pub fn swimmer_states(x: &[f64], dim: usize) -> Vec<SwimmerState> {
         .map(|c| SwimmerState {
             centre: c[..dim].to_vec(),
             orientation: c[dim..].to_vec(),
+            speed: None,
+            length: None,
         })
         .collect()
+}
+
+/// [`swimmer_states`] with each swimmer's speed and length, if the run has them.
+fn states_of(
+    x: &[f64],
+    dim: usize,
+    species: Option<&[cohesion_model::Species]>,
+) -> Vec<SwimmerState> {
+    let mut v = swimmer_states(x, dim);
+    if let Some(sp) = species {
+        for (s, p) in v.iter_mut().zip(sp) {
+            (s.speed, s.length) = (Some(p.speed), Some(p.length));
+        }
+    }
+    v
 }
 
 /// The work counters of the integration (`cohesion_analysis::Stats`).
@@ -90,8 +113,12 @@ impl SimOutput {
             t_requested: options.t_end,
             outcome: self.outcome(),
             events: self.events.clone(),
-            initial_state: swimmer_states(&self.initial.x0, dim),
-            final_state: swimmer_states(self.traj.final_state(), dim),
+            initial_state: states_of(&self.initial.x0, dim, self.initial.species.as_deref()),
+            final_state: states_of(
+                self.traj.final_state(),
+                dim,
+                self.initial.species.as_deref(),
+            ),
             samples: self.traj.len(),
             stats: StepStats {
                 evaluations: s.evaluations,
