@@ -15,7 +15,9 @@
 //! * [`group`]: the N-swimmer field and the flow field;
 //! * [`planar`]: the symmetry-reduced planar pair field F(Δx, Δy, Δθ) and its Jacobian;
 //! * [`reconstruction`]: the lab-frame motion of a planar pair from the reduced field;
-//! * [`nonplanar`]: the S¹-equivariant non-planar pair field, its invariants and reconstruction;
+//! * [`nonplanar`]: the S¹-equivariant non-planar pair field, its invariants and reconstruction
+//!   ([`nonplanar_terms`]: its expressions for unequal swimmers, with the Jacobian);
+//! * [`species`]: per-swimmer speed and length (unequal swimmers);
 //! * [`pair`]: pair configurations (planar and non-planar) and the reduction map;
 //! * [`locus`]: the Δθ = 0 locus of relative equilibria as a continuation problem;
 //! * [`ring`]: short, fat swimmers as thin vortex rings of fixed shape, with the

@@ -36,6 +36,11 @@
 //!   dd/dt = ΔV − Ω₁ × d,               dn/dt = ṅ₂ − Ω₁ × n.
 //! ```
 //!
+//! Swimmer 2 of speed u and length λ relative to swimmer 1 ([`NonPlanarPair::params`])
+//! has strength s = u λ² and charges **d** ± (λ/2) **n̂**; the general expressions are
+//! in [`crate::nonplanar_terms`] (identical swimmers: the ones above, to the bit).
+//! The S¹, Z and M symmetries hold for every (u, λ); the reversor R only for u = λ = 1.
+//!
 //! On the planar subspace d_z = n_z = 0 with **n** = (−sin Δθ, cos Δθ, 0) this is
 //! exactly the planar field F(Δx, Δy, Δθ) (**Ω**₁ = ω₁ **e**_z).
 //!
