@@ -15,7 +15,9 @@
 //! * [`group`]: the N-swimmer field and the flow field;
 //! * [`planar`]: the symmetry-reduced planar pair field F(Δx, Δy, Δθ) and its Jacobian;
 //! * [`reconstruction`]: the lab-frame motion of a planar pair from the reduced field;
-//! * [`nonplanar`]: the S¹-equivariant non-planar pair field, its invariants and reconstruction;
+//! * [`nonplanar`]: the S¹-equivariant non-planar pair field, its invariants and reconstruction
+//!   ([`nonplanar_terms`]: its expressions for unequal swimmers, with the Jacobian);
+//! * [`species`]: per-swimmer speed and length (unequal swimmers);
 //! * [`pair`]: pair configurations (planar and non-planar) and the reduction map;
 //! * [`locus`]: the Δθ = 0 locus of relative equilibria as a continuation problem;
 //! * [`ring`]: short, fat swimmers as thin vortex rings of fixed shape, with the
@@ -39,6 +41,7 @@ pub mod kernel;
 pub mod locus;
 pub mod metrics;
 pub mod nonplanar;
+pub mod nonplanar_terms;
 pub mod pair;
 pub mod pairmodel;
 pub mod parameters;
@@ -46,6 +49,7 @@ pub mod planar;
 pub mod reconstruction;
 pub mod ring;
 pub mod school;
+pub mod species;
 pub mod swimmer;
 pub mod symmetry;
 pub mod tree;
@@ -60,7 +64,7 @@ pub use dynamics::{
     Direction, EventFunction, Involution, Jacobian, Map, OneParameterSymmetry, VectorField,
 };
 pub use error::{ModelError, finite};
-pub use group::{FreeSwimmers, flow_velocity};
+pub use group::{FreeSwimmers, flow_velocity, flow_velocity_of};
 pub use kernel::{Kernel, Kernel2d, Kernel3d, ModelKind};
 pub use locus::AlignedEquilibria;
 pub use nonplanar::{Invariants, NonPlanarPair, ReconstructedNonPlanar};
@@ -70,4 +74,5 @@ pub use parameters::PairParameters;
 pub use planar::{PairKinematics, PlanarPair};
 pub use reconstruction::ReconstructedPair;
 pub use ring::{CoreModel, RingCollision, RingModel, RingPair, Rings};
+pub use species::Species;
 pub use swimmer::{Swimmer, pack, unpack};
