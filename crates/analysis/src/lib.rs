@@ -11,6 +11,7 @@
 //!   matrices;
 //! * [`brent`]: scalar roots (event location);
 //! * [`solver`]: the iterative-solver interface and its driver loop;
+//! * [`deflation`]: deflation of known roots (Farrell, Birkisson & Funke 2015);
 //! * [`newton()`]: damped Newton for square systems, with a convergence report;
 //! * [`continue_curve`]: pseudo-arclength continuation with folds, branch points and
 //!   branch switching;
@@ -29,6 +30,7 @@
 pub mod brent;
 pub mod cancel;
 pub mod continuation;
+pub mod deflation;
 pub mod dop853;
 mod dop853_tableau;
 pub mod equilibria;
@@ -51,6 +53,7 @@ pub use continuation::{
     ContinuationOptions, ContinuationStop, Curve, CurvePoint, SpecialKind, SpecialPoint,
     branch_directions, continue_curve,
 };
+pub use deflation::{Deflated, Deflation};
 pub use dop853::{Dop853, Dop853Options};
 pub use equilibria::Equilibria;
 pub use error::AnalysisError;

@@ -1,0 +1,148 @@
+//! Multi-start Newton with deflation: every seed of the grid not in contact is a
+//! start of damped Newton (`cohesion_analysis::newton`) on the deflated field
+//! M(q) F(q) (`cohesion_analysis::deflation`, Farrell, Birkisson & Funke 2015), M
+//! built from the isolated roots found so far, so that a known root is not found
+//! again. A converged iterate is polished by undeflated Newton, its angle wrapped,
+//! and sorted: outside the box or in contact (discarded, counted), on a family
+//! (σ_min(∂F/∂q) ≤ `rank_tol` · max(1, σ_max)) or an isolated root (new unless within
+//! `merge_tol` of one found).
+//!
+//! The starts run in batches of [`BATCH`] in parallel, each batch deflated by the
+//! roots known when it begins and merged in seed order: the result does not depend
+//! on the number of threads.
+
+use cohesion_analysis::{Deflation, NewtonOptions, newton_report};
+use cohesion_model::pair::wrap_angle;
+use rayon::prelude::*;
+
+use super::field::{AsMap, SearchField, distance, norm, singular};
+use super::options::SearchOptions;
+use super::types::Coverage;
+
+/// Starts per batch.
+pub const BATCH: usize = 64;
+
+/// Where one start ended.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Landing {
+    Root([f64; 3]),
+    Family([f64; 3]),
+    Contact,
+    Outside,
+    Failed,
+}
+
+/// The isolated roots (with their start counts) and the family points found.
+#[derive(Clone, Debug, Default)]
+pub struct Found {
+    /// Isolated roots and how many starts ended at each.
+    pub roots: Vec<([f64; 3], usize)>,
+    /// Converged points on families (rank-deficient), in seed order.
+    pub family_points: Vec<[f64; 3]>,
+    /// The counts.
+    pub coverage: Coverage,
+}
+
+fn newton_options(o: &SearchOptions, max_iter: usize) -> NewtonOptions {
+    NewtonOptions {
+        residual_tol: o.tol,
+        max_iter,
+        ..NewtonOptions::default()
+    }
+}
+
+/// One start: deflated Newton, then a polish of the undeflated field.
+fn start<F: SearchField>(
+    field: &F,
+    deflation: &Deflation,
+    q0: &[f64; 3],
+    o: &SearchOptions,
+) -> (Landing, usize) {
+    let map = AsMap(field);
+    let Ok(r) = newton_report(&deflation.apply(&map), q0, newton_options(o, o.max_iter)) else {
+        return (Landing::Failed, 0);
+    };
+    let mut iterations = r.iterations;
+    if !r.stop.converged() {
+        return (Landing::Failed, iterations);
+    }
+    let mut q = [r.x[0], r.x[1], r.x[2]];
+    if let Ok(p) = newton_report(&map, &q, newton_options(o, 4)) {
+        iterations += p.iterations;
+        if p.stop.converged() && distance(&[p.x[0], p.x[1], p.x[2]], &q) < 1e-6 {
+            q = [p.x[0], p.x[1], p.x[2]];
+        }
+    }
+    q[2] = wrap_angle(q[2]);
+    let (f, j) = field.field_and_jacobian(&q);
+    let landing = if !q.iter().all(|v| v.is_finite()) || norm(&f) > o.tol.sqrt() {
+        Landing::Failed
+    } else if q[0].abs() > o.dx_max || q[1].abs() > o.dy_max {
+        Landing::Outside
+    } else if field.gap(&q) <= 0.0 {
+        Landing::Contact
+    } else if singular(&j).0[2] <= o.rank_tol * singular(&j).0[0].max(1.0) {
+        Landing::Family(q)
+    } else {
+        Landing::Root(q)
+    };
+    (landing, iterations)
+}
+
+/// Runs every start of `seeds` (see the module).
+pub fn multistart<F: SearchField>(field: &F, seeds: &[[f64; 3]], o: &SearchOptions) -> Found {
+    let mut found = Found::default();
+    let mut deflation = Deflation::new(vec![false, false, true]);
+    deflation.power = o.deflation[0];
+    deflation.shift = o.deflation[1];
+    let starts: Vec<[f64; 3]> = seeds
+        .iter()
+        .copied()
+        .filter(|q| field.gap(q) > 0.0)
+        .collect();
+    let c = &mut found.coverage;
+    c.grid_points = seeds.len();
+    c.starts = starts.len();
+    c.skipped_in_contact = seeds.len() - starts.len();
+    for batch in starts.chunks(BATCH) {
+        let landings: Vec<(Landing, usize)> = batch
+            .par_iter()
+            .map(|q0| start(field, &deflation, q0, o))
+            .collect();
+        for (landing, iterations) in landings {
+            found.coverage.iterations += iterations;
+            merge(&mut found, &mut deflation, landing, o.merge_tol);
+        }
+    }
+    found
+}
+
+fn merge(found: &mut Found, deflation: &mut Deflation, landing: Landing, merge_tol: f64) {
+    let c = &mut found.coverage;
+    if landing != Landing::Failed {
+        c.converged += 1;
+    }
+    match landing {
+        Landing::Root(q) => {
+            c.to_roots += 1;
+            match found
+                .roots
+                .iter_mut()
+                .find(|(r, _)| distance(r, &q) < merge_tol)
+            {
+                Some((_, n)) => *n += 1,
+                None => {
+                    found.roots.push((q, 1));
+                    deflation.roots.push(q.to_vec());
+                }
+            }
+        }
+        Landing::Family(q) => {
+            c.to_families += 1;
+            found.family_points.push(q);
+        }
+        Landing::Contact => c.discarded_in_contact += 1,
+        Landing::Outside => c.discarded_outside += 1,
+        Landing::Failed => {}
+    }
+}
