@@ -149,10 +149,13 @@ fn crossings(families: &mut [Family], roots: &[Root], tol: f64) -> Vec<Crossing>
     for f in families.iter_mut() {
         for c in &mut f.changes {
             let met = out
-                .iter()
-                .any(|x| distance(&x.state, &c.state) < 10.0 * tol);
-            if c.kind == ChangeKind::ZeroEigenvalue && met {
+                .iter_mut()
+                .find(|x| distance(&x.state, &c.state) < 10.0 * tol);
+            if let Some(x) = met
+                && c.kind == ChangeKind::ZeroEigenvalue
+            {
                 c.kind = ChangeKind::BranchPoint;
+                x.state = c.state;
             }
         }
     }
