@@ -388,7 +388,12 @@ fn figure_and_report_commands() {
 #[test]
 fn equilibria_command_lists_states_and_eigenvalues() {
     let v = json(&["equilibria", "--model", "2d", "--json"]);
-    let list = v.as_array().unwrap();
+    // The complete search: the two facing roots, families, the refinement check.
+    let search = &v["search"];
+    assert_eq!(search["roots"].as_array().unwrap().len(), 2);
+    assert!(search["families"].as_array().unwrap().len() >= 6);
+    assert_eq!(search["refinement"]["new_roots"], 0);
+    let list = v["equilibria"].as_array().unwrap();
     let facing = list.iter().find(|e| e["kind"] == "facing").unwrap();
     let s = &facing["state"];
     assert!((s[1].as_f64().unwrap() - 2f64.sqrt()).abs() < 1e-14);
@@ -602,9 +607,12 @@ fn ring_model_through_the_cli() {
         "is a centre",
     );
     let v = json(&["equilibria", "--model", "ring", "--json"]);
+    // Rings are not searched: the list of the symmetric sets only.
+    assert!(v["search"].is_null());
     // The antiparallel ring pair near (±0.1658, ±0.0803, π) is an isolated equilibrium.
     assert!(
-        v.as_array()
+        v["equilibria"]
+            .as_array()
             .unwrap()
             .iter()
             .any(|e| e["isolated"] == true && e["overlapping"] == false)

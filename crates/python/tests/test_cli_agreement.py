@@ -142,7 +142,7 @@ def test_orbit_family_json(cli):
 
 def test_equilibria_json(cli):
     for model in ("3d", "2d"):
-        doc = cli_json(cli, "equilibria", "--model", model)
+        doc = cli_json(cli, "equilibria", "--model", model)["equilibria"]
         eqs = cohesion.equilibria(model=model)
         assert [e.kind for e in eqs] == [d["kind"] for d in doc]
         for e, d in zip(eqs, doc):

@@ -34,6 +34,7 @@
 
 pub mod changes;
 pub mod corrector;
+pub mod crossings;
 pub mod field;
 pub mod kinds;
 pub mod legacy;

@@ -11,14 +11,13 @@ use cohesion_model::{
 use crate::error::{Result, StudyError};
 
 use super::changes::changes;
-use super::field::{
-    PairField, SearchField, distance, norm, segment_distance, segments_distance, singular,
-};
+use super::crossings::{crossings, near};
+use super::field::{PairField, SearchField, distance, norm, singular};
 use super::options::{SearchOptions, refined, seed_grid};
 use super::roots::multistart;
 use super::spectrum::spectrum;
 use super::trace::{Traced, trace};
-use super::types::{ChangeKind, Coverage, Crossing, Family, FamilyPoint, Refinement, Root, Search};
+use super::types::{Coverage, Crossing, Family, FamilyPoint, Refinement, Root, Search};
 
 /// Roots of the refined pass farther than this from every root of the first are new.
 pub const SAME_ROOT: f64 = 1e-6;
@@ -29,16 +28,6 @@ struct Pass {
     families: Vec<Family>,
     crossings: Vec<Crossing>,
     coverage: Coverage,
-}
-
-/// Whether `p` is within `tol` of the polyline of `states`.
-fn near(states: &[[f64; 3]], p: &[f64; 3], tol: f64) -> bool {
-    if states.len() == 1 {
-        return distance(&states[0], p) < tol;
-    }
-    states
-        .windows(2)
-        .any(|w| segment_distance(p, &w[0], &w[1]) < tol)
 }
 
 fn states(t: &Traced) -> Vec<[f64; 3]> {
@@ -100,66 +89,6 @@ fn family<F: SearchField>(
         shape: shape(&points).to_string(),
         points,
     })
-}
-
-/// The closest approach of two polylines, if closer than `tol`.
-fn meet(a: &[[f64; 3]], b: &[[f64; 3]], tol: f64) -> Option<[f64; 3]> {
-    let mut best: Option<(f64, [f64; 3])> = None;
-    for u in a.windows(2) {
-        for v in b.windows(2) {
-            let (d, p) = segments_distance(&u[0], &u[1], &v[0], &v[1]);
-            if d < tol && best.is_none_or(|(e, _)| d < e) {
-                best = Some((d, [p[0], p[1], wrap_angle(p[2])]));
-            }
-        }
-    }
-    best.map(|(_, p)| p)
-}
-
-/// Crossings of families with each other and with isolated roots; a zero-eigenvalue
-/// change at a crossing becomes a branch point.
-fn crossings(families: &mut [Family], roots: &[Root], tol: f64) -> Vec<Crossing> {
-    let poly: Vec<Vec<[f64; 3]>> = families
-        .iter()
-        .map(|f| f.points.iter().map(|p| p.state).collect())
-        .collect();
-    let mut out = Vec::new();
-    for (i, pi) in poly.iter().enumerate() {
-        for (j, pj) in poly.iter().enumerate().skip(i + 1) {
-            if let Some(p) = meet(pi, pj, tol) {
-                out.push(Crossing {
-                    family: i,
-                    other_family: Some(j),
-                    root: None,
-                    state: p,
-                });
-            }
-        }
-        for (k, r) in roots.iter().enumerate() {
-            if near(pi, &r.state, tol) {
-                out.push(Crossing {
-                    family: i,
-                    other_family: None,
-                    root: Some(k),
-                    state: r.state,
-                });
-            }
-        }
-    }
-    for f in families.iter_mut() {
-        for c in &mut f.changes {
-            let met = out
-                .iter_mut()
-                .find(|x| distance(&x.state, &c.state) < 10.0 * tol);
-            if let Some(x) = met
-                && c.kind == ChangeKind::ZeroEigenvalue
-            {
-                c.kind = ChangeKind::BranchPoint;
-                x.state = c.state;
-            }
-        }
-    }
-    out
 }
 
 fn pass<F: SearchField>(field: &F, o: &SearchOptions, seeds: [usize; 3]) -> Result<Pass> {
