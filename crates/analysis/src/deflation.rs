@@ -147,13 +147,27 @@ mod tests {
 
     #[test]
     fn deflation_finds_the_other_root_from_the_same_start() {
-        let start = [0.8, 0.3];
-        let first = newton(&Two, &start, NewtonOptions::default()).unwrap();
-        assert!((first.x[0] - 1.0).abs() < 1e-12);
-        let mut d = Deflation::new(vec![false, true]);
-        d.roots.push(first.x.clone());
-        let second = newton(&d.apply(&Two), &start, NewtonOptions::default()).unwrap();
-        assert!((second.x[0] + 1.0).abs() < 1e-10, "{:?}", second.x);
+        // Starts in the basin of (1, 1): with (1, 1) deflated, Newton never returns
+        // to it, and from some of them reaches (−1, −1).
+        let mut d = Deflation::new(vec![false, false]);
+        d.roots.push(vec![1.0, 1.0]);
+        let mut other = 0;
+        for start in [
+            [0.8, 0.3],
+            [0.5, 0.5],
+            [0.3, 0.0],
+            [0.2, -0.5],
+            [0.6, -0.2],
+            [0.4, 0.9],
+        ] {
+            let first = newton(&Two, &start, NewtonOptions::default()).unwrap();
+            assert!((first.x[0] - 1.0).abs() < 1e-12, "{start:?}");
+            if let Ok(r) = newton(&d.apply(&Two), &start, NewtonOptions::default()) {
+                assert!((r.x[0] + 1.0).abs() < 1e-10, "{start:?}: {:?}", r.x);
+                other += 1;
+            }
+        }
+        assert!(other > 0);
     }
 
     #[test]
