@@ -52,7 +52,7 @@ fn family_line(f: &Family) -> String {
     kinds.dedup();
     let mut s = format!(
         "family {} {}: {} points, length {:.6}, {} starts absorbed\n  from {} ({}) to {} ({})\n  types along it: {}\n",
-        f.id,
+        f.index,
         f.shape,
         f.points.len(),
         f.length,
@@ -180,7 +180,7 @@ pub fn write_families(path: &Path, s: &Search) -> Result<()> {
             write!(
                 t,
                 "{},{},{},{},{}",
-                f.id,
+                f.index,
                 N(p.state[0]),
                 N(p.state[1]),
                 N(p.state[2]),

@@ -81,7 +81,7 @@ fn family<F: SearchField>(
         spectra.push(sp);
     }
     Ok(Family {
-        id,
+        index: id,
         changes: changes(field, o, &t.nodes, &spectra),
         length: t.nodes.last().map_or(0.0, |n| n.s),
         ends: t.ends,

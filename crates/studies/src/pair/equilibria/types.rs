@@ -93,7 +93,7 @@ pub struct ChangePoint {
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Family {
     /// Its index in [`Search::families`].
-    pub id: usize,
+    pub index: usize,
     /// The samples, in order of arclength.
     pub points: Vec<FamilyPoint>,
     /// How its first and last points end it.
