@@ -48,6 +48,8 @@ impl From<ClassifyFlags> for ClassifyOptions {
             charge_contact: f.charge_contact,
             body_contact: f.body_contact,
             samples_per_period: f.samples_per_period,
+            // Swimmer 2's ratios come from `PairFlags` (`crate::sweep::classify_options`).
+            pair: cohesion_model::PairParameters::IDENTICAL,
         }
     }
 }

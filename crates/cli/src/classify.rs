@@ -29,6 +29,9 @@ pub struct ClassifyArgs {
     /// Classifier thresholds.
     #[command(flatten)]
     pub options: ClassifyFlags,
+    /// Swimmer 2's speed and length ratios (planar source–sink pairs).
+    #[command(flatten)]
+    pub pair: crate::pairflags::PairFlags,
     /// Print the classification as JSON.
     #[arg(long)]
     pub json: bool,
@@ -36,10 +39,11 @@ pub struct ClassifyArgs {
 
 /// `cohesion classify`.
 pub fn run(a: &ClassifyArgs) -> anyhow::Result<()> {
-    let o = a.options.options()?;
     if a.nonplanar.given() {
-        return run_nonplanar(a, &o);
+        crate::pairflags::identical_only(&a.pair, "non-planar pairs")?;
+        return run_nonplanar(a, &a.options.options()?);
     }
+    let o = crate::sweep::classify_options(&a.options, &a.pair, a.model)?;
     crate::angle::warn_radians("--dtheta", a.dtheta);
     let c = classify_model(a.model, [a.dx, a.dy, a.dtheta], &o)?;
     refuse_overlap(c.class, &o)?;
@@ -47,6 +51,9 @@ pub fn run(a: &ClassifyArgs) -> anyhow::Result<()> {
         let mut v = serde_json::to_value(&c)?;
         v["model"] = json!(a.model);
         v["state"] = json!([a.dx, a.dy, a.dtheta]);
+        if !o.pair.is_identical() {
+            v["pair"] = json!(o.pair);
+        }
         crate::json::print_json(&v)
     } else {
         println!("{} ({})", c.class, c.reason);

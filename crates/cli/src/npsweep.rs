@@ -100,6 +100,7 @@ pub fn run(
     if dtheta != 0.0 {
         bail!("--dtheta is planar; a non-planar slice takes --dalpha and --dbeta (degrees)");
     }
+    crate::pairflags::identical_only(&s.pair, "non-planar pairs (--nonplanar)")?;
     let (description, outcome, slice) = slice(spec, &s.run(), &s.options.options()?)?;
     if let Some(path) = plot {
         crate::files::write_svg(path, plot_nonplanar_slice(&slice, &outcome.classes))?;

@@ -29,3 +29,18 @@ impl PairFlags {
         })
     }
 }
+
+/// Refuses ratios other than 1 for a study (`what`) that takes identical swimmers
+/// only; the error names the flag and its value.
+pub fn identical_only(p: &PairFlags, what: &str) -> Result<()> {
+    let p = p.parameters()?;
+    for (flag, v) in [
+        ("--speed-ratio", p.speed_ratio),
+        ("--length-ratio", p.length_ratio),
+    ] {
+        if v != 1.0 {
+            anyhow::bail!("{flag} {v}: {what} take identical swimmers only (1)");
+        }
+    }
+    Ok(())
+}

@@ -164,9 +164,21 @@ pub fn grid(
 }
 
 /// Writes the phase diagram of a planar sweep to `path`, with the Δθ = 0 locus of
-/// relative equilibria (the boundary study) over the Δθ = 0 slice.
+/// relative equilibria (the boundary study) over the Δθ = 0 slice when the swimmers
+/// are `identical` (for unequal ones that curve is not a set of equilibria).
 pub fn plot_diagram(path: &Path, model: ModelKind, outcome: &Outcome<[f64; 3]>) -> Result<()> {
-    let locus: Vec<Vec<(f64, f64)>> = match locus_extent(&outcome.classes) {
+    plot_diagram_with(path, model, true, outcome)
+}
+
+/// [`plot_diagram`] for swimmers that are `identical` or not.
+pub fn plot_diagram_with(
+    path: &Path,
+    model: ModelKind,
+    identical: bool,
+    outcome: &Outcome<[f64; 3]>,
+) -> Result<()> {
+    let extent = locus_extent(&outcome.classes).filter(|_| identical);
+    let locus: Vec<Vec<(f64, f64)>> = match extent {
         Some(extent) => crate::boundary::boundary(model, extent)?
             .branches
             .iter()
@@ -192,7 +204,7 @@ pub fn run_phase(a: &PhaseArgs) -> Result<()> {
         };
         return crate::npsweep::run(a.model, a.dtheta, &spec, &a.sweep, a.plot.as_ref());
     }
-    let o = a.sweep.options.options()?;
+    let o = a.sweep.classify_options(a.model)?;
     let (spec, outcome) = if let Some(p) = &a.points {
         let file = p.display().to_string();
         let desc = PointsDescription::List(ListDescription { file });
@@ -223,7 +235,7 @@ pub fn run_phase(a: &PhaseArgs) -> Result<()> {
         (spec, outcome)
     };
     if let Some(p) = &a.plot {
-        plot_diagram(p, a.model, &outcome)?;
+        plot_diagram_with(p, a.model, o.pair.is_identical(), &outcome)?;
     }
     a.sweep.summary(&spec, &outcome, a.plot.as_ref())
 }
@@ -234,7 +246,7 @@ pub fn run_volume(a: &VolumeArgs) -> Result<()> {
         crate::files::parent_exists("--plot", p)?;
     }
     let (lt, _) = parse_axis("dtheta", &a.dtheta)?;
-    let o = a.sweep.options.options()?;
+    let o = a.sweep.classify_options(a.model)?;
     let axes = (a.dx.as_str(), a.dy.as_str());
     let (spec, outcome, grid) = grid(
         a.model,

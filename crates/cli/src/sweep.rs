@@ -103,6 +103,9 @@ pub struct SweepArgs {
     /// Classifier thresholds.
     #[command(flatten)]
     pub options: crate::args::ClassifyFlags,
+    /// Swimmer 2's speed and length ratios.
+    #[command(flatten)]
+    pub pair: crate::pairflags::PairFlags,
 }
 
 impl SweepArgs {
@@ -116,6 +119,12 @@ impl SweepArgs {
             stop_after: self.stop_after,
             symmetry: !self.no_symmetry,
         }
+    }
+
+    /// The classifier options with swimmer 2's ratios, checked for `model` (the rings
+    /// take identical swimmers only).
+    pub fn classify_options(&self, model: ModelKind) -> Result<ClassifyOptions> {
+        classify_options(&self.options, &self.pair, model)
     }
 
     /// The description of a sweep of `count` points with these options.
@@ -146,8 +155,22 @@ impl SweepArgs {
         if self.json {
             let mut s = Summary::of(&self.out, spec.model, spec.count, self.shard, o);
             s.plot = plot.cloned();
+            s.pair = (!spec.options.pair.is_identical()).then_some(spec.options.pair);
             crate::json::print_json(&s)?;
         }
         Ok(())
     }
+}
+
+/// The classifier options of `flags` with swimmer 2's ratios `pair`, checked for
+/// `model`: a bad ratio, or a ratio other than 1 with the rings, names its flag.
+pub fn classify_options(
+    flags: &crate::args::ClassifyFlags,
+    pair: &crate::pairflags::PairFlags,
+    model: ModelKind,
+) -> Result<ClassifyOptions> {
+    let mut o = flags.options()?;
+    o.pair = pair.parameters()?;
+    cohesion_studies::classify::check_pair_model(model, o.pair).map_err(to_cli)?;
+    Ok(o)
 }

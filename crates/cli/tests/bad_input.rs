@@ -10,6 +10,8 @@ mod files;
 mod groups;
 #[path = "bad_input/pairs.rs"]
 mod pairs;
+#[path = "bad_input/ratios.rs"]
+mod ratios;
 #[path = "bad_input/run.rs"]
 mod run;
 #[path = "bad_input/sweeps.rs"]
@@ -25,10 +27,16 @@ const WORKERS: usize = 2;
 
 #[test]
 fn every_bad_input_is_refused_cleanly() {
-    let cases: Vec<&Case> = [sweeps::CASES, pairs::CASES, groups::CASES, files::CASES]
-        .into_iter()
-        .flatten()
-        .collect();
+    let cases: Vec<&Case> = [
+        sweeps::CASES,
+        pairs::CASES,
+        ratios::CASES,
+        groups::CASES,
+        files::CASES,
+    ]
+    .into_iter()
+    .flatten()
+    .collect();
     let next = AtomicUsize::new(0);
     let failures = Mutex::new(Vec::new());
     std::thread::scope(|s| {

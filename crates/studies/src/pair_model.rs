@@ -1,4 +1,5 @@
-//! The run-time model choice ([`ModelKind`]) made into a pair model type.
+//! The run-time model choice ([`ModelKind`](cohesion_model::ModelKind)) made into a
+//! pair model type.
 
 use cohesion_model::{RingModel, RingPair};
 
@@ -6,16 +7,26 @@ use cohesion_model::{RingModel, RingPair};
 /// `cohesion_model::ModelKind`): the source–sink `PlanarPair` with the 3D or 2D
 /// kernel, or the vortex-ring pair; the one place where a run-time model choice
 /// becomes a type.
+///
+/// `with_pair!(model, params, pair => body)` gives the source–sink pairs swimmer 2's
+/// speed and length ratios `params` (a `cohesion_model::PairParameters`;
+/// `PlanarPair::with_parameters`). The rings are always identical: a caller checks
+/// the parameters first ([`crate::classify::check_pair_model`]).
 #[macro_export]
 macro_rules! with_pair {
     ($model:expr, $pair:ident => $body:expr) => {
+        $crate::with_pair!($model, cohesion_model::PairParameters::IDENTICAL, $pair => $body)
+    };
+    ($model:expr, $params:expr, $pair:ident => $body:expr) => {
         match $model {
             cohesion_model::ModelKind::ThreeD => {
-                let $pair = cohesion_model::PlanarPair::<cohesion_model::Kernel3d>::new();
+                let $pair =
+                    cohesion_model::PlanarPair::<cohesion_model::Kernel3d>::with_parameters($params);
                 $body
             }
             cohesion_model::ModelKind::TwoD => {
-                let $pair = cohesion_model::PlanarPair::<cohesion_model::Kernel2d>::new();
+                let $pair =
+                    cohesion_model::PlanarPair::<cohesion_model::Kernel2d>::with_parameters($params);
                 $body
             }
             cohesion_model::ModelKind::Ring => {

@@ -41,6 +41,10 @@ pub struct Summary {
     pub fractions: ClassFractions,
     /// Fraction of the points whose motion is cohesive.
     pub cohesive_fraction: f64,
+    /// Swimmer 2's speed and length ratios, when the swimmers differ (absent for
+    /// identical swimmers, as in the summaries written before).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub pair: Option<cohesion_model::PairParameters>,
 }
 
 impl Summary {
@@ -77,6 +81,7 @@ impl Summary {
             class_counts: counts.clone(),
             cohesive_fraction: fractions.cohesive,
             fractions,
+            pair: None,
         }
     }
 }

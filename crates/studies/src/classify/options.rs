@@ -1,6 +1,6 @@
 //! The classifier's thresholds.
 
-use cohesion_model::Contact;
+use cohesion_model::{Contact, ModelKind, PairParameters};
 
 use crate::error::{Result, StudyError, positive};
 
@@ -27,6 +27,11 @@ pub struct ClassifyOptions {
     pub body_contact: f64,
     /// Samples per period for the lab-frame evidence.
     pub samples_per_period: usize,
+    /// Swimmer 2's speed and length relative to swimmer 1 (source–sink models only;
+    /// identical by default, and then not serialised, so that the descriptions and
+    /// sidecars of identical swimmers are those written before).
+    #[serde(skip_serializing_if = "PairParameters::is_identical")]
+    pub pair: PairParameters,
 }
 
 impl Default for ClassifyOptions {
@@ -41,6 +46,7 @@ impl Default for ClassifyOptions {
             charge_contact: Contact::DEFAULT_CHARGE,
             body_contact: Contact::DEFAULT_BODY,
             samples_per_period: 256,
+            pair: PairParameters::IDENTICAL,
         }
     }
 }
@@ -59,6 +65,7 @@ impl ClassifyOptions {
         positive("rtol", self.rtol)?;
         positive("charge_contact", self.charge_contact)?;
         positive("body_contact", self.body_contact)?;
+        check_pair(self.pair)?;
         if !(16..=Self::MAX_SAMPLES_PER_PERIOD).contains(&self.samples_per_period) {
             return Err(StudyError::invalid(
                 "samples_per_period",
@@ -68,4 +75,39 @@ impl ClassifyOptions {
         }
         Ok(())
     }
+}
+
+/// Checks the speed and length ratios ([`PairParameters::new`]), naming the field at
+/// fault (`speed_ratio`, `length_ratio`).
+pub fn check_pair(p: PairParameters) -> Result<()> {
+    for (name, v) in [
+        ("speed_ratio", p.speed_ratio),
+        ("length_ratio", p.length_ratio),
+    ] {
+        if !(PairParameters::MIN_RATIO..=PairParameters::MAX_RATIO).contains(&v) {
+            return Err(StudyError::invalid(name, v, "between 0.01 and 100"));
+        }
+    }
+    Ok(())
+}
+
+/// Checks that `model` can take the parameters `p`: the vortex rings are identical
+/// (a ratio other than 1 is refused, naming the ratio).
+pub fn check_pair_model(model: ModelKind, p: PairParameters) -> Result<()> {
+    check_pair(p)?;
+    if model == ModelKind::Ring {
+        for (name, v) in [
+            ("speed_ratio", p.speed_ratio),
+            ("length_ratio", p.length_ratio),
+        ] {
+            if v != 1.0 {
+                return Err(StudyError::invalid(
+                    name,
+                    v,
+                    "1 for the vortex rings (unequal swimmers are source–sink pairs: --model 3d or 2d)",
+                ));
+            }
+        }
+    }
+    Ok(())
 }

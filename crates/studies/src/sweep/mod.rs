@@ -16,7 +16,7 @@
 //! * [`sweep_orbits`] is the engine over orbits: a point is computed or filled from
 //!   the result of its representative ([`Orbits`]). [`sweep_planar`] does so with
 //!   the symmetries of the planar pair ([`symmetry`]: the mirror, and on Δθ = 0 the
-//!   time reversal) unless [`SweepOptions::symmetry`] is off; the filled points go to
+//!   time reversal, for identical swimmers only) unless [`SweepOptions::symmetry`] is off; the filled points go to
 //!   the sink and the results like computed ones, and every result is still a pure
 //!   function of the point list (a representative outside the shard, or done by an
 //!   interrupted run, is computed again).
@@ -90,10 +90,11 @@ pub fn sweep_planar(
     sink: &dyn Sink<[f64; 3], Classification>,
 ) -> Result<SweepResult<[f64; 3], Classification>> {
     classify.validate()?;
+    crate::classify::check_pair_model(model, classify.pair)?;
     options.validate()?;
     let job = |q: &[f64; 3]| classify_model(model, *q, classify);
     if options.symmetry {
-        let orbits = symmetry::PlanarOrbits::new(model, points);
+        let orbits = symmetry::PlanarOrbits::with_parameters(model, classify.pair, points);
         sweep_orbits(points, &orbits, job, options, progress, sink)
     } else {
         sweep(points, job, options, progress, sink)

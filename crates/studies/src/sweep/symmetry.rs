@@ -33,12 +33,19 @@
 //! | `translation` **b** | (−b_x, b_y) | **b** + (R(φ) − 1) **d₀** |
 //! | `self_intersections`, `heading_reversals` | same | the pair swapped |
 //! | `mutual_crossings` | same | same |
+//! | `cycle.point` (unequal swimmers) | M(point) | (not used) |
 //! | `residual` | \|F(q)\| recomputed at the point | \|F(q)\| recomputed (E is not an isometry) |
 //! | `evaluations` | the representative's | the representative's |
 //!
 //! MT is the composition. `evaluations` is the work that decided the point (an
 //! integration of the image itself would step differently). A failed
 //! representative's error is its images' error.
+//!
+//! # Unequal swimmers
+//! For u, λ ≠ 1 (`ClassifyOptions::pair`) the exchange E is not a symmetry: T is
+//! still a reversor, but the image T q₀ = E q₀ of a point on Δθ = 0 is no longer the
+//! same motion, so only the mirror M is used (it maps the section of the maxima of
+//! the separation onto itself, and the events, period and evidence as in the table).
 //!
 //! # Images in the list
 //! An image is found by exact equality: Δx, Δy and Δθ bitwise, except that −0.0 is
@@ -51,7 +58,7 @@
 use std::collections::HashMap;
 use std::f64::consts::PI;
 
-use cohesion_model::ModelKind;
+use cohesion_model::{ModelKind, PairParameters};
 
 use super::orbits::Orbits;
 use crate::classify::Classification;
@@ -70,9 +77,10 @@ pub enum Image {
 }
 
 impl Image {
-    /// The images a point has: all four on Δθ = 0, the mirror elsewhere.
-    fn of(q: [f64; 3]) -> &'static [Image] {
-        if q[2] == 0.0 {
+    /// The images a point has: all four on Δθ = 0 (identical swimmers), the mirror
+    /// elsewhere and for unequal swimmers.
+    fn of(q: [f64; 3], identical: bool) -> &'static [Image] {
+        if q[2] == 0.0 && identical {
             &[
                 Image::Same,
                 Image::Mirror,
@@ -114,6 +122,9 @@ fn mirror(c: &mut Classification) {
     c.windings = c.windings.map(|[a, b]| [-a, -b]);
     c.rotation = c.rotation.map(|r| if r == PI { PI } else { -r });
     c.translation = c.translation.map(|[x, y]| [-x, y]);
+    if let Some(cycle) = c.cycle.as_mut() {
+        cycle.point = [-cycle.point[0], cycle.point[1], -cycle.point[2]];
+    }
 }
 
 /// The evidence of the exchanged swimmers, from a point `q` on Δθ = 0.
@@ -138,6 +149,7 @@ fn key(q: [f64; 3]) -> [u64; 3] {
 pub struct PlanarOrbits<'a> {
     points: &'a [[f64; 3]],
     model: ModelKind,
+    pair: PairParameters,
     /// Each point's representative and the image that maps the representative to it.
     reps: Vec<(usize, Image)>,
 }
@@ -145,6 +157,13 @@ pub struct PlanarOrbits<'a> {
 impl<'a> PlanarOrbits<'a> {
     /// The orbits of `points` of `model` (whose field gives the filled residuals).
     pub fn new(model: ModelKind, points: &'a [[f64; 3]]) -> Self {
+        Self::with_parameters(model, PairParameters::IDENTICAL, points)
+    }
+
+    /// The orbits of `points` of `model` with swimmer 2's ratios `pair`: under
+    /// {1, M} only when the swimmers differ.
+    pub fn with_parameters(model: ModelKind, pair: PairParameters, points: &'a [[f64; 3]]) -> Self {
+        let identical = pair.is_identical();
         let mut first: HashMap<[u64; 3], usize> = HashMap::with_capacity(points.len());
         for (i, &q) in points.iter().enumerate() {
             first.entry(key(q)).or_insert(i);
@@ -152,11 +171,12 @@ impl<'a> PlanarOrbits<'a> {
         let reps = points
             .iter()
             .enumerate()
-            .map(|(i, &q)| representative(&first, i, q))
+            .map(|(i, &q)| representative(&first, i, q, identical))
             .collect();
         PlanarOrbits {
             points,
             model,
+            pair,
             reps,
         }
     }
@@ -177,11 +197,16 @@ impl<'a> PlanarOrbits<'a> {
 }
 
 /// The smallest index of the orbit of point `i` (`q`), with its image.
-fn representative(first: &HashMap<[u64; 3], usize>, i: usize, q: [f64; 3]) -> (usize, Image) {
+fn representative(
+    first: &HashMap<[u64; 3], usize>,
+    i: usize,
+    q: [f64; 3],
+    identical: bool,
+) -> (usize, Image) {
     if !q.iter().all(|v| v.is_finite()) {
         return (i, Image::Same);
     }
-    Image::of(q)
+    Image::of(q, identical)
         .iter()
         .filter_map(|&g| first.get(&key(g.apply(q))).map(|&j| (j, g)))
         .min_by_key(|&(j, _)| j)
@@ -196,13 +221,13 @@ impl Orbits<Classification> for PlanarOrbits<'_> {
     fn fill(&self, index: usize, representative: &Classification) -> Classification {
         let (rep, image) = self.reps[index];
         let mut c = image.map(self.points[rep], representative);
-        c.residual = residual(self.model, self.points[index]);
+        c.residual = residual(self.model, self.pair, self.points[index]);
         c
     }
 }
 
 /// |F(q)|, as the classifier computes it.
-fn residual(model: ModelKind, q: [f64; 3]) -> f64 {
-    let f = crate::with_pair!(model, pair => pair.field(&q));
+fn residual(model: ModelKind, params: PairParameters, q: [f64; 3]) -> f64 {
+    let f = crate::with_pair!(model, params, pair => pair.field(&q));
     f.iter().map(|v| v * v).sum::<f64>().sqrt()
 }

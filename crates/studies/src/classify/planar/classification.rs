@@ -34,6 +34,30 @@ pub struct Classification {
     pub evaluations: usize,
     /// A one-line explanation.
     pub reason: String,
+    /// Unequal swimmers: the limit cycle (or the periodic point of the return map)
+    /// that the motion converges to, by which its periodicity was decided (absent for
+    /// identical swimmers, whose proof is by reversibility).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cycle: Option<Cycle>,
+}
+
+/// The periodic orbit that a motion of unequal swimmers converges to, read off the
+/// section Σ of the local maxima of the separation (module `cycles`).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Cycle {
+    /// The last section point (Δx, Δy, Δθ): on the cycle to `repeat`; the evidence
+    /// (lab-frame motion over a period) starts here, at time `t_event`.
+    pub point: [f64; 3],
+    /// Returns to Σ per period (1: a fixed point of the return map).
+    pub returns: usize,
+    /// The largest |P_i − P_{i+k}| over the last returns (k = `returns`), in
+    /// (Δx, Δy, cos Δθ, sin Δθ).
+    pub repeat: f64,
+    /// The ratio of successive |P_{i+k} − P_i| before convergence: the leading
+    /// multiplier of the k-th return map (below 1: attracting), where measurable.
+    pub contraction: Option<f64>,
+    /// Section points recorded.
+    pub section_points: usize,
 }
 
 impl Classification {
@@ -57,6 +81,7 @@ impl Classification {
             residual,
             evaluations: 0,
             reason,
+            cycle: None,
         }
     }
 }

@@ -56,6 +56,7 @@ pub(super) fn evidence<P: PairModel>(
     period: f64,
     crossings: Vec<f64>,
     residual: f64,
+    why: &str,
     o: &ClassifyOptions,
 ) -> Result<Classification> {
     let ext = ReconstructedPair::new(model);
@@ -97,29 +98,24 @@ pub(super) fn evidence<P: PairModel>(
     let (self_intersections, mutual) =
         crate::classify::geometry::path_crossings(&paths[0], &paths[1]);
     let translating = rotation.abs() <= o.rotation_tol;
-    let (class, reason) = if translating {
+    let (class, what) = if translating {
         if self_intersections.iter().any(|&c| c > 0) {
             (
                 MotionClass::ComplexBraid,
-                "periodic (two returns to a reversor's fixed set), translating, a swimmer's path crosses itself",
+                "translating, a swimmer's path crosses itself",
             )
         } else {
-            (
-                MotionClass::Braid,
-                "periodic (two returns to a reversor's fixed set), translating",
-            )
+            (MotionClass::Braid, "translating")
         }
     } else if reversals.iter().all(|&r| r > 0) {
         (
             MotionClass::ComplexOrbit,
-            "periodic (two returns to a reversor's fixed set), rotating, dθ/dt changes sign for each swimmer",
+            "rotating, dθ/dt changes sign for each swimmer",
         )
     } else {
-        (
-            MotionClass::Orbit,
-            "periodic (two returns to a reversor's fixed set), rotating",
-        )
+        (MotionClass::Orbit, "rotating")
     };
+    let reason = format!("periodic ({why}), {what}");
     Ok(Classification {
         class,
         t_event: crossings.last().copied(),
@@ -133,7 +129,8 @@ pub(super) fn evidence<P: PairModel>(
         mutual_crossings: Some(mutual),
         residual,
         evaluations,
-        reason: reason.to_string(),
+        reason,
+        cycle: None,
     })
 }
 

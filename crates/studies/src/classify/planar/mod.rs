@@ -25,14 +25,25 @@
 //!    whose swimmer path intersects itself is a **complex-braid**; an orbit in which
 //!    dθ/dt changes sign for each swimmer is a **complex-orbit**.
 //! 6. Anything else within `t_max` is **undetermined**.
+//!
+//! # Unequal swimmers
+//! For swimmers of different speeds or lengths (`PlanarPair::with_parameters`) the
+//! exchange is not a symmetry and R, M∘R are not reversors ([`reversible`] checks the
+//! identity F(Rq) = −DR F(q) for the model at hand). Criteria 3–4 are replaced by the
+//! Poincaré section of the maxima of the separation ([`cycles`]): convergence of the
+//! section points to a periodic point of the return map (a limit cycle), or
+//! `quasi-periodic` / `undetermined` at `t_max`; criteria 1, 2, 5 are unchanged.
 
 mod classification;
+mod cycles;
 mod events;
 mod evidence;
 mod line;
 mod returns;
+pub mod reversible;
 
-pub use classification::Classification;
+pub use classification::{Classification, Cycle};
+pub use cycles::{CONFIRM, EQUILIBRIUM_SECTION};
 pub use events::{CollisionEv, DivergenceEv};
 
 use crate::error::Result;
@@ -92,6 +103,10 @@ pub fn classify_pair<P: PairModel>(
     if q0[0] == 0.0 && wrap_angle(q0[2]).abs() == std::f64::consts::PI {
         return line::classify(field, contact, q0[1], radius, residual, o);
     }
+    // Unequal swimmers: no reversor, the section method (`cycles.rs`).
+    if !reversible::exchange_symmetric(&field) {
+        return cycles::classify(field, contact, q0, radius, residual, o);
+    }
     let (crossings, evals) = match returns::two_returns(field, contact, q0, radius, residual, o)? {
         returns::Outcome::Decided(c) => return Ok(c),
         returns::Outcome::Periodic {
@@ -100,7 +115,8 @@ pub fn classify_pair<P: PairModel>(
         } => (crossings, evaluations),
     };
     let period = 2.0 * (crossings[1] - crossings[0]);
-    let mut c = evidence::evidence(field, q0, period, crossings, residual, o)?;
+    let why = "two returns to a reversor's fixed set";
+    let mut c = evidence::evidence(field, q0, period, crossings, residual, why, o)?;
     c.evaluations += evals;
     // The paper's name for the rings' braid-like motion whose paths do not cross
     // (§III.E): `oscillatory`.
@@ -111,11 +127,13 @@ pub fn classify_pair<P: PairModel>(
     Ok(c)
 }
 
-/// Classifies for a run-time model choice.
+/// Classifies for a run-time model choice, with swimmer 2's speed and length ratios
+/// `o.pair` (identical by default; the rings take identical swimmers only).
 pub fn classify_model(
     model: cohesion_model::ModelKind,
     q: [f64; 3],
     o: &ClassifyOptions,
 ) -> Result<Classification> {
-    crate::with_pair!(model, pair => classify_pair(&pair, q, o))
+    crate::classify::check_pair_model(model, o.pair)?;
+    crate::with_pair!(model, o.pair, pair => classify_pair(&pair, q, o))
 }

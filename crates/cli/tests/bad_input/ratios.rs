@@ -1,0 +1,112 @@
+//! Bad speed and length ratios of the pair commands (`--speed-ratio`,
+//! `--length-ratio`): out of range, not a number, with the rings, with the
+//! non-planar pair.
+
+use crate::run::{Case, bad};
+
+/// The cases.
+pub const CASES: &[Case] = &[
+    bad(
+        &["classify", "--dx", "1", "--dy", "1", "--speed-ratio", "0"],
+        &["--speed-ratio", "0"],
+    ),
+    bad(
+        &["classify", "--dx", "1", "--dy", "1", "--length-ratio", "-2"],
+        &["--length-ratio", "-2"],
+    ),
+    bad(
+        &["classify", "--dx", "1", "--dy", "1", "--speed-ratio", "nan"],
+        &["--speed-ratio", "NaN"],
+    ),
+    bad(
+        &[
+            "classify",
+            "--dx",
+            "1",
+            "--dy",
+            "1",
+            "--length-ratio",
+            "1e3",
+        ],
+        &["--length-ratio", "1000"],
+    ),
+    bad(
+        &[
+            "classify",
+            "--model",
+            "ring",
+            "--dx",
+            "1",
+            "--dy",
+            "1",
+            "--speed-ratio",
+            "1.5",
+        ],
+        &["--speed-ratio", "1.5", "ring"],
+    ),
+    bad(
+        &[
+            "classify",
+            "--dx",
+            "1.5",
+            "--dy",
+            "1",
+            "--dalpha=-15",
+            "--speed-ratio",
+            "1.1",
+        ],
+        &["--speed-ratio", "1.1", "non-planar"],
+    ),
+    bad(
+        &[
+            "phase",
+            "--dx=-1:1:3",
+            "--dy=-1:1:3",
+            "--out",
+            "p.csv",
+            "--speed-ratio",
+            "200",
+        ],
+        &["--speed-ratio", "200"],
+    ),
+    bad(
+        &[
+            "phase",
+            "--model",
+            "ring",
+            "--dx=-1:1:3",
+            "--dy=-1:1:3",
+            "--out",
+            "p.csv",
+            "--length-ratio",
+            "0.5",
+        ],
+        &["--length-ratio", "0.5"],
+    ),
+    bad(
+        &[
+            "phase",
+            "--nonplanar",
+            "--dx=-1:1:3",
+            "--dy=-1:1:3",
+            "--out",
+            "p.csv",
+            "--length-ratio",
+            "2",
+        ],
+        &["--length-ratio", "2", "non-planar"],
+    ),
+    bad(
+        &[
+            "volume",
+            "--dx=-1:1:3",
+            "--dy=-1:1:3",
+            "--dtheta=0:1:2",
+            "--out",
+            "v.csv",
+            "--speed-ratio",
+            "0.001",
+        ],
+        &["--speed-ratio", "0.001"],
+    ),
+];

@@ -1,0 +1,86 @@
+//! Unequal swimmers through `classify` and `phase`: ratios of 1 give the bytes of the
+//! runs without the flags; other ratios are recorded in the sidecar and the `--json`
+//! summary, and a resume with other ratios is refused.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn tmp(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("cohesion-unequal-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name)
+}
+
+fn run(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_cohesion"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn phase(extra: &[&str], out: &Path) -> Output {
+    let mut args = vec!["phase", "--dx=-2:2:9", "--dy=-2:2:9", "--json"];
+    args.extend_from_slice(extra);
+    args.extend_from_slice(&["--out", out.to_str().unwrap()]);
+    run(&args)
+}
+
+fn ok(o: &Output) -> serde_json::Value {
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    serde_json::from_slice(&o.stdout).unwrap()
+}
+
+fn read(p: &Path) -> Vec<u8> {
+    std::fs::read(p).unwrap()
+}
+
+#[test]
+fn ratios_of_one_are_the_identical_swimmers_byte_for_byte() {
+    let (a, b) = (tmp("plain.csv"), tmp("ones.csv"));
+    ok(&phase(&[], &a));
+    ok(&phase(&["--speed-ratio", "1", "--length-ratio", "1"], &b));
+    assert_eq!(read(&a), read(&b));
+    let side = |p: &Path| String::from_utf8(read(&p.with_extension("csv.json"))).unwrap();
+    assert_eq!(side(&a), side(&b));
+    assert!(!side(&a).contains("speed_ratio"));
+    let c = run(&["classify", "--dx", "1", "--dy", "1", "--json"]);
+    let d = run(&[
+        "classify",
+        "--dx",
+        "1",
+        "--dy",
+        "1",
+        "--json",
+        "--speed-ratio",
+        "1",
+    ]);
+    assert_eq!(c.stdout, d.stdout);
+    assert!(!String::from_utf8_lossy(&c.stdout).contains("pair"));
+}
+
+#[test]
+fn unequal_ratios_are_recorded_and_a_resume_with_others_is_refused() {
+    let out = tmp("u11.csv");
+    let s = ok(&phase(&["--speed-ratio", "1.1"], &out));
+    assert_eq!(s["pair"]["speed_ratio"], 1.1);
+    assert_eq!(s["pair"]["length_ratio"], 1.0);
+    let side: serde_json::Value =
+        serde_json::from_slice(&read(&out.with_extension("csv.json"))).unwrap();
+    assert_eq!(side["spec"]["options"]["pair"]["speed_ratio"], 1.1);
+    // The swimmers differ: the Fig. 8c braid of identical swimmers is lost (the
+    // faster swimmer 2 runs into swimmer 1, `unequal_classifier.rs`).
+    let c = ok(&run(&[
+        "classify",
+        "--dx",
+        "1",
+        "--dy",
+        "1",
+        "--json",
+        "--speed-ratio",
+        "1.1",
+    ]));
+    assert_eq!(c["class"], "collision");
+    assert_eq!(c["pair"]["speed_ratio"], 1.1);
+    let again = phase(&["--speed-ratio", "1.2", "--resume"], &out);
+    assert_eq!(again.status.code(), Some(2));
+}

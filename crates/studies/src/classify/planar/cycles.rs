@@ -1,0 +1,276 @@
+//! Unequal swimmers: periodicity read off a Poincaré section, without a reversor.
+//!
+//! For u, λ ≠ 1 the exchange E is not a symmetry, so R = E∘T and M∘R are not
+//! reversors (module doc of [`super`]; `docs/classifier.md`, "Unequal swimmers").
+//! What survives is the mirror M(q) = (−Δx, Δy, −Δθ), F(Mq) = M F(q), and the time
+//! reversal T(q) = (−Δx, −Δy, Δθ), F(Tq) = −T F(q), whose fixed set (d = 0) is a
+//! line in contact, as is that of M∘T, {Δy = 0, Δθ = 0}: an orbit meets neither
+//! generically, and periodic orbits need not be symmetric (they may attract).
+//!
+//! So the reduced field is integrated (DOP853, the classifier's tolerances) in
+//! chunks of 100, 200, 400, … to `t_max`, with the events collision, divergence and
+//! the section Σ = {d·ḋ = 0, |d| at a local maximum} (as the non-planar classifier
+//! does, [`crate::classify::nonplanar`]). The section points Pₖ, taken in
+//! (Δx, Δy, cos Δθ, sin Δθ), are read after each chunk:
+//!
+//! * **periodic with k returns** (k = 1..8): |P_i − P_{i+k}| < `PERIODIC_TOL`·(1 + max|d|)
+//!   for the last [`CONFIRM`] i: the motion has converged to a fixed point of the
+//!   k-th return map, a relative periodic orbit (a limit cycle when the distances
+//!   decayed before: the `contraction` ratio). Its period is t_n − t_{n−k}, and the
+//!   lab-frame evidence (braid, orbit, …; `evidence.rs`) is that of the cycle,
+//!   started from the last section point;
+//! * **following**: |F| ≤ `equilibrium_tol` at the end of a chunk, or the section
+//!   points converge onto a relative equilibrium (|F(P)| < [`EQUILIBRIUM_SECTION`]);
+//! * at `t_max`: **quasi-periodic** when the points lie on a smooth invariant circle
+//!   of the return map (`cohesion_analysis::torus`, the non-planar thresholds) without
+//!   contracting, else **undetermined**.
+
+use cohesion_analysis::{
+    EventRecord, IntegrateOptions, Sampling, Termination, integrate_to_singularity, torus,
+};
+use cohesion_model::{Contact, Direction, EventFunction, PairModel};
+
+use super::classification::{Classification, Cycle, solver};
+use super::events::{CollisionEv, DivergenceEv};
+use crate::classify::nonplanar::{CIRCLE_ROUGHNESS, PERIODIC_TOL, TORUS_TURNS};
+use crate::error::Result;
+use crate::{ClassifyOptions, MotionClass};
+
+/// Consecutive repeats that decide periodicity.
+pub const CONFIRM: usize = 3;
+/// A section point converged with |F| below this is a relative equilibrium.
+pub const EQUILIBRIUM_SECTION: f64 = 1e-6;
+
+/// Σ: d·ḋ = 0 with |d| at a maximum (non-terminal).
+pub(super) struct SeparationMax<P>(pub(super) P);
+impl<P: PairModel> EventFunction for SeparationMax<P> {
+    fn name(&self) -> &str {
+        "max separation"
+    }
+    fn terminal(&self) -> bool {
+        false
+    }
+    fn value(&self, _t: f64, x: &[f64]) -> f64 {
+        let f = self.0.field(&[x[0], x[1], x[2]]);
+        x[0] * f[0] + x[1] * f[1]
+    }
+    fn direction(&self) -> Direction {
+        Direction::Decreasing
+    }
+}
+
+/// A section point in (Δx, Δy, cos Δθ, sin Δθ).
+fn embed(x: &[f64]) -> [f64; 4] {
+    let (s, c) = x[2].sin_cos();
+    [x[0], x[1], c, s]
+}
+
+fn dist(a: &[f64; 4], b: &[f64; 4]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(p, q)| (p - q).powi(2))
+        .sum::<f64>()
+        .sqrt()
+}
+
+/// |P_i − P_{i+k}| for every i.
+fn repeats(pts: &[[f64; 4]], k: usize) -> Vec<f64> {
+    (0..pts.len().saturating_sub(k))
+        .map(|i| dist(&pts[i], &pts[i + k]))
+        .collect()
+}
+
+/// The first k (1..8) whose last [`CONFIRM`] repeats are below `tol`, with the
+/// largest of them and the contraction ratio before convergence.
+fn periodic(pts: &[[f64; 4]], tol: f64) -> Option<(usize, f64, Option<f64>)> {
+    (1..=8).find_map(|k| {
+        let e = repeats(pts, k);
+        if e.len() < CONFIRM {
+            return None;
+        }
+        let worst = e[e.len() - CONFIRM..].iter().copied().fold(0.0, f64::max);
+        (worst < tol).then(|| (k, worst, contraction(&e, k, tol)))
+    })
+}
+
+/// e_{a+k}/e_a at the last a with e_a above 100 `tol` (the noise floor well below).
+fn contraction(e: &[f64], k: usize, tol: f64) -> Option<f64> {
+    (0..e.len().saturating_sub(k))
+        .rev()
+        .find(|&a| e[a] > 100.0 * tol)
+        .map(|a| e[a + k] / e[a])
+}
+
+/// Classifies the motion of unequal swimmers from `q0` (module doc).
+pub(super) fn classify<P: PairModel>(
+    field: P,
+    contact: Contact,
+    q0: [f64; 3],
+    radius: f64,
+    residual: f64,
+    o: &ClassifyOptions,
+) -> Result<Classification> {
+    let (col, far, sec) = (
+        CollisionEv(contact, field),
+        DivergenceEv(radius, 2),
+        SeparationMax(field),
+    );
+    let events: [&dyn EventFunction; 3] = [&col, &far, &sec];
+    let opts = IntegrateOptions {
+        max_steps: 2_000_000,
+        sampling: Sampling::Ends,
+    };
+    let mut stepper = solver(o)?;
+    let (mut t, mut q, mut chunk) = (0.0, q0.to_vec(), 100.0f64);
+    let mut sections: Vec<EventRecord> = Vec::new();
+    let mut evaluations = 0;
+    let decided = |class, t_event, reason: String, evaluations| Classification {
+        evaluations,
+        ..Classification::simple(class, t_event, residual, reason)
+    };
+    loop {
+        let t_end = (t + chunk).min(o.t_max);
+        let tr = integrate_to_singularity(&field, &mut stepper, (t, &q), t_end, &events, opts, 0)?;
+        evaluations += tr.stats.evaluations;
+        sections.extend(tr.events.iter().filter(|e| e.index == 2).cloned());
+        let t_final = Some(tr.t_final());
+        match tr.termination {
+            Termination::Event(0) => {
+                return Ok(decided(
+                    MotionClass::Collision,
+                    t_final,
+                    "contact".into(),
+                    evaluations,
+                ));
+            }
+            Termination::Event(_) => {
+                let reason = format!("separation above {radius} and growing");
+                return Ok(decided(
+                    MotionClass::Divergence,
+                    t_final,
+                    reason,
+                    evaluations,
+                ));
+            }
+            Termination::EndTime => {}
+        }
+        q = tr.final_state().to_vec();
+        t = tr.t_final();
+        let f = field.field(&[q[0], q[1], q[2]]);
+        if norm(&f) <= o.equilibrium_tol {
+            let reason = "converges to a relative equilibrium (|F| below equilibrium_tol)";
+            return Ok(decided(
+                MotionClass::Following,
+                t_final,
+                reason.into(),
+                evaluations,
+            ));
+        }
+        if let Some(c) = read(field, &sections, residual, o)? {
+            let mut c = c;
+            c.evaluations += evaluations;
+            return Ok(c);
+        }
+        if t >= o.t_max {
+            let mut c = at_t_max(&sections, residual);
+            c.evaluations = evaluations;
+            return Ok(c);
+        }
+        chunk *= 2.0;
+    }
+}
+
+fn norm(v: &[f64]) -> f64 {
+    v.iter().map(|x| x * x).sum::<f64>().sqrt()
+}
+
+fn scale(sections: &[EventRecord]) -> f64 {
+    1.0 + sections
+        .iter()
+        .map(|e| e.state[0].hypot(e.state[1]))
+        .fold(0.0, f64::max)
+}
+
+/// A periodic class (or convergence to an equilibrium) if the section points repeat.
+fn read<P: PairModel>(
+    field: P,
+    sections: &[EventRecord],
+    residual: f64,
+    o: &ClassifyOptions,
+) -> Result<Option<Classification>> {
+    let pts: Vec<[f64; 4]> = sections.iter().map(|e| embed(&e.state)).collect();
+    let Some((k, repeat, contraction)) = periodic(&pts, PERIODIC_TOL * scale(sections)) else {
+        return Ok(None);
+    };
+    let n = sections.len();
+    let last = &sections[n - 1];
+    let point = [last.state[0], last.state[1], last.state[2]];
+    if norm(&field.field(&point)) < EQUILIBRIUM_SECTION {
+        let reason = "the section points converge onto a relative equilibrium";
+        return Ok(Some(Classification::simple(
+            MotionClass::Following,
+            Some(last.t),
+            residual,
+            reason.into(),
+        )));
+    }
+    let period = last.t - sections[n - 1 - k].t;
+    let times: Vec<f64> = sections[n - 1 - k..].iter().map(|e| e.t).collect();
+    let why = match contraction {
+        Some(r) if r < 1.0 => format!(
+            "a limit cycle: the section point converges, repeating after {k} return(s) to {repeat:.1e}, contraction {r:.3} per period"
+        ),
+        _ => format!("the section point repeats after {k} return(s) to {repeat:.1e}"),
+    };
+    let mut c = super::evidence::evidence(field, point, period, times, residual, &why, o)?;
+    c.cycle = Some(Cycle {
+        point,
+        returns: k,
+        repeat,
+        contraction,
+        section_points: n,
+    });
+    Ok(Some(c))
+}
+
+/// At `t_max`: quasi-periodic (a smooth invariant circle of the return map whose
+/// points do not contract) or undetermined.
+fn at_t_max(sections: &[EventRecord], residual: f64) -> Classification {
+    let n = sections.len();
+    let pts: Vec<[f64; 4]> = sections.iter().map(|e| embed(&e.state)).collect();
+    let e = repeats(&pts, 1);
+    let third = e.len() / 3;
+    let mean = |s: &[f64]| s.iter().sum::<f64>() / s.len().max(1) as f64;
+    let steady = third > 0 && mean(&e[e.len() - third..]) > 0.5 * mean(&e[..third]);
+    let v: Vec<Vec<f64>> = pts.iter().map(|p| p.to_vec()).collect();
+    let fit = torus::circle_fit(&v);
+    match fit {
+        Some(f)
+            if n >= 30
+                && steady
+                && f.roughness < CIRCLE_ROUGHNESS
+                && f.rotation_number * n as f64 >= TORUS_TURNS =>
+        {
+            Classification::simple(
+                MotionClass::QuasiPeriodic,
+                None,
+                residual,
+                format!(
+                    "the {n} section points lie on an invariant circle of the return map (roughness {:.1}, rotation number {:.6}): a 2-torus",
+                    f.roughness, f.rotation_number
+                ),
+            )
+        }
+        _ => {
+            let last = e.last().copied().unwrap_or(f64::NAN);
+            Classification::simple(
+                MotionClass::Undetermined,
+                None,
+                residual,
+                format!(
+                    "no collision or divergence, and the section points do not converge by t_max ({n} returns, last |P − P'| = {last:.1e})"
+                ),
+            )
+        }
+    }
+}
