@@ -32,6 +32,19 @@ pub struct BoundaryArgs {
     /// Print the result as JSON on stdout.
     #[arg(long)]
     pub json: bool,
+    /// Swimmer 2's speed and length ratios: unequal swimmers get the edge of the
+    /// cohesive set of the Δθ = 0 diagram by bisection on the classifier.
+    #[command(flatten)]
+    pub pair: crate::pairflags::PairFlags,
+    /// Unequal swimmers: the Δy of the edge, start:stop:count.
+    #[arg(long, default_value = "0.5:3:6", allow_hyphen_values = true)]
+    pub edge_dy: String,
+    /// Unequal swimmers: the width of the final bisection bracket in Δx.
+    #[arg(long, default_value_t = 1e-6)]
+    pub edge_tol: f64,
+    /// Classifier thresholds (unequal swimmers).
+    #[command(flatten)]
+    pub classify: crate::args::ClassifyFlags,
 }
 
 /// The locus for a run-time model choice up to |Δy| = `max_separation`.
@@ -72,6 +85,10 @@ pub fn plot(path: &Path, b: &Boundary) -> Result<()> {
 /// `cohesion boundary`.
 pub fn run(a: &BoundaryArgs) -> Result<()> {
     crate::files::one_stdout(&[a.out.as_deref()], a.json)?;
+    let o = crate::sweep::classify_options(&a.classify, &a.pair, a.model)?;
+    if !o.pair.is_identical() {
+        return crate::boundary_edge::run(a, o);
+    }
     let b = boundary(a.model, a.max_separation)?;
     if let Some(p) = &a.out {
         write_csv(p, &b)?;

@@ -9,6 +9,7 @@ pub mod args;
 pub mod bench;
 pub mod benchgrid;
 pub mod boundary;
+pub mod boundary_edge;
 pub mod classify;
 pub mod config;
 pub mod counted;

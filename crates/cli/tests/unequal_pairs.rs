@@ -81,6 +81,16 @@ fn unequal_ratios_are_recorded_and_a_resume_with_others_is_refused() {
     ]));
     assert_eq!(c["class"], "collision");
     assert_eq!(c["pair"]["speed_ratio"], 1.1);
-    let again = phase(&["--speed-ratio", "1.2", "--resume"], &out);
-    assert_eq!(again.status.code(), Some(2));
+    // An interrupted run resumes with its own ratios only.
+    let part = tmp("part.csv");
+    let stopped = phase(&["--speed-ratio", "1.1", "--stop-after", "10"], &part);
+    assert!(!stopped.status.success());
+    for other in [&["--speed-ratio", "1.2"][..], &[]] {
+        let again = phase(&[other, &["--resume"]].concat(), &part);
+        assert_eq!(again.status.code(), Some(2));
+        let err = String::from_utf8_lossy(&again.stderr);
+        assert!(err.contains("different sweep"), "{err}");
+    }
+    ok(&phase(&["--speed-ratio", "1.1", "--resume"], &part));
+    assert_eq!(read(&part), read(&out));
 }

@@ -23,6 +23,7 @@ use cohesion_model::{AlignedEquilibria, Jacobian, Map, ModelKind, PairModel};
 use crate::error::{Result, StudyError};
 use seeds::{axis_grid, quadrant, roots, traced};
 
+pub mod edge;
 mod seeds;
 mod types;
 
