@@ -229,6 +229,7 @@ fn rotating(phi: f64, c: [f64; 2]) -> Classification {
         residual: 0.5,
         evaluations: 1000,
         reason: "periodic".into(),
+        cycle: None,
     }
 }
 

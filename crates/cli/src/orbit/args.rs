@@ -44,6 +44,10 @@ pub struct OrbitArgs {
     /// Also the stability of the (planar, 3d) orbit to out-of-plane tilts.
     #[arg(long)]
     pub transverse: bool,
+    /// Swimmer 2's speed and length ratios: 1 only (the refinement shoots on the
+    /// fixed set of a reversor, which unequal swimmers do not have).
+    #[command(flatten)]
+    pub pair: crate::pairflags::PairFlags,
 }
 
 impl OrbitArgs {
@@ -118,6 +122,9 @@ pub struct FamilyCommand {
     /// The family.
     #[command(flatten)]
     pub family: FamilyArgs,
+    /// Swimmer 2's speed and length ratios: 1 only (as for `orbit`).
+    #[command(flatten)]
+    pub pair: crate::pairflags::PairFlags,
     /// Print the family as JSON (members with their period, multipliers and class,
     /// and the summary).
     #[arg(long)]

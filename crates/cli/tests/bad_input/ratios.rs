@@ -109,4 +109,28 @@ pub const CASES: &[Case] = &[
         ],
         &["--speed-ratio", "0.001"],
     ),
+    bad(
+        &["orbit", "--dx", "1", "--dy", "1", "--speed-ratio", "1.1"],
+        &["--speed-ratio", "1.1"],
+    ),
+    bad(
+        &["orbit-family", "--from", "1,1,0", "--length-ratio", "2"],
+        &["--length-ratio", "2"],
+    ),
+    bad(
+        &["boundary", "--speed-ratio", "-1"],
+        &["--speed-ratio", "-1"],
+    ),
+    bad(
+        &["boundary", "--model", "ring", "--speed-ratio", "2"],
+        &["--speed-ratio", "2"],
+    ),
+    bad(
+        &["boundary", "--speed-ratio", "1.1", "--plot", "b.svg"],
+        &["--plot"],
+    ),
+    bad(
+        &["boundary", "--speed-ratio", "1.1", "--edge-dy", "1:2"],
+        &["--edge-dy"],
+    ),
 ];

@@ -30,7 +30,7 @@
 //! For swimmers of different speeds or lengths (`PlanarPair::with_parameters`) the
 //! exchange is not a symmetry and R, M∘R are not reversors ([`reversible`] checks the
 //! identity F(Rq) = −DR F(q) for the model at hand). Criteria 3–4 are replaced by the
-//! Poincaré section of the maxima of the separation ([`cycles`]): convergence of the
+//! Poincaré section of the maxima of the separation (`cycles.rs`): convergence of the
 //! section points to a periodic point of the return map (a limit cycle), or
 //! `quasi-periodic` / `undetermined` at `t_max`; criteria 1, 2, 5 are unchanged.
 
@@ -41,10 +41,12 @@ mod evidence;
 mod line;
 mod returns;
 pub mod reversible;
+mod sections;
 
 pub use classification::{Classification, Cycle};
-pub use cycles::{CONFIRM, EQUILIBRIUM_SECTION};
+pub use cycles::EQUILIBRIUM_SECTION;
 pub use events::{CollisionEv, DivergenceEv};
+pub use sections::CONFIRM;
 
 use crate::error::Result;
 use crate::{ClassifyOptions, MotionClass};
@@ -108,7 +110,7 @@ pub fn classify_pair<P: PairModel>(
         return cycles::classify(field, contact, q0, radius, residual, o);
     }
     let (crossings, evals) = match returns::two_returns(field, contact, q0, radius, residual, o)? {
-        returns::Outcome::Decided(c) => return Ok(c),
+        returns::Outcome::Decided(c) => return Ok(*c),
         returns::Outcome::Periodic {
             crossings,
             evaluations,

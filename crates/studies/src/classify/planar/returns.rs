@@ -15,7 +15,7 @@ use crate::{ClassifyOptions, MotionClass};
 /// How the integration ended.
 pub(super) enum Outcome {
     /// Contact, divergence or nothing before `t_max`: the classification.
-    Decided(Classification),
+    Decided(Box<Classification>),
     /// Two crossings of one fixed set, at these times; the evaluations spent.
     Periodic {
         crossings: Vec<f64>,
@@ -53,11 +53,11 @@ pub(super) fn two_returns<P: PairModel>(
     let mut stepper = solver(o)?;
     let (mut evaluations, mut chunk) = (0, 10.0);
     let decided = |class, t_event, reason: String, hits: &[Vec<f64>; 2], evaluations| {
-        Outcome::Decided(Classification {
+        Outcome::Decided(Box::new(Classification {
             crossings: hits.iter().flatten().copied().collect(),
             evaluations,
             ..Classification::simple(class, t_event, residual, reason)
-        })
+        }))
     };
     loop {
         if let Some(k) = (0..2).find(|&k| hits[k].len() >= 2) {

@@ -1,6 +1,6 @@
 //! Whether a pair model has the reversor R = E∘T, which the proof of periodicity by
 //! two returns needs (identical swimmers; the vortex rings), or not (unequal
-//! swimmers, classified by [`super::cycles`]).
+//! swimmers, classified by `cycles.rs`).
 //!
 //! R(q) = (R(−Δθ)**d**, −Δθ) is a reversor when F(Rq) = −DR(q) F(q)
 //! (`cohesion_model::symmetry`), with
