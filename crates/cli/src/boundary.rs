@@ -87,7 +87,16 @@ pub fn run(a: &BoundaryArgs) -> Result<()> {
     crate::files::one_stdout(&[a.out.as_deref()], a.json)?;
     let o = crate::sweep::classify_options(&a.classify, &a.pair, a.model)?;
     if !o.pair.is_identical() {
-        return crate::boundary_edge::run(a, o);
+        let edge = crate::boundary_edge::EdgeArgs {
+            model: a.model,
+            edge_dy: &a.edge_dy,
+            max_separation: a.max_separation,
+            edge_tol: a.edge_tol,
+            out: a.out.as_deref(),
+            plot: a.plot.is_some(),
+            json: a.json,
+        };
+        return crate::boundary_edge::run(&edge, o);
     }
     let b = boundary(a.model, a.max_separation)?;
     if let Some(p) = &a.out {

@@ -9,17 +9,34 @@ use cohesion_studies::ClassifyOptions;
 use cohesion_studies::pair::boundary::edge::{EdgeOptions, EdgePoint, cohesion_edge};
 use serde_json::json;
 
-use crate::boundary::BoundaryArgs;
 use crate::num::N;
 
+/// The flags of `cohesion boundary` that the edge uses.
+pub struct EdgeArgs<'a> {
+    /// `--model`.
+    pub model: cohesion_model::ModelKind,
+    /// `--edge-dy`.
+    pub edge_dy: &'a str,
+    /// `--max-separation`: the scan's reach in Δx.
+    pub max_separation: f64,
+    /// `--edge-tol`.
+    pub edge_tol: f64,
+    /// `--out`.
+    pub out: Option<&'a std::path::Path>,
+    /// `--plot` given (refused).
+    pub plot: bool,
+    /// `--json`.
+    pub json: bool,
+}
+
 /// The edge for the flags `a` with the classifier options `o` (unequal ratios).
-pub fn run(a: &BoundaryArgs, o: ClassifyOptions) -> Result<()> {
-    if a.plot.is_some() {
+pub fn run(a: &EdgeArgs, o: ClassifyOptions) -> Result<()> {
+    if a.plot {
         anyhow::bail!(
             "--plot draws the locus of identical swimmers; unequal swimmers write --out or --json"
         );
     }
-    let (_, axis) = crate::sweep::parse_axis("edge_dy", &a.edge_dy)?;
+    let (_, axis) = crate::sweep::parse_axis("edge_dy", a.edge_dy)?;
     let options = EdgeOptions {
         dy: axis.values(),
         max_dx: a.max_separation,
@@ -28,7 +45,7 @@ pub fn run(a: &BoundaryArgs, o: ClassifyOptions) -> Result<()> {
         ..EdgeOptions::default()
     };
     let edge = cohesion_edge(a.model, &options).map_err(crate::flags::to_cli)?;
-    if let Some(p) = &a.out {
+    if let Some(p) = a.out {
         crate::files::write_text(p, &csv(&edge)?)?;
     }
     if a.json {

@@ -96,6 +96,11 @@ fn the_mirror_and_the_time_reversal_survive_the_exchange_does_not() {
     // The classifier's own probe agrees.
     use cohesion_studies::classify::planar::reversible::exchange_symmetric;
     assert!(exchange_symmetric(&PlanarPair::<Kernel3d>::new()));
+    assert!(exchange_symmetric(&PlanarPair::<Kernel2d>::new()));
+    assert!(exchange_symmetric(&cohesion_studies::ring_pair()));
+    assert!(!exchange_symmetric(
+        &PlanarPair::<Kernel2d>::with_parameters(P)
+    ));
     assert!(!exchange_symmetric(
         &PlanarPair::<Kernel3d>::with_parameters(P)
     ));

@@ -32,8 +32,7 @@ use cohesion_model::{Contact, Direction, EventFunction, PairModel};
 
 use super::classification::{Classification, Cycle, solver};
 use super::events::{CollisionEv, DivergenceEv};
-use super::sections::{at_t_max, embed, periodic};
-use crate::classify::nonplanar::PERIODIC_TOL;
+use super::sections::{PERIODIC_TOL, at_t_max, embed, periodic};
 use crate::error::Result;
 use crate::{ClassifyOptions, MotionClass};
 

@@ -6,10 +6,16 @@ use cohesion_analysis::{EventRecord, torus};
 
 use super::classification::Classification;
 use crate::MotionClass;
-use crate::classify::nonplanar::{CIRCLE_ROUGHNESS, TORUS_TURNS};
 
 /// Consecutive repeats that decide periodicity.
 pub const CONFIRM: usize = 3;
+/// A repeat is |P_i − P_{i+k}| below this times (1 + max |d|) (the non-planar
+/// classifier's `PERIODIC_TOL`).
+pub const PERIODIC_TOL: f64 = 1e-6;
+/// The largest roughness of an invariant circle (the non-planar `CIRCLE_ROUGHNESS`).
+const CIRCLE_ROUGHNESS: f64 = 60.0;
+/// The fewest turns around an invariant circle (the non-planar `TORUS_TURNS`).
+const TORUS_TURNS: f64 = 2.0;
 
 /// A section point in (Δx, Δy, cos Δθ, sin Δθ).
 pub(super) fn embed(x: &[f64]) -> [f64; 4] {
