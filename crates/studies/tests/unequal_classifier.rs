@@ -143,7 +143,14 @@ impl PairModel for Hopf {
 
 #[test]
 fn a_limit_cycle_is_found_and_closes() {
-    let o = ClassifyOptions::default();
+    // Options of unequal swimmers select the section method (the Hopf field has no
+    // reversor either).
+    let o = ClassifyOptions {
+        pair: PairParameters::new(1.1, 1.0).unwrap(),
+        ..ClassifyOptions::default()
+    };
+    use cohesion_studies::classify::planar::reversible::exchange_symmetric;
+    assert!(!exchange_symmetric(&Hopf));
     let c = classify_pair(&Hopf, [0.5, 3.0, 0.3], &o).unwrap();
     assert!(
         matches!(c.class, MotionClass::Braid | MotionClass::ComplexBraid),

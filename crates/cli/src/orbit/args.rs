@@ -10,6 +10,9 @@ use cohesion_studies::orbit::{FamilyOptions, RefineOptions};
 /// Samples per period of the plotted run of `cohesion orbit --plot`.
 pub const SAMPLES_PER_PERIOD: f64 = 200.0;
 
+/// Why `orbit` and `orbit-family` refuse unequal swimmers.
+pub const UNEQUAL: &str = "the orbit refinement and its families (half-period shooting on a reversor's fixed set, which unequal swimmers lack; `cohesion classify` finds their limit cycles)";
+
 /// Arguments of `cohesion orbit`.
 #[derive(Clone, Debug, clap::Args)]
 pub struct OrbitArgs {

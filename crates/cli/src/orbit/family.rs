@@ -28,7 +28,7 @@ struct FamilyJson<'a> {
 
 /// `cohesion orbit-family`.
 pub fn run_family_command(c: &FamilyCommand) -> Result<()> {
-    crate::pairflags::identical_only(&c.pair, super::UNEQUAL)?;
+    crate::pairflags::identical_only(&c.pair, super::args::UNEQUAL)?;
     family_command(&c.family, c.json)
 }
 

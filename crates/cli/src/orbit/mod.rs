@@ -42,12 +42,9 @@ fn check_plot_memory(a: &OrbitArgs) -> Result<()> {
         .map_err(crate::flags::to_cli)
 }
 
-/// Why `orbit` and `orbit-family` refuse unequal swimmers.
-pub const UNEQUAL: &str = "the orbit refinement and its families (half-period shooting on a reversor's fixed set, which unequal swimmers lack; `cohesion classify` finds their limit cycles)";
-
 /// `cohesion orbit`.
 pub fn run(a: &OrbitArgs) -> Result<()> {
-    crate::pairflags::identical_only(&a.pair, UNEQUAL)?;
+    crate::pairflags::identical_only(&a.pair, args::UNEQUAL)?;
     check_plot_memory(a)?;
     if a.nonplanar.given() {
         return nonplanar::run(a);

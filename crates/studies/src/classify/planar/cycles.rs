@@ -10,7 +10,7 @@
 //! So the reduced field is integrated (DOP853, the classifier's tolerances) in
 //! chunks of 100, 200, 400, … to `t_max`, with the events collision, divergence and
 //! the section Σ = {d·ḋ = 0, |d| at a local maximum} (as the non-planar classifier
-//! does, [`crate::classify::nonplanar`]). The section points Pₖ, taken in
+//! does, the non-planar classifier module). The section points Pₖ, taken in
 //! (Δx, Δy, cos Δθ, sin Δθ), are read after each chunk:
 //!
 //! * **periodic with k returns** (k = 1..8): |P_i − P_{i+k}| < `PERIODIC_TOL`·(1 + max|d|)

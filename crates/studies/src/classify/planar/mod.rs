@@ -29,7 +29,8 @@
 //! # Unequal swimmers
 //! For swimmers of different speeds or lengths (`PlanarPair::with_parameters`) the
 //! exchange is not a symmetry and R, M∘R are not reversors ([`reversible`] checks the
-//! identity F(Rq) = −DR F(q) for the model at hand). Criteria 3–4 are replaced by the
+//! identity F(Rq) = −DR F(q)); `ClassifyOptions::pair` other than identical (which
+//! must describe the model) selects the section method. Criteria 3–4 are replaced by the
 //! Poincaré section of the maxima of the separation (`cycles.rs`): convergence of the
 //! section points to a periodic point of the return map (a limit cycle), or
 //! `quasi-periodic` / `undetermined` at `t_max`; criteria 1, 2, 5 are unchanged.
@@ -105,8 +106,9 @@ pub fn classify_pair<P: PairModel>(
     if q0[0] == 0.0 && wrap_angle(q0[2]).abs() == std::f64::consts::PI {
         return line::classify(field, contact, q0[1], radius, residual, o);
     }
-    // Unequal swimmers: no reversor, the section method (`cycles.rs`).
-    if !reversible::exchange_symmetric(&field) {
+    // Unequal swimmers (`o.pair`, which must describe the model): no reversor, the
+    // section method (`cycles.rs`); `reversible` checks the premise.
+    if !o.pair.is_identical() {
         return cycles::classify(field, contact, q0, radius, residual, o);
     }
     let (crossings, evals) = match returns::two_returns(field, contact, q0, radius, residual, o)? {
@@ -136,6 +138,6 @@ pub fn classify_model(
     q: [f64; 3],
     o: &ClassifyOptions,
 ) -> Result<Classification> {
-    crate::classify::check_pair_model(model, o.pair)?;
+    super::options::check_pair_model(model, o.pair)?;
     crate::with_pair!(model, o.pair, pair => classify_pair(&pair, q, o))
 }
