@@ -10,6 +10,9 @@ use cohesion_studies::orbit::{FamilyOptions, RefineOptions};
 /// Samples per period of the plotted run of `cohesion orbit --plot`.
 pub const SAMPLES_PER_PERIOD: f64 = 200.0;
 
+/// Why `orbit` and `orbit-family` refuse unequal swimmers.
+pub const UNEQUAL: &str = "the orbit refinement and its families (half-period shooting on a reversor's fixed set, which unequal swimmers lack; `cohesion classify` finds their limit cycles)";
+
 /// Arguments of `cohesion orbit`.
 #[derive(Clone, Debug, clap::Args)]
 pub struct OrbitArgs {
@@ -44,6 +47,10 @@ pub struct OrbitArgs {
     /// Also the stability of the (planar, 3d) orbit to out-of-plane tilts.
     #[arg(long)]
     pub transverse: bool,
+    /// Swimmer 2's speed and length ratios: 1 only (the refinement shoots on the
+    /// fixed set of a reversor, which unequal swimmers do not have).
+    #[command(flatten)]
+    pub pair: crate::pairflags::PairFlags,
 }
 
 impl OrbitArgs {
@@ -118,6 +125,9 @@ pub struct FamilyCommand {
     /// The family.
     #[command(flatten)]
     pub family: FamilyArgs,
+    /// Swimmer 2's speed and length ratios: 1 only (as for `orbit`).
+    #[command(flatten)]
+    pub pair: crate::pairflags::PairFlags,
     /// Print the family as JSON (members with their period, multipliers and class,
     /// and the summary).
     #[arg(long)]

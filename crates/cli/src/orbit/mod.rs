@@ -44,6 +44,7 @@ fn check_plot_memory(a: &OrbitArgs) -> Result<()> {
 
 /// `cohesion orbit`.
 pub fn run(a: &OrbitArgs) -> Result<()> {
+    crate::pairflags::identical_only(&a.pair, args::UNEQUAL)?;
     check_plot_memory(a)?;
     if a.nonplanar.given() {
         return nonplanar::run(a);
