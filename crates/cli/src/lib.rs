@@ -35,6 +35,7 @@ pub mod plot;
 pub mod points_file;
 pub mod progress;
 pub mod report;
+pub mod report_unequal;
 pub mod sampling;
 pub mod school;
 pub mod schoolbench;

@@ -70,6 +70,7 @@ pub fn markdown(r: &StabilityReport) -> Result<String> {
     orbits(&mut md, r)?;
     connections(&mut md, r)?;
     volume(&mut md, r)?;
+    crate::report_unequal::section(&mut md, r)?;
     writeln!(
         md,
         "\nMethods, tolerances and their checks: `docs/methods.md`; conventions: `docs/model.md`."

@@ -101,6 +101,16 @@ impl Geometry {
     }
 }
 
+/// The general kinematics as [`PairKinematics`].
+fn to_pair(k: unequal::Kin<f64>) -> PairKinematics {
+    PairKinematics {
+        v1: k.v1.into(),
+        v2: k.v2.into(),
+        omega1: k.w1,
+        omega2: k.w2,
+    }
+}
+
 const N1: Vector2<f64> = Vector2::new(0.0, 1.0);
 const T1: Vector2<f64> = Vector2::new(-1.0, 0.0);
 
@@ -133,7 +143,7 @@ impl<K: Kernel> PlanarPair<K> {
     /// body frame.
     pub fn kinematics(&self, q: &[f64; 3]) -> PairKinematics {
         if !self.params.is_identical() {
-            return self.unequal(q).1.to_pair();
+            return to_pair(self.unequal(q).1);
         }
         let g = Geometry::new(q);
         let [kff, kfb, kbf, kbb] = g.r.map(|r| K::velocity(&r));
@@ -154,7 +164,7 @@ impl<K: Kernel> PlanarPair<K> {
     pub fn field_and_kinematics(&self, q: &[f64; 3]) -> ([f64; 3], PairKinematics) {
         if !self.params.is_identical() {
             let (f, k) = self.unequal(q);
-            return (f, k.to_pair());
+            return (f, to_pair(k));
         }
         let g = Geometry::new(q);
         let [kff, kfb, kbf, kbb] = g.r.map(|r| K::velocity(&r));

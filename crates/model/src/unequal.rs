@@ -26,7 +26,6 @@
 use crate::dual::{Dual, Real};
 use crate::kernel::Kernel;
 use crate::parameters::PairParameters;
-use crate::planar::PairKinematics;
 
 type V2<T> = [T; 2];
 
@@ -92,7 +91,7 @@ fn pow_p_minus_1<K: Kernel, T: Real>(lambda: T) -> T {
     }
 }
 
-/// Body-frame kinematics over [`Real`] (see [`PairKinematics`]).
+/// Body-frame kinematics over [`Real`] (as `planar::PairKinematics`).
 #[derive(Clone, Copy, Debug)]
 pub struct Kin<T> {
     /// Swimmer 1's centre velocity.
@@ -103,18 +102,6 @@ pub struct Kin<T> {
     pub w1: T,
     /// Swimmer 2's angular velocity.
     pub w2: T,
-}
-
-impl Kin<f64> {
-    /// As [`PairKinematics`].
-    pub fn to_pair(self) -> PairKinematics {
-        PairKinematics {
-            v1: self.v1.into(),
-            v2: self.v2.into(),
-            omega1: self.w1,
-            omega2: self.w2,
-        }
-    }
 }
 
 /// F(q), ∂F/∂q (`jac[i][j] = ∂Fᵢ/∂qⱼ`) and [∂F/∂u, ∂F/∂λ] at the parameters `p`, by

@@ -30,6 +30,7 @@ pub mod pair;
 mod pair_model;
 pub mod progress;
 pub mod report;
+pub mod report_unequal;
 pub mod school;
 pub mod simulate;
 pub mod sweep;

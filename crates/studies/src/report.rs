@@ -105,6 +105,10 @@ pub struct StabilityReport {
     pub heteroclinic: ReportConnections,
     /// The class fractions.
     pub volume: VolumeFractions,
+    /// Unequal swimmers: what a small difference in speed or length does to the
+    /// equilibria and the cohesive set (source–sink models only).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub unequal: Option<crate::report_unequal::UnequalSection>,
 }
 
 /// The stability report of `pair` (of `model`).
@@ -140,6 +144,10 @@ pub fn report_pair<P: PairModel + Jacobian>(
             branches,
         },
         volume: volume(model, &options, o)?,
+        unequal: match model {
+            ModelKind::Ring => None,
+            _ => Some(crate::report_unequal::unequal_section(model, o.quick)?),
+        },
     })
 }
 
