@@ -59,8 +59,8 @@ pub fn section(md: &mut String, r: &StabilityReport) -> Result<()> {
         .iter()
         .flat_map(|d| {
             crate::sweep_files::by_name(&d.counts)
-                .into_iter()
-                .map(|(k, _)| k.to_string())
+                .into_keys()
+                .map(|k| k.to_string())
         })
         .collect::<std::collections::BTreeSet<_>>()
         .into_iter()
@@ -83,9 +83,9 @@ pub fn section(md: &mut String, r: &StabilityReport) -> Result<()> {
             .map(|d| {
                 let total = d.counts.total.max(1) as f64;
                 let n = crate::sweep_files::by_name(&d.counts)
-                    .into_iter()
-                    .find(|(k, _)| k == name)
-                    .map_or(0, |(_, n)| n);
+                    .get(name.as_str())
+                    .copied()
+                    .unwrap_or(0);
                 format!("{:.4}", n as f64 / total)
             })
             .collect();
