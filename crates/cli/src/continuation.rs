@@ -90,10 +90,7 @@ pub fn options(a: &ContinueArgs) -> Result<ContinueOptions> {
         )
     })?;
     let p = a.pair.parameters()?;
-    let (continued, other) = match parameter {
-        PairParameter::SpeedRatio => (p.speed_ratio, p.length_ratio),
-        PairParameter::LengthRatio => (p.length_ratio, p.speed_ratio),
-    };
+    let (continued, other) = (parameter.of(&p), parameter.other().of(&p));
     if continued != 1.0 {
         bail!(
             "--{} conflicts with --parameter {}: the continued ratio runs from --at to --to",

@@ -68,10 +68,7 @@ impl ContinueOptions {
         self.parameter
             .with(&any, self.to)
             .map_err(|_| invalid_ratio("to", self.to))?;
-        let other = match self.parameter {
-            PairParameter::SpeedRatio => PairParameter::LengthRatio,
-            PairParameter::LengthRatio => PairParameter::SpeedRatio,
-        };
+        let other = self.parameter.other();
         other.with(&any, self.other)?;
         if self.from == self.to {
             return Err(StudyError::invalid("to", self.to, "different from `from`"));

@@ -9,7 +9,6 @@ use cohesion_model::{Contact, Kernel, Kernel2d, Kernel3d, ModelKind, PairModel, 
 use super::field::PairInParameter;
 use super::options::ContinueOptions;
 use crate::error::{Result, StudyError};
-use crate::pair::PairParameter;
 
 /// A continued branch of the pair, with what it was computed from.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
@@ -42,10 +41,7 @@ pub fn continue_pair(model: ModelKind, o: &ContinueOptions) -> Result<PairBranch
 }
 
 fn run<K: Kernel>(model: ModelKind, o: &ContinueOptions) -> Result<PairBranch> {
-    let other = match o.parameter {
-        PairParameter::SpeedRatio => PairParameter::LengthRatio,
-        PairParameter::LengthRatio => PairParameter::SpeedRatio,
-    };
+    let other = o.parameter.other();
     let base = o
         .parameter
         .with(&other.with(&PairParameters::IDENTICAL, o.other)?, o.from)?;

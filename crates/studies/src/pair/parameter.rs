@@ -40,6 +40,14 @@ impl PairParameter {
         }
     }
 
+    /// The other ratio (held fixed while this one varies).
+    pub fn other(self) -> PairParameter {
+        match self {
+            PairParameter::SpeedRatio => PairParameter::LengthRatio,
+            PairParameter::LengthRatio => PairParameter::SpeedRatio,
+        }
+    }
+
     /// Its value in `p`.
     pub fn of(self, p: &PairParameters) -> f64 {
         match self {
