@@ -325,7 +325,10 @@ impl<M: Map + ?Sized> Solver<M> for PseudoArclength {
         let after = self.tests(&c.y, &c.tangent, c.det);
         let mut found: Vec<(f64, SpecialKind)> = Vec::new();
         for (k, ((kind, a), (_, b))) in before.iter().zip(after.iter()).enumerate() {
-            if (*a > 0.0) != (*b > 0.0) && *a != 0.0 {
+            // A box test counts only on the way out: a start on the boundary (its
+            // corrected μ a rounding error outside) does not end the curve.
+            let entering = matches!(kind, SpecialKind::Boundary { .. }) && *a <= 0.0;
+            if (*a > 0.0) != (*b > 0.0) && *a != 0.0 && !entering {
                 let psi = |sigma: f64| -> f64 {
                     match self.correct(map, &st.x, &st.t, sigma) {
                         Some(cc) => self.tests(&cc.y, &cc.tangent, cc.det)[k].1,

@@ -96,6 +96,10 @@ pub struct SimulateArgs {
     /// Print a JSON summary on stdout.
     #[arg(long)]
     pub json: bool,
+    /// Swimmer 2's speed and length ratios (a pair given by --dx/--dy; a swimmer
+    /// file gives each swimmer's own `speed` and `length`).
+    #[command(flatten)]
+    pub pair: crate::pairflags::PairFlags,
 }
 
 impl RunArgs {
@@ -143,7 +147,13 @@ impl From<&RunOptions> for RunArgs {
 
 /// The configuration given by the flags of `cohesion simulate`.
 pub fn initial(a: &SimulateArgs) -> Result<Initial> {
+    let pair = a.pair.parameters()?;
     if let Some(path) = &a.swimmers {
+        if !pair.is_identical() {
+            bail!(
+                "--speed-ratio/--length-ratio set swimmer 2 of a pair; with --swimmers give each swimmer's `speed` and `length` in the file"
+            );
+        }
         let file = swimmer_file::read(path)?;
         let model = a.model.or(file.model).unwrap_or(ModelKind::ThreeD);
         return Ok(Initial::swimmers(
@@ -164,12 +174,21 @@ pub fn initial(a: &SimulateArgs) -> Result<Initial> {
             bail!("--dtheta is planar; a non-planar pair takes --dalpha and --dbeta (degrees)");
         }
         let p = a.nonplanar.paper(dx, dy);
-        Ok(Initial::nonplanar(model, [p[0], p[1], p[2]], p[3], p[4])?)
+        Ok(Initial::nonplanar(model, [p[0], p[1], p[2]], p[3], p[4])?
+            .with_pair(pair)
+            .map_err(ratio_flags)?)
     } else {
         let dtheta = a.dtheta.unwrap_or(0.0);
         crate::angle::warn_radians("--dtheta", dtheta);
-        Ok(Initial::planar(model, [dx, dy, dtheta])?)
+        Ok(Initial::planar(model, [dx, dy, dtheta])?
+            .with_pair(pair)
+            .map_err(ratio_flags)?)
     }
+}
+
+/// Names the flags of a refused pair of ratios.
+fn ratio_flags(e: cohesion_studies::StudyError) -> anyhow::Error {
+    anyhow::anyhow!("--speed-ratio/--length-ratio: {e}")
 }
 
 /// Refuses, before any work, a run whose samples of `len` components exceed the

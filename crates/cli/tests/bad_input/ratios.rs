@@ -7,6 +7,24 @@ use crate::run::{Case, bad};
 /// The cases.
 pub const CASES: &[Case] = &[
     bad(
+        &["simulate", "--dx", "1", "--dy", "1", "--speed-ratio", "0"],
+        &["--speed-ratio", "0"],
+    ),
+    bad(
+        &[
+            "simulate",
+            "--model",
+            "ring",
+            "--dx",
+            "1",
+            "--dy",
+            "1",
+            "--length-ratio",
+            "1.5",
+        ],
+        &["--length-ratio", "1.5", "ring"],
+    ),
+    bad(
         &["classify", "--dx", "1", "--dy", "1", "--speed-ratio", "0"],
         &["--speed-ratio", "0"],
     ),

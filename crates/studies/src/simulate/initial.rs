@@ -3,7 +3,9 @@
 //! (`cohesion_model::pack`: per swimmer its centre, then its orientation).
 
 use cohesion_model::nalgebra::SVector;
-use cohesion_model::{ModelError, ModelKind, Species, Swimmer, nonplanar_pair, pack, planar_pair};
+use cohesion_model::{
+    ModelError, ModelKind, PairParameters, Species, Swimmer, nonplanar_pair, pack, planar_pair,
+};
 
 use crate::error::{Result, StudyError};
 
@@ -87,6 +89,32 @@ impl Initial {
                 "{model}: Δx = {}, Δy = {}, Δz = {}, Δα = {alpha_deg}°, Δβ = {beta_deg}°",
                 d[0], d[1], d[2]
             ),
+        })
+    }
+
+    /// The pair with swimmer 2 of speed ratio u and length ratio λ (`p`; swimmer 1
+    /// is the reference, `docs/model.md`, "Unequal swimmers"). Identical ratios leave
+    /// the configuration as it is; other ratios need a 3d or 2d pair.
+    pub fn with_pair(self, p: PairParameters) -> Result<Self> {
+        if p.is_identical() {
+            return Ok(self);
+        }
+        if self.model == ModelKind::Ring || self.count != 2 || self.species.is_some() {
+            return Err(StudyError::invalid(
+                "pair parameters",
+                format!("u = {}, λ = {}", p.speed_ratio, p.length_ratio),
+                "a 3d or 2d pair of reference swimmers (the ring model takes no speed or length; an N-swimmer file gives its own)",
+            ));
+        }
+        let other = Species::new(1, p.speed_ratio, p.length_ratio)?;
+        let label = format!(
+            "{}, u = {}, λ = {}",
+            self.label, p.speed_ratio, p.length_ratio
+        );
+        Ok(Initial {
+            species: Some(vec![Species::UNIT, other]),
+            label,
+            ..self
         })
     }
 
