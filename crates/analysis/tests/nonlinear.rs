@@ -146,3 +146,25 @@ fn pitchfork_branch_point_is_located_and_switched() {
         assert!((q.x[1] - q.x[0] * q.x[0]).abs() < 1e-12, "{:?}", q.x);
     }
 }
+
+#[test]
+fn a_start_a_rounding_error_outside_the_box_is_not_an_exit() {
+    // The circle x² + y² = r² in the box |y| ≤ 1, started at y = 1 + 4ε (a corrected
+    // start can land there) and heading inside: the curve runs down to y = −1, where
+    // it leaves the box at x = √(r² − 1).
+    let r: f64 = 1.5;
+    let y0 = 1.0 + 4.0 * f64::EPSILON;
+    let opts = ContinuationOptions {
+        step: 0.05,
+        max_step: 0.1,
+        lower: vec![f64::NEG_INFINITY, -1.0],
+        upper: vec![f64::INFINITY, 1.0],
+        ..Default::default()
+    };
+    let x0 = (r * r - y0 * y0).sqrt();
+    let c = continue_curve(&Circle { r }, &[x0, y0], &[0.0, -1.0], &opts).unwrap();
+    assert_eq!(c.stop, ContinuationStop::LeftBox);
+    let last = c.points.last().unwrap();
+    assert!((last.x[1] + 1.0).abs() < 1e-10, "{:?}", last.x);
+    assert!((last.x[0] - (r * r - 1.0).sqrt()).abs() < 1e-10, "{:?}", last.x);
+}
