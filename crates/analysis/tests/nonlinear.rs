@@ -166,5 +166,9 @@ fn a_start_a_rounding_error_outside_the_box_is_not_an_exit() {
     assert_eq!(c.stop, ContinuationStop::LeftBox);
     let last = c.points.last().unwrap();
     assert!((last.x[1] + 1.0).abs() < 1e-10, "{:?}", last.x);
-    assert!((last.x[0] - (r * r - 1.0).sqrt()).abs() < 1e-10, "{:?}", last.x);
+    assert!(
+        (last.x[0] - (r * r - 1.0).sqrt()).abs() < 1e-10,
+        "{:?}",
+        last.x
+    );
 }

@@ -1,4 +1,4 @@
-//! Unequal swimmers through `classify` and `phase`: ratios of 1 give the bytes of the
+//! Unequal swimmers through `classify`, `phase`, `simulate` and `orbit`: ratios of 1 give the bytes of the
 //! runs without the flags; other ratios are recorded in the sidecar and the `--json`
 //! summary, and a resume with other ratios is refused.
 
@@ -93,4 +93,78 @@ fn unequal_ratios_are_recorded_and_a_resume_with_others_is_refused() {
     }
     ok(&phase(&["--speed-ratio", "1.1", "--resume"], &part));
     assert_eq!(read(&part), read(&out));
+}
+
+#[test]
+fn orbit_refines_an_isolated_cycle_and_simulate_draws_it() {
+    // A saddle cycle of the 2D pair at u = 0.5, λ = 1.49 (docs/unequal.md), from a
+    // rounded guess; the plotted run of `--plot` is the lab-frame pair with the
+    // ratios (simulate's path), which must return to the cycle's reduced state.
+    let svg = tmp("cycle.svg");
+    let args = [
+        "orbit",
+        "--model",
+        "2d",
+        "--speed-ratio",
+        "0.5",
+        "--length-ratio",
+        "1.49",
+        "--dx",
+        "0.9465",
+        "--dy",
+        "0.8129",
+        "--dtheta=-1.4331",
+        "--period",
+        "1.3",
+        "--json",
+        "--plot",
+        svg.to_str().unwrap(),
+        "--periods",
+        "1",
+    ];
+    let c = ok(&run(&args));
+    assert_eq!(c["stability"], "saddle");
+    let period = c["period"].as_f64().unwrap();
+    assert!((period - 1.307167224609).abs() < 1e-8, "{period}");
+    assert!(std::fs::metadata(&svg).unwrap().len() > 1000);
+    let q: Vec<f64> = (0..3).map(|i| c["state"][i].as_f64().unwrap()).collect();
+    let t = format!("{period}");
+    let (dx, dy, dth) = (
+        format!("{}", q[0]),
+        format!("{}", q[1]),
+        format!("{}", q[2]),
+    );
+    let sim = [
+        "simulate",
+        "--model",
+        "2d",
+        "--speed-ratio",
+        "0.5",
+        "--length-ratio",
+        "1.49",
+        "--dx",
+        &dx,
+        "--dy",
+        &dy,
+        "--dtheta",
+        &dth,
+        "--t-end",
+        &t,
+        "--rtol",
+        "1e-12",
+        "--atol",
+        "1e-14",
+        "--json",
+    ];
+    let s = ok(&run(&sim));
+    assert_eq!(s["outcome"], "end_time", "{s}");
+    let end = &s["final_reduced"];
+    for i in 0..3 {
+        let v = end[i].as_f64().unwrap_or(f64::NAN);
+        assert!((v - q[i]).abs() < 1e-7, "reduced end {end} vs {q:?}");
+    }
+    // Families are for identical swimmers; the refusal names the flag.
+    let f = run(&["orbit-family", "--from", "1,1,0", "--speed-ratio", "1.1"]);
+    assert_eq!(f.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&f.stderr).contains("--speed-ratio 1.1"));
 }

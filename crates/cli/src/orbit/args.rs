@@ -10,8 +10,8 @@ use cohesion_studies::orbit::{FamilyOptions, RefineOptions};
 /// Samples per period of the plotted run of `cohesion orbit --plot`.
 pub const SAMPLES_PER_PERIOD: f64 = 200.0;
 
-/// Why `orbit` and `orbit-family` refuse unequal swimmers.
-pub const UNEQUAL: &str = "the orbit refinement and its families (half-period shooting on a reversor's fixed set, which unequal swimmers lack; `cohesion classify` finds their limit cycles)";
+/// Why `orbit-family` refuses unequal swimmers.
+pub const UNEQUAL: &str = "families of orbits (the cycles of unequal swimmers are isolated: `cohesion orbit --speed-ratio` refines one, `cohesion continue --orbit` continues it in a ratio)";
 
 /// Arguments of `cohesion orbit`.
 #[derive(Clone, Debug, clap::Args)]
@@ -47,10 +47,14 @@ pub struct OrbitArgs {
     /// Also the stability of the (planar, 3d) orbit to out-of-plane tilts.
     #[arg(long)]
     pub transverse: bool,
-    /// Swimmer 2's speed and length ratios: 1 only (the refinement shoots on the
-    /// fixed set of a reversor, which unequal swimmers do not have).
+    /// Swimmer 2's speed and length ratios: other than 1, the isolated cycle of the
+    /// unequal pair by full-period shooting (no reversor is left).
     #[command(flatten)]
     pub pair: crate::pairflags::PairFlags,
+    /// Unequal swimmers: a guess of the cycle's period (default: the classifier's
+    /// cycle through the guess, or the motion's first return).
+    #[arg(long, allow_hyphen_values = true)]
+    pub period: Option<f64>,
 }
 
 impl OrbitArgs {

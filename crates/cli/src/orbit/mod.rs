@@ -1,8 +1,9 @@
 //! `cohesion orbit` and `cohesion orbit-family`: relative periodic orbits and their
-//! families (the studies are `cohesion_studies::orbit`; the non-planar command is in
+//! families (unequal swimmers' isolated cycles in [`cycle`]) (the studies are `cohesion_studies::orbit`; the non-planar command is in
 //! [`nonplanar`], the tilt-stability output in [`crate::transverse`]).
 
 mod args;
+mod cycle;
 mod family;
 mod nonplanar;
 
@@ -44,8 +45,16 @@ fn check_plot_memory(a: &OrbitArgs) -> Result<()> {
 
 /// `cohesion orbit`.
 pub fn run(a: &OrbitArgs) -> Result<()> {
-    crate::pairflags::identical_only(&a.pair, args::UNEQUAL)?;
+    let p = a.pair.parameters()?;
     check_plot_memory(a)?;
+    if !p.is_identical() {
+        return cycle::run(a, p);
+    }
+    if let Some(t) = a.period {
+        anyhow::bail!(
+            "--period {t}: a period guess is for the cycles of unequal swimmers (--speed-ratio, --length-ratio); the symmetric refinement finds its own"
+        );
+    }
     if a.nonplanar.given() {
         return nonplanar::run(a);
     }

@@ -18,4 +18,4 @@ pub use nonplanar::{
     NonPlanarClassification, PaperParameters, classify_nonplanar, paper_state, planar_of,
 };
 pub use options::{ClassifyOptions, check_pair, check_pair_model};
-pub use planar::{Classification, classify, classify_model, classify_pair};
+pub use planar::{Classification, classify, classify_model, classify_pair, classify_periodic};

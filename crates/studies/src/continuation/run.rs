@@ -3,7 +3,6 @@
 use cohesion_analysis::bifurcation::{
     Branch, BranchOptions, CycleOptions, continue_cycles, continue_equilibria,
 };
-use cohesion_analysis::{Dop853, IntegrateOptions, Sampling, integrate};
 use cohesion_model::{Contact, Kernel, Kernel2d, Kernel3d, ModelKind, PairModel, PairParameters};
 
 use super::field::PairInParameter;
@@ -59,7 +58,7 @@ fn run<K: Kernel>(model: ModelKind, o: &ContinueOptions) -> Result<PairBranch> {
     let branch = if o.orbit {
         let period = match o.period {
             Some(t) => t,
-            None => first_return(&field.pair(o.from), o.start)?,
+            None => crate::orbit::first_return(&field.pair(o.from), o.start)?,
         };
         let mut co = CycleOptions::default();
         let tol = co.branch.continuation.tol;
@@ -107,34 +106,4 @@ fn cut<K: Kernel>(
         branch,
         stop,
     }
-}
-
-/// A period guess: the first local minimum of |q(t) − q₀| below a tenth of the
-/// largest distance reached before it (the motion's first return near its start).
-fn first_return<P: PairModel>(pair: &P, q0: [f64; 3]) -> Result<f64> {
-    let mut s = Dop853::with_tolerances(1e-10, 1e-12)?;
-    let opts = IntegrateOptions {
-        max_steps: 1_000_000,
-        sampling: Sampling::Every(0.01),
-    };
-    let tr = integrate(pair, &mut s, 0.0, &q0, 500.0, &[], opts)?;
-    let dist: Vec<f64> = (0..tr.len())
-        .map(|k| {
-            (0..3)
-                .map(|i| (tr.state(k)[i] - q0[i]).powi(2))
-                .sum::<f64>()
-                .sqrt()
-        })
-        .collect();
-    let mut far = 0.0f64;
-    for k in 1..dist.len().saturating_sub(1) {
-        far = far.max(dist[k]);
-        if dist[k] <= dist[k - 1] && dist[k] <= dist[k + 1] && dist[k] < 0.1 * far {
-            return Ok(tr.t[k]);
-        }
-    }
-    Err(StudyError::failed(
-        "period",
-        "the motion from the start does not return near it within t = 500: give a period guess",
-    ))
 }

@@ -15,6 +15,11 @@
 //! directions), and the size of the Jordan block, read from the ranks, says how far
 //! numerical error may split them (`Floquet::unit_multiplier_tolerance`).
 //!
+//! Unequal swimmers have no reversor: their periodic orbits are isolated cycles,
+//! refined by full-period shooting ([`refine_cycle`], [`CycleReport`]) and typed by
+//! their two non-trivial multipliers; they have no family at fixed ratios, and are
+//! continued in a ratio instead (`crate::continuation`).
+//!
 //! Non-planar orbits ([`refine_nonplanar`]) are relative periodic orbits of the 4D
 //! reduced space, φ_T(x₀) = R_y(φ) x₀ in the S¹-lift, whose lab drift is a screw
 //! ([`Screw`]); the tilt stability of planar orbits is [`transverse`].
@@ -22,6 +27,7 @@
 //! Angles are in radians in every field (a field in degrees ends in `_deg`);
 //! multipliers are [re, im].
 
+mod cycle;
 mod drift;
 mod family;
 mod nonplanar;
@@ -34,6 +40,9 @@ mod shooting;
 pub mod transverse;
 
 pub use cohesion_model::symmetry::FixedSet;
+pub use cycle::{
+    CycleReport, CycleStability, cycle_type, first_return, refine_cycle, refine_cycle_model,
+};
 pub use drift::{Drift, drift, mirror_defect};
 pub use family::{Family, FamilySummary, Member, family, family_model, family_pair};
 pub use nonplanar::{NonPlanarOrbitReport, refine_nonplanar};

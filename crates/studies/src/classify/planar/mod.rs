@@ -131,6 +131,21 @@ pub fn classify_pair<P: PairModel>(
     Ok(c)
 }
 
+/// The class of a known relative periodic orbit through `q0` of period `period`
+/// (a refined limit cycle of unequal swimmers, say): the classifier's lab-frame
+/// evidence over the period and its image under the drift (`evidence.rs`).
+pub fn classify_periodic<P: PairModel>(
+    model: &P,
+    q0: [f64; 3],
+    period: f64,
+    o: &ClassifyOptions,
+) -> Result<Classification> {
+    crate::error::positive("period", period)?;
+    let residual = model.field(&q0).iter().map(|v| v * v).sum::<f64>().sqrt();
+    let why = "a refined relative periodic orbit";
+    evidence::evidence(*model, q0, period, vec![0.0, period], residual, why, o)
+}
+
 /// Classifies for a run-time model choice, with swimmer 2's speed and length ratios
 /// `o.pair` (identical by default; the rings take identical swimmers only).
 pub fn classify_model(
