@@ -526,7 +526,7 @@ fn orbit_commands_report_and_plot() {
         String::from_utf8_lossy(&out.stderr)
     );
     let text = std::fs::read_to_string(&csv).unwrap();
-    assert!(text.starts_with("member,u,dx,dy,dtheta,period,kind\n") && text.lines().count() > 10);
+    assert!(text.starts_with("member,u,dx,dy,dtheta,period,kind,m1_re,m1_im,m2_re,m2_im,m3_re,m3_im,stability,special\n") && text.lines().count() > 10);
     rejects(&["orbit", "--dx", "5", "--dy", "0.5"], "no periodic orbit");
     rejects(&["orbit-family", "--from", "1,1"], "three values");
 }

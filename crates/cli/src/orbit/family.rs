@@ -39,7 +39,7 @@ fn family_command(a: &FamilyArgs, json: bool) -> Result<()> {
         crate::transverse::require_3d(a.model)?;
     }
     let o = FamilyOptions {
-        multipliers: json,
+        multipliers: true,
         ..a.options()?
     };
     let f = cohesion_studies::orbit::family_model(a.model, from, &o)?;
@@ -95,10 +95,14 @@ pub fn write_files(
     Ok(())
 }
 
-/// The family as CSV: `member,u,dx,dy,dtheta,period,kind` (members from 0), and the
+/// The family as CSV: `member,u,dx,dy,dtheta,period,kind`, the multipliers
+/// `m1_re,m1_im,m2_re,m2_im,m3_re,m3_im` (by decreasing modulus), `stability` and
+/// `special` (empty where not computed or not special; members from 0), and the
 /// tilt columns of [`crate::transverse::CSV_COLUMNS`] with `--transverse`.
 fn family_csv(members: &[Member], transverse: Option<&[TransverseOrbit]>) -> String {
-    let mut s = String::from("member,u,dx,dy,dtheta,period,kind");
+    let mut s = String::from(
+        "member,u,dx,dy,dtheta,period,kind,m1_re,m1_im,m2_re,m2_im,m3_re,m3_im,stability,special",
+    );
     if transverse.is_some() {
         s.push(',');
         s.push_str(crate::transverse::CSV_COLUMNS);
@@ -114,6 +118,18 @@ fn family_csv(members: &[Member], transverse: Option<&[TransverseOrbit]>) -> Str
             N(m.period),
             m.kind
         ));
+        for i in 0..3 {
+            match m.multipliers.as_ref().and_then(|v| v.get(i)) {
+                Some(z) => s.push_str(&format!(",{},{}", N(z[0]), N(z[1]))),
+                None => s.push_str(",,"),
+            }
+        }
+        let text = |v: Option<String>| v.unwrap_or_default();
+        s.push_str(&format!(
+            ",{},{}",
+            text(m.stability.map(|v| v.to_string())),
+            text(m.special.map(|v| v.to_string()))
+        ));
         if let Some(t) = transverse.and_then(|t| t.get(k)) {
             s.push(',');
             s.push_str(&crate::transverse::csv_row(t));
@@ -126,8 +142,20 @@ fn family_csv(members: &[Member], transverse: Option<&[TransverseOrbit]>) -> Str
 /// One line on the family: members, symmetry, start, periods.
 fn describe_family(f: &Family) -> String {
     let (b, m) = (&f.base, &f.members);
+    let special: Vec<String> = m
+        .iter()
+        .filter_map(|m| {
+            m.special
+                .map(|k| format!("{k} at u = {:.9} (period {:.9})", m.u, m.period))
+        })
+        .collect();
+    let special = if special.is_empty() {
+        "none".to_string()
+    } else {
+        special.join("; ")
+    };
     format!(
-        "{} members of the {:?}-symmetric family through ({:.6}, {:.6}, {:.6}): periods {:.4}..{:.4}",
+        "{} members of the {:?}-symmetric family through ({:.6}, {:.6}, {:.6}): periods {:.4}..{:.4}; special points: {special}",
         m.len(),
         b.symmetry,
         b.state[0],

@@ -30,6 +30,7 @@
 mod cycle;
 mod drift;
 mod family;
+mod members;
 mod nonplanar;
 mod options;
 mod points;
@@ -44,7 +45,8 @@ pub use cycle::{
     CycleReport, CycleStability, cycle_type, first_return, refine_cycle, refine_cycle_model,
 };
 pub use drift::{Drift, drift, mirror_defect};
-pub use family::{Family, FamilySummary, Member, family, family_model, family_pair};
+pub use family::{Family, FamilySummary, family, family_model, family_pair};
+pub use members::{FamilySpecial, Member};
 pub use nonplanar::{NonPlanarOrbitReport, refine_nonplanar};
 pub use options::{FamilyOptions, MAX_FAMILY_MEMBERS, RefineOptions};
 pub use points::{

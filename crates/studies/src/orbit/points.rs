@@ -3,7 +3,7 @@
 use cohesion_analysis::{Dop853, IntegrateOptions, Sampling, integrate};
 use cohesion_model::{Kernel, PairModel, PlanarPair};
 
-use super::family::Member;
+use super::members::Member;
 use crate::error::{Result, positive};
 
 /// Samples per period of [`orbit_points_pair`].

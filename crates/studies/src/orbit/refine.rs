@@ -72,15 +72,7 @@ pub fn refine_pair<P: PairModel + Jacobian>(
     let mut f0 = vec![0.0; 3];
     pair.eval(0.0, &p, &mut f0);
     let fl = floquet(&m, &f0, 1e-6)?;
-    let stability = if fl
-        .multipliers
-        .iter()
-        .all(|z| (z[0].hypot(z[1]) - 1.0).abs() <= fl.unit_multiplier_tolerance)
-    {
-        OrbitStability::NeutralFamily
-    } else {
-        OrbitStability::Unstable
-    };
+    let stability = OrbitStability::of(&fl);
     let period_shear = period_shear(&pair, &p, symmetry, tau, rtol);
     let state = [p[0], p[1], p[2]];
     let drift = drift(

@@ -19,6 +19,23 @@ pub enum OrbitStability {
     Unstable,
 }
 
+impl OrbitStability {
+    /// Neutral when every multiplier of `fl` is within its unit-multiplier tolerance
+    /// of the unit circle, else unstable.
+    pub fn of(fl: &cohesion_analysis::Floquet) -> Self {
+        let tol = fl.unit_multiplier_tolerance;
+        if fl
+            .multipliers
+            .iter()
+            .all(|z| (z[0].hypot(z[1]) - 1.0).abs() <= tol)
+        {
+            OrbitStability::NeutralFamily
+        } else {
+            OrbitStability::Unstable
+        }
+    }
+}
+
 impl std::fmt::Display for OrbitStability {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str(match self {

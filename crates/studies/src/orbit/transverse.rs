@@ -28,7 +28,7 @@ use cohesion_analysis::periodic::flow_with_derivative;
 use cohesion_model::nonplanar::lift;
 use cohesion_model::{Jacobian, NonPlanarPair};
 
-use super::family::Member;
+use super::members::Member;
 use crate::error::{Result, positive};
 
 /// The response of a planar motion to a small tilt (ordered by name, as counted in
