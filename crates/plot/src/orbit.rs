@@ -3,7 +3,9 @@
 //! family.
 
 use cohesion_model::ModelKind;
-use cohesion_studies::orbit::{Family, FixedSet, Member, SampledOrbit, TransverseOrbit};
+use cohesion_studies::orbit::{
+    Family, FamilySpecial, FixedSet, Member, SampledOrbit, TransverseOrbit,
+};
 use plotters::style::RGBColor;
 
 use crate::chart::{Axes, Panel, Series, panels};
@@ -14,13 +16,30 @@ use crate::error::Result;
 /// on (Δx, Δy) and (Δx, Δθ), shaded along the family.
 pub fn family(model: ModelKind, family: &Family, orbits: &[SampledOrbit]) -> Result<String> {
     let (base, members) = (&family.base, &family.members);
-    let period = vec![Series {
+    let mut period = vec![Series {
         name: "period T".into(),
         points: members.iter().map(|m| (m.u, m.period)).collect(),
         colour: RGBColor(0, 114, 178),
         dashed: false,
         markers: false,
     }];
+    // The located special points (fold, period extremum), marked and named.
+    for kind in [FamilySpecial::Fold, FamilySpecial::PeriodExtremum] {
+        let points: Vec<(f64, f64)> = members
+            .iter()
+            .filter(|m| m.special == Some(kind))
+            .map(|m| (m.u, m.period))
+            .collect();
+        if !points.is_empty() {
+            period.push(Series {
+                name: kind.to_string().replace('_', " "),
+                points,
+                colour: RGBColor(213, 94, 0),
+                dashed: false,
+                markers: true,
+            });
+        }
+    }
     let mut xy = Vec::new();
     let mut xt = Vec::new();
     for o in orbits {
