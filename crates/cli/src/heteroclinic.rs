@@ -37,6 +37,9 @@ pub struct HeteroclinicArgs {
     /// Plot the connection(s) over the locus.
     #[arg(long, value_parser = crate::files::svg_path)]
     pub plot: Option<PathBuf>,
+    /// Swimmer 2's speed and length ratios: 1 only (the connections join the Δθ = 0 equilibria of identical swimmers, which unequal swimmers break up; docs/unequal.md).
+    #[command(flatten)]
+    pub pair: crate::pairflags::PairFlags,
 }
 
 impl HeteroclinicArgs {
@@ -50,8 +53,12 @@ impl HeteroclinicArgs {
     }
 }
 
+/// Why `heteroclinic` refuses unequal swimmers.
+const HETEROCLINIC_UNEQUAL: &str = "heteroclinic connections between the Δθ = 0 equilibria of the cohesion boundary (unequal swimmers keep only a few of them, all saddles: docs/unequal.md)";
+
 /// `cohesion heteroclinic`.
 pub fn run(a: &HeteroclinicArgs) -> Result<()> {
+    crate::pairflags::identical_only(&a.pair, HETEROCLINIC_UNEQUAL)?;
     let h = cohesion_studies::pair::heteroclinic::heteroclinic(a.model, &a.options())?;
     if let Some(path) = &a.plot {
         let b = crate::boundary::boundary(a.model, 6.0)?;
@@ -124,6 +131,9 @@ pub struct StateSpaceArgs {
     /// Print the state space (orbits, locus, connection) as JSON on stdout.
     #[arg(long)]
     pub json: bool,
+    /// Swimmer 2's speed and length ratios: 1 only (the figure's family, locus and connection are those of identical swimmers).
+    #[command(flatten)]
+    pub pair: crate::pairflags::PairFlags,
 }
 
 /// `cohesion state-space`: the paper's Fig. 11b. Relative periodic orbits of the
@@ -131,6 +141,10 @@ pub struct StateSpaceArgs {
 /// locus of relative equilibria and a heteroclinic connection between two of its
 /// points, in an oblique projection of (Δx, Δy, Δθ) and on the (Δx, Δθ) plane.
 pub fn run_state_space(a: &StateSpaceArgs) -> Result<()> {
+    crate::pairflags::identical_only(
+        &a.pair,
+        "the state space of Fig. 11b (a family of orbits, the Δθ = 0 locus and a connection)",
+    )?;
     let s = state_space(a.model, &state_space_options(a)?)?;
     if let Some(path) = &a.plot {
         crate::files::write_svg(path, cohesion_plot::pair::state_space(&s))?;

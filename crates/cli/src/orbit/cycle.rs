@@ -26,7 +26,13 @@ pub fn run(a: &OrbitArgs, p: PairParameters) -> Result<()> {
         bail!("--period must be a positive period guess, got {t}");
     }
     let o = a.options()?;
-    let c = refine_cycle_model(a.model, p, [a.dx, a.dy, a.dtheta], a.period, &o)?;
+    let c =
+        refine_cycle_model(a.model, p, [a.dx, a.dy, a.dtheta], a.period, &o).map_err(
+            |e| match a.period {
+                None => anyhow::anyhow!("{e} (--period T)"),
+                Some(_) => e.into(),
+            },
+        )?;
     if let Some(path) = &a.plot {
         let run = cohesion_studies::simulate::RunOptions {
             t_end: a.plot_periods()? * c.period,

@@ -7,6 +7,22 @@ use crate::run::{Case, bad};
 /// The cases.
 pub const CASES: &[Case] = &[
     bad(
+        &["heteroclinic", "--speed-ratio", "1.1"],
+        &["--speed-ratio", "1.1", "identical"],
+    ),
+    bad(
+        &["state-space", "--length-ratio", "0.9"],
+        &["--length-ratio", "0.9", "identical"],
+    ),
+    bad(
+        &["speed", "--length-ratio", "3", "--min-separation", "1.5"],
+        &["--min-separation", "1.5", "contact"],
+    ),
+    bad(
+        &["speed", "--model", "ring", "--speed-ratio", "2"],
+        &["--speed-ratio", "2", "ring"],
+    ),
+    bad(
         &["simulate", "--dx", "1", "--dy", "1", "--speed-ratio", "0"],
         &["--speed-ratio", "0"],
     ),
@@ -129,7 +145,7 @@ pub const CASES: &[Case] = &[
     ),
     bad(
         &["orbit", "--dx", "1", "--dy", "1", "--speed-ratio", "1.1"],
-        &["--speed-ratio", "1.1"],
+        &["collision", "--period"],
     ),
     bad(
         &["orbit-family", "--from", "1,1,0", "--length-ratio", "2"],
