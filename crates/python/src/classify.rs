@@ -9,8 +9,9 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use crate::errors::{study, value};
-use crate::options::{NONPLANAR, finite_each, from_kwargs, on_state, three_d, to_object};
+use crate::options::{NONPLANAR, PLANAR, finite_each, from_kwargs, model, three_d, to_object};
 use crate::run::run;
+use crate::unequal::classify_options;
 
 /// The class names in code order: the motion classes, then `error` (a point whose
 /// classification failed).
@@ -39,24 +40,23 @@ pub fn max_threads() -> usize {
     cohesion_studies::progress::max_threads()
 }
 
-/// Classifies the planar configuration `q` = (Δx, Δy, Δθ): the `Classification` as
-/// a dict.
+/// Classifies the planar configuration `q` = (Δx, Δy, Δθ) of a pair whose swimmer 2
+/// has the speed ratio `speed_ratio` and the length ratio `length_ratio`: the
+/// `Classification` as a dict.
 #[pyfunction]
-#[pyo3(signature = (model_name, q, options=None))]
+#[pyo3(signature = (model_name, q, options=None, speed_ratio=1.0, length_ratio=1.0))]
 pub fn classify<'py>(
     py: Python<'py>,
     model_name: &str,
     q: [f64; 3],
     options: Option<&Bound<'py, PyDict>>,
+    speed_ratio: f64,
+    length_ratio: f64,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let (c, o) = on_state(
-        py,
-        model_name,
-        q,
-        options,
-        ClassifyOptions::validate,
-        classify_model,
-    )?;
+    let m = model(model_name)?;
+    let o = classify_options(py, m, options, speed_ratio, length_ratio)?;
+    finite_each(&PLANAR, &q)?;
+    let c = study(run(py, None, |_| classify_model(m, q, &o))?)?;
     refuse_overlap(c.class, &o)?;
     to_object(py, &c)
 }

@@ -24,6 +24,7 @@
 use pyo3::prelude::*;
 
 mod classify;
+mod continuation;
 mod defaults;
 mod errors;
 mod options;
@@ -33,6 +34,7 @@ mod run;
 mod school;
 mod simulate;
 mod sweep;
+mod unequal;
 
 /// The module `cohesion._core`.
 #[pymodule]
@@ -55,6 +57,10 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(pair::heteroclinic, m)?)?;
     m.add_function(wrap_pyfunction!(orbit::refine_orbit, m)?)?;
     m.add_function(wrap_pyfunction!(orbit::orbit_family, m)?)?;
+    m.add_function(wrap_pyfunction!(unequal::equilibria_search, m)?)?;
+    m.add_function(wrap_pyfunction!(unequal::boundary_edge, m)?)?;
+    m.add_function(wrap_pyfunction!(unequal::refine_cycle, m)?)?;
+    m.add_function(wrap_pyfunction!(continuation::continue_pair, m)?)?;
     m.add_function(wrap_pyfunction!(school::school, m)?)?;
     m.add_function(wrap_pyfunction!(school::milling, m)?)?;
     Ok(())

@@ -13,10 +13,11 @@ use crate::run::run;
 
 /// Simulates from one of: `planar` (Δx, Δy, Δθ), `nonplanar` (Δx, Δy, Δz, Δα°,
 /// Δβ°) or `centres` with `orientations` ((N, d) arrays); `options` are the fields of
-/// `RunOptions`. Returns a dict: `t` (n,), `states` (n, k), `reduced` (n, 3) or None,
+/// `RunOptions`; `speed_ratio` and `length_ratio` are swimmer 2's of a pair. Returns a dict: `t` (n,), `states` (n, k), `reduced` (n, 3) or None,
 /// `events`, `outcome`, `summary`.
 #[pyfunction]
-#[pyo3(signature = (model_name, options=None, planar=None, nonplanar=None, centres=None, orientations=None))]
+#[pyo3(signature = (model_name, options=None, planar=None, nonplanar=None, centres=None, orientations=None, speed_ratio=1.0, length_ratio=1.0))]
+#[allow(clippy::too_many_arguments)]
 pub fn simulate<'py>(
     py: Python<'py>,
     model_name: &str,
@@ -25,19 +26,30 @@ pub fn simulate<'py>(
     nonplanar: Option<[f64; 5]>,
     centres: Option<PyReadonlyArray2<'py, f64>>,
     orientations: Option<PyReadonlyArray2<'py, f64>>,
+    speed_ratio: f64,
+    length_ratio: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
     let m = model(model_name)?;
     let o: RunOptions = from_kwargs(py, options)?;
+    let pair = crate::unequal::ratios(m, speed_ratio, length_ratio)?;
     let initial = match (planar, nonplanar, centres, orientations) {
         (Some(q), None, None, None) => {
             finite_each(&PLANAR, &q)?;
-            study(Initial::planar(m, q))?
+            study(Initial::planar(m, q).and_then(|i| i.with_pair(pair)))?
         }
         (None, Some(p), None, None) => {
             finite_each(&NONPLANAR, &p)?;
-            study(Initial::nonplanar(m, [p[0], p[1], p[2]], p[3], p[4]))?
+            let i = Initial::nonplanar(m, [p[0], p[1], p[2]], p[3], p[4]);
+            study(i.and_then(|i| i.with_pair(pair)))?
         }
-        (None, None, Some(c), Some(n)) => study(Initial::swimmers(m, &specs(&c, &n)?, "arrays"))?,
+        (None, None, Some(c), Some(n)) if pair.is_identical() => {
+            study(Initial::swimmers(m, &specs(&c, &n)?, "arrays"))?
+        }
+        (None, None, Some(_), Some(_)) => {
+            return Err(value(
+                "speed_ratio and length_ratio set swimmer 2 of a pair; N swimmers are identical",
+            ));
+        }
         _ => {
             return Err(value(
                 "give a planar pair, a non-planar pair or centres with orientations",

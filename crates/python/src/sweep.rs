@@ -22,9 +22,10 @@ use crate::run::run;
 /// `periods` and `t_event` (NaN where there is none), `errors` (flat index →
 /// message of a point whose classification failed). With `symmetry` (the default)
 /// one configuration of each symmetry orbit of the points is classified and the
-/// others are filled from it (`cohesion_studies::sweep::symmetry`).
+/// others are filled from it (`cohesion_studies::sweep::symmetry`; for unequal
+/// swimmers, `speed_ratio` and `length_ratio` other than 1, the mirror only).
 #[pyfunction]
-#[pyo3(signature = (model_name, dx, dy, dtheta, threads=None, progress=None, options=None, symmetry=true))]
+#[pyo3(signature = (model_name, dx, dy, dtheta, threads=None, progress=None, options=None, symmetry=true, speed_ratio=1.0, length_ratio=1.0))]
 #[allow(clippy::too_many_arguments)]
 pub fn phase<'py>(
     py: Python<'py>,
@@ -36,10 +37,11 @@ pub fn phase<'py>(
     progress: Option<&Bound<'py, PyAny>>,
     options: Option<&Bound<'py, PyDict>>,
     symmetry: bool,
+    speed_ratio: f64,
+    length_ratio: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
     let m = model(model_name)?;
-    let o: ClassifyOptions = from_kwargs(py, options)?;
-    study(o.validate())?;
+    let o = crate::unequal::classify_options(py, m, options, speed_ratio, length_ratio)?;
     let (xs, ys, ts) = (dx.as_slice()?, dy.as_slice()?, dtheta.as_slice()?);
     let n = grid_size::<[f64; 3], Classification>(&[("dtheta", ts), ("dy", ys), ("dx", xs)])?;
     let mut points = Vec::with_capacity(n);

@@ -17,11 +17,16 @@ Errors: a bad value raises ValueError (the CLI's message, the option named as th
 keyword argument); a computation that failed raises RuntimeError. Results are
 plain dataclasses of NumPy arrays, lists and dicts: they pickle.
 
+Unequal swimmers: the pair studies take ``speed_ratio`` (u = U₂/U₁) and
+``length_ratio`` (λ = ℓ₂/ℓ₁) of swimmer 2 (default 1, identical swimmers;
+``docs/model.md``, "Unequal swimmers"), and :func:`continue_pair` continues an
+equilibrium or an orbit in one of them.
+
 Studies: :func:`simulate`, :func:`simulate_swimmers`, :func:`classify`,
 :func:`classify_nonplanar`, :func:`phase`, :func:`phase_nonplanar`,
 :func:`equilibria`, :func:`boundary`, :func:`heteroclinic`, :func:`speed`,
 :func:`refine_orbit`, :func:`refine_orbit_nonplanar`, :func:`orbit_family`,
-:func:`school`, :func:`milling`; :func:`defaults` gives the library's default options of each, and
+:func:`school`, :func:`milling`, :func:`continue_pair`; :func:`defaults` gives the library's default options of each, and
 :class:`ClassifyOptions`, :class:`SimulateOptions`, :class:`SchoolOptions` type
 their keyword options (every argument is annotated; ``_core.pyi`` is the stub of
 the extension module).
@@ -33,6 +38,7 @@ import inspect
 
 from . import _core
 from .classification import Classification, classify, classify_nonplanar
+from .continuation import ParameterBranch, continue_pair
 from ._options import ClassifyOptions, SchoolOptions, SimulateOptions
 from .inline import SpeedCurve, speed
 from .orbits import NonPlanarOrbit, Orbit, OrbitFamily, orbit_family, refine_orbit, refine_orbit_nonplanar
@@ -40,6 +46,7 @@ from .pair import Boundary, Branch, Connection, Equilibrium, Heteroclinic, bound
 from .sweeps import CLASS_NAMES, NonPlanarDiagram, PhaseDiagram, axis, phase, phase_nonplanar
 from .schools import MillingTable, School, milling, school
 from .simulation import Simulation, simulate, simulate_swimmers
+from .unequal import CohesionEdge, Cycle
 
 __version__: str = _core.__version__
 
@@ -79,7 +86,9 @@ __all__ = [
     "Branch",
     "Classification",
     "ClassifyOptions",
+    "CohesionEdge",
     "Connection",
+    "Cycle",
     "Equilibrium",
     "Heteroclinic",
     "MillingTable",
@@ -87,6 +96,7 @@ __all__ = [
     "NonPlanarOrbit",
     "Orbit",
     "OrbitFamily",
+    "ParameterBranch",
     "PhaseDiagram",
     "School",
     "SchoolOptions",
@@ -98,6 +108,7 @@ __all__ = [
     "boundary",
     "classify",
     "classify_nonplanar",
+    "continue_pair",
     "defaults",
     "equilibria",
     "heteroclinic",

@@ -157,3 +157,14 @@ def short_repr(obj: Any, fields: list[str]) -> str:
         else:
             parts.append(f"{f}={v!r}")
     return f"{type(obj).__name__}({', '.join(parts)})"
+
+
+def ratios(speed_ratio: Any, length_ratio: Any) -> tuple:
+    """Swimmer 2's speed ratio u = U₂/U₁ and length ratio λ = ℓ₂/ℓ₁ as floats (the
+    range, 0.01 to 100, is the library's check, which names the keyword)."""
+    return scalar("speed_ratio", speed_ratio), scalar("length_ratio", length_ratio)
+
+
+def identical(u: float, lam: float) -> bool:
+    """Whether the ratios are those of identical swimmers (both exactly 1)."""
+    return u == 1.0 and lam == 1.0

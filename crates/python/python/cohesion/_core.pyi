@@ -19,8 +19,16 @@ def simulate(
     nonplanar: Optional[list[float]] = None,
     centres: Optional[np.ndarray] = None,
     orientations: Optional[np.ndarray] = None,
+    speed_ratio: float = 1.0,
+    length_ratio: float = 1.0,
 ) -> dict[str, Any]: ...
-def classify(model_name: str, q: list[float], options: Optional[dict[str, Any]] = None) -> dict[str, Any]: ...
+def classify(
+    model_name: str,
+    q: list[float],
+    options: Optional[dict[str, Any]] = None,
+    speed_ratio: float = 1.0,
+    length_ratio: float = 1.0,
+) -> dict[str, Any]: ...
 def classify_nonplanar(model_name: str, p: list[float], options: Optional[dict[str, Any]] = None) -> dict[str, Any]: ...
 def phase(
     model_name: str,
@@ -31,6 +39,8 @@ def phase(
     progress: Optional[Callable[[int, int], Any]] = None,
     options: Optional[dict[str, Any]] = None,
     symmetry: bool = True,
+    speed_ratio: float = 1.0,
+    length_ratio: float = 1.0,
 ) -> dict[str, Any]: ...
 def phase_nonplanar(
     dx: np.ndarray,
@@ -51,6 +61,27 @@ def boundary(model_name: str, options: Optional[dict[str, Any]] = None) -> dict[
 def heteroclinic(model_name: str, options: Optional[dict[str, Any]] = None) -> dict[str, Any]: ...
 def refine_orbit(model_name: str, q: list[float], options: Optional[dict[str, Any]] = None) -> dict[str, Any]: ...
 def orbit_family(model_name: str, q: list[float], options: Optional[dict[str, Any]] = None) -> dict[str, Any]: ...
+def equilibria_search(
+    model_name: str, speed_ratio: float, length_ratio: float, options: Optional[dict[str, Any]] = None
+) -> dict[str, Any]: ...
+def boundary_edge(
+    model_name: str,
+    speed_ratio: float,
+    length_ratio: float,
+    dy: list[float],
+    max_dx: float,
+    tol: float,
+    options: Optional[dict[str, Any]] = None,
+) -> list[dict[str, Any]]: ...
+def refine_cycle(
+    model_name: str,
+    q: list[float],
+    speed_ratio: float,
+    length_ratio: float,
+    period: Optional[float] = None,
+    options: Optional[dict[str, Any]] = None,
+) -> dict[str, Any]: ...
+def continue_pair(model_name: str, options: Optional[dict[str, Any]] = None) -> dict[str, Any]: ...
 def school(
     arrangement: dict[str, Any],
     options: Optional[dict[str, Any]] = None,

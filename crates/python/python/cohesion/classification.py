@@ -6,7 +6,7 @@ from dataclasses import dataclass, field
 from typing import Optional
 
 from . import _core
-from ._common import model_name, paper, scalar, short_repr
+from ._common import model_name, paper, ratios, scalar, short_repr
 from ._options import ClassifyOptions, Unpack
 
 _EVIDENCE = (
@@ -87,20 +87,38 @@ class Classification:
 _COHESIVE = frozenset(_core.cohesive_classes())
 
 
+def _evidence(d: dict, keys: tuple) -> dict:
+    """The evidence fields of `d`, with the ``cycle`` of an unequal pair's periodic
+    class where there is one."""
+    e = {k: d.get(k) for k in keys}
+    if d.get("cycle") is not None:
+        e["cycle"] = d["cycle"]
+    return e
+
+
 def _of(d: dict, keys: tuple, model: str, state: tuple, configuration: dict) -> Classification:
     return Classification(
         motion=d["class"],
         period=d.get("period"),
         t_event=d.get("t_event"),
         reason=d["reason"],
-        evidence={k: d.get(k) for k in keys},
+        evidence=_evidence(d, keys),
         model=model,
         state=state,
         configuration=configuration,
     )
 
 
-def classify(dx: float, dy: float, dtheta: float, *, model: str = "3d", **options: Unpack[ClassifyOptions]) -> Classification:
+def classify(
+    dx: float,
+    dy: float,
+    dtheta: float,
+    *,
+    model: str = "3d",
+    speed_ratio: float = 1.0,
+    length_ratio: float = 1.0,
+    **options: Unpack[ClassifyOptions],
+) -> Classification:
     """Classifies the motion of a planar pair (paper §III).
 
     Args:
@@ -108,6 +126,10 @@ def classify(dx: float, dy: float, dtheta: float, *, model: str = "3d", **option
             origin heading along +y), in body lengths ℓ.
         dtheta: swimmer 2's heading relative to swimmer 1's, radians.
         model: ``"3d"`` (kernel r/|r|³), ``"2d"`` (r/|r|²) or ``"ring"`` (vortex rings).
+        speed_ratio, length_ratio: swimmer 2's speed u = U₂/U₁ and length
+            λ = ℓ₂/ℓ₁ relative to swimmer 1's, each 0.01 to 100 (1: identical
+            swimmers; other than 1: the 3d or 2d model, the section method of
+            ``docs/classifier.md``, "Unequal swimmers").
         **options: the classifier's thresholds (``cohesion.defaults("classify")``):
             equilibrium_tol (|F| of a relative equilibrium, default 1e-9),
             divergence_radius (ℓ, default 10), divergence_factor (on the initial
@@ -125,8 +147,12 @@ def classify(dx: float, dy: float, dtheta: float, *, model: str = "3d", **option
     """
     q = (scalar("dx", dx), scalar("dy", dy), scalar("dtheta", dtheta))
     model = model_name(model)
-    d = _core.classify(model, list(q), options)
-    return _of(d, _EVIDENCE, model, q, {"state": list(q)})
+    u, lam = ratios(speed_ratio, length_ratio)
+    d = _core.classify(model, list(q), options, u, lam)
+    configuration = {"state": list(q)}
+    if not (u == 1.0 and lam == 1.0):
+        configuration["pair"] = {"speed_ratio": u, "length_ratio": lam}
+    return _of(d, _EVIDENCE, model, q, configuration)
 
 
 def classify_nonplanar(

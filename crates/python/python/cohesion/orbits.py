@@ -9,7 +9,8 @@ from typing import Any, Optional
 import numpy as np
 
 from . import _core
-from ._common import complex_array, flag, model_name, paper, scalar, short_repr
+from ._common import complex_array, flag, identical, model_name, paper, ratios, scalar, short_repr
+from .unequal import Cycle, cycle
 
 
 @dataclass(frozen=True, eq=False)
@@ -71,14 +72,46 @@ def _q(dx: float, dy: float, dtheta: float) -> list:
     return [scalar("dx", dx), scalar("dy", dy), scalar("dtheta", dtheta)]
 
 
-def refine_orbit(dx: float, dy: float, dtheta: float, *, model: str = "3d", rtol: float = 1e-12) -> Orbit:
+def refine_orbit(
+    dx: float,
+    dy: float,
+    dtheta: float,
+    *,
+    model: str = "3d",
+    rtol: float = 1e-12,
+    speed_ratio: float = 1.0,
+    length_ratio: float = 1.0,
+    period: Optional[float] = None,
+) -> Any:
     """Refines the relative periodic orbit through (or near) (dx, dy, dtheta) by
     half-period shooting on its reversor's fixed set (Newton), with the Floquet
     multipliers from the variational equations (Muñoz-Almaraz et al. 2003), the
-    period shear and the drift per period. `model`: ``"3d"``, ``"2d"`` or
-    ``"ring"``; `rtol`: integration tolerance (absolute: 1e-2 of it). Raises
-    RuntimeError if the motion there is not periodic."""
-    return _orbit(_core.refine_orbit(model_name(model), _q(dx, dy, dtheta), {"rtol": scalar("rtol", rtol)}))
+    period shear and the drift per period: an :class:`Orbit`. `model`: ``"3d"``,
+    ``"2d"`` or ``"ring"``; `rtol`: integration tolerance (absolute: 1e-2 of it).
+    Raises RuntimeError if the motion there is not periodic.
+
+    Unequal swimmers (swimmer 2's `speed_ratio` u = U₂/U₁ or `length_ratio`
+    λ = ℓ₂/ℓ₁ other than 1, each 0.01 to 100; the 3d or 2d model): the isolated
+    cycle by full-period shooting (``cohesion orbit --speed-ratio``), a
+    :class:`Cycle`, from the guess with `period` as the period guess (None: the
+    classifier's cycle through the guess, or the motion's first return)."""
+    model = model_name(model)
+    u, lam = ratios(speed_ratio, length_ratio)
+    q = _q(dx, dy, dtheta)
+    if not identical(u, lam):
+        return cycle(model, q, u, lam, period, rtol)
+    if period is not None:
+        raise ValueError(
+            f"period = {period!r}: a period guess is for the cycles of unequal swimmers (speed_ratio, length_ratio); the symmetric refinement finds its own"
+        )
+    return _orbit(_core.refine_orbit(model, q, {"rtol": scalar("rtol", rtol)}))
+
+
+#: Why `orbit_family` refuses unequal swimmers (the CLI's `orbit-family` says it too).
+_UNEQUAL = (
+    "families of orbits (the cycles of unequal swimmers are isolated: refine_orbit(..., speed_ratio=) "
+    "refines one, continue_pair(..., orbit=True) continues it in a ratio)"
+)
 
 
 @dataclass(frozen=True, eq=False)
@@ -116,13 +149,19 @@ def orbit_family(
     max_half_period: float = 500.0,
     rtol: float = 1e-11,
     multipliers: bool = False,
+    speed_ratio: float = 1.0,
+    length_ratio: float = 1.0,
 ) -> OrbitFamily:
     """Continues the family of the orbit through (dx, dy, dtheta) by pseudo-arclength
     continuation (Keller) in both directions: `points` members (at most 100000),
     `step` along the family, until the half period exceeds `max_half_period` (ℓ/U)
     or the start reaches contact; `multipliers`: also each member's Floquet
     multipliers. `model`: ``"3d"``, ``"2d"`` or ``"ring"``; `rtol`: integration
-    tolerance of the start's refinement and of the members."""
+    tolerance of the start's refinement and of the members. `speed_ratio` and
+    `length_ratio` must be 1: the cycles of unequal swimmers are isolated."""
+    for name, v in zip(("speed_ratio", "length_ratio"), ratios(speed_ratio, length_ratio)):
+        if v != 1.0:
+            raise ValueError(f"{name} = {v!r}: {_UNEQUAL} take identical swimmers only (1)")
     o = {"points": points, "step": step, "max_half_period": max_half_period, "rtol": rtol, "multipliers": flag("multipliers", multipliers)}
     d = _core.orbit_family(model_name(model), _q(dx, dy, dtheta), o)
     ms = d["members"]

@@ -9,7 +9,8 @@ from typing import Any, Optional
 import numpy as np
 
 from . import _core
-from ._common import complex_array, model_name, scalar, short_repr
+from ._common import complex_array, identical, model_name, ratios, scalar, short_repr
+from .unequal import CohesionEdge, edge, search
 
 
 @dataclass(frozen=True, eq=False)
@@ -39,12 +40,33 @@ class Equilibrium:
         return short_repr(self, ["kind", "state", "eigenvalues", "stability"])
 
 
-def equilibria(*, model: str = "3d") -> list:
+def equilibria(*, model: str = "3d", speed_ratio: float = 1.0, length_ratio: float = 1.0, **search_options: Any) -> list:
     """Every relative equilibrium found for `model`: the isolated ones (Newton from a
     grid of starts) and representatives of the continua (the in-line family and the
-    Δθ = 0 locus with its branch points), each with its eigenvalues."""
+    Δθ = 0 locus with its branch points), each with its eigenvalues.
+
+    Unequal swimmers (swimmer 2's `speed_ratio` u = U₂/U₁ or `length_ratio`
+    λ = ℓ₂/ℓ₁ other than 1, each 0.01 to 100; the 3d or 2d model): the isolated
+    roots of the complete search in the box (``cohesion equilibria
+    --speed-ratio``), kinds ``facing``, ``facing_away``, ``inline`` or ``other``.
+    **search_options are that search's (unequal swimmers only): dx_max and dy_max
+    (the box, defaults 5 and 5), seeds (starts in Δx, Δy, Δθ, default
+    ``[21, 21, 12]``), tol (default 1e-12), max_iter (default 60), refine (the check
+    on the grid refined by 2, default True), and the rest of
+    ``SearchOptions``."""
+    model = model_name(model)
+    u, lam = ratios(speed_ratio, length_ratio)
+    if identical(u, lam):
+        if search_options:
+            name = sorted(search_options)[0]
+            raise ValueError(
+                f"{name}: the search options are for unequal swimmers (speed_ratio or length_ratio other than 1); identical swimmers get the symmetric sets"
+            )
+        found = _core.equilibria(model)
+    else:
+        found, _ = search(model, u, lam, search_options)
     out = []
-    for e in _core.equilibria(model_name(model)):
+    for e in found:
         out.append(
             Equilibrium(
                 kind=e["kind"],
@@ -137,13 +159,34 @@ def _branch(b: dict) -> Branch:
     )
 
 
-def boundary(*, model: str = "3d", max_separation: float = 50.0) -> Boundary:
+def boundary(
+    *,
+    model: str = "3d",
+    max_separation: float = 50.0,
+    speed_ratio: float = 1.0,
+    length_ratio: float = 1.0,
+    edge_dy: Optional[Any] = None,
+    edge_tol: float = 1e-6,
+) -> Any:
     """The locus of relative equilibria at Δθ = 0 (the cohesion boundary, paper eqs.
     13–14) by pseudo-arclength continuation from its branch points, each branch
     continued until |Δy| reaches `max_separation` (body lengths, above 1).
     `model`: ``"3d"``, ``"2d"`` or ``"ring"`` (the rings' locus starts from its
-    crossings of the side-by-side axis)."""
+    crossings of the side-by-side axis). Returns a :class:`Boundary`.
+
+    Unequal swimmers (swimmer 2's `speed_ratio` u = U₂/U₁ or `length_ratio`
+    λ = ℓ₂/ℓ₁ other than 1, each 0.01 to 100; the 3d or 2d model), whose Δθ = 0
+    curve is no set of equilibria: the edge of the cohesive set of the Δθ = 0
+    diagram by bisection on the classifier (``cohesion boundary --speed-ratio``),
+    a :class:`CohesionEdge`, at the Δy values `edge_dy` (an array-like; None: the
+    CLI's ``0.5:3:6``), scanned in Δx out to `max_separation`, to a bracket of
+    width `edge_tol`."""
     model = model_name(model)
+    u, lam = ratios(speed_ratio, length_ratio)
+    if not identical(u, lam):
+        return edge(model, u, lam, max_separation, edge_dy, edge_tol)
+    if edge_dy is not None:
+        raise ValueError("edge_dy is for unequal swimmers (speed_ratio or length_ratio other than 1)")
     d = _core.boundary(model, {"max_separation": scalar("max_separation", max_separation)})
     return Boundary(
         branches=[_branch(b) for b in d["branches"]],

@@ -8,7 +8,7 @@ from typing import Any, Optional
 import numpy as np
 
 from . import _core
-from ._common import model_name, rows, scalar, short_repr, whole
+from ._common import model_name, ratios, rows, scalar, short_repr, whole
 from ._options import SimulateOptions, Unpack
 
 
@@ -88,6 +88,8 @@ def simulate(
     model: str = "3d",
     t_end: float = 60.0,
     integrator: str = "dop853",
+    speed_ratio: float = 1.0,
+    length_ratio: float = 1.0,
     **options: Unpack[SimulateOptions],
 ) -> Simulation:
     """Simulates a pair in the lab frame until `t_end`, a collision or a divergence.
@@ -103,6 +105,9 @@ def simulate(
         t_end: end time, ℓ/U (default 60 here; the CLI's is 100).
         integrator: ``"dop853"`` (adaptive, dense output) or ``"rk4"`` (fixed step
             `dt`, the paper's scheme).
+        speed_ratio, length_ratio: swimmer 2's speed u = U₂/U₁ and length
+            λ = ℓ₂/ℓ₁ relative to swimmer 1's, each 0.01 to 100 (1: identical
+            swimmers; other than 1: the 3d or 2d model).
         **options: dt (RK4 step, default 0.01), rtol and atol (DOP853, defaults
             1e-10 and 1e-12), output_dt (sample interval; default 0.05, refined so
             that a run ending early has at least 400 samples), charge_contact and
@@ -114,6 +119,7 @@ def simulate(
         A :class:`Simulation`.
     """
     model = model_name(model)
+    u, lam = ratios(speed_ratio, length_ratio)
     given = [v is not None for v in (dz, dalpha_deg, dbeta_deg)]
     o = dict(options, t_end=t_end, integrator=integrator)
     if any(given):
@@ -124,9 +130,9 @@ def simulate(
         p = [scalar("dx", dx), scalar("dy", dy)] + [
             scalar(n, 0.0 if v is None else v) for n, v in (("dz", dz), ("dalpha_deg", dalpha_deg), ("dbeta_deg", dbeta_deg))
         ]
-        return _of(_core.simulate(model, o, nonplanar=p))
+        return _of(_core.simulate(model, o, nonplanar=p, speed_ratio=u, length_ratio=lam))
     q = [scalar("dx", dx), scalar("dy", dy), scalar("dtheta", 0.0 if dtheta is None else dtheta)]
-    return _of(_core.simulate(model, o, planar=q))
+    return _of(_core.simulate(model, o, planar=q, speed_ratio=u, length_ratio=lam))
 
 
 def simulate_swimmers(

@@ -9,7 +9,7 @@ from typing import Any, Optional
 import numpy as np
 
 from . import _core
-from ._common import flag, model_name, ProgressArg, reporter, scalar, threads_arg, vector, whole
+from ._common import flag, model_name, ProgressArg, ratios, reporter, scalar, threads_arg, vector, whole
 from ._options import ClassifyOptions, Unpack
 
 #: The class names in code order: ``PhaseDiagram.codes == k`` is class
@@ -94,6 +94,8 @@ def phase(
     threads: Optional[int] = None,
     progress: ProgressArg = False,
     symmetry: bool = True,
+    speed_ratio: float = 1.0,
+    length_ratio: float = 1.0,
     **options: Unpack[ClassifyOptions],
 ) -> PhaseDiagram:
     """Classifies every configuration of the grid dx × dy × dtheta (a phase diagram).
@@ -110,6 +112,10 @@ def phase(
             (the mirror (Δx, Δy, Δθ) → (−Δx, Δy, −Δθ) and, at Δθ = 0, Δy → −Δy) and
             fill the others from it, exactly; False classifies every point. Images
             are found by exact equality, as :func:`cohesion.axis` gives them.
+            Unequal swimmers keep the mirror only (the exchange of the swimmers is
+            no symmetry of theirs).
+        speed_ratio, length_ratio: swimmer 2's speed u = U₂/U₁ and length
+            λ = ℓ₂/ℓ₁, each 0.01 to 100, as for :func:`cohesion.classify`.
         **options: the classifier's thresholds, as for :func:`cohesion.classify`.
 
     Returns:
@@ -120,9 +126,10 @@ def phase(
     """
     xs, ys, ts = vector("dx", dx), vector("dy", dy), vector("dtheta", dtheta)
     model = model_name(model)
+    u, lam = ratios(speed_ratio, length_ratio)
     d = _core.phase(
         model, xs, ys, ts, threads_arg(threads), reporter("phase", progress), options,
-        flag("symmetry", symmetry),
+        flag("symmetry", symmetry), u, lam,
     )
     shape = (ts.size, ys.size, xs.size)
 
