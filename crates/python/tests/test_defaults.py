@@ -79,7 +79,10 @@ def test_defaults_are_the_options_the_function_accepts(study):
             call(**dict(dflt, not_an_option=1))  # ... and an unknown name is not
     else:
         assert set(dflt) <= named, set(dflt) - named
-        assert named - set(dflt) <= {"model", "progress", "n", "dx", "dy", "dtheta"}, named - set(dflt)
+        # Besides the configuration: swimmer 2's ratios, and what unequal swimmers take
+        # instead of the identical pair's study (a cycle's period guess, the edge's Δy).
+        unequal = {"speed_ratio", "length_ratio", "period", "edge_dy", "edge_tol"}
+        assert named - set(dflt) <= {"model", "progress", "n", "dx", "dy", "dtheta"} | unequal, named - set(dflt)
 
 
 #: The one default of a Python signature that differs from the library's (the issue
