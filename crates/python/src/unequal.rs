@@ -8,7 +8,7 @@
 
 use cohesion_model::{ModelKind, PairParameters};
 use cohesion_studies::ClassifyOptions;
-use cohesion_studies::classify::check_pair_model;
+use cohesion_studies::classify::{check_pair, check_pair_model};
 use cohesion_studies::orbit::{RefineOptions, refine_cycle_model};
 use cohesion_studies::pair::boundary::edge::{EdgeOptions, cohesion_edge};
 use cohesion_studies::pair::equilibria::{
@@ -28,7 +28,17 @@ pub fn ratios(model: ModelKind, speed_ratio: f64, length_ratio: f64) -> PyResult
         speed_ratio,
         length_ratio,
     };
-    study(check_pair_model(model, p))?;
+    study(check_pair(p))?;
+    if check_pair_model(model, p).is_err() {
+        let (name, v) = if speed_ratio != 1.0 {
+            ("speed_ratio", speed_ratio)
+        } else {
+            ("length_ratio", length_ratio)
+        };
+        return Err(value(format!(
+            "{name} must be 1 for the vortex rings (unequal swimmers are source–sink pairs: model=\"3d\" or \"2d\"), got {v}"
+        )));
+    }
     Ok(p)
 }
 

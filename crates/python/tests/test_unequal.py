@@ -101,6 +101,16 @@ def test_a_saddle_cycle_of_the_2d_pair():
     assert c.pair == {"speed_ratio": 0.5, "length_ratio": 1.49}
 
 
+def test_the_saddle_cycle_continued_in_the_length_ratio():
+    args = dict(model="2d", parameter="length_ratio", at=1.49, to=1.45, speed_ratio=0.5, orbit=True, period=1.3, max_points=5)
+    b = cohesion.continue_pair(0.9465, 0.8129, -1.4331, **args)
+    assert b.parameter == "length_ratio" and b.other == 0.5 and len(b) == 5
+    assert b.values[0] == pytest.approx(1.49, abs=1e-6)
+    assert b.periods[0] == pytest.approx(1.307167224609, abs=1e-8)
+    assert b.eigenvalues is None and b.multipliers.shape == (5, 3)
+    assert np.all(b.unstable == 1)  # a saddle: one multiplier outside the unit circle
+
+
 # ------------------------------------------------------------ (e) the CLI agrees
 
 
@@ -133,6 +143,14 @@ def test_the_cycle_agrees_with_the_cli(cli):
 def test_the_continuation_agrees_with_the_cli(cli):
     b = cohesion.continue_pair(0.0, 1.42, 0.0, model="2d", parameter="speed_ratio", at=1.1, to=0.9)
     theirs = cli_json(cli, "continue", "--model", "2d", "--parameter", "speed-ratio", "--from", "0,1.42,0", "--at", "1.1", "--to", "0.9")
+    assert _plain(b.report) == theirs
+
+
+def test_the_orbit_continuation_agrees_with_the_cli(cli):
+    args = dict(model="2d", parameter="length_ratio", at=1.49, to=1.45, speed_ratio=0.5, orbit=True, period=1.3, max_points=5)
+    b = cohesion.continue_pair(0.9465, 0.8129, -1.4331, **args)
+    theirs = cli_json(cli, "continue", "--model", "2d", "--orbit", "--parameter", "length-ratio", "--speed-ratio", "0.5",
+                      "--from=0.9465,0.8129,-1.4331", "--at", "1.49", "--to", "1.45", "--period", "1.3", "--max-points", "5")
     assert _plain(b.report) == theirs
 
 
@@ -186,8 +204,10 @@ def test_a_ratio_must_be_a_number(value):
 
 
 def test_refusals_name_the_keyword():
-    with pytest.raises(ValueError, match="speed_ratio"):
+    with pytest.raises(ValueError, match='speed_ratio must be 1 for the vortex rings .*model="3d" or "2d"'):
         cohesion.classify(1.0, 1.0, 0.0, model="ring", speed_ratio=1.1)
+    with pytest.raises(ValueError, match="length_ratio must be 1 for the vortex rings"):
+        cohesion.simulate(1.0, 1.0, 0.0, model="ring", length_ratio=0.5)
     with pytest.raises(ValueError, match="length_ratio = 0.5: families of orbits"):
         cohesion.orbit_family(1.0, 1.0, 0.0, length_ratio=0.5)
     with pytest.raises(ValueError, match="period"):

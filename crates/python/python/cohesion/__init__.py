@@ -42,7 +42,8 @@ from .continuation import ParameterBranch, continue_pair
 from ._options import ClassifyOptions, SchoolOptions, SimulateOptions
 from .inline import SpeedCurve, speed
 from .orbits import NonPlanarOrbit, Orbit, OrbitFamily, orbit_family, refine_orbit, refine_orbit_nonplanar
-from .pair import Boundary, Branch, Connection, Equilibrium, Heteroclinic, boundary, equilibria, heteroclinic
+from .connections import Connection, Heteroclinic, heteroclinic
+from .pair import Boundary, Branch, Equilibrium, boundary, equilibria
 from .sweeps import CLASS_NAMES, NonPlanarDiagram, PhaseDiagram, axis, phase, phase_nonplanar
 from .schools import MillingTable, School, milling, school
 from .simulation import Simulation, simulate, simulate_swimmers
