@@ -154,6 +154,14 @@ def test_the_orbit_continuation_agrees_with_the_cli(cli):
     assert _plain(b.report) == theirs
 
 
+def test_the_phase_diagram_agrees_with_the_cli(cli, tmp_path):
+    from test_cli_agreement import _cli_phase, _same_diagram
+
+    rows = _cli_phase(cli, tmp_path, "--model", "2d", "--dx=-2:2:5", "--dy=-2:2:5", "--dtheta", "0.4", "--speed-ratio", "1.1")
+    d = cohesion.phase(cohesion.axis(-2, 2, 5), cohesion.axis(-2, 2, 5), 0.4, model="2d", speed_ratio=1.1)
+    _same_diagram(rows, d)
+
+
 def test_the_edge_agrees_with_the_cli(cli):
     e = cohesion.boundary(model="2d", speed_ratio=1.2, max_separation=3, edge_dy=[1.0], edge_tol=1e-3)
     assert isinstance(e, cohesion.CohesionEdge)
