@@ -248,3 +248,13 @@ def test_continuation_refusals_name_the_keyword(kw, match):
     args.update(kw)
     with pytest.raises(ValueError, match=match):
         cohesion.continue_pair(0.0, 1.42, 0.0, **args)
+
+
+def test_the_new_results_pickle():
+    import pickle
+
+    b = cohesion.continue_pair(0.0, 1.42, 0.0, model="2d", parameter="speed-ratio", at=1.1, to=0.9)
+    c = cohesion.refine_orbit(0.9465, 0.8129, -1.4331, model="2d", speed_ratio=0.5, length_ratio=1.49, period=1.3)
+    b2, c2 = pickle.loads(pickle.dumps(b)), pickle.loads(pickle.dumps(c))
+    np.testing.assert_array_equal(b2.states, b.states)
+    assert b2.labels == b.labels and c2.period == c.period and c2.stability == c.stability
