@@ -1,5 +1,6 @@
-"""The pair studies: relative equilibria, the cohesion boundary (the Δθ = 0 locus,
-paper eqs. 13–14) and heteroclinic connections (paper §III.B, Fig. 11b)."""
+"""The pair studies: relative equilibria and the cohesion boundary (the Δθ = 0 locus,
+paper eqs. 13–14); the heteroclinic connections (paper §III.B, Fig. 11b) are in
+:mod:`cohesion.connections`."""
 
 from __future__ import annotations
 
@@ -9,7 +10,21 @@ from typing import Any, Optional
 import numpy as np
 
 from . import _core
-from ._common import complex_array, model_name, scalar, short_repr
+from ._common import complex_array, identical, model_name, ratios, scalar, short_repr
+from .connections import Connection, Heteroclinic, heteroclinic
+from .unequal import CohesionEdge, edge, search
+
+__all__ = [
+    "Boundary",
+    "Branch",
+    "CohesionEdge",
+    "Connection",
+    "Equilibrium",
+    "Heteroclinic",
+    "boundary",
+    "equilibria",
+    "heteroclinic",
+]
 
 
 @dataclass(frozen=True, eq=False)
@@ -39,12 +54,33 @@ class Equilibrium:
         return short_repr(self, ["kind", "state", "eigenvalues", "stability"])
 
 
-def equilibria(*, model: str = "3d") -> list:
+def equilibria(*, model: str = "3d", speed_ratio: float = 1.0, length_ratio: float = 1.0, **search_options: Any) -> list:
     """Every relative equilibrium found for `model`: the isolated ones (Newton from a
     grid of starts) and representatives of the continua (the in-line family and the
-    Δθ = 0 locus with its branch points), each with its eigenvalues."""
+    Δθ = 0 locus with its branch points), each with its eigenvalues.
+
+    Unequal swimmers (swimmer 2's `speed_ratio` u = U₂/U₁ or `length_ratio`
+    λ = ℓ₂/ℓ₁ other than 1, each 0.01 to 100; the 3d or 2d model): the isolated
+    roots of the complete search in the box (``cohesion equilibria
+    --speed-ratio``), kinds ``facing``, ``facing_away``, ``inline`` or ``other``.
+    **search_options are that search's (unequal swimmers only): dx_max and dy_max
+    (the box, defaults 5 and 5), seeds (starts in Δx, Δy, Δθ, default
+    ``[21, 21, 12]``), tol (default 1e-12), max_iter (default 60), refine (the check
+    on the grid refined by 2, default True), and the rest of
+    ``SearchOptions``."""
+    model = model_name(model)
+    u, lam = ratios(speed_ratio, length_ratio)
+    if identical(u, lam):
+        if search_options:
+            name = sorted(search_options)[0]
+            raise ValueError(
+                f"{name}: the search options are for unequal swimmers (speed_ratio or length_ratio other than 1); identical swimmers get the symmetric sets"
+            )
+        found = _core.equilibria(model)
+    else:
+        found, _ = search(model, u, lam, search_options)
     out = []
-    for e in _core.equilibria(model_name(model)):
+    for e in found:
         out.append(
             Equilibrium(
                 kind=e["kind"],
@@ -137,94 +173,39 @@ def _branch(b: dict) -> Branch:
     )
 
 
-def boundary(*, model: str = "3d", max_separation: float = 50.0) -> Boundary:
+def boundary(
+    *,
+    model: str = "3d",
+    max_separation: float = 50.0,
+    speed_ratio: float = 1.0,
+    length_ratio: float = 1.0,
+    edge_dy: Optional[Any] = None,
+    edge_tol: float = 1e-6,
+) -> Any:
     """The locus of relative equilibria at Δθ = 0 (the cohesion boundary, paper eqs.
     13–14) by pseudo-arclength continuation from its branch points, each branch
     continued until |Δy| reaches `max_separation` (body lengths, above 1).
     `model`: ``"3d"``, ``"2d"`` or ``"ring"`` (the rings' locus starts from its
-    crossings of the side-by-side axis)."""
+    crossings of the side-by-side axis). Returns a :class:`Boundary`.
+
+    Unequal swimmers (swimmer 2's `speed_ratio` u = U₂/U₁ or `length_ratio`
+    λ = ℓ₂/ℓ₁ other than 1, each 0.01 to 100; the 3d or 2d model), whose Δθ = 0
+    curve is no set of equilibria: the edge of the cohesive set of the Δθ = 0
+    diagram by bisection on the classifier (``cohesion boundary --speed-ratio``),
+    a :class:`CohesionEdge`, at the Δy values `edge_dy` (an array-like; None: the
+    CLI's ``0.5:3:6``), scanned in Δx out to `max_separation`, to a bracket of
+    width `edge_tol`."""
     model = model_name(model)
+    u, lam = ratios(speed_ratio, length_ratio)
+    if not identical(u, lam):
+        return edge(model, u, lam, max_separation, edge_dy, edge_tol)
+    if edge_dy is not None:
+        raise ValueError("edge_dy is for unequal swimmers (speed_ratio or length_ratio other than 1)")
     d = _core.boundary(model, {"max_separation": scalar("max_separation", max_separation)})
     return Boundary(
         branches=[_branch(b) for b in d["branches"]],
         branch_points=[tuple(p) for p in d["branch_points"]],
         axis_crossings=[tuple(p) for p in d["axis_crossings"]],
         paper_slope=d["paper_slope"],
-        model=model,
-    )
-
-
-@dataclass(frozen=True, eq=False)
-class Connection:
-    """One branch of the source's unstable manifold.
-
-    Attributes:
-        outcome: ``"connection"``, ``"collision"``, ``"divergence"`` or ``"undetermined"``.
-        source: (3,) the source equilibrium; target: (3,) the refined target or None.
-        side: +1 or −1, the side of the unstable eigenvector.
-        path: (k, 3) the path (Δx, Δy, Δθ).
-        time, residual, error_estimate, length, end_distance: of a connection (else None).
-        details: every field of the library's record.
-    """
-
-    outcome: str
-    source: np.ndarray
-    target: Optional[np.ndarray]
-    side: float
-    path: np.ndarray
-    time: Optional[float]
-    residual: Optional[float]
-    error_estimate: Optional[float]
-    details: dict = field(repr=False, default_factory=dict)
-
-    def __repr__(self) -> str:
-        return short_repr(self, ["outcome", "side", "path", "time", "residual"])
-
-
-@dataclass(frozen=True, eq=False)
-class Heteroclinic:
-    """The connections from a source equilibrium: :attr:`branches` (sides +1 and −1),
-    the `curve` the source lies on (``"boundary"`` or ``"in-line"``), and with
-    ``family=n`` the `family` of connections as the source moves (a list of
-    ``{"source_dy", "sides"}``) and where it ends (`family_ends_at_source_dy`)."""
-
-    branches: list
-    curve: str
-    family: Optional[list]
-    family_ends_at_source_dy: Optional[float]
-    model: str = "3d"
-
-
-def heteroclinic(dy: float, *, model: str = "3d", curve: Optional[str] = None, family: Optional[int] = None) -> Heteroclinic:
-    """The heteroclinic connections from the saddle equilibrium at Δy = `dy` on
-    branch I of the boundary (or on the in-line line, ``curve="in-line"``: the
-    rings), along both branches of its unstable manifold, refined by shooting onto
-    the target's stable manifold (Beyn 1990). With `family` (steps), also the
-    family of connections as the source moves down its curve. `model`: ``"3d"``,
-    ``"2d"`` or ``"ring"``; `curve`: ``"boundary"``, ``"in-line"`` or None (the
-    one with a saddle at `dy`, the boundary first)."""
-    o = {"dy": scalar("dy", dy), "curve": curve, "family": family}
-    model = model_name(model)
-    d = _core.heteroclinic(model, o)
-    conns = []
-    for c in d["branches"]:
-        conns.append(
-            Connection(
-                outcome=c["outcome"],
-                source=np.asarray(c["from"], dtype=np.float64),
-                target=None if c["to"] is None else np.asarray(c["to"], dtype=np.float64),
-                side=c["side"],
-                path=np.asarray(c["path"], dtype=np.float64).reshape(-1, 3),
-                time=c["time"],
-                residual=c["residual"],
-                error_estimate=c["error_estimate"],
-                details=c,
-            )
-        )
-    return Heteroclinic(
-        branches=conns,
-        curve=d["curve"],
-        family=d["family"],
-        family_ends_at_source_dy=d["family_ends_at_source_dy"],
         model=model,
     )
