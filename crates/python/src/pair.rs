@@ -4,7 +4,7 @@
 use cohesion_studies::pair::boundary::boundary as compute_boundary;
 use cohesion_studies::pair::equilibria::equilibria as find_equilibria;
 use cohesion_studies::pair::heteroclinic::heteroclinic as connect;
-use cohesion_studies::pair::speed::speed as inline_speed;
+use cohesion_studies::pair::speed::speed_pair as inline_speed;
 use cohesion_studies::pair::{BoundaryOptions, HeteroclinicOptions, SpeedOptions};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -53,17 +53,21 @@ pub fn heteroclinic<'py>(
 }
 
 /// The in-line speed of a co-linear pair against its separation, with the paper's
-/// asymptotes: the `SpeedCurve` dict.
+/// asymptotes (swimmer 2 ahead with ratios `speed_ratio`, `length_ratio`): the
+/// `SpeedCurve` dict.
 #[pyfunction]
-#[pyo3(signature = (model_name, options=None))]
+#[pyo3(signature = (model_name, options=None, speed_ratio=1.0, length_ratio=1.0))]
 pub fn speed<'py>(
     py: Python<'py>,
     model_name: &str,
     options: Option<&Bound<'py, PyDict>>,
+    speed_ratio: f64,
+    length_ratio: f64,
 ) -> PyResult<Bound<'py, PyAny>> {
     let m = model(model_name)?;
+    let p = crate::unequal::ratios(m, speed_ratio, length_ratio)?;
     let o: SpeedOptions = from_kwargs(py, options)?;
     study(o.validate())?;
-    let c = study(run(py, None, |_| inline_speed(m, &o))?)?;
+    let c = study(run(py, None, |_| inline_speed(m, p, &o))?)?;
     to_object(py, &c)
 }

@@ -85,9 +85,11 @@ def test_defaults_are_the_options_the_function_accepts(study):
         assert named - set(dflt) <= {"model", "progress", "n", "dx", "dy", "dtheta"} | unequal, named - set(dflt)
 
 
-#: The one default of a Python signature that differs from the library's (the issue
+#: The defaults of a Python signature that differ from the library's (the issue
 #: fixes `simulate(..., t_end=60.0)`; the library's and the CLI's is 100).
-PYTHON_DEFAULTS = {("simulate", "t_end"): 60.0}
+#: `speed(min_separation=None)`: 1.001, or 0.001 beyond contact (1 + λ)/2 for a
+#: longer swimmer 2.
+PYTHON_DEFAULTS = {("simulate", "t_end"): 60.0, ("speed", "min_separation"): None}
 
 
 @pytest.mark.parametrize("study", sorted(set(STUDIES) - {"classify"}))

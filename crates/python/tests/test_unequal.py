@@ -258,3 +258,23 @@ def test_the_new_results_pickle():
     b2, c2 = pickle.loads(pickle.dumps(b)), pickle.loads(pickle.dumps(c))
     np.testing.assert_array_equal(b2.states, b.states)
     assert b2.labels == b.labels and c2.period == c.period and c2.stability == c.stability
+
+
+def test_the_in_line_speeds_of_unequal_swimmers(cli):
+    # Equal lengths (3D): v₁ = 1 + u A/2, v₂ = u + A/2, A(d) = 1/(d − 1)² − 1/(d + 1)²,
+    # by hand from the source–sink pairs on the axis (docs/cli.md, `cohesion speed`).
+    u = 1.2
+    c = cohesion.speed(speed_ratio=u, min_separation=1.5, max_separation=20.0, points=9)
+    d = c.dy
+    a = 1.0 / (d - 1.0) ** 2 - 1.0 / (d + 1.0) ** 2
+    np.testing.assert_allclose(c.speed, 1.0 + u * a / 2.0, rtol=1e-12)
+    np.testing.assert_allclose(c.speed_2, u + a / 2.0, rtol=1e-12)
+    assert cohesion.speed().speed_2 is None
+    doc = cli_json(cli, "speed", "--speed-ratio", "1.2", "--min-separation", "1.5", "--max-separation", "20", "--points", "9")
+    np.testing.assert_array_equal(c.speed_2, [s["speed_2"] for s in doc["samples"]])
+    # A longer swimmer 2 moves the default first separation beyond contact.
+    assert cohesion.speed(length_ratio=3.0, points=3).dy[0] == pytest.approx(2.001)
+    with pytest.raises(ValueError, match="min_separation"):
+        cohesion.speed(length_ratio=3.0, min_separation=1.5)
+    with pytest.raises(ValueError, match="speed_ratio"):
+        cohesion.speed(speed_ratio=0.0)

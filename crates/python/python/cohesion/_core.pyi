@@ -52,7 +52,12 @@ def phase_nonplanar(
     progress: Optional[Callable[[int, int], Any]] = None,
     options: Optional[dict[str, Any]] = None,
 ) -> dict[str, Any]: ...
-def speed(model_name: str, options: Optional[dict[str, Any]] = None) -> dict[str, Any]: ...
+def speed(
+    model_name: str,
+    options: Optional[dict[str, Any]] = None,
+    speed_ratio: float = 1.0,
+    length_ratio: float = 1.0,
+) -> dict[str, Any]: ...
 def refine_orbit_nonplanar(
     model_name: str, p: list[float], options: Optional[dict[str, Any]] = None
 ) -> dict[str, Any]: ...
