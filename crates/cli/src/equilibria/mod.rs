@@ -47,6 +47,10 @@ pub struct EquilibriaArgs {
     /// Skip the refinement check (the search on the grid refined by 2 per axis).
     #[arg(long)]
     pub no_refine: bool,
+    /// Refinement levels at most (a level after the first runs only if the one
+    /// before found a new root or family, and within the budget of Newton iterations).
+    #[arg(long, default_value_t = SearchOptions::default().max_refinements)]
+    pub max_refinements: usize,
     /// Write the isolated roots as CSV.
     #[arg(long)]
     pub roots_csv: Option<PathBuf>,
@@ -77,6 +81,7 @@ impl EquilibriaArgs {
             tol: self.tol,
             max_iter: self.max_iter,
             refine: !self.no_refine,
+            max_refinements: self.max_refinements,
             ..SearchOptions::default()
         }
     }

@@ -122,23 +122,22 @@ pub fn summary(s: &Search) -> String {
             state(&x.state)
         );
     }
-    match &s.refinement {
-        Some(r) => {
-            let g = r.coverage.seeds;
-            let _ = writeln!(
-                out,
-                "refinement check: seeds {} × {} × {} ({} starts, {} converged): {} new roots, {} new families",
-                g[0],
-                g[1],
-                g[2],
-                r.coverage.starts,
-                r.coverage.converged,
-                r.new_roots,
-                r.new_families
-            );
-        }
-        None => out.push_str("refinement check: not run (--no-refine)\n"),
+    for (k, r) in s.refinements.iter().enumerate() {
+        let g = r.coverage.seeds;
+        let _ = writeln!(
+            out,
+            "refinement {}: seeds {} × {} × {} ({} starts, {} converged): {} new roots, {} new families",
+            k + 1,
+            g[0],
+            g[1],
+            g[2],
+            r.coverage.starts,
+            r.coverage.converged,
+            r.new_roots,
+            r.new_families
+        );
     }
+    let _ = writeln!(out, "coverage: {}", s.verdict);
     out
 }
 

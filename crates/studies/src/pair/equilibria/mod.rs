@@ -5,9 +5,9 @@
 //! In the box |Δx| ≤ X, |Δy| ≤ Y, Δθ ∈ (−π, π] (default X = Y = 5):
 //!
 //! 1. **Isolated roots** ([`roots`]): damped Newton from every point of a seed grid
-//!    not in contact, on the deflated field M(q) F(q), M(q) = Π_r (|q − r|^(−p) + σ)
-//!    over the isolated roots r found so far (Farrell, Birkisson & Funke, SIAM J.
-//!    Sci. Comput. 37, 2015); duplicates merged within `merge_tol`; roots in contact
+//!    not in contact, on F and then (unless that found a new root) on the deflated
+//!    field M(q) F(q), M(q) = Π_r (|q − r|^(−p) + σ) over the isolated roots r found
+//!    so far (Farrell, Birkisson & Funke, SIAM J. Sci. Comput. 37, 2015); duplicates merged within `merge_tol`; roots in contact
 //!    (`PairModel::gap` ≤ 0) or outside the box discarded and counted. Each with the
 //!    eigenvalues of ∂F/∂q, its type and its residual.
 //! 2. **Families** ([`trace`], [`corrector`]): a converged point where ∂F/∂q is
@@ -20,8 +20,10 @@
 //!    every sample; every change of type located by Brent's method along the curve
 //!    on the test functions c₂ (a second zero eigenvalue; a branch point where
 //!    another family or root meets it), τ (Hopf-like) or τ² − 4c₂ (node ↔ focus).
-//! 4. **Refinement check**: the same search on the seed grid refined by 2 per axis;
-//!    the roots and families it finds that the first pass did not are counted.
+//! 4. **Refinement** ([`search`]): the same pass ([`pass`]) on the seed grid refined
+//!    by 2 per axis, its new roots and families added, repeated until a level finds
+//!    nothing new (complete at that refinement) or `max_refinements` or the budget
+//!    is reached (not shown complete); the verdict says which.
 //!
 //! What this guarantees and does not: `docs/methods.md`, "Relative equilibria: the
 //! complete search".
@@ -39,6 +41,7 @@ pub mod field;
 pub mod kinds;
 pub mod legacy;
 pub mod options;
+pub mod pass;
 pub mod roots;
 pub mod search;
 pub mod spectrum;

@@ -5,8 +5,8 @@ use std::f64::consts::PI;
 
 use crate::error::{Result, StudyError};
 
-/// The largest number of Newton iterations one search may ask for (starts of the
-/// seed grid and of its refinement × `max_iter`): about a minute of work.
+/// The largest number of Newton iterations one search may ask for (the worst case:
+/// every start of every grid run to `max_iter`, [`cost`]): about a minute of work.
 pub const MAX_NEWTON_ITERATIONS: u128 = 100_000_000;
 
 /// Options of [`super::search::search`].
@@ -39,6 +39,9 @@ pub struct SearchOptions {
     pub deflation: [f64; 2],
     /// Repeat the search on the seed grid refined by 2 per axis (default true).
     pub refine: bool,
+    /// Refinement levels at most: a level after the first runs only if the one
+    /// before found something new and the budget allows (default 2, 1 to 6).
+    pub max_refinements: usize,
 }
 
 impl Default for SearchOptions {
@@ -56,8 +59,21 @@ impl Default for SearchOptions {
             absorb_tol: 2e-3,
             deflation: [2.0, 1.0],
             refine: true,
+            max_refinements: 2,
         }
     }
+}
+
+/// The worst-case Newton iterations of one start of [`super::roots`]: the plain and
+/// the deflated run, each with its polish of 4.
+pub fn iterations_per_start(max_iter: usize) -> u128 {
+    2 * (max_iter as u128 + 4)
+}
+
+/// The worst-case Newton iterations of one pass on the grid of `seeds`.
+pub fn cost(o: &SearchOptions, seeds: [usize; 3]) -> u128 {
+    let starts = seeds.iter().map(|&n| n as u128).product::<u128>();
+    starts * iterations_per_start(o.max_iter)
 }
 
 /// The seed counts of the grid refined by 2 per axis: every interval halved
@@ -101,8 +117,9 @@ fn positive(option: &'static str, v: f64, max: f64) -> Result<()> {
 }
 
 impl SearchOptions {
-    /// Checks every option and the cost: (starts of the grid, and of the refined
-    /// grid if `refine`) × `max_iter` ≤ [`MAX_NEWTON_ITERATIONS`].
+    /// Checks every option and the cost: the worst case of the first pass and, if
+    /// `refine`, of the first refinement ≤ [`MAX_NEWTON_ITERATIONS`] (later levels
+    /// run only within what is left, see [`super::search`]).
     pub fn validate(&self) -> Result<()> {
         positive("dx_max", self.dx_max, 1e3)?;
         positive("dy_max", self.dy_max, 1e3)?;
@@ -126,12 +143,14 @@ impl SearchOptions {
         positive("absorb_tol", self.absorb_tol, 0.1)?;
         positive("deflation", self.deflation[0], 10.0)?;
         positive("deflation", self.deflation[1], 1e3)?;
-        let count = |s: [usize; 3]| s.iter().map(|&n| n as u128).product::<u128>();
-        let mut starts = count(self.seeds);
-        if self.refine {
-            starts += count(refined(self.seeds));
+        if !(1..=6).contains(&self.max_refinements) {
+            let n = self.max_refinements;
+            return Err(StudyError::invalid("max_refinements", n, "1 to 6"));
         }
-        let requested = starts * self.max_iter as u128;
+        let mut requested = cost(self, self.seeds);
+        if self.refine {
+            requested += cost(self, refined(self.seeds));
+        }
         if requested > MAX_NEWTON_ITERATIONS {
             return Err(StudyError::TooLarge {
                 option: "seeds",

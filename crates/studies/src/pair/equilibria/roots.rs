@@ -1,9 +1,24 @@
 //! Multi-start Newton with deflation: every seed of the grid not in contact is a
-//! start of damped Newton (`cohesion_analysis::newton`) on the deflated field
-//! M(q) F(q) (`cohesion_analysis::deflation`, Farrell, Birkisson & Funke 2015), M
-//! built from the isolated roots found so far, so that a known root is not found
-//! again. A converged iterate is polished by undeflated Newton, its angle wrapped,
-//! and sorted: outside the box or in contact (discarded, counted), on a family
+//! start of damped Newton (`cohesion_analysis::newton`), twice:
+//!
+//! 1. on F itself: the seeds in a root's own basin reach it, whatever was found
+//!    before, so the roots found contain every root that plain multi-start Newton
+//!    from the same grid finds;
+//! 2. unless that gave a new isolated root or a family point, on the deflated field
+//!    M(q) F(q) (`cohesion_analysis::deflation`, Farrell, Birkisson & Funke 2015), M
+//!    built from the isolated roots known (with the one step 1 reached), so that a
+//!    known root is not found again and the start may reach another.
+//!
+//! Step 1 is there because deflation changes the Newton direction everywhere, not
+//! only near the deflated roots (Farrell et al. §2: the deflated step is the
+//! undeflated one scaled by 1/(1 − ∇M·δ/M), and the line search runs on |M F|):
+//! with deflation alone, 32 of 5240 starts converged for the 3D pair at u = 1.1
+//! against 544 of plain Newton, and three roots near contact (|Δx, Δy| ≈ 0.75,
+//! eigenvalues ≈ ±12), each reached by plain Newton from one seed of the default
+//! grid, were lost to the deflation of the roots found earlier.
+//!
+//! A converged iterate is polished by undeflated Newton, its angle wrapped, and
+//! sorted: outside the box or in contact (discarded, counted), on a family
 //! (σ_min(∂F/∂q) ≤ `rank_tol` · max(1, σ_max)) or an isolated root (new unless within
 //! `merge_tol` of one found).
 //!
@@ -51,15 +66,44 @@ fn newton_options(o: &SearchOptions, max_iter: usize) -> NewtonOptions {
     }
 }
 
-/// One start: deflated Newton, then a polish of the undeflated field.
+/// One start: plain Newton, then (unless it found a new root or a family point, or
+/// nothing is known to deflate) deflated Newton by the known roots.
 fn start<F: SearchField>(
     field: &F,
     deflation: &Deflation,
     q0: &[f64; 3],
     o: &SearchOptions,
+) -> [(Landing, usize); 2] {
+    let plain = run(field, None, q0, o);
+    let known = |q: &[f64; 3]| {
+        let near = |r: &Vec<f64>| distance(&[r[0], r[1], r[2]], q) < o.merge_tol;
+        deflation.roots.iter().any(near)
+    };
+    let done = match plain.0 {
+        Landing::Root(q) => !known(&q),
+        Landing::Family(_) => true,
+        _ => false,
+    };
+    if done || deflation.roots.is_empty() {
+        [plain, (Landing::Failed, 0)]
+    } else {
+        [plain, run(field, Some(deflation), q0, o)]
+    }
+}
+
+/// One Newton run (deflated by `deflation` if given), then a polish of F.
+fn run<F: SearchField>(
+    field: &F,
+    deflation: Option<&Deflation>,
+    q0: &[f64; 3],
+    o: &SearchOptions,
 ) -> (Landing, usize) {
     let map = AsMap(field);
-    let Ok(r) = newton_report(&deflation.apply(&map), q0, newton_options(o, o.max_iter)) else {
+    let report = match deflation {
+        Some(d) => newton_report(&d.apply(&map), q0, newton_options(o, o.max_iter)),
+        None => newton_report(&map, q0, newton_options(o, o.max_iter)),
+    };
+    let Ok(r) = report else {
         return (Landing::Failed, 0);
     };
     let mut iterations = r.iterations;
@@ -105,13 +149,17 @@ pub fn multistart<F: SearchField>(field: &F, seeds: &[[f64; 3]], o: &SearchOptio
     c.starts = starts.len();
     c.skipped_in_contact = seeds.len() - starts.len();
     for batch in starts.chunks(BATCH) {
-        let landings: Vec<(Landing, usize)> = batch
+        let landings: Vec<[(Landing, usize); 2]> = batch
             .par_iter()
             .map(|q0| start(field, &deflation, q0, o))
             .collect();
-        for (landing, iterations) in landings {
-            found.coverage.iterations += iterations;
-            merge(&mut found, &mut deflation, landing, o.merge_tol);
+        for pair in landings {
+            let converged = pair.iter().any(|(l, _)| *l != Landing::Failed);
+            found.coverage.converged += usize::from(converged);
+            for (landing, iterations) in pair {
+                found.coverage.iterations += iterations;
+                merge(&mut found, &mut deflation, landing, o.merge_tol);
+            }
         }
     }
     found
@@ -119,9 +167,6 @@ pub fn multistart<F: SearchField>(field: &F, seeds: &[[f64; 3]], o: &SearchOptio
 
 fn merge(found: &mut Found, deflation: &mut Deflation, landing: Landing, merge_tol: f64) {
     let c = &mut found.coverage;
-    if landing != Landing::Failed {
-        c.converged += 1;
-    }
     match landing {
         Landing::Root(q) => {
             c.to_roots += 1;

@@ -132,9 +132,10 @@ pub struct Coverage {
     pub starts: usize,
     /// Grid points skipped because they are in contact.
     pub skipped_in_contact: usize,
-    /// Starts that converged (|F| ≤ tol).
+    /// Starts of which a run (plain or deflated Newton) converged (|F| ≤ tol).
     pub converged: usize,
-    /// Converged to an isolated root (new or known).
+    /// Runs converged to an isolated root (new or known; a start's plain and
+    /// deflated runs counted apart, as in the counts below).
     pub to_roots: usize,
     /// Converged onto a family.
     pub to_families: usize,
@@ -146,14 +147,14 @@ pub struct Coverage {
     pub iterations: usize,
 }
 
-/// The refinement check: the search repeated on the refined grid.
+/// One level of the refinement: the pass on the previous grid refined by 2 per axis.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Refinement {
     /// The refined pass.
     pub coverage: Coverage,
-    /// Isolated roots it found that the first pass did not.
+    /// Isolated roots it found that no earlier pass did (added to the result).
     pub new_roots: usize,
-    /// Families it found that the first pass did not.
+    /// Families it found that no earlier pass did (added to the result).
     pub new_families: usize,
 }
 
@@ -172,6 +173,16 @@ pub struct Search {
     pub crossings: Vec<Crossing>,
     /// The first pass.
     pub coverage: Coverage,
-    /// The refinement check (if asked for).
+    /// The last refinement level run, the check (if asked for): the search is
+    /// complete at it if it found no new root or family.
     pub refinement: Option<Refinement>,
+    /// Every refinement level run, coarsest first.
+    #[serde(default)]
+    pub refinements: Vec<Refinement>,
+    /// Whether the last refinement level found nothing new.
+    #[serde(default)]
+    pub complete: bool,
+    /// The coverage in words: complete at which refinement, or why not shown so.
+    #[serde(default)]
+    pub verdict: String,
 }
