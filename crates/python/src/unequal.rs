@@ -11,9 +11,7 @@ use cohesion_studies::ClassifyOptions;
 use cohesion_studies::classify::{check_pair, check_pair_model};
 use cohesion_studies::orbit::{RefineOptions, refine_cycle_model};
 use cohesion_studies::pair::boundary::edge::{EdgeOptions, cohesion_edge};
-use cohesion_studies::pair::equilibria::{
-    Equilibrium, EquilibriumKind, Root, SearchOptions, search_model,
-};
+use cohesion_studies::pair::equilibria::{Equilibrium, SearchOptions, search_model};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
@@ -81,40 +79,11 @@ pub fn equilibria_search<'py>(
     let o: SearchOptions = from_kwargs(py, options)?;
     study(o.validate())?;
     let s = study(run(py, None, |_| search_model(m, p, &o))?)?;
-    let list: Vec<Equilibrium> = s.roots.iter().map(as_equilibrium).collect();
+    let list: Vec<Equilibrium> = s.roots.iter().map(Equilibrium::of_root).collect();
     let d = PyDict::new(py);
     d.set_item("equilibria", to_object(py, &list)?)?;
     d.set_item("search", to_object(py, &s)?)?;
     Ok(d.into_any())
-}
-
-/// A root of the search as an equilibrium of the list, named as the CLI names it
-/// (`cohesion equilibria`): facing (away) on the co-linear line with Δθ = π, in-line
-/// with Δθ = 0, else other.
-fn as_equilibrium(r: &Root) -> Equilibrium {
-    let q = r.state;
-    let colinear = q[0].abs() < 1e-9;
-    let opposed = colinear && (q[2].abs() - std::f64::consts::PI).abs() < 1e-9;
-    let kind = if opposed && q[1] > 0.0 {
-        EquilibriumKind::Facing
-    } else if opposed {
-        EquilibriumKind::FacingAway
-    } else if colinear && q[2].abs() < 1e-9 {
-        EquilibriumKind::Inline
-    } else {
-        EquilibriumKind::Other
-    };
-    Equilibrium {
-        kind,
-        state: q,
-        eigenvalues: r.spectrum.eigenvalues.clone(),
-        stability: r.spectrum.kind.clone(),
-        zero_eigenvalues: r.spectrum.neutral,
-        isolated: true,
-        overlapping: false,
-        residual: r.residual,
-        note: "the complete search (unequal swimmers)".to_string(),
-    }
 }
 
 /// The edge of the cohesive set of the Δθ = 0 diagram of an unequal pair, by

@@ -9,9 +9,7 @@ use std::time::Instant;
 
 use anyhow::{Result, bail};
 use cohesion_model::{ModelKind, PairParameters};
-use cohesion_studies::pair::equilibria::{
-    Equilibrium, EquilibriumKind, Root, Search, SearchOptions, search_model,
-};
+use cohesion_studies::pair::equilibria::{Equilibrium, Search, SearchOptions, search_model};
 
 use crate::pairflags::PairFlags;
 use output::{print_list, summary, write_families, write_roots};
@@ -91,30 +89,8 @@ impl EquilibriaArgs {
 /// the search's isolated roots for unequal ones.
 fn listing(model: ModelKind, p: PairParameters, s: Option<&Search>) -> Result<Vec<Equilibrium>> {
     match s {
-        Some(s) if !p.is_identical() => Ok(s.roots.iter().map(as_equilibrium).collect()),
+        Some(s) if !p.is_identical() => Ok(s.roots.iter().map(Equilibrium::of_root).collect()),
         _ => Ok(cohesion_studies::pair::equilibria::equilibria(model)?),
-    }
-}
-
-fn as_equilibrium(r: &Root) -> Equilibrium {
-    let q = r.state;
-    let opposed = q[0].abs() < 1e-9 && (q[2].abs() - std::f64::consts::PI).abs() < 1e-9;
-    let kind = match (opposed, q[0].abs() < 1e-9 && q[2].abs() < 1e-9) {
-        (true, _) if q[1] > 0.0 => EquilibriumKind::Facing,
-        (true, _) => EquilibriumKind::FacingAway,
-        (false, true) => EquilibriumKind::Inline,
-        _ => EquilibriumKind::Other,
-    };
-    Equilibrium {
-        kind,
-        state: q,
-        eigenvalues: r.spectrum.eigenvalues.clone(),
-        stability: r.spectrum.kind.clone(),
-        zero_eigenvalues: r.spectrum.neutral,
-        isolated: true,
-        overlapping: false,
-        residual: r.residual,
-        note: "the complete search (unequal swimmers)".to_string(),
     }
 }
 

@@ -71,3 +71,34 @@ pub struct Equilibrium {
     /// Where it comes from.
     pub note: String,
 }
+
+impl Equilibrium {
+    /// A root of the complete search ([`super::search`]) as an entry of the list:
+    /// facing (away) on the co-linear line Δx = 0 with Δθ = π (swimmer 2 ahead:
+    /// facing), in-line with Δθ = 0, else other; always isolated.
+    pub fn of_root(r: &super::types::Root) -> Self {
+        let q = r.state;
+        let colinear = q[0].abs() < 1e-9;
+        let opposed = colinear && (q[2].abs() - std::f64::consts::PI).abs() < 1e-9;
+        let kind = if opposed && q[1] > 0.0 {
+            EquilibriumKind::Facing
+        } else if opposed {
+            EquilibriumKind::FacingAway
+        } else if colinear && q[2].abs() < 1e-9 {
+            EquilibriumKind::Inline
+        } else {
+            EquilibriumKind::Other
+        };
+        Equilibrium {
+            kind,
+            state: q,
+            eigenvalues: r.spectrum.eigenvalues.clone(),
+            stability: r.spectrum.kind.clone(),
+            zero_eigenvalues: r.spectrum.neutral,
+            isolated: true,
+            overlapping: false,
+            residual: r.residual,
+            note: "the complete search (unequal swimmers)".to_string(),
+        }
+    }
+}
