@@ -21,7 +21,15 @@
 //!   on the arclength of the step (each evaluation a corrector solve):
 //!   branch points by the sign of det[J; tᵀ] (Allgower–Georg, Thm 8.1.14: it changes
 //!   at a simple bifurcation point), folds with respect to coordinate k by the sign of
-//!   the tangent component τₖ, and the exit through a bound of the box.
+//!   the tangent component τₖ, and the exit through a bound of the box. Near a
+//!   branch point the corrector's bordered matrix is nearly singular and Newton's
+//!   method converges only linearly (Decker & Kelley 1980), so the test functions
+//!   inside a step use a corrector with more iterations that accepts a residual
+//!   below √tol, and det[J; tᵀ] is located on the secant between the two accepted
+//!   points that bracket its sign change (Allgower–Georg §8.1: the secant passes
+//!   within O(h²) of the branch point; the caller refines it on a regular defining
+//!   system). A sign change of τₖ below 10⁻⁹ at both ends is rounding on a curve
+//!   lying in xₖ = const (a family at a fixed parameter), not a fold.
 //! * Stops on leaving the bounding box (exactly on the bound), on the maximum
 //!   arclength or number of points, or when the step falls below `min_step`.
 //!
@@ -36,6 +44,9 @@ use crate::error::AnalysisError;
 use crate::linalg::{bordered, jacobian_matrix, null_vector, solve};
 use crate::newton::{NewtonOptions, newton_report};
 use crate::solver::{Solver, run};
+
+/// Below this, a tangent component changing sign is rounding, not a fold.
+const FOLD_NOISE: f64 = 1e-9;
 
 /// Options of [`continue_curve`].
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
@@ -243,10 +254,43 @@ impl PseudoArclength {
         t: &DVector<f64>,
         sigma: f64,
     ) -> Option<Corrected> {
+        self.correct_with(map, x, t, sigma, false)
+    }
+
+    /// The corrector for evaluating test functions inside an accepted step. At a
+    /// branch point the bordered matrix [J; tᵀ] is singular, so Newton's method
+    /// converges there only linearly (rate ½; Decker & Kelley, SIAM J. Numer. Anal.
+    /// 17 (1980) 465–471): the iteration limit is raised and the last iterate is
+    /// accepted once its residual is below √tol, so that Brent's method sees a
+    /// continuous test function up to the branch point (the point itself is then
+    /// refined on a regular defining system by the caller).
+    fn correct_loose<M: Map + ?Sized>(
+        &self,
+        map: &M,
+        x: &DVector<f64>,
+        t: &DVector<f64>,
+        sigma: f64,
+    ) -> Option<Corrected> {
+        self.correct_with(map, x, t, sigma, true)
+    }
+
+    fn correct_with<M: Map + ?Sized>(
+        &self,
+        map: &M,
+        x: &DVector<f64>,
+        t: &DVector<f64>,
+        sigma: f64,
+        loose: bool,
+    ) -> Option<Corrected> {
         let sys = Arclength { map, x, t, sigma };
         let guess = x + t * sigma;
-        let rep = newton_report(&sys, guess.as_slice(), self.newton_options()).ok()?;
-        if !rep.stop.converged() {
+        let mut nopts = self.newton_options();
+        if loose {
+            nopts.max_iter = nopts.max_iter.max(60);
+        }
+        let rep = newton_report(&sys, guess.as_slice(), nopts).ok()?;
+        let accepted = rep.stop.converged() || (loose && rep.residual() < self.opts.tol.sqrt());
+        if !accepted {
             return None;
         }
         let y = DVector::from_vec(rep.x);
@@ -266,6 +310,28 @@ impl PseudoArclength {
             det,
             iterations: rep.iterations,
         })
+    }
+
+    /// The located special point at arclength σ of the step (x, t) → y of length h:
+    /// the (loose) corrector's point, or for a branch point, where the corrector
+    /// may fail on the singular bordered matrix, the point of the secant from x to y
+    /// (Allgower–Georg §8.1: the sign change of det[J; tᵀ] between two points of the
+    /// curve brackets the branch point; the secant passes within O(h²) of it, and
+    /// the caller refines it on a regular defining system).
+    fn special_point<M: Map + ?Sized>(
+        &self,
+        map: &M,
+        x: &DVector<f64>,
+        t: &DVector<f64>,
+        y: &DVector<f64>,
+        (sigma, h): (f64, f64),
+        kind: SpecialKind,
+    ) -> Option<DVector<f64>> {
+        match self.correct_loose(map, x, t, sigma) {
+            Some(cc) => Some(cc.y),
+            None if kind == SpecialKind::BranchPoint => Some(secant(x, y, sigma / h)),
+            None => None,
+        }
     }
 
     fn tests(&self, y: &DVector<f64>, tangent: &DVector<f64>, det: f64) -> Vec<(SpecialKind, f64)> {
@@ -328,9 +394,18 @@ impl<M: Map + ?Sized> Solver<M> for PseudoArclength {
             // A box test counts only on the way out: a start on the boundary (its
             // corrected μ a rounding error outside) does not end the curve.
             let entering = matches!(kind, SpecialKind::Boundary { .. }) && *a <= 0.0;
-            if (*a > 0.0) != (*b > 0.0) && *a != 0.0 && !entering {
+            // A fold is a transversal zero of τₖ; a sign change of τₖ at rounding
+            // level is a curve lying in a hyperplane xₖ = const (a family of
+            // solutions at a fixed parameter), not a fold.
+            let noise =
+                matches!(kind, SpecialKind::Fold { .. }) && a.abs().max(b.abs()) < FOLD_NOISE;
+            if (*a > 0.0) != (*b > 0.0) && *a != 0.0 && !entering && !noise {
                 let psi = |sigma: f64| -> f64 {
-                    match self.correct(map, &st.x, &st.t, sigma) {
+                    if *kind == SpecialKind::BranchPoint {
+                        let z = secant(&st.x, &c.y, sigma / h);
+                        return bordered(&jacobian_matrix(map, z.as_slice()), &st.t).determinant();
+                    }
+                    match self.correct_loose(map, &st.x, &st.t, sigma) {
                         Some(cc) => self.tests(&cc.y, &cc.tangent, cc.det)[k].1,
                         None => 0.0,
                     }
@@ -349,10 +424,10 @@ impl<M: Map + ?Sized> Solver<M> for PseudoArclength {
                 .iter()
                 .filter(|(s2, k)| *s2 < sigma && !matches!(k, SpecialKind::Boundary { .. }))
             {
-                if let Some(cc) = self.correct(map, &st.x, &st.t, s2) {
+                if let Some(y) = self.special_point(map, &st.x, &st.t, &c.y, (s2, h), k2) {
                     st.curve.special.push(SpecialPoint {
                         kind: k2,
-                        x: cc.y.as_slice().to_vec(),
+                        x: y.as_slice().to_vec(),
                         s: s0 + s2,
                     });
                 }
@@ -374,10 +449,10 @@ impl<M: Map + ?Sized> Solver<M> for PseudoArclength {
             return Ok(Some(ContinuationStop::LeftBox));
         }
         for &(sigma, kind) in &found {
-            if let Some(cc) = self.correct(map, &st.x, &st.t, sigma) {
+            if let Some(y) = self.special_point(map, &st.x, &st.t, &c.y, (sigma, h), kind) {
                 st.curve.special.push(SpecialPoint {
                     kind,
-                    x: cc.y.as_slice().to_vec(),
+                    x: y.as_slice().to_vec(),
                     s: s0 + sigma,
                 });
             }
@@ -400,6 +475,11 @@ impl<M: Map + ?Sized> Solver<M> for PseudoArclength {
         }
         Ok(None)
     }
+}
+
+/// The point x + θ (y − x) of the secant.
+fn secant(x: &DVector<f64>, y: &DVector<f64>, theta: f64) -> DVector<f64> {
+    x + (y - x) * theta
 }
 
 fn check_options(n: usize, opts: &ContinuationOptions) -> Result<(), AnalysisError> {

@@ -21,7 +21,7 @@ use crate::continuation::{SpecialKind, branch_directions, continue_curve};
 use crate::error::AnalysisError;
 
 /// Continues the equilibria of `field` from (`x0`, `mu0`) (a point on or near the
-/// branch) over the parameter interval of `opts`, starting in the direction of μ
+/// branch; first corrected by Newton's method at μ₀, [`super::start`]) over the parameter interval of `opts`, starting in the direction of μ
 /// given by the sign of `opts.direction`.
 pub fn continue_equilibria<P: ParameterField + ?Sized>(
     field: &P,
@@ -31,8 +31,7 @@ pub fn continue_equilibria<P: ParameterField + ?Sized>(
 ) -> Result<Branch, AnalysisError> {
     let n = field.dim();
     opts.check(x0, n, mu0)?;
-    let mut z0 = x0.to_vec();
-    z0.push(mu0);
+    let z0 = super::start::start_point(field, x0, mu0, opts)?;
     let mut dir = vec![0.0; n + 1];
     dir[n] = opts.direction.signum();
     continue_from(field, &z0, &dir, opts)

@@ -55,6 +55,7 @@ pub mod lyapunov;
 pub mod options;
 pub mod problems;
 pub mod shooting;
+pub mod start;
 pub mod tubes;
 pub mod types;
 

@@ -13,8 +13,12 @@
 //! For identical swimmers (μ = 1) the equilibria and the orbits come in one-parameter
 //! families, so a branch through μ = 1 meets the family there: the family's tangent
 //! adds a zero eigenvalue (a multiplier 1 for orbits) and the point is a branch point
-//! of the (q, μ) curve. Orbits are therefore continued from a start at μ ≠ 1, where
-//! they are isolated.
+//! of the (q, μ) curve, located by the sign change of det [[F_q, F_μ], [tᵀ]] and
+//! refined on Moore's system (a persistent locus point meets the family at its
+//! predicted point, crates/studies/tests/continuation_unit_ratio.rs). The start is
+//! first corrected by Newton's method at the start ratio, so that a start near an
+//! equilibrium of an unequal pair is not projected onto the family at μ = 1.
+//! Orbits are continued from a start at μ ≠ 1, where they are isolated.
 
 mod field;
 mod options;
