@@ -17,18 +17,8 @@ use cohesion_model::{Kernel2d, Kernel3d, PairParameters, PlanarPair};
 use cohesion_studies::pair::equilibria::{PairField, Search, SearchOptions, search};
 use std::f64::consts::PI;
 
-fn bisect(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
-    assert!(f(a) * f(b) < 0.0);
-    for _ in 0..200 {
-        let m = 0.5 * (a + b);
-        if (f(m) > 0.0) == (f(a) > 0.0) {
-            a = m
-        } else {
-            b = m
-        }
-    }
-    0.5 * (a + b)
-}
+mod common;
+use common::bisect;
 
 fn run(three_d: bool, u: f64, l: f64) -> Search {
     let p = PairParameters::new(u, l).unwrap();

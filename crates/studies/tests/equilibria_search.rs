@@ -26,18 +26,8 @@ use cohesion_studies::pair::equilibria::{
     ChangeKind, FamilyEnd, Search, SearchField, SearchOptions, search, search_pair,
 };
 
-fn bisect(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
-    assert!(f(a) * f(b) < 0.0, "no bracket [{a}, {b}]");
-    for _ in 0..200 {
-        let m = 0.5 * (a + b);
-        if (f(m) > 0.0) == (f(a) > 0.0) {
-            a = m
-        } else {
-            b = m
-        }
-    }
-    0.5 * (a + b)
-}
+mod common;
+use common::bisect;
 
 struct Synthetic {
     /// The radius of a contact disc about (2, 0) (0: none).

@@ -17,18 +17,8 @@ use cohesion_studies::pair::BoundaryOptions;
 use cohesion_studies::pair::boundary::boundary;
 use cohesion_studies::pair::equilibria::find;
 
-fn bisect(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
-    assert!(f(a) * f(b) < 0.0);
-    for _ in 0..200 {
-        let m = 0.5 * (a + b);
-        if (f(m) > 0.0) == (f(a) > 0.0) {
-            a = m
-        } else {
-            b = m
-        }
-    }
-    0.5 * (a + b)
-}
+mod common;
+use common::bisect;
 
 #[test]
 fn facing_equilibria_to_full_precision() {

@@ -23,3 +23,18 @@ pub fn flow<F: VectorField>(f: &F, x0: &[f64], t: f64) -> Vec<f64> {
     .unwrap();
     tr.final_state().to_vec()
 }
+
+/// The root of `f` in [a, b] (a sign change required) by 200 bisections: an
+/// independent root finder for the expected values of the tests.
+pub fn bisect(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
+    assert!(f(a) * f(b) < 0.0, "no bracket [{a}, {b}]");
+    for _ in 0..200 {
+        let m = 0.5 * (a + b);
+        if (f(m) > 0.0) == (f(a) > 0.0) {
+            a = m
+        } else {
+            b = m
+        }
+    }
+    0.5 * (a + b)
+}
