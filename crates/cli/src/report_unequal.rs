@@ -91,5 +91,43 @@ pub fn section(md: &mut String, r: &StabilityReport) -> Result<()> {
             .collect();
         writeln!(md, "| {name} | {} |", cells.join(" | "))?;
     }
+    cycles(md, &u.cycles)
+}
+
+/// The table of the isolated cycles far from identical.
+fn cycles(md: &mut String, cycles: &[cohesion_studies::orbit::CycleReport]) -> Result<()> {
+    if cycles.is_empty() {
+        return Ok(());
+    }
+    writeln!(
+        md,
+        "
+Far from identical, isolated limit cycles exist, born in Hopf bifurcations of foci          continued in λ (`docs/unequal.md`); refined by full-period shooting:
+"
+    )?;
+    writeln!(
+        md,
+        "| u, λ | point (Δx, Δy, Δθ) | period | non-trivial multipliers | type | smallest gap |
+|---|---|---|---|---|---|"
+    )?;
+    for c in cycles {
+        let m: Vec<String> = (0..c.multipliers.len())
+            .filter(|&k| k != c.trivial)
+            .map(|k| format!("{:.6}{:+.6}i", c.multipliers[k][0], c.multipliers[k][1]))
+            .collect();
+        writeln!(
+            md,
+            "| {}, {} | ({:+.6}, {:+.6}, {:+.6}) | {:.9} | {} | {} | {:.3} |",
+            c.pair.speed_ratio,
+            c.pair.length_ratio,
+            c.state[0],
+            c.state[1],
+            c.state[2],
+            c.period,
+            m.join(", "),
+            c.stability,
+            c.min_gap
+        )?;
+    }
     Ok(())
 }

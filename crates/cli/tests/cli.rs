@@ -368,9 +368,20 @@ fn figure_and_report_commands() {
         "Relative periodic orbits",
         "Heteroclinic",
         "Volume fractions",
+        "Unequal swimmers",
+        "isolated limit cycles",
     ] {
         assert!(text.contains(section), "{section}");
     }
+    // Section 6's cycles of the 2D pair: a saddle at u = 0.5, λ = 1.49 and the
+    // attracting image under the reversor T at λ = 1.50787 (crates/studies/tests/
+    // unequal_cycles.rs checks them by Liouville's formula and the symmetries).
+    let cycles = v["unequal"]["cycles"].as_array().unwrap();
+    let kinds: Vec<&str> = cycles
+        .iter()
+        .map(|c| c["stability"].as_str().unwrap())
+        .collect();
+    assert_eq!(kinds, ["saddle", "attracting"]);
     // The 2D facing equilibrium is at Δy = √2 exactly (paper, 2D model).
     let facing = v["equilibria"]
         .as_array()

@@ -2,12 +2,15 @@
 //! length does to the relative equilibria of identical swimmers (which points of the
 //! in-line line and of the Δθ = 0 locus persist, [`crate::pair::persistence`]), and
 //! to the cohesive set of the Δθ = 0 phase diagram (its class fractions at
-//! u = 0.9, 1 and 1.1 beside each other).
+//! u = 0.9, 1 and 1.1 beside each other); and, far from identical, the isolated
+//! cycles born in Hopf bifurcations of foci (`docs/unequal.md`), refined from starts
+//! near them by full-period shooting ([`crate::orbit::refine_cycle_model`]).
 
 use cohesion_model::{ModelKind, PairParameters};
 
 use crate::classify::ClassifyOptions;
 use crate::error::Result;
+use crate::orbit::{CycleReport, RefineOptions, refine_cycle_model};
 use crate::pair::PairParameter;
 use crate::pair::persistence::{Persistence, PersistenceOptions, persistence};
 use crate::progress::Silent;
@@ -34,6 +37,22 @@ pub struct UnequalSection {
     pub persistence: Vec<Persistence>,
     /// Δθ = 0 diagrams at u = 0.9, 1, 1.1 (λ = 1).
     pub diagrams: Vec<RatioDiagram>,
+    /// Limit cycles far from identical (beyond the Hopf points of `docs/unequal.md`).
+    #[serde(default)]
+    pub cycles: Vec<CycleReport>,
+}
+
+/// Starts (u, λ, guess, period guess) of the cycles of `model`, found near the Hopf
+/// points of foci continued in λ (2D: u = 0.5, λ_H = 1.483188015; 3D: u = 0.3,
+/// λ_H = 1.510140424; `docs/unequal.md`).
+fn cycle_starts(model: ModelKind) -> &'static [(f64, f64, [f64; 3], f64)] {
+    match model {
+        ModelKind::TwoD => &[
+            (0.5, 1.49, [0.9465, 0.8129, -1.4331], 1.3),
+            (0.5, 1.50787, [-0.965048, -0.790655, -1.421784], 1.49),
+        ],
+        _ => &[(0.3, 1.52, [1.2038, 0.3215, -2.2735], 3.58)],
+    }
 }
 
 /// The section for `model` (3d or 2d): 41 × 41 diagrams on [−3, 3]² (21 × 21 quick).
@@ -72,8 +91,16 @@ pub fn unequal_section(model: ModelKind, quick: bool) -> Result<UnequalSection> 
             counts: ClassCounts::of(&r.items),
         });
     }
+    let cycles = cycle_starts(model)
+        .iter()
+        .map(|&(u, l, q, t)| {
+            let p = PairParameters::new(u, l)?;
+            refine_cycle_model(model, p, q, Some(t), &RefineOptions::default())
+        })
+        .collect::<Result<Vec<_>>>()?;
     Ok(UnequalSection {
         persistence,
         diagrams,
+        cycles,
     })
 }
