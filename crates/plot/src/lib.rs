@@ -17,7 +17,9 @@ pub mod flow;
 pub mod orbit;
 pub mod pair;
 pub mod phase;
+pub mod raster;
 pub mod school;
+pub mod svgtext;
 pub mod trajectory;
 
 pub use error::{PlotError, Result};

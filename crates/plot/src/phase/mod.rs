@@ -3,21 +3,28 @@
 //! projected on (Δx, Δy) (Fig. 11a); and a slice of the non-planar phase space
 //! (§III.D).
 //!
-//! Points are given with their class (`None` for a failed point, drawn in the
-//! error style).
+//! Every diagram is a map: one cell per grid point, as an embedded PNG when the
+//! points lie on a regular grid (rectangles per cell on a non-uniform grid, discs for
+//! scattered points: [`crate::raster`]), the curves on top as vectors clipped to the
+//! frame, the legend beside the panels, equal units on the (Δx, Δy) axes. Points are
+//! given with their class (`None` for a failed point, drawn in the error style).
 
+mod map;
 mod slice;
 
+pub use map::{MapFigure, MapPanel, draw_maps, tick};
+
+use map::{class_entries, rgb};
 pub use slice::plot_nonplanar_slice;
 
 use cohesion_model::ModelKind;
 use cohesion_studies::MotionClass;
 use cohesion_studies::sweep::Axis;
-use plotters::prelude::*;
+use plotters::style::{BLACK, RGBColor};
 
-use crate::chart::svg;
 use crate::classes::{present, style_of};
-use crate::error::{PlotError, Result, draw as err};
+use crate::error::{PlotError, Result};
+use crate::svgtext::Entry;
 
 /// A classified planar point [Δx, Δy, Δθ].
 pub type PlanarPoint = ([f64; 3], Option<MotionClass>);
@@ -27,8 +34,44 @@ pub type PlanarPoint = ([f64; 3], Option<MotionClass>);
 pub fn locus_extent(points: &[PlanarPoint]) -> Option<f64> {
     points.iter().any(|p| p.0[2] == 0.0).then(|| {
         let y = points.iter().fold(0.0f64, |m, p| m.max(p.0[1].abs()));
-        (y + 1.0).max(2.0)
+        let x = points.iter().fold(0.0f64, |m, p| m.max(p.0[0].abs()));
+        (x.max(y) + 1.0).max(2.0)
     })
+}
+
+/// An angle for a title: a simple multiple of π ("0", "π/4", "−5π/12") when it is
+/// one, otherwise in radians to 3 decimals ("0.785 rad").
+pub fn angle_label(theta: f64) -> String {
+    let pi = std::f64::consts::PI;
+    for d in [1i64, 2, 3, 4, 6, 8, 12, 16, 24, 36] {
+        let k = (theta / pi * d as f64).round();
+        if (k * pi / d as f64 - theta).abs() <= 1e-9 * theta.abs().max(1.0)
+            && k.abs() <= 8.0 * d as f64
+        {
+            let k = k as i64;
+            let sign = if k < 0 { "−" } else { "" };
+            let num = match k.abs() {
+                0 => return "0".into(),
+                1 => "π".to_string(),
+                m => format!("{m}π"),
+            };
+            return if d == 1 {
+                format!("{sign}{num}")
+            } else {
+                format!("{sign}{num}/{d}")
+            };
+        }
+    }
+    format!("{:.3} rad", theta).replace('-', "−")
+}
+
+/// The model's name for a title.
+pub fn model_name(model: ModelKind) -> String {
+    match model.name() {
+        "3d" => "3D model".into(),
+        "2d" => "2D model".into(),
+        other => format!("{other} model"),
+    }
 }
 
 /// Small multiples of phase diagrams, one per Δθ, one colour per class; the branches
@@ -45,99 +88,53 @@ pub fn plot_phase(
     let mut slices: Vec<f64> = points.iter().map(|r| r.0[2]).collect();
     slices.sort_by(f64::total_cmp);
     slices.dedup();
-    let n = slices.len();
-    let cols = n.min(4);
-    let nrows = n.div_ceil(cols);
-    let range = |k: usize| {
-        points
-            .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |r, p| {
-                (r.0.min(p.0[k]), r.1.max(p.0[k]))
-            })
+    let panels: Vec<MapPanel> = slices
+        .iter()
+        .map(|&theta| MapPanel {
+            title: format!("Δθ = {}", angle_label(theta)),
+            points: points
+                .iter()
+                .filter(|p| p.0[2] == theta)
+                .map(|p| (p.0[0], p.0[1], rgb(style_of(p.1).0)))
+                .collect(),
+            curves: if theta == 0.0 {
+                locus.to_vec()
+            } else {
+                Vec::new()
+            },
+        })
+        .collect();
+    let mut legend = class_entries(&present(points.iter().map(|p| &p.1)));
+    if slices.contains(&0.0) && locus.iter().any(|b| b.len() > 1) {
+        legend.push(Entry::Line(
+            BLACK,
+            "relative equilibria (Δθ = 0 locus)".into(),
+        ));
+    }
+    let plural = if slices.len() > 1 {
+        "s, one per Δθ"
+    } else {
+        ""
     };
-    let (xr, yr) = (range(0), range(1));
-    let pad = 0.02 * (xr.1 - xr.0).max(yr.1 - yr.0).max(1e-9);
-    let classes = present(points.iter().map(|p| &p.1));
-    let size = (430 * cols as u32, 440 * nrows as u32 + 40);
-    svg(size, |root| {
-        let (top, body) = root.split_vertically(40);
-        let title = format!(
-            "{model} model: phase diagram{}",
-            if n > 1 { "s" } else { "" }
-        );
-        top.titled(&title, ("sans-serif", 18)).map_err(err)?;
-        for (k, area) in body.split_evenly((nrows, cols)).iter().enumerate().take(n) {
-            let theta = slices[k];
-            let mut chart = ChartBuilder::on(area)
-                .caption(
-                    format!("Δθ = {:.4} ({:.3}π)", theta, theta / std::f64::consts::PI),
-                    ("sans-serif", 15),
-                )
-                .margin(10)
-                .x_label_area_size(35)
-                .y_label_area_size(45)
-                .build_cartesian_2d((xr.0 - pad)..(xr.1 + pad), (yr.0 - pad)..(yr.1 + pad))
-                .map_err(err)?;
-            chart
-                .configure_mesh()
-                .disable_mesh()
-                .x_desc("Δx / ℓ")
-                .y_desc("Δy / ℓ")
-                .label_style(("sans-serif", 12))
-                .draw()
-                .map_err(err)?;
-            for &class in &classes {
-                let (c, label) = style_of(class);
-                let pts = points
-                    .iter()
-                    .filter(|r| r.0[2] == theta && r.1 == class)
-                    .map(|r| (r.0[0], r.0[1]));
-                let s = chart
-                    .draw_series(pts.map(move |p| Circle::new(p, 2, c.filled())))
-                    .map_err(err)?;
-                if k == 0 {
-                    s.label(label)
-                        .legend(move |(x, y)| Circle::new((x + 6, y), 4, c.filled()));
-                }
-            }
-            if theta == 0.0 {
-                for (i, branch) in locus.iter().enumerate() {
-                    let inside =
-                        |p: &&(f64, f64)| p.0 >= xr.0 && p.0 <= xr.1 && p.1 >= yr.0 && p.1 <= yr.1;
-                    let pts: Vec<(f64, f64)> = branch.iter().filter(inside).copied().collect();
-                    let s = chart
-                        .draw_series(LineSeries::new(pts, BLACK.stroke_width(2)))
-                        .map_err(err)?;
-                    if i == 0 && k == 0 {
-                        s.label("relative equilibria (boundary)").legend(|(x, y)| {
-                            PathElement::new(vec![(x, y), (x + 14, y)], BLACK.stroke_width(2))
-                        });
-                    }
-                }
-            }
-            if k == 0 {
-                chart
-                    .configure_series_labels()
-                    .background_style(WHITE.mix(0.85))
-                    .border_style(RGBColor(180, 180, 180))
-                    .label_font(("sans-serif", 12))
-                    .position(SeriesLabelPosition::UpperRight)
-                    .draw()
-                    .map_err(err)?;
-            }
-        }
-        Ok(())
+    draw_maps(&MapFigure {
+        title: format!("Swimmer pair, {}: phase diagram{plural}", model_name(model)),
+        labels: ("Δx / ℓ".into(), "Δy / ℓ".into()),
+        equal: true,
+        panels,
+        legend,
     })
 }
 
 /// The cohesive volume projected on (Δx, Δy): the fraction of the Δθ grid that is
-/// cohesive at each point of the `dx` × `dy` grid, as shaded cells.
+/// cohesive at each point of the `dx` × `dy` grid, as shaded cells (white 0, dark
+/// blue 1; the legend gives five steps of the continuous scale).
 pub fn plot_volume(
     model: ModelKind,
     dx: &Axis,
     dy: &Axis,
     points: &[PlanarPoint],
 ) -> Result<String> {
+    let _ = (dx, dy);
     let mut frac: std::collections::BTreeMap<(u64, u64), (usize, usize)> = Default::default();
     for (q, class) in points {
         let e = frac
@@ -148,38 +145,39 @@ pub fn plot_volume(
             e.0 += 1;
         }
     }
-    let (hx, hy) = (dx.spacing().unwrap_or(1.0), dy.spacing().unwrap_or(1.0));
-    let (x0, x1) = (dx.value(0) - hx / 2.0, dx.value(dx.count - 1) + hx / 2.0);
-    let (y0, y1) = (dy.value(0) - hy / 2.0, dy.value(dy.count - 1) + hy / 2.0);
-    svg((760, 700), |root| {
-        let mut chart = ChartBuilder::on(root)
-            .caption(
-                format!("{model} model: cohesive volume, fraction of Δθ cohesive at each (Δx, Δy)"),
-                ("sans-serif", 16),
+    if frac.is_empty() {
+        return Err(PlotError::NoData("a cohesive volume without points".into()));
+    }
+    let shade = |f: f64| {
+        let s = |v: u8| (255.0 - (255.0 - v as f64) * f).round() as u8;
+        RGBColor(s(0), s(80), s(160))
+    };
+    let cells = frac
+        .iter()
+        .map(|(&(bx, by), &(c, t))| {
+            (
+                f64::from_bits(bx),
+                f64::from_bits(by),
+                rgb(shade(c as f64 / t as f64)),
             )
-            .margin(15)
-            .x_label_area_size(40)
-            .y_label_area_size(50)
-            .build_cartesian_2d(x0..x1, y0..y1)
-            .map_err(err)?;
-        chart
-            .configure_mesh()
-            .disable_mesh()
-            .x_desc("Δx / ℓ")
-            .y_desc("Δy / ℓ")
-            .draw()
-            .map_err(err)?;
-        chart
-            .draw_series(frac.iter().map(|(&(bx, by), &(c, t))| {
-                let (x, y) = (f64::from_bits(bx), f64::from_bits(by));
-                let f = c as f64 / t as f64;
-                let shade = |v: u8| (255.0 - (255.0 - v as f64) * f).round() as u8;
-                Rectangle::new(
-                    [(x - hx / 2.0, y - hy / 2.0), (x + hx / 2.0, y + hy / 2.0)],
-                    RGBColor(shade(0), shade(80), shade(160)).filled(),
-                )
-            }))
-            .map_err(err)?;
-        Ok(())
+        })
+        .collect();
+    let legend = [0.0, 0.25, 0.5, 0.75, 1.0]
+        .iter()
+        .map(|&f| Entry::Swatch(shade(f), format!("cohesive fraction {}", tick(f))))
+        .collect();
+    draw_maps(&MapFigure {
+        title: format!(
+            "Swimmer pair, {}: cohesive volume (fraction of Δθ cohesive at each Δx, Δy)",
+            model_name(model)
+        ),
+        labels: ("Δx / ℓ".into(), "Δy / ℓ".into()),
+        equal: true,
+        panels: vec![MapPanel {
+            title: "projection on (Δx, Δy)".into(),
+            points: cells,
+            curves: Vec::new(),
+        }],
+        legend,
     })
 }

@@ -1,13 +1,13 @@
 //! A slice of the non-planar phase space (paper §III.D): two of Δx, Δy, Δα, Δβ on
-//! the axes, the others fixed.
+//! the axes, the others fixed; drawn as a map of classes like the planar diagrams
+//! (equal units when both axes are lengths).
 
 use cohesion_studies::MotionClass;
 use cohesion_studies::classify::PaperParameters;
 use cohesion_studies::sweep::NonPlanarSlice;
 
-use crate::chart::{Axes, Panel, Series, panels};
-use crate::classes::present;
-use crate::classes::style_of;
+use super::map::{MapFigure, MapPanel, class_entries, draw_maps, rgb, tick};
+use crate::classes::{present, style_of};
 use crate::error::{PlotError, Result};
 
 /// A slice of the non-planar phase space: the two varied parameters of `slice` as
@@ -19,42 +19,44 @@ pub fn plot_nonplanar_slice(
     let uv = slice
         .varied()
         .map_err(|e| PlotError::NoData(e.to_string()))?;
+    if points.is_empty() {
+        return Err(PlotError::NoData(
+            "a non-planar slice without points".into(),
+        ));
+    }
     let coordinate = |p: &PaperParameters, k: usize| [p.dx, p.dy, p.dalpha_deg, p.dbeta_deg][k];
-    let series: Vec<Series> = present(points.iter().map(|p| &p.1))
-        .into_iter()
-        .map(|class| {
-            let (colour, name) = style_of(class);
-            Series {
-                name: name.into(),
-                points: points
-                    .iter()
-                    .filter(|r| r.1 == class)
-                    .map(|r| (coordinate(&r.0, uv[0]), coordinate(&r.0, uv[1])))
-                    .collect(),
-                colour,
-                dashed: false,
-                markers: true,
-            }
-        })
-        .collect();
-    let names = ["dx", "dy", "dalpha", "dbeta"];
+    let symbols = ["Δx", "Δy", "Δα", "Δβ"];
+    let units = [" ℓ", " ℓ", "°", "°"];
     let label = |k: usize| ["Δx / ℓ", "Δy / ℓ", "Δα / °", "Δβ / °"][k].to_string();
     let params = slice.parameters();
-    let fixed: Vec<String> = (0..4)
-        .filter(|k| !uv.contains(k))
-        .map(|k| format!("{} = {}", names[k], params[k].first()))
-        .collect();
-    panels(
-        &format!(
-            "3d model, non-planar pairs (paper §III.D convention): {}",
+    let mut fixed = vec![format!("Δz = {} ℓ", tick(slice.dz))];
+    fixed.extend(
+        (0..4)
+            .filter(|k| !uv.contains(k))
+            .map(|k| format!("{} = {}{}", symbols[k], tick(params[k].first()), units[k])),
+    );
+    let panel = MapPanel {
+        title: format!("{} × {}", symbols[uv[0]], symbols[uv[1]]),
+        points: points
+            .iter()
+            .map(|(p, c)| {
+                (
+                    coordinate(p, uv[0]),
+                    coordinate(p, uv[1]),
+                    rgb(style_of(*c).0),
+                )
+            })
+            .collect(),
+        curves: Vec::new(),
+    };
+    draw_maps(&MapFigure {
+        title: format!(
+            "Non-planar swimmer pair, 3D model (paper §III.D convention): {}",
             fixed.join(", ")
         ),
-        &[Panel {
-            title: format!("{} × {}", names[uv[0]], names[uv[1]]),
-            labels: (label(uv[0]), label(uv[1])),
-            series,
-            axes: Axes::Linear(false),
-        }],
-        (900, 800),
-    )
+        labels: (label(uv[0]), label(uv[1])),
+        equal: uv[0] < 2 && uv[1] < 2,
+        panels: vec![panel],
+        legend: class_entries(&present(points.iter().map(|p| &p.1))),
+    })
 }

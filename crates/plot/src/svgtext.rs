@@ -1,0 +1,196 @@
+//! The few SVG primitives drawn without plotters, at sub-pixel precision (plotters'
+//! SVG backend rounds to whole pixels): curves clipped to a plotting area, images,
+//! rectangles, text, and a legend; and the splicing of them into plotters' document.
+
+use plotters::style::RGBColor;
+
+/// A plotting area: data ranges and the pixel rectangle they map to (y up).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Frame {
+    /// Data range in x.
+    pub x: (f64, f64),
+    /// Data range in y.
+    pub y: (f64, f64),
+    /// Pixel x of the left and right edges.
+    pub px: (f64, f64),
+    /// Pixel y of the top and bottom edges.
+    pub py: (f64, f64),
+}
+
+impl Frame {
+    /// The pixel position of a data point.
+    pub fn pixel(&self, (x, y): (f64, f64)) -> (f64, f64) {
+        (
+            self.px.0 + (x - self.x.0) / (self.x.1 - self.x.0) * (self.px.1 - self.px.0),
+            self.py.1 - (y - self.y.0) / (self.y.1 - self.y.0) * (self.py.1 - self.py.0),
+        )
+    }
+
+    /// The pixel rectangle of data `[x0, x1] × [y0, y1]`: `x="…" y="…" width="…"
+    /// height="…"`.
+    pub fn rect_attrs(&self, (x0, x1): (f64, f64), (y0, y1): (f64, f64)) -> String {
+        let (a, b) = (self.pixel((x0, y1)), self.pixel((x1, y0)));
+        format!(
+            r#"x="{:.2}" y="{:.2}" width="{:.2}" height="{:.2}""#,
+            a.0,
+            a.1,
+            b.0 - a.0,
+            b.1 - a.1
+        )
+    }
+
+    /// The frame of the plotting area: a black outline marked `class="plot-area"`.
+    pub fn outline(&self) -> String {
+        format!(
+            r##"<rect class="plot-area" {} fill="none" stroke="#000000" stroke-width="1"/>"##,
+            self.rect_attrs(self.x, self.y)
+        )
+    }
+
+    /// The parameter interval of segment `a`–`b` inside the data range
+    /// (Liang–Barsky), if any.
+    fn clip(&self, a: (f64, f64), b: (f64, f64)) -> Option<(f64, f64)> {
+        let (mut t0, mut t1) = (0.0f64, 1.0f64);
+        let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+        for (p, q) in [
+            (-dx, a.0 - self.x.0),
+            (dx, self.x.1 - a.0),
+            (-dy, a.1 - self.y.0),
+            (dy, self.y.1 - a.1),
+        ] {
+            if p == 0.0 {
+                if q < 0.0 {
+                    return None;
+                }
+            } else if p < 0.0 {
+                t0 = t0.max(q / p);
+            } else {
+                t1 = t1.min(q / p);
+            }
+        }
+        (t0 <= t1).then_some((t0, t1))
+    }
+
+    /// A curve through data `points`, clipped to the plotting area (pieces where it
+    /// leaves and re-enters): `<polyline class="curve">` elements, 2 decimals.
+    pub fn polylines(&self, points: &[(f64, f64)], colour: RGBColor, width: f64) -> String {
+        let at =
+            |a: (f64, f64), b: (f64, f64), t: f64| (a.0 + t * (b.0 - a.0), a.1 + t * (b.1 - a.1));
+        let mut pieces: Vec<Vec<(f64, f64)>> = Vec::new();
+        let mut open = false;
+        for w in points.windows(2) {
+            let (a, b) = (w[0], w[1]);
+            if !(a.0.is_finite() && a.1.is_finite() && b.0.is_finite() && b.1.is_finite()) {
+                open = false;
+                continue;
+            }
+            match self.clip(a, b) {
+                Some((t0, t1)) => {
+                    if !open || t0 > 0.0 {
+                        pieces.push(vec![at(a, b, t0)]);
+                    }
+                    if let Some(p) = pieces.last_mut() {
+                        p.push(at(a, b, t1));
+                    }
+                    open = t1 >= 1.0;
+                }
+                None => open = false,
+            }
+        }
+        let mut s = String::new();
+        for piece in pieces.iter().filter(|p| p.len() > 1) {
+            let pts: Vec<String> = piece
+                .iter()
+                .map(|&p| {
+                    let q = self.pixel(p);
+                    format!("{:.2},{:.2}", q.0, q.1)
+                })
+                .collect();
+            s += &format!(
+                r#"<polyline class="curve" fill="none" stroke="{}" stroke-width="{width}" stroke-linejoin="round" stroke-linecap="round" points="{}"/>"#,
+                hex(colour),
+                pts.join(" ")
+            );
+            s.push('\n');
+        }
+        s
+    }
+}
+
+/// `#rrggbb`.
+pub fn hex(c: RGBColor) -> String {
+    format!("#{:02X}{:02X}{:02X}", c.0, c.1, c.2)
+}
+
+/// Text escaped for SVG.
+pub fn escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
+
+/// A text element at pixel `(x, y)` (baseline), `anchor` start/middle/end.
+pub fn text(x: f64, y: f64, size: u32, anchor: &str, s: &str) -> String {
+    format!(
+        r#"<text x="{x:.2}" y="{y:.2}" font-family="sans-serif" font-size="{size}" text-anchor="{anchor}">{}</text>"#,
+        escape(s)
+    ) + "\n"
+}
+
+/// One entry of a legend.
+#[derive(Clone, Debug)]
+pub enum Entry {
+    /// A filled square (a class).
+    Swatch(RGBColor, String),
+    /// A line (a curve).
+    Line(RGBColor, String),
+}
+
+/// A legend at pixel `(x, y)` (top left): its SVG (a box marked
+/// `class="legend-box"`, then the entries) and its size.
+pub fn legend(entries: &[Entry], x: f64, y: f64) -> (String, (f64, f64)) {
+    let label = |e: &Entry| match e {
+        Entry::Swatch(_, l) | Entry::Line(_, l) => l.chars().count(),
+    };
+    let w = 44.0 + 7.2 * entries.iter().map(label).max().unwrap_or(0) as f64;
+    let h = 10.0 + 20.0 * entries.len() as f64;
+    let mut s = format!(
+        r##"<g class="legend"><rect class="legend-box" x="{x:.2}" y="{y:.2}" width="{w:.2}" height="{h:.2}" fill="#FFFFFF" stroke="#B4B4B4"/>"##
+    ) + "\n";
+    for (k, e) in entries.iter().enumerate() {
+        let cy = y + 15.0 + 20.0 * k as f64;
+        let l = match e {
+            Entry::Swatch(c, l) => {
+                s += &format!(
+                    r##"<rect x="{:.2}" y="{:.2}" width="14" height="14" fill="{}" stroke="#505050" stroke-width="0.5"/>"##,
+                    x + 8.0,
+                    cy - 7.0,
+                    hex(*c)
+                );
+                l
+            }
+            Entry::Line(c, l) => {
+                s += &format!(
+                    r#"<line x1="{:.2}" y1="{cy:.2}" x2="{:.2}" y2="{cy:.2}" stroke="{}" stroke-width="2"/>"#,
+                    x + 6.0,
+                    x + 24.0,
+                    hex(*c)
+                );
+                l
+            }
+        };
+        s += &text(x + 30.0, cy + 4.5, 13, "start", l);
+    }
+    (s + "</g>\n", (w, h))
+}
+
+/// Plotters' document with `below` drawn first (after the opening tag) and `above`
+/// last.
+pub fn splice(doc: &str, below: &str, above: &str) -> String {
+    let open = doc
+        .find("<svg")
+        .and_then(|i| doc[i..].find('>').map(|j| i + j + 1));
+    let (head, rest) = doc.split_at(open.unwrap_or(0));
+    let close = rest.rfind("</svg>").unwrap_or(rest.len());
+    format!("{head}\n{below}{}{above}{}", &rest[..close], &rest[close..])
+}
