@@ -140,16 +140,21 @@ impl Map {
         }
     }
 
-    /// The PNG of the cells, one pixel each, the highest y in the top row.
-    pub fn png(&self) -> Result<Vec<u8>> {
-        let (nx, ny) = (self.x.values.len(), self.y.values.len());
-        let mut data = Vec::with_capacity(4 * nx * ny);
+    /// The PNG of the cells, `scale` × `scale` pixels each (nearest neighbour, so
+    /// that a viewer which smooths images blurs only the cells' edges), the highest
+    /// y in the top row.
+    pub fn png(&self, scale: usize) -> Result<Vec<u8>> {
+        let (nx, ny, k) = (self.x.values.len(), self.y.values.len(), scale.max(1));
+        let mut data = Vec::with_capacity(4 * nx * ny * k * k);
         for row in (0..ny).rev() {
+            let mut line = Vec::with_capacity(4 * nx * k);
             for c in &self.cells[row * nx..(row + 1) * nx] {
-                data.extend(c.map_or([0, 0, 0, 0], |c| [c[0], c[1], c[2], 255]));
+                let px = c.map_or([0, 0, 0, 0], |c| [c[0], c[1], c[2], 255]);
+                (0..k).for_each(|_| line.extend(px));
             }
+            (0..k).for_each(|_| data.extend(&line));
         }
-        encode_png(nx as u32, ny as u32, &data)
+        encode_png((nx * k) as u32, (ny * k) as u32, &data)
     }
 }
 

@@ -120,7 +120,11 @@ fn the_png_holds_each_grid_point_in_its_class_colour_y_up() {
     let points = diagram(n, &[0.0]);
     let svg = plot_phase(ModelKind::TwoD, &points, &[]).unwrap();
     let (w, h, rgba) = decode(elements(&svg, "image")[0]);
-    assert_eq!((w, h), (n as u32, n as u32));
+    let k = w / n as u32; // pixels per cell
+    assert!(
+        k >= 1 && (w, h) == (k * n as u32, k * n as u32),
+        "{w} × {h}"
+    );
     let v = |i: usize| -5.0 + 10.0 * i as f64 / (n - 1) as f64;
     for (i, j) in [
         (0, 0),
@@ -132,7 +136,7 @@ fn the_png_holds_each_grid_point_in_its_class_colour_y_up() {
         (5, 20),
     ] {
         let row = (n - 1 - j) as u32; // y up: the highest y is the top row
-        let k = 4 * (row * w + i as u32) as usize;
+        let k = 4 * (row * k * w + i as u32 * k) as usize;
         let c = style_of(region(v(i), v(j))).0;
         assert_eq!(&rgba[k..k + 4], &[c.0, c.1, c.2, 255], "cell ({i}, {j})");
     }

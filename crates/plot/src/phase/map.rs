@@ -87,7 +87,13 @@ fn extent(maps: &[Map]) -> ((f64, f64), (f64, f64)) {
     r
 }
 
-/// The colour of a raster cell of `m`, drawn as `layout` says, in `frame`.
+/// The PNG pixels per cell: about one per screen pixel, at most 16.
+fn scale(frame: &Frame, nx: usize, ny: usize) -> usize {
+    let k = ((frame.px.1 - frame.px.0) / nx as f64).min((frame.py.1 - frame.py.0) / ny as f64);
+    (k.floor() as usize).clamp(1, 16)
+}
+
+/// The SVG of the cells of `m` in `frame`, drawn as its layout says.
 fn cells(m: &Map, frame: &Frame) -> Result<String> {
     let (nx, ny) = (m.x.values.len(), m.y.values.len());
     Ok(match m.layout {
@@ -95,7 +101,7 @@ fn cells(m: &Map, frame: &Frame) -> Result<String> {
             format!(
                 r#"<image class="raster" {} preserveAspectRatio="none" image-rendering="optimizeSpeed" style="image-rendering:optimizeSpeed;image-rendering:crisp-edges;image-rendering:pixelated" href="data:image/png;base64,{}"/>"#,
                 frame.rect_attrs((m.x.edges[0], m.x.edges[nx]), (m.y.edges[0], m.y.edges[ny])),
-                base64(&m.png()?)
+                base64(&m.png(scale(frame, nx, ny))?)
             ) + "\n"
         }
         Layout::Cells => {
