@@ -97,15 +97,20 @@ pub struct Map {
 impl Map {
     /// The map of `points` (x, y, colour); the last colour given to a cell wins.
     pub fn of(points: &[(f64, f64, Rgb)]) -> Map {
-        let xs = AxisCells::of(points.iter().map(|p| p.0).collect(), f64::NAN);
-        let hx = xs.edges.last().zip(xs.edges.first()).map(|(a, b)| a - b);
-        let hx = hx.filter(|h| *h > 0.0 && xs.values.len() > 1);
-        let ys = AxisCells::of(points.iter().map(|p| p.1).collect(), hx.unwrap_or(1.0));
-        let hy = (ys.values.len() > 1).then(|| ys.edges[ys.values.len()] - ys.edges[0]);
-        let xs = if xs.values.len() > 1 {
-            xs
-        } else {
-            AxisCells::of(points.iter().map(|p| p.0).collect(), hy.unwrap_or(1.0))
+        // The mean cell width of an axis of more than one value: the size of the
+        // cells of the other axis when that has a single value.
+        let gap = |a: &AxisCells| {
+            let n = a.values.len();
+            (n > 1).then(|| (a.edges[n] - a.edges[0]) / n as f64)
+        };
+        let xs = AxisCells::of(points.iter().map(|p| p.0).collect(), 1.0);
+        let ys = AxisCells::of(
+            points.iter().map(|p| p.1).collect(),
+            gap(&xs).unwrap_or(1.0),
+        );
+        let xs = match gap(&ys) {
+            Some(g) if xs.values.len() == 1 => AxisCells::of(vec![xs.values[0]], g),
+            _ => xs,
         };
         let (nx, ny) = (xs.values.len(), ys.values.len());
         let cells_count = nx.saturating_mul(ny);
@@ -213,5 +218,8 @@ mod tests {
         assert_eq!(Map::of(&scatter).layout, Layout::Markers);
         let m = Map::of(&grid);
         assert_eq!(m.x.edges, vec![-0.25, 0.25, 0.75, 1.25]);
+        let row: Vec<_> = grid.iter().filter(|p| p.1 == 0.0).copied().collect();
+        let m = Map::of(&row);
+        assert_eq!((m.layout, m.y.edges), (Layout::Raster, vec![-0.25, 0.25]));
     }
 }

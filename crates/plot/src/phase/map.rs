@@ -94,7 +94,7 @@ fn scale(frame: &Frame, nx: usize, ny: usize) -> usize {
 }
 
 /// The SVG of the cells of `m` in `frame`, drawn as its layout says.
-fn cells(m: &Map, frame: &Frame) -> Result<String> {
+fn cells(m: &Map, points: &[(f64, f64, Rgb)], frame: &Frame) -> Result<String> {
     let (nx, ny) = (m.x.values.len(), m.y.values.len());
     Ok(match m.layout {
         Layout::Raster => {
@@ -128,18 +128,14 @@ fn cells(m: &Map, frame: &Frame) -> Result<String> {
         }
         Layout::Markers => {
             let mut s = String::new();
-            for j in 0..ny {
-                for i in 0..nx {
-                    if let Some(c) = m.cells.get(j * nx + i).copied().flatten() {
-                        let p = frame.pixel((m.x.values[i], m.y.values[j]));
-                        s += &format!(
-                            r#"<circle cx="{:.2}" cy="{:.2}" r="2.5" fill="{}"/>"#,
-                            p.0,
-                            p.1,
-                            hex(RGBColor(c[0], c[1], c[2]))
-                        );
-                    }
-                }
+            for &(x, y, c) in points.iter().filter(|p| p.0.is_finite() && p.1.is_finite()) {
+                let p = frame.pixel((x, y));
+                s += &format!(
+                    r#"<circle cx="{:.2}" cy="{:.2}" r="2.5" fill="{}"/>"#,
+                    p.0,
+                    p.1,
+                    hex(RGBColor(c[0], c[1], c[2]))
+                );
             }
             s + "\n"
         }
@@ -219,7 +215,7 @@ pub fn draw_maps(fig: &MapFigure) -> Result<String> {
                 py: (a.1 as f64, b.1 as f64),
             };
             if !m.x.values.is_empty() && !m.y.values.is_empty() {
-                below += &cells(m, &frame)?;
+                below += &cells(m, &p.points, &frame)?;
             }
             above += &text(
                 (frame.px.0 + frame.px.1) / 2.0,

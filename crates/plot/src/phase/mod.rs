@@ -127,7 +127,8 @@ pub fn plot_phase(
 
 /// The cohesive volume projected on (Δx, Δy): the fraction of the Δθ grid that is
 /// cohesive at each point of the `dx` × `dy` grid, as shaded cells (white 0, dark
-/// blue 1; the legend gives five steps of the continuous scale).
+/// blue 1; the legend gives five steps of the continuous scale). The cells are
+/// inferred from the points; `dx` and `dy` (the sweep's axes) are not needed.
 pub fn plot_volume(
     model: ModelKind,
     dx: &Axis,
