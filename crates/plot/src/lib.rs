@@ -14,6 +14,7 @@ pub mod chart;
 pub mod classes;
 mod error;
 pub mod flow;
+pub mod legend;
 pub mod orbit;
 pub mod pair;
 pub mod phase;

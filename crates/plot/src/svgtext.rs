@@ -1,6 +1,7 @@
 //! The few SVG primitives drawn without plotters, at sub-pixel precision (plotters'
 //! SVG backend rounds to whole pixels): curves clipped to a plotting area, images,
-//! rectangles, text, and a legend; and the splicing of them into plotters' document.
+//! rectangles, text (the legend: [`crate::legend`]); and the splicing of them into
+//! plotters' document.
 
 use plotters::style::RGBColor;
 
@@ -135,53 +136,6 @@ pub fn text(x: f64, y: f64, size: u32, anchor: &str, s: &str) -> String {
         r#"<text x="{x:.2}" y="{y:.2}" font-family="sans-serif" font-size="{size}" text-anchor="{anchor}">{}</text>"#,
         escape(s)
     ) + "\n"
-}
-
-/// One entry of a legend.
-#[derive(Clone, Debug)]
-pub enum Entry {
-    /// A filled square (a class).
-    Swatch(RGBColor, String),
-    /// A line (a curve).
-    Line(RGBColor, String),
-}
-
-/// A legend at pixel `(x, y)` (top left): its SVG (a box marked
-/// `class="legend-box"`, then the entries) and its size.
-pub fn legend(entries: &[Entry], x: f64, y: f64) -> (String, (f64, f64)) {
-    let label = |e: &Entry| match e {
-        Entry::Swatch(_, l) | Entry::Line(_, l) => l.chars().count(),
-    };
-    let w = 44.0 + 7.2 * entries.iter().map(label).max().unwrap_or(0) as f64;
-    let h = 10.0 + 20.0 * entries.len() as f64;
-    let mut s = format!(
-        r##"<g class="legend"><rect class="legend-box" x="{x:.2}" y="{y:.2}" width="{w:.2}" height="{h:.2}" fill="#FFFFFF" stroke="#B4B4B4"/>"##
-    ) + "\n";
-    for (k, e) in entries.iter().enumerate() {
-        let cy = y + 15.0 + 20.0 * k as f64;
-        let l = match e {
-            Entry::Swatch(c, l) => {
-                s += &format!(
-                    r##"<rect x="{:.2}" y="{:.2}" width="14" height="14" fill="{}" stroke="#505050" stroke-width="0.5"/>"##,
-                    x + 8.0,
-                    cy - 7.0,
-                    hex(*c)
-                );
-                l
-            }
-            Entry::Line(c, l) => {
-                s += &format!(
-                    r#"<line x1="{:.2}" y1="{cy:.2}" x2="{:.2}" y2="{cy:.2}" stroke="{}" stroke-width="2"/>"#,
-                    x + 6.0,
-                    x + 24.0,
-                    hex(*c)
-                );
-                l
-            }
-        };
-        s += &text(x + 30.0, cy + 4.5, 13, "start", l);
-    }
-    (s + "</g>\n", (w, h))
 }
 
 /// Plotters' document with `below` drawn first (after the opening tag) and `above`

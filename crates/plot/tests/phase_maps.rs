@@ -72,7 +72,9 @@ fn the_cohesive_volume_is_an_image_with_a_key() {
     let axis = Axis::new(-5.0, 5.0, 11);
     let svg = plot_volume(ModelKind::ThreeD, &axis, &axis, &points).unwrap();
     assert_eq!(count(&svg, "image"), 1);
-    assert!(legend(&svg).contains("cohesive fraction 0.5"));
+    assert!(
+        legend(&svg).contains("cohesive fraction") && legend(&svg).contains("class=\"colourbar\"")
+    );
 }
 
 #[test]

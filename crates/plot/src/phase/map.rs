@@ -9,8 +9,9 @@ use cohesion_studies::MotionClass;
 use crate::chart::equal_aspect;
 use crate::classes::style_of;
 use crate::error::{Result, draw as err};
+use crate::legend::{Entry, legend};
 use crate::raster::{Layout, Map, Rgb, base64};
-use crate::svgtext::{Entry, Frame, hex, legend, splice, text};
+use crate::svgtext::{Frame, hex, splice, text};
 
 /// One panel: a title, coloured points, curves (data coordinates).
 pub struct MapPanel {

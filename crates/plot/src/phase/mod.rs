@@ -24,7 +24,7 @@ use plotters::style::{BLACK, RGBColor};
 
 use crate::classes::{present, style_of};
 use crate::error::{PlotError, Result};
-use crate::svgtext::Entry;
+use crate::legend::Entry;
 
 /// A classified planar point [Δx, Δy, Δθ].
 pub type PlanarPoint = ([f64; 3], Option<MotionClass>);
@@ -127,7 +127,7 @@ pub fn plot_phase(
 
 /// The cohesive volume projected on (Δx, Δy): the fraction of the Δθ grid that is
 /// cohesive at each point of the `dx` × `dy` grid, as shaded cells (white 0, dark
-/// blue 1; the legend gives five steps of the continuous scale). The cells are
+/// blue 1, with a colourbar beside). The cells are
 /// inferred from the points; `dx` and `dy` (the sweep's axes) are not needed.
 pub fn plot_volume(
     model: ModelKind,
@@ -163,10 +163,12 @@ pub fn plot_volume(
             )
         })
         .collect();
-    let legend = [0.0, 0.25, 0.5, 0.75, 1.0]
-        .iter()
-        .map(|&f| Entry::Swatch(shade(f), format!("cohesive fraction {}", tick(f))))
-        .collect();
+    let legend = vec![Entry::Ramp {
+        from: shade(0.0),
+        to: shade(1.0),
+        label: "cohesive fraction of the Δθ grid".into(),
+        ends: ("0".into(), "1".into()),
+    }];
     draw_maps(&MapFigure {
         title: format!(
             "Swimmer pair, {}: cohesive volume (fraction of Δθ cohesive at each Δx, Δy)",
