@@ -83,10 +83,10 @@ pub fn legend(entries: &[Entry], x: f64, y: f64) -> (String, (f64, f64)) {
                     r##"<defs><linearGradient id="ramp{k}"><stop offset="0" stop-color="{}"/><stop offset="1" stop-color="{}"/></linearGradient></defs><rect class="colourbar" x="{bx:.2}" y="{:.2}" width="{bw:.2}" height="12" fill="url(#ramp{k})" stroke="#505050" stroke-width="0.5"/>"##,
                     hex(*from),
                     hex(*to),
-                    cy + 4.0
+                    cy + 6.0
                 );
-                s += &text(bx, cy + 30.0, 12, "start", &ends.0);
-                s += &text(bx + bw, cy + 30.0, 12, "end", &ends.1);
+                s += &text(bx, cy + 32.0, 12, "start", &ends.0);
+                s += &text(bx + bw, cy + 32.0, 12, "end", &ends.1);
                 s += &text(bx, cy, 13, "start", label);
                 top += e.height();
                 continue;
