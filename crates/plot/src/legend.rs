@@ -35,7 +35,7 @@ impl Entry {
 
     fn height(&self) -> f64 {
         if matches!(self, Entry::Ramp { .. }) {
-            44.0
+            46.0
         } else {
             20.0
         }
