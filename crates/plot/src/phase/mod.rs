@@ -9,6 +9,7 @@
 //! frame, the legend beside the panels, equal units on the (Δx, Δy) axes. Points are
 //! given with their class (`None` for a failed point, drawn in the error style).
 
+mod cells;
 mod map;
 mod slice;
 
