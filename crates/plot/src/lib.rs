@@ -14,10 +14,13 @@ pub mod chart;
 pub mod classes;
 mod error;
 pub mod flow;
+pub mod legend;
 pub mod orbit;
 pub mod pair;
 pub mod phase;
+pub mod raster;
 pub mod school;
+pub mod svgtext;
 pub mod trajectory;
 
 pub use error::{PlotError, Result};
