@@ -34,6 +34,7 @@ pub mod bifurcation;
 pub mod brent;
 pub mod cancel;
 pub mod continuation;
+pub mod curve;
 pub mod deflation;
 pub mod dop853;
 mod dop853_tableau;
