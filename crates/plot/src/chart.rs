@@ -30,6 +30,9 @@ pub enum Axes {
 }
 
 use crate::error::{Result, draw as err};
+use crate::lines::{self, Stroke, curve, key};
+use crate::svgtext::{Frame, splice, text};
+use crate::ticks;
 
 fn bounds(series: &[Series], log: bool) -> ((f64, f64), (f64, f64)) {
     let ok = |v: f64| v.is_finite() && (!log || v > 0.0);
@@ -46,47 +49,6 @@ fn bounds(series: &[Series], log: bool) -> ((f64, f64), (f64, f64)) {
     (xr, yr)
 }
 
-macro_rules! draw_series {
-    ($chart:expr, $series:expr) => {{
-        for s in $series {
-            let c = s.colour;
-            let pts = s.points.clone();
-            let anno = if s.markers {
-                $chart
-                    .draw_series(pts.into_iter().map(move |p| Circle::new(p, 3, c.filled())))
-                    .map_err(err)?
-            } else if s.dashed {
-                $chart
-                    .draw_series(DashedLineSeries::new(pts, 6, 4, c.stroke_width(1)))
-                    .map_err(err)?
-            } else {
-                $chart
-                    .draw_series(LineSeries::new(pts, c.stroke_width(2)))
-                    .map_err(err)?
-            };
-            let len = if s.dashed { 10 } else { 18 };
-            if s.name.is_empty() {
-                // No legend entry.
-            } else if s.markers {
-                anno.label(s.name.clone())
-                    .legend(move |(x, y)| Circle::new((x + 9, y), 3, c.filled()));
-            } else {
-                anno.label(s.name.clone()).legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + len, y)], c.stroke_width(2))
-                });
-            }
-        }
-        $chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(RGBColor(180, 180, 180))
-            .label_font(("sans-serif", 13))
-            .position(SeriesLabelPosition::UpperRight)
-            .draw()
-            .map_err(err)?;
-    }};
-}
-
 /// Draws a line chart: the SVG document.
 pub fn line_chart(
     title: &str,
@@ -98,19 +60,21 @@ pub fn line_chart(
     svg(size, |root| draw(root, title, labels, series, axes))
 }
 
-/// Renders an SVG document of `size` pixels: a white page handed to `paint`.
+/// Renders an SVG document of `size` pixels: a white page handed to `paint`, then
+/// the sub-pixel curves and legends that [`draw`] collected while painting.
 pub fn svg(
     size: (u32, u32),
     paint: impl FnOnce(&DrawingArea<SVGBackend<'_>, Shift>) -> Result<()>,
 ) -> Result<String> {
     let mut text = String::new();
+    lines::take();
     {
         let root = SVGBackend::with_string(&mut text, size).into_drawing_area();
         root.fill(&WHITE).map_err(err)?;
         paint(&root)?;
         root.present().map_err(err)?;
     }
-    Ok(text)
+    Ok(splice(&text, "", &lines::take()))
 }
 
 /// One panel of a multi-panel chart.
@@ -144,7 +108,10 @@ pub fn panels(title: &str, panels: &[Panel], size: (u32, u32)) -> Result<String>
     })
 }
 
-/// Draws one chart into a drawing area (for composite figures).
+/// Draws one chart into a drawing area (for composite figures painted by [`svg`]):
+/// plotters draws the axes, mesh and tick labels; the curves, the frame, the title
+/// and the legend (beside the plotting area, or below it when narrow) are collected
+/// as sub-pixel SVG for [`svg`] to write over the document.
 pub fn draw(
     area: &DrawingArea<SVGBackend<'_>, Shift>,
     title: &str,
@@ -152,59 +119,146 @@ pub fn draw(
     series: &[Series],
     axes: Axes,
 ) -> Result<()> {
-    let (label_x, label_y, margin) = (45u32, 65u32, 15u32);
+    let (label_x, label_y, margin, caption) = (45u32, 65u32, 15u32, 26u32);
+    let stroke = |s: &Series| match (s.markers, s.dashed) {
+        (true, _) => Stroke::Markers,
+        (false, true) => Stroke::Dashed,
+        _ => Stroke::Solid,
+    };
+    let named: Vec<(String, RGBColor, Stroke)> = series
+        .iter()
+        .filter(|s| !s.name.is_empty())
+        .map(|s| (s.name.clone(), s.colour, stroke(s)))
+        .collect();
+    let (dim, base) = (area.dim_in_pixel(), area.get_base_pixel());
+    let (lw, lh) = match named.is_empty() {
+        true => (0.0, 0.0),
+        false => key(&named, 0.0, 0.0).1,
+    };
+    let beside = lw <= 0.3 * dim.0 as f64;
+    let (right, bottom) = match (named.is_empty(), beside) {
+        (true, _) => (0, 0),
+        (false, true) => (lw.ceil() as u32 + 12, 0),
+        (false, false) => (0, lh.ceil() as u32 + 6),
+    };
+    let w = dim.0.saturating_sub(label_y + 2 * margin + right).max(1) as f64;
+    let h = dim
+        .1
+        .saturating_sub(label_x + 2 * margin + caption + bottom)
+        .max(1) as f64;
     let mut builder = ChartBuilder::on(area);
     builder
-        .caption(title, ("sans-serif", 16))
         .margin(margin)
+        .margin_top(margin + caption)
+        .margin_right(margin + right)
+        .margin_bottom(margin + bottom)
         .x_label_area_size(label_x)
         .y_label_area_size(label_y);
-    match axes {
-        Axes::LogLog => {
-            let (xr, yr) = bounds(series, true);
-            let mut chart = builder
-                .build_cartesian_2d((xr.0..xr.1).log_scale(), (yr.0..yr.1).log_scale())
-                .map_err(err)?;
-            chart
-                .configure_mesh()
-                .x_desc(labels.0)
-                .y_desc(labels.1)
-                .label_style(("sans-serif", 13))
-                .axis_desc_style(("sans-serif", 15))
-                .x_label_formatter(&|v| format!("{v:.0e}"))
-                .y_label_formatter(&|v| format!("{v:.0e}"))
-                .draw()
-                .map_err(err)?;
-            draw_series!(chart, series);
+    let log = axes == Axes::LogLog;
+    let (mut xr, mut yr) = bounds(series, log);
+    (xr, yr) = (widen(xr, log), widen(yr, log));
+    let frame = if log {
+        let mut chart = builder
+            .build_cartesian_2d((xr.0..xr.1).log_scale(), (yr.0..yr.1).log_scale())
+            .map_err(err)?;
+        chart
+            .configure_mesh()
+            .x_desc(labels.0)
+            .y_desc(labels.1)
+            .label_style(("sans-serif", 13))
+            .axis_desc_style(("sans-serif", 15))
+            .x_label_formatter(&|v| ticks::log(*v))
+            .y_label_formatter(&|v| ticks::log(*v))
+            .draw()
+            .map_err(err)?;
+        let (a, b) = (
+            chart.backend_coord(&(xr.0, yr.1)),
+            chart.backend_coord(&(xr.1, yr.0)),
+        );
+        let l = |r: (f64, f64)| (r.0.log10(), r.1.log10());
+        frame_of(l(xr), l(yr), a, b)
+    } else {
+        if axes == Axes::Linear(true) {
+            (xr, yr) = equal_aspect(xr, yr, 0.05 * (xr.1 - xr.0).max(yr.1 - yr.0), w, h);
         }
-        Axes::Linear(equal) => {
-            let (mut xr, mut yr) = bounds(series, false);
-            if equal {
-                let (pw, ph) = area.dim_in_pixel();
-                (xr, yr) = equal_aspect(
-                    xr,
-                    yr,
-                    0.05 * (xr.1 - xr.0).max(yr.1 - yr.0),
-                    (pw - label_y - 2 * margin) as f64,
-                    (ph - label_x - 2 * margin - 30) as f64,
-                );
-            }
-            let mut chart = builder
-                .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
-                .map_err(err)?;
-            chart
-                .configure_mesh()
-                .x_desc(labels.0)
-                .y_desc(labels.1)
-                .light_line_style(RGBColor(235, 235, 235))
-                .label_style(("sans-serif", 13))
-                .axis_desc_style(("sans-serif", 15))
-                .draw()
-                .map_err(err)?;
-            draw_series!(chart, series);
-        }
+        let mut chart = builder
+            .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
+            .map_err(err)?;
+        chart
+            .configure_mesh()
+            .x_desc(labels.0)
+            .y_desc(labels.1)
+            .light_line_style(RGBColor(235, 235, 235))
+            .label_style(("sans-serif", 13))
+            .axis_desc_style(("sans-serif", 15))
+            .x_label_formatter(&|v| ticks::linear(*v, xr, 10))
+            .y_label_formatter(&|v| ticks::linear(*v, yr, 10))
+            .draw()
+            .map_err(err)?;
+        let (a, b) = (
+            chart.backend_coord(&(xr.0, yr.1)),
+            chart.backend_coord(&(xr.1, yr.0)),
+        );
+        frame_of(xr, yr, a, b)
+    };
+    let mut out = text(
+        base.0 as f64 + dim.0 as f64 / 2.0,
+        (base.1 as u32 + margin + 16) as f64,
+        16,
+        "middle",
+        title,
+    );
+    for s in series {
+        let pts: Vec<(f64, f64)> = match log {
+            true => s.points.iter().map(|&(x, y)| (lg(x), lg(y))).collect(),
+            false => s.points.clone(),
+        };
+        out += &curve(&frame, &pts, s.colour, stroke(s));
     }
+    out += &frame.outline();
+    out.push('\n');
+    if !named.is_empty() {
+        let (x, y) = match beside {
+            true => (frame.px.1 + 12.0, frame.py.0),
+            false => (
+                frame.px.0,
+                (base.1 + dim.1 as i32) as f64 - margin as f64 - lh,
+            ),
+        };
+        out += &key(&named, x, y).0;
+    }
+    lines::push(&out);
     Ok(())
+}
+
+/// `log10 v`, NaN (a gap in the curve) for `v ≤ 0`.
+fn lg(v: f64) -> f64 {
+    if v > 0.0 { v.log10() } else { f64::NAN }
+}
+
+/// A range that plotters can draw: finite and of positive length.
+fn widen(r: (f64, f64), log: bool) -> (f64, f64) {
+    match (r.0.is_finite() && r.1.is_finite(), r.1 > r.0, log) {
+        (false, _, true) => (0.1, 10.0),
+        (false, _, false) => (0.0, 1.0),
+        (true, true, _) => r,
+        (true, false, true) => (r.0 / 2.0, r.1 * 2.0),
+        (true, false, false) => (
+            r.0 - 0.5 * r.0.abs().max(1.0),
+            r.1 + 0.5 * r.1.abs().max(1.0),
+        ),
+    }
+}
+
+/// The frame of data ranges `x`, `y` whose corners (x₀, y₁), (x₁, y₀) are at pixels
+/// `a`, `b`.
+fn frame_of(x: (f64, f64), y: (f64, f64), a: (i32, i32), b: (i32, i32)) -> Frame {
+    Frame {
+        x,
+        y,
+        px: (a.0 as f64, b.0 as f64),
+        py: (a.1 as f64, b.1 as f64),
+    }
 }
 
 /// Data ranges padded by `pad` and widened so that one unit has the same length on

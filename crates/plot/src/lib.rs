@@ -15,12 +15,14 @@ pub mod classes;
 mod error;
 pub mod flow;
 pub mod legend;
+pub mod lines;
 pub mod orbit;
 pub mod pair;
 pub mod phase;
 pub mod raster;
 pub mod school;
 pub mod svgtext;
+pub mod ticks;
 pub mod trajectory;
 
 pub use error::{PlotError, Result};
