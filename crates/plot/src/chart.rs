@@ -236,17 +236,20 @@ fn lg(v: f64) -> f64 {
     if v > 0.0 { v.log10() } else { f64::NAN }
 }
 
-/// A range that plotters can draw: finite and of positive length.
+/// A range that plotters can draw: finite and of positive length, a range of rounding
+/// noise (relative width under 10⁻⁹) widened about its centre so that it reads flat.
 fn widen(r: (f64, f64), log: bool) -> (f64, f64) {
-    match (r.0.is_finite() && r.1.is_finite(), r.1 > r.0, log) {
-        (false, _, true) => (0.1, 10.0),
-        (false, _, false) => (0.0, 1.0),
-        (true, true, _) => r,
-        (true, false, true) => (r.0 / 2.0, r.1 * 2.0),
-        (true, false, false) => (
-            r.0 - 0.5 * r.0.abs().max(1.0),
-            r.1 + 0.5 * r.1.abs().max(1.0),
-        ),
+    if !(r.0.is_finite() && r.1.is_finite()) {
+        return if log { (0.1, 10.0) } else { (0.0, 1.0) };
+    }
+    if r.1 - r.0 > 1e-9 * r.0.abs().max(r.1.abs()) && r.1 > r.0 {
+        return r;
+    }
+    let m = (r.0 + r.1) / 2.0;
+    match (log, m.abs() > 0.0) {
+        (true, _) => (m / 2.0, m * 2.0),
+        (false, true) => (m - 0.05 * m.abs(), m + 0.05 * m.abs()),
+        (false, false) => (-1.0, 1.0),
     }
 }
 
