@@ -29,25 +29,11 @@ pub enum Axes {
     LogLog,
 }
 
+use crate::chartlayout::{CAPTION, LABEL_X, LABEL_Y, Layout, MARGIN, bounds, frame_of, lg, widen};
 use crate::error::{Result, draw as err};
-use crate::lines::{self, Stroke, curve, key};
-use crate::svgtext::{Frame, splice, text};
+use crate::lines::{self, Stroke};
+use crate::svgtext::splice;
 use crate::ticks;
-
-fn bounds(series: &[Series], log: bool) -> ((f64, f64), (f64, f64)) {
-    let ok = |v: f64| v.is_finite() && (!log || v > 0.0);
-    let (mut xr, mut yr) = (
-        (f64::INFINITY, f64::NEG_INFINITY),
-        (f64::INFINITY, f64::NEG_INFINITY),
-    );
-    for s in series {
-        for &(x, y) in s.points.iter().filter(|p| ok(p.0) && ok(p.1)) {
-            xr = (xr.0.min(x), xr.1.max(x));
-            yr = (yr.0.min(y), yr.1.max(y));
-        }
-    }
-    (xr, yr)
-}
 
 /// Draws a line chart: the SVG document.
 pub fn line_chart(
@@ -119,43 +105,27 @@ pub fn draw(
     series: &[Series],
     axes: Axes,
 ) -> Result<()> {
-    let (label_x, label_y, margin, caption) = (45u32, 65u32, 15u32, 26u32);
     let stroke = |s: &Series| match (s.markers, s.dashed) {
         (true, _) => Stroke::Markers,
         (false, true) => Stroke::Dashed,
         _ => Stroke::Solid,
     };
-    let named: Vec<(String, RGBColor, Stroke)> = series
+    let items = series
         .iter()
         .filter(|s| !s.name.is_empty())
         .map(|s| (s.name.clone(), s.colour, stroke(s)))
         .collect();
-    let (dim, base) = (area.dim_in_pixel(), area.get_base_pixel());
-    let (lw, lh) = match named.is_empty() {
-        true => (0.0, 0.0),
-        false => key(&named, 0.0, 0.0).1,
-    };
-    let beside = lw <= 0.3 * dim.0 as f64;
-    let (right, bottom) = match (named.is_empty(), beside) {
-        (true, _) => (0, 0),
-        (false, true) => (lw.ceil() as u32 + 12, 0),
-        (false, false) => (0, lh.ceil() as u32 + 6),
-    };
-    let w = dim.0.saturating_sub(label_y + 2 * margin + right).max(1) as f64;
-    let h = dim
-        .1
-        .saturating_sub(label_x + 2 * margin + caption + bottom)
-        .max(1) as f64;
+    let layout = Layout::new(items, area.dim_in_pixel(), area.get_base_pixel());
     let mut builder = ChartBuilder::on(area);
     builder
-        .margin(margin)
-        .margin_top(margin + caption)
-        .margin_right(margin + right)
-        .margin_bottom(margin + bottom)
-        .x_label_area_size(label_x)
-        .y_label_area_size(label_y);
+        .margin(MARGIN)
+        .margin_top(MARGIN + CAPTION)
+        .margin_right(MARGIN + layout.reserve.0)
+        .margin_bottom(MARGIN + layout.reserve.1)
+        .x_label_area_size(LABEL_X)
+        .y_label_area_size(LABEL_Y);
     let log = axes == Axes::LogLog;
-    let (mut xr, mut yr) = bounds(series, log);
+    let (mut xr, mut yr) = bounds(series.iter().map(|s| &s.points[..]), log);
     (xr, yr) = (widen(xr, log), widen(yr, log));
     let frame = if log {
         let mut chart = builder
@@ -179,6 +149,7 @@ pub fn draw(
         frame_of(l(xr), l(yr), a, b)
     } else {
         if axes == Axes::Linear(true) {
+            let (w, h) = layout.plot_size();
             (xr, yr) = equal_aspect(xr, yr, 0.05 * (xr.1 - xr.0).max(yr.1 - yr.0), w, h);
         }
         let mut chart = builder
@@ -201,67 +172,18 @@ pub fn draw(
         );
         frame_of(xr, yr, a, b)
     };
-    let mut out = text(
-        base.0 as f64 + dim.0 as f64 / 2.0,
-        (base.1 as u32 + margin + 16) as f64,
-        16,
-        "middle",
-        title,
-    );
-    for s in series {
-        let pts: Vec<(f64, f64)> = match log {
-            true => s.points.iter().map(|&(x, y)| (lg(x), lg(y))).collect(),
-            false => s.points.clone(),
-        };
-        out += &curve(&frame, &pts, s.colour, stroke(s));
-    }
-    out += &frame.outline();
-    out.push('\n');
-    if !named.is_empty() {
-        let (x, y) = match beside {
-            true => (frame.px.1 + 12.0, frame.py.0),
-            false => (
-                frame.px.0,
-                (base.1 + dim.1 as i32) as f64 - margin as f64 - lh,
-            ),
-        };
-        out += &key(&named, x, y).0;
-    }
-    lines::push(&out);
+    let curves: Vec<_> = series
+        .iter()
+        .map(|s| {
+            let pts = match log {
+                true => s.points.iter().map(|&(x, y)| (lg(x), lg(y))).collect(),
+                false => s.points.clone(),
+            };
+            (pts, s.colour, stroke(s))
+        })
+        .collect();
+    layout.finish(&frame, title, &curves);
     Ok(())
-}
-
-/// `log10 v`, NaN (a gap in the curve) for `v ≤ 0`.
-fn lg(v: f64) -> f64 {
-    if v > 0.0 { v.log10() } else { f64::NAN }
-}
-
-/// A range that plotters can draw: finite and of positive length, a range of rounding
-/// noise (relative width under 10⁻⁹) widened about its centre so that it reads flat.
-fn widen(r: (f64, f64), log: bool) -> (f64, f64) {
-    if !(r.0.is_finite() && r.1.is_finite()) {
-        return if log { (0.1, 10.0) } else { (0.0, 1.0) };
-    }
-    if r.1 - r.0 > 1e-9 * r.0.abs().max(r.1.abs()) && r.1 > r.0 {
-        return r;
-    }
-    let m = (r.0 + r.1) / 2.0;
-    match (log, m.abs() > 0.0) {
-        (true, _) => (m / 2.0, m * 2.0),
-        (false, true) => (m - 0.05 * m.abs(), m + 0.05 * m.abs()),
-        (false, false) => (-1.0, 1.0),
-    }
-}
-
-/// The frame of data ranges `x`, `y` whose corners (x₀, y₁), (x₁, y₀) are at pixels
-/// `a`, `b`.
-fn frame_of(x: (f64, f64), y: (f64, f64), a: (i32, i32), b: (i32, i32)) -> Frame {
-    Frame {
-        x,
-        y,
-        px: (a.0 as f64, b.0 as f64),
-        py: (a.1 as f64, b.1 as f64),
-    }
 }
 
 /// Data ranges padded by `pad` and widened so that one unit has the same length on

@@ -11,6 +11,7 @@
 
 pub mod bifurcation;
 pub mod chart;
+pub mod chartlayout;
 pub mod classes;
 mod error;
 pub mod flow;

@@ -70,7 +70,7 @@ pub fn linear(v: f64, range: (f64, f64), n: usize) -> String {
     if v.abs() < 1e-9 * d.max(f64::MIN_POSITIVE) || v == 0.0 {
         return "0".into();
     }
-    if big >= 1e5 || big < 1e-3 {
+    if !(1e-3..1e5).contains(&big) {
         let k = v.abs().log10().floor() as i64;
         let digits = ((k as f64 - d.log10()).ceil().max(0.0) as usize).min(6);
         let m = v / 10f64.powi(k as i32);
