@@ -1,6 +1,12 @@
 //! Line charts (SVG): named series of points, solid or dashed, optional markers, on
 //! linear axes (optionally with equal scales) or log–log axes. Used for the
-//! boundary locus and the in-line speed.
+//! boundary locus, the in-line speed, the orbit family and the bifurcation diagrams.
+//!
+//! Plotters draws the axes, mesh and tick labels ([`crate::ticks`]: no trailing
+//! `.0`, a true minus sign, powers of ten); the curves, markers, titles and the legend
+//! are written at sub-pixel precision ([`crate::lines`], laid out by
+//! [`crate::chartlayout`]), the legend beside or below the plotting area, never over
+//! the data.
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
