@@ -1,6 +1,12 @@
 //! Line charts (SVG): named series of points, solid or dashed, optional markers, on
 //! linear axes (optionally with equal scales) or log–log axes. Used for the
-//! boundary locus and the in-line speed.
+//! boundary locus, the in-line speed, the orbit family and the bifurcation diagrams.
+//!
+//! Plotters draws the axes, mesh and tick labels ([`crate::ticks`]: no trailing
+//! `.0`, a true minus sign, powers of ten); the curves, markers, titles and the legend
+//! are written at sub-pixel precision ([`crate::lines`], laid out by
+//! [`crate::chartlayout`]), the legend beside or below the plotting area, never over
+//! the data.
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -29,63 +35,11 @@ pub enum Axes {
     LogLog,
 }
 
+use crate::chartlayout::{CAPTION, LABEL_X, LABEL_Y, Layout, MARGIN, bounds, frame_of, lg, widen};
 use crate::error::{Result, draw as err};
-
-fn bounds(series: &[Series], log: bool) -> ((f64, f64), (f64, f64)) {
-    let ok = |v: f64| v.is_finite() && (!log || v > 0.0);
-    let (mut xr, mut yr) = (
-        (f64::INFINITY, f64::NEG_INFINITY),
-        (f64::INFINITY, f64::NEG_INFINITY),
-    );
-    for s in series {
-        for &(x, y) in s.points.iter().filter(|p| ok(p.0) && ok(p.1)) {
-            xr = (xr.0.min(x), xr.1.max(x));
-            yr = (yr.0.min(y), yr.1.max(y));
-        }
-    }
-    (xr, yr)
-}
-
-macro_rules! draw_series {
-    ($chart:expr, $series:expr) => {{
-        for s in $series {
-            let c = s.colour;
-            let pts = s.points.clone();
-            let anno = if s.markers {
-                $chart
-                    .draw_series(pts.into_iter().map(move |p| Circle::new(p, 3, c.filled())))
-                    .map_err(err)?
-            } else if s.dashed {
-                $chart
-                    .draw_series(DashedLineSeries::new(pts, 6, 4, c.stroke_width(1)))
-                    .map_err(err)?
-            } else {
-                $chart
-                    .draw_series(LineSeries::new(pts, c.stroke_width(2)))
-                    .map_err(err)?
-            };
-            let len = if s.dashed { 10 } else { 18 };
-            if s.name.is_empty() {
-                // No legend entry.
-            } else if s.markers {
-                anno.label(s.name.clone())
-                    .legend(move |(x, y)| Circle::new((x + 9, y), 3, c.filled()));
-            } else {
-                anno.label(s.name.clone()).legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + len, y)], c.stroke_width(2))
-                });
-            }
-        }
-        $chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(RGBColor(180, 180, 180))
-            .label_font(("sans-serif", 13))
-            .position(SeriesLabelPosition::UpperRight)
-            .draw()
-            .map_err(err)?;
-    }};
-}
+use crate::lines::{self, Stroke};
+use crate::svgtext::splice;
+use crate::ticks;
 
 /// Draws a line chart: the SVG document.
 pub fn line_chart(
@@ -98,19 +52,21 @@ pub fn line_chart(
     svg(size, |root| draw(root, title, labels, series, axes))
 }
 
-/// Renders an SVG document of `size` pixels: a white page handed to `paint`.
+/// Renders an SVG document of `size` pixels: a white page handed to `paint`, then
+/// the sub-pixel curves and legends that [`draw`] collected while painting.
 pub fn svg(
     size: (u32, u32),
     paint: impl FnOnce(&DrawingArea<SVGBackend<'_>, Shift>) -> Result<()>,
 ) -> Result<String> {
     let mut text = String::new();
+    lines::take();
     {
         let root = SVGBackend::with_string(&mut text, size).into_drawing_area();
         root.fill(&WHITE).map_err(err)?;
         paint(&root)?;
         root.present().map_err(err)?;
     }
-    Ok(text)
+    Ok(splice(&text, "", &lines::take()))
 }
 
 /// One panel of a multi-panel chart.
@@ -144,7 +100,10 @@ pub fn panels(title: &str, panels: &[Panel], size: (u32, u32)) -> Result<String>
     })
 }
 
-/// Draws one chart into a drawing area (for composite figures).
+/// Draws one chart into a drawing area (for composite figures painted by [`svg`]):
+/// plotters draws the axes, mesh and tick labels; the curves, the frame, the title
+/// and the legend (beside the plotting area, or below it when narrow) are collected
+/// as sub-pixel SVG for [`svg`] to write over the document.
 pub fn draw(
     area: &DrawingArea<SVGBackend<'_>, Shift>,
     title: &str,
@@ -152,58 +111,84 @@ pub fn draw(
     series: &[Series],
     axes: Axes,
 ) -> Result<()> {
-    let (label_x, label_y, margin) = (45u32, 65u32, 15u32);
+    let stroke = |s: &Series| match (s.markers, s.dashed) {
+        (true, _) => Stroke::Markers,
+        (false, true) => Stroke::Dashed,
+        _ => Stroke::Solid,
+    };
+    let items = series
+        .iter()
+        .filter(|s| !s.name.is_empty())
+        .map(|s| (s.name.clone(), s.colour, stroke(s)))
+        .collect();
+    let layout = Layout::new(items, area.dim_in_pixel(), area.get_base_pixel());
     let mut builder = ChartBuilder::on(area);
     builder
-        .caption(title, ("sans-serif", 16))
-        .margin(margin)
-        .x_label_area_size(label_x)
-        .y_label_area_size(label_y);
-    match axes {
-        Axes::LogLog => {
-            let (xr, yr) = bounds(series, true);
-            let mut chart = builder
-                .build_cartesian_2d((xr.0..xr.1).log_scale(), (yr.0..yr.1).log_scale())
-                .map_err(err)?;
-            chart
-                .configure_mesh()
-                .x_desc(labels.0)
-                .y_desc(labels.1)
-                .label_style(("sans-serif", 13))
-                .axis_desc_style(("sans-serif", 15))
-                .x_label_formatter(&|v| format!("{v:.0e}"))
-                .y_label_formatter(&|v| format!("{v:.0e}"))
-                .draw()
-                .map_err(err)?;
-            draw_series!(chart, series);
+        .margin(MARGIN)
+        .margin_top(MARGIN + CAPTION)
+        .margin_right(MARGIN + layout.reserve.0)
+        .margin_bottom(MARGIN + layout.reserve.1)
+        .x_label_area_size(LABEL_X)
+        .y_label_area_size(LABEL_Y);
+    let log = axes == Axes::LogLog;
+    let (mut xr, mut yr) = bounds(series.iter().map(|s| &s.points[..]), log);
+    (xr, yr) = (widen(xr, log), widen(yr, log));
+    let frame = if log {
+        let mut chart = builder
+            .build_cartesian_2d((xr.0..xr.1).log_scale(), (yr.0..yr.1).log_scale())
+            .map_err(err)?;
+        chart
+            .configure_mesh()
+            .x_desc(labels.0)
+            .y_desc(labels.1)
+            .label_style(("sans-serif", 13))
+            .axis_desc_style(("sans-serif", 15))
+            .x_label_formatter(&|v| ticks::log(*v))
+            .y_label_formatter(&|v| ticks::log(*v))
+            .draw()
+            .map_err(err)?;
+        let (a, b) = (
+            chart.backend_coord(&(xr.0, yr.1)),
+            chart.backend_coord(&(xr.1, yr.0)),
+        );
+        let l = |r: (f64, f64)| (r.0.log10(), r.1.log10());
+        frame_of(l(xr), l(yr), a, b)
+    } else {
+        if axes == Axes::Linear(true) {
+            let (w, h) = layout.plot_size();
+            (xr, yr) = equal_aspect(xr, yr, 0.05 * (xr.1 - xr.0).max(yr.1 - yr.0), w, h);
         }
-        Axes::Linear(equal) => {
-            let (mut xr, mut yr) = bounds(series, false);
-            if equal {
-                let (pw, ph) = area.dim_in_pixel();
-                (xr, yr) = equal_aspect(
-                    xr,
-                    yr,
-                    0.05 * (xr.1 - xr.0).max(yr.1 - yr.0),
-                    (pw - label_y - 2 * margin) as f64,
-                    (ph - label_x - 2 * margin - 30) as f64,
-                );
-            }
-            let mut chart = builder
-                .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
-                .map_err(err)?;
-            chart
-                .configure_mesh()
-                .x_desc(labels.0)
-                .y_desc(labels.1)
-                .light_line_style(RGBColor(235, 235, 235))
-                .label_style(("sans-serif", 13))
-                .axis_desc_style(("sans-serif", 15))
-                .draw()
-                .map_err(err)?;
-            draw_series!(chart, series);
-        }
-    }
+        let mut chart = builder
+            .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
+            .map_err(err)?;
+        chart
+            .configure_mesh()
+            .x_desc(labels.0)
+            .y_desc(labels.1)
+            .light_line_style(RGBColor(235, 235, 235))
+            .label_style(("sans-serif", 13))
+            .axis_desc_style(("sans-serif", 15))
+            .x_label_formatter(&|v| ticks::linear(*v, xr, 10))
+            .y_label_formatter(&|v| ticks::linear(*v, yr, 10))
+            .draw()
+            .map_err(err)?;
+        let (a, b) = (
+            chart.backend_coord(&(xr.0, yr.1)),
+            chart.backend_coord(&(xr.1, yr.0)),
+        );
+        frame_of(xr, yr, a, b)
+    };
+    let curves: Vec<_> = series
+        .iter()
+        .map(|s| {
+            let pts = match log {
+                true => s.points.iter().map(|&(x, y)| (lg(x), lg(y))).collect(),
+                false => s.points.clone(),
+            };
+            (pts, s.colour, stroke(s))
+        })
+        .collect();
+    layout.finish(&frame, title, &curves);
     Ok(())
 }
 
