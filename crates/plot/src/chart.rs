@@ -37,7 +37,7 @@ pub enum Axes {
 
 use crate::chartlayout::{CAPTION, LABEL_X, LABEL_Y, Layout, MARGIN, bounds, frame_of, lg, widen};
 use crate::error::{Result, draw as err};
-use crate::lines::{self, Stroke};
+use crate::lines::Stroke;
 use crate::svgtext::splice;
 use crate::ticks;
 
@@ -49,24 +49,32 @@ pub fn line_chart(
     axes: Axes,
     size: (u32, u32),
 ) -> Result<String> {
-    svg(size, |root| draw(root, title, labels, series, axes))
+    overlaid(size, |root| draw(root, title, labels, series, axes))
 }
 
-/// Renders an SVG document of `size` pixels: a white page handed to `paint`, then
-/// the sub-pixel curves and legends that [`draw`] collected while painting.
+/// Renders an SVG document of `size` pixels: a white page handed to `paint`.
 pub fn svg(
     size: (u32, u32),
     paint: impl FnOnce(&DrawingArea<SVGBackend<'_>, Shift>) -> Result<()>,
 ) -> Result<String> {
+    overlaid(size, |root| paint(root).map(|()| String::new()))
+}
+
+/// [`svg`] whose `paint` also returns SVG to write over the page: the sub-pixel
+/// curves, frames and legends of the charts it drew ([`draw`]).
+fn overlaid(
+    size: (u32, u32),
+    paint: impl FnOnce(&DrawingArea<SVGBackend<'_>, Shift>) -> Result<String>,
+) -> Result<String> {
     let mut text = String::new();
-    lines::take();
-    {
+    let overlay = {
         let root = SVGBackend::with_string(&mut text, size).into_drawing_area();
         root.fill(&WHITE).map_err(err)?;
-        paint(&root)?;
+        let overlay = paint(&root)?;
         root.present().map_err(err)?;
-    }
-    Ok(splice(&text, "", &lines::take()))
+        overlay
+    };
+    Ok(splice(&text, "", &overlay))
 }
 
 /// One panel of a multi-panel chart.
@@ -84,11 +92,12 @@ pub struct Panel {
 
 /// Draws panels side by side under a common title: the SVG document.
 pub fn panels(title: &str, panels: &[Panel], size: (u32, u32)) -> Result<String> {
-    svg(size, |root| {
+    overlaid(size, |root| {
         let (top, body) = root.split_vertically(36);
         top.titled(title, ("sans-serif", 18)).map_err(err)?;
+        let mut overlay = String::new();
         for (area, p) in body.split_evenly((1, panels.len())).iter().zip(panels) {
-            draw(
+            overlay += &draw(
                 area,
                 &p.title,
                 (&p.labels.0, &p.labels.1),
@@ -96,21 +105,21 @@ pub fn panels(title: &str, panels: &[Panel], size: (u32, u32)) -> Result<String>
                 p.axes,
             )?;
         }
-        Ok(())
+        Ok(overlay)
     })
 }
 
-/// Draws one chart into a drawing area (for composite figures painted by [`svg`]):
-/// plotters draws the axes, mesh and tick labels; the curves, the frame, the title
-/// and the legend (beside the plotting area, or below it when narrow) are collected
-/// as sub-pixel SVG for [`svg`] to write over the document.
+/// Draws one chart into a drawing area: plotters draws the axes, mesh and tick
+/// labels; the curves, the frame, the title and the legend (beside the plotting
+/// area, or below it when narrow) are returned as sub-pixel SVG, to be written over
+/// the document (as [`line_chart`] and [`panels`] do).
 pub fn draw(
     area: &DrawingArea<SVGBackend<'_>, Shift>,
     title: &str,
     labels: (&str, &str),
     series: &[Series],
     axes: Axes,
-) -> Result<()> {
+) -> Result<String> {
     let stroke = |s: &Series| match (s.markers, s.dashed) {
         (true, _) => Stroke::Markers,
         (false, true) => Stroke::Dashed,
@@ -188,8 +197,7 @@ pub fn draw(
             (pts, s.colour, stroke(s))
         })
         .collect();
-    layout.finish(&frame, title, &curves);
-    Ok(())
+    Ok(layout.finish(&frame, title, &curves))
 }
 
 /// Data ranges padded by `pad` and widened so that one unit has the same length on

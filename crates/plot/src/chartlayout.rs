@@ -5,7 +5,7 @@
 
 use plotters::style::RGBColor;
 
-use crate::lines::{self, Stroke, curve, key};
+use crate::lines::{Stroke, curve, key};
 use crate::svgtext::{Frame, text};
 
 /// Height of the x tick labels and axis label, pixels.
@@ -68,9 +68,9 @@ impl Layout {
         )
     }
 
-    /// Collects the title, the curves (points in `frame`'s units), the frame and the
-    /// legend for the document's overlay ([`lines::push`]).
-    pub fn finish(&self, frame: &Frame, title: &str, curves: &[Curve]) {
+    /// The title, the curves (points in `frame`'s units), the frame and the legend,
+    /// as SVG to write over the document.
+    pub fn finish(&self, frame: &Frame, title: &str, curves: &[Curve]) -> String {
         let ((dim, base), m) = (self.area, MARGIN as f64);
         let mut out = text(
             base.0 as f64 + dim.0 as f64 / 2.0,
@@ -94,7 +94,7 @@ impl Layout {
             };
             out += &key(&self.items, x, y).0;
         }
-        lines::push(&out);
+        out
     }
 }
 

@@ -1,9 +1,6 @@
 //! The curves of the line charts ([`crate::chart`]) at sub-pixel precision: solid and
 //! dashed polylines and markers through [`Frame`]'s data → pixel mapping, clipped to
-//! the plotting area; their legend, with each entry drawn in its curve's style; and
-//! the overlay in which a chart collects them until its document is written.
-
-use std::cell::RefCell;
+//! the plotting area; and their legend, with each entry drawn in its curve's style.
 
 use plotters::style::RGBColor;
 
@@ -23,21 +20,6 @@ pub enum Stroke {
 
 /// The dash pattern of dashed curves (`stroke-dasharray`).
 pub const DASH: &str = "6,4";
-
-thread_local! {
-    static OVERLAY: RefCell<String> = const { RefCell::new(String::new()) };
-}
-
-/// Appends SVG to the overlay drawn over the document being painted
-/// ([`crate::chart::svg`] writes it out).
-pub fn push(svg: &str) {
-    OVERLAY.with(|o| o.borrow_mut().push_str(svg));
-}
-
-/// The overlay collected so far, emptied.
-pub fn take() -> String {
-    OVERLAY.with(|o| std::mem::take(&mut *o.borrow_mut()))
-}
 
 /// A curve through data `points` in `frame`, clipped to it: `<polyline class="curve">`
 /// elements (dashed ones with `stroke-dasharray`), or `<circle class="marker">`
