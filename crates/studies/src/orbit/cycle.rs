@@ -100,12 +100,16 @@ pub struct CycleReport {
 /// with `period` as its guess (or, without one, from the classifier or the motion's
 /// first return).
 ///
-/// ```no_run
+/// ```
 /// use cohesion_model::{ModelKind, PairParameters};
-/// use cohesion_studies::orbit::{RefineOptions, refine_cycle_model};
-/// let p = PairParameters::new(1.2, 1.0)?;
-/// let c = refine_cycle_model(ModelKind::TwoD, p, [0.0, 2.0, 0.5], Some(8.0), &RefineOptions::default())?;
-/// println!("{} cycle of period {}", c.stability, c.period);
+/// use cohesion_studies::orbit::{CycleStability, RefineOptions, refine_cycle_model};
+/// // The saddle cycle of the 2D pair beyond the Hopf point at u = 0.5,
+/// // λ_H = 1.483188015 (docs/unequal.md), from a rounded guess.
+/// let p = PairParameters::new(0.5, 1.49)?;
+/// let o = RefineOptions::default();
+/// let c = refine_cycle_model(ModelKind::TwoD, p, [0.9465, 0.8129, -1.4331], Some(1.3), &o)?;
+/// assert_eq!(c.stability, CycleStability::Saddle);
+/// assert!((c.period - 1.3071672246).abs() < 1e-8);
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn refine_cycle_model(
