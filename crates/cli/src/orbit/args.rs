@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 
 use anyhow::{Result, bail};
-use cohesion_model::ModelKind;
+use cohesion_model::{ModelKind, PairParameters};
 use cohesion_studies::orbit::{FamilyOptions, RefineOptions};
 
 /// Samples per period of the plotted run of `cohesion orbit --plot`.
@@ -63,6 +63,22 @@ impl OrbitArgs {
         let o = RefineOptions { rtol: self.rtol };
         o.validate().map_err(crate::flags::to_cli)?;
         Ok(o)
+    }
+
+    /// Draws the lab-frame run of the pair with ratios `p` from the orbit's point
+    /// `state` over `--periods` periods of length `period`, where `--plot` asks.
+    pub fn plot_orbit(&self, state: [f64; 3], period: f64, p: PairParameters) -> Result<()> {
+        let Some(path) = &self.plot else {
+            return Ok(());
+        };
+        let run = cohesion_studies::simulate::RunOptions {
+            t_end: self.plot_periods()? * period,
+            output_dt: Some(period / SAMPLES_PER_PERIOD),
+            ..cohesion_studies::simulate::RunOptions::for_plots()
+        };
+        let init = cohesion_studies::simulate::Initial::planar(self.model, state)?.with_pair(p)?;
+        let out = cohesion_studies::simulate::simulate(init, &run)?;
+        crate::plot::trajectory(path, &out)
     }
 
     /// The number of periods to plot, checked.

@@ -5,7 +5,7 @@ use anyhow::{Result, bail};
 use cohesion_model::PairParameters;
 use cohesion_studies::orbit::refine_cycle_model;
 
-use super::args::{OrbitArgs, SAMPLES_PER_PERIOD};
+use super::args::OrbitArgs;
 
 /// The cycle of `a`'s guess for swimmer 2's ratios `p` (not identical).
 pub fn run(a: &OrbitArgs, p: PairParameters) -> Result<()> {
@@ -33,16 +33,7 @@ pub fn run(a: &OrbitArgs, p: PairParameters) -> Result<()> {
                 Some(_) => e.into(),
             },
         )?;
-    if let Some(path) = &a.plot {
-        let run = cohesion_studies::simulate::RunOptions {
-            t_end: a.plot_periods()? * c.period,
-            output_dt: Some(c.period / SAMPLES_PER_PERIOD),
-            ..cohesion_studies::simulate::RunOptions::for_plots()
-        };
-        let init = cohesion_studies::simulate::Initial::planar(a.model, c.state)?.with_pair(p)?;
-        let out = cohesion_studies::simulate::simulate(init, &run)?;
-        crate::plot::trajectory(path, &out)?;
-    }
+    a.plot_orbit(c.state, c.period, p)?;
     if a.json {
         return crate::json::print_json(&c);
     }

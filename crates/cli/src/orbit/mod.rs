@@ -69,16 +69,7 @@ pub fn run(a: &OrbitArgs) -> Result<()> {
     } else {
         None
     };
-    if let Some(path) = &a.plot {
-        let run = cohesion_studies::simulate::RunOptions {
-            t_end: a.plot_periods()? * r.period,
-            output_dt: Some(r.period / SAMPLES_PER_PERIOD),
-            ..cohesion_studies::simulate::RunOptions::for_plots()
-        };
-        let init = cohesion_studies::simulate::Initial::planar(a.model, r.state)?;
-        let out = cohesion_studies::simulate::simulate(init, &run)?;
-        crate::plot::trajectory(path, &out)?;
-    }
+    a.plot_orbit(r.state, r.period, p)?;
     if a.json {
         return crate::json::print_json(&OrbitJson {
             report: &r,
