@@ -125,6 +125,9 @@ fn orbit_refines_an_isolated_cycle_and_simulate_draws_it() {
     let c = ok(&run(&args));
     assert_eq!(c["stability"], "saddle");
     let period = c["period"].as_f64().unwrap();
+    // Regression value: the period of a separate shooting at rtol 1e-13 (the search
+    // of docs/unequal.md); the return of the `simulate` run below is the independent
+    // check, and crates/studies/tests/unequal_cycles.rs adds Liouville's formula.
     assert!((period - 1.307167224609).abs() < 1e-8, "{period}");
     assert!(std::fs::metadata(&svg).unwrap().len() > 1000);
     let q: Vec<f64> = (0..3).map(|i| c["state"][i].as_f64().unwrap()).collect();

@@ -95,6 +95,8 @@ def test_continuation_in_the_speed_ratio_has_a_branch_point_at_one():
 def test_a_saddle_cycle_of_the_2d_pair():
     c = cohesion.refine_orbit(0.9465, 0.8129, -1.4331, model="2d", speed_ratio=0.5, length_ratio=1.49, period=1.3)
     assert isinstance(c, cohesion.Cycle)
+    # Regression value: a separate shooting at rtol 1e-13 (docs/unequal.md); the Rust
+    # tests check the cycle by Liouville's formula and its symmetries.
     assert c.period == pytest.approx(1.307167224609, abs=1e-8)
     assert c.stability == "saddle"
     assert abs(c.multipliers[c.trivial] - 1) < 1e-6
