@@ -10,8 +10,9 @@ use cohesion_analysis::bifurcation::{BifurcationKind, BranchPoint};
 use cohesion_studies::continuation::PairBranch;
 use plotters::style::RGBColor;
 
-use crate::chart::{Axes, Panel, Series, panels};
+use crate::chart::{Axes, Panel, Series, Stroke, panels};
 use crate::error::Result;
+use crate::stability::by_stability;
 
 /// AUTO's label of a special point, and its colour.
 pub fn code(kind: BifurcationKind) -> (&'static str, RGBColor) {
@@ -25,54 +26,15 @@ pub fn code(kind: BifurcationKind) -> (&'static str, RGBColor) {
     }
 }
 
-/// The runs of consecutive points of equal stability (a point where it changes
-/// belongs to both runs, so the curve is unbroken), with whether each is stable.
-fn runs(points: &[&BranchPoint]) -> Vec<(bool, Vec<usize>)> {
-    let mut out: Vec<(bool, Vec<usize>)> = Vec::new();
-    for (k, p) in points.iter().enumerate() {
-        let stable = p.unstable == 0;
-        match out.last_mut() {
-            Some((s, run)) if *s == stable => run.push(k),
-            Some((_, run)) => {
-                let last = *run.last().unwrap_or(&k);
-                out.push((stable, vec![last, k]));
-            }
-            None => out.push((stable, vec![k])),
-        }
-    }
-    out
-}
-
 /// The measure plotted against the parameter: |d|, or the period of an orbit.
 fn measure(p: &BranchPoint) -> f64 {
     p.period.unwrap_or_else(|| p.x[0].hypot(p.x[1]))
 }
 
 fn curves(points: &[&BranchPoint], f: &dyn Fn(&BranchPoint) -> (f64, f64)) -> Vec<Series> {
-    let blue = RGBColor(0, 114, 178);
-    let (mut named_stable, mut named_unstable) = (false, false);
-    let mut out = Vec::new();
-    for (stable, run) in runs(points) {
-        let named = if stable {
-            &mut named_stable
-        } else {
-            &mut named_unstable
-        };
-        let name = if *named {
-            String::new()
-        } else {
-            (if stable { "stable" } else { "unstable" }).to_string()
-        };
-        *named = true;
-        out.push(Series {
-            name,
-            points: run.iter().map(|&k| f(points[k])).collect(),
-            colour: blue,
-            dashed: !stable,
-            markers: false,
-        });
-    }
-    out
+    let xy: Vec<(f64, f64)> = points.iter().map(|p| f(p)).collect();
+    let stable: Vec<bool> = points.iter().map(|p| p.unstable == 0).collect();
+    by_stability(&xy, &stable, RGBColor(0, 114, 178), ("stable", "unstable"))
 }
 
 fn specials(
@@ -92,8 +54,7 @@ fn specials(
                 name: format!("{label}{n}: {kind} at {symbol} = {:.6}", p.parameter),
                 points: vec![f(p)],
                 colour,
-                dashed: false,
-                markers: true,
+                stroke: Stroke::Markers,
             }
         })
         .collect()
@@ -123,8 +84,8 @@ pub fn diagram(b: &PairBranch) -> Result<String> {
     };
     panels(
         &format!(
-            "{} model: {what} continued in {}",
-            b.model,
+            "{}: {what} continued in {}",
+            crate::model_name(b.model),
             parameter.symbol()
         ),
         &[
@@ -132,6 +93,8 @@ pub fn diagram(b: &PairBranch) -> Result<String> {
                 title: "bifurcation diagram (stable solid, unstable dashed)".into(),
                 labels: (parameter.symbol().into(), y.into()),
                 series: left,
+                glyphs: Vec::new(),
+                ramp: None,
                 axes: Axes::Linear(false),
             },
             Panel {
@@ -143,43 +106,11 @@ pub fn diagram(b: &PairBranch) -> Result<String> {
                 .into(),
                 labels: ("Δx / ℓ".into(), "Δy / ℓ".into()),
                 series: right,
+                glyphs: Vec::new(),
+                ramp: None,
                 axes: Axes::Linear(true),
             },
         ],
         (1300, 560),
     )
-}
-
-#[cfg(test)]
-mod tests {
-    use super::runs;
-    use cohesion_analysis::bifurcation::BranchPoint;
-
-    fn point(unstable: usize) -> BranchPoint {
-        BranchPoint {
-            parameter: 0.0,
-            x: vec![0.0; 3],
-            s: 0.0,
-            unstable,
-            eigenvalues: vec![],
-            period: None,
-            multipliers: None,
-            special: None,
-        }
-    }
-
-    #[test]
-    fn runs_split_at_changes_of_stability_and_share_the_point_between() {
-        let pts: Vec<BranchPoint> = [0, 0, 1, 1, 0].into_iter().map(point).collect();
-        let refs: Vec<&BranchPoint> = pts.iter().collect();
-        let r = runs(&refs);
-        assert_eq!(
-            r,
-            vec![
-                (true, vec![0, 1]),
-                (false, vec![1, 2, 3]),
-                (true, vec![3, 4])
-            ]
-        );
-    }
 }

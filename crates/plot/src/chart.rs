@@ -20,10 +20,8 @@ pub struct Series {
     pub points: Vec<(f64, f64)>,
     /// Colour.
     pub colour: RGBColor,
-    /// Dashed (asymptotes, references) or solid.
-    pub dashed: bool,
-    /// Draw the points as markers instead of a line.
-    pub markers: bool,
+    /// How it is drawn: a solid, thin or dashed line, or markers.
+    pub stroke: Stroke,
 }
 
 /// Axis scaling of a chart.
@@ -33,11 +31,17 @@ pub enum Axes {
     Linear(bool),
     /// Logarithmic axes.
     LogLog,
+    /// Linear axes with equal scales, showing exactly this window `(x, y)` (widened
+    /// along one axis to fill the plotting area), not the data's ranges.
+    Window((f64, f64), (f64, f64)),
 }
 
 use crate::chartlayout::{CAPTION, LABEL_X, LABEL_Y, Layout, MARGIN, bounds, frame_of, lg, widen};
 use crate::error::{Result, draw as err};
-use crate::lines::Stroke;
+use crate::glyphs::Glyph;
+use crate::legend::Entry;
+use crate::lines::Key;
+pub use crate::lines::Stroke;
 use crate::svgtext::splice;
 use crate::ticks;
 
@@ -49,7 +53,15 @@ pub fn line_chart(
     axes: Axes,
     size: (u32, u32),
 ) -> Result<String> {
-    overlaid(size, |root| draw(root, title, labels, series, axes))
+    let p = Panel {
+        title: title.into(),
+        labels: (labels.0.into(), labels.1.into()),
+        series: series.to_vec(),
+        glyphs: Vec::new(),
+        ramp: None,
+        axes,
+    };
+    overlaid(size, |root| draw(root, &p))
 }
 
 /// Renders an SVG document of `size` pixels: a white page handed to `paint`.
@@ -86,51 +98,71 @@ pub struct Panel {
     pub labels: (String, String),
     /// Curves.
     pub series: Vec<Series>,
+    /// Shapes over the curves (arrows, discs, crosses), in data coordinates.
+    pub glyphs: Vec<Glyph>,
+    /// A colourbar (an [`Entry::Ramp`]) for a continuous colouring of the curves,
+    /// in the legend.
+    pub ramp: Option<Entry>,
     /// Axis scaling.
     pub axes: Axes,
 }
 
-/// Draws panels side by side under a common title: the SVG document.
+/// The legend of a panel: its named curves and its colourbar.
+fn key_of(p: &Panel) -> Key {
+    Key {
+        items: p
+            .series
+            .iter()
+            .filter(|s| !s.name.is_empty())
+            .map(|s| (s.name.clone(), s.colour, s.stroke))
+            .collect(),
+        ramp: p.ramp.clone(),
+    }
+}
+
+/// Draws panels side by side under a common title: the SVG document. Panels whose
+/// legends are the same share one legend, centred below them.
 pub fn panels(title: &str, panels: &[Panel], size: (u32, u32)) -> Result<String> {
+    let first = panels.first().map(key_of).unwrap_or_default();
+    let same = |p: &Panel| {
+        let k = key_of(p);
+        k.items == first.items && format!("{:?}", k.ramp) == format!("{:?}", first.ramp)
+    };
+    let shared = panels.len() > 1 && !first.is_empty() && panels.iter().all(same);
     overlaid(size, |root| {
-        let (top, body) = root.split_vertically(36);
+        let (top, mut body) = root.split_vertically(36);
         top.titled(title, ("sans-serif", 18)).map_err(err)?;
         let mut overlay = String::new();
+        if shared {
+            let (w, h) = first.svg(0.0, 0.0).1;
+            let (bw, bh) = body.dim_in_pixel();
+            let (rows, strip) = body.split_vertically(bh.saturating_sub(h.ceil() as u32 + 12));
+            let (x, y) = strip.get_base_pixel();
+            overlay += &first
+                .svg(x as f64 + (bw as f64 - w) / 2.0, y as f64 + 2.0)
+                .0;
+            body = rows;
+        }
         for (area, p) in body.split_evenly((1, panels.len())).iter().zip(panels) {
-            overlay += &draw(
-                area,
-                &p.title,
-                (&p.labels.0, &p.labels.1),
-                &p.series,
-                p.axes,
-            )?;
+            let mut p = p.clone();
+            if shared {
+                p.series.iter_mut().for_each(|s| s.name.clear());
+                p.ramp = None;
+            }
+            overlay += &draw(area, &p)?;
         }
         Ok(overlay)
     })
 }
 
 /// Draws one chart into a drawing area: plotters draws the axes, mesh and tick
-/// labels; the curves, the frame, the title and the legend (beside the plotting
-/// area, or below it when narrow) are returned as sub-pixel SVG, to be written over
-/// the document (as [`line_chart`] and [`panels`] do).
-pub fn draw(
-    area: &DrawingArea<SVGBackend<'_>, Shift>,
-    title: &str,
-    labels: (&str, &str),
-    series: &[Series],
-    axes: Axes,
-) -> Result<String> {
-    let stroke = |s: &Series| match (s.markers, s.dashed) {
-        (true, _) => Stroke::Markers,
-        (false, true) => Stroke::Dashed,
-        _ => Stroke::Solid,
-    };
-    let items = series
-        .iter()
-        .filter(|s| !s.name.is_empty())
-        .map(|s| (s.name.clone(), s.colour, stroke(s)))
-        .collect();
-    let layout = Layout::new(items, area.dim_in_pixel(), area.get_base_pixel());
+/// labels; the curves, the glyphs, the frame, the title and the legend (beside the
+/// plotting area, or below it when narrow) are returned as sub-pixel SVG, to be
+/// written over the document (as [`line_chart`] and [`panels`] do).
+pub fn draw(area: &DrawingArea<SVGBackend<'_>, Shift>, p: &Panel) -> Result<String> {
+    let (series, glyphs, axes, title) = (&p.series, &p.glyphs, p.axes, p.title.as_str());
+    let labels = (p.labels.0.as_str(), p.labels.1.as_str());
+    let layout = Layout::new(key_of(p), area.dim_in_pixel(), area.get_base_pixel());
     let mut builder = ChartBuilder::on(area);
     builder
         .margin(MARGIN)
@@ -140,8 +172,13 @@ pub fn draw(
         .x_label_area_size(LABEL_X)
         .y_label_area_size(LABEL_Y);
     let log = axes == Axes::LogLog;
-    let (mut xr, mut yr) = bounds(series.iter().map(|s| &s.points[..]), log);
+    let glyph_points: Vec<(f64, f64)> = glyphs.iter().flat_map(Glyph::points).collect();
+    let all = series.iter().map(|s| &s.points[..]);
+    let (mut xr, mut yr) = bounds(all.chain(std::iter::once(&glyph_points[..])), log);
     (xr, yr) = (widen(xr, log), widen(yr, log));
+    if let Axes::Window(x, y) = axes {
+        (xr, yr) = (x, y);
+    }
     let frame = if log {
         let mut chart = builder
             .build_cartesian_2d((xr.0..xr.1).log_scale(), (yr.0..yr.1).log_scale())
@@ -163,9 +200,14 @@ pub fn draw(
         let l = |r: (f64, f64)| (r.0.log10(), r.1.log10());
         frame_of(l(xr), l(yr), a, b)
     } else {
-        if axes == Axes::Linear(true) {
-            let (w, h) = layout.plot_size();
-            (xr, yr) = equal_aspect(xr, yr, 0.05 * (xr.1 - xr.0).max(yr.1 - yr.0), w, h);
+        let (w, h) = layout.plot_size();
+        match axes {
+            Axes::Linear(true) => {
+                let pad = 0.05 * (xr.1 - xr.0).max(yr.1 - yr.0);
+                (xr, yr) = equal_aspect(xr, yr, pad, w, h);
+            }
+            Axes::Window(..) => (xr, yr) = equal_aspect(xr, yr, 0.0, w, h),
+            _ => {}
         }
         let mut chart = builder
             .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
@@ -194,10 +236,11 @@ pub fn draw(
                 true => s.points.iter().map(|&(x, y)| (lg(x), lg(y))).collect(),
                 false => s.points.clone(),
             };
-            (pts, s.colour, stroke(s))
+            (pts, s.colour, s.stroke)
         })
         .collect();
-    Ok(layout.finish(&frame, title, &curves))
+    let marks: String = glyphs.iter().map(|g| g.svg(&frame)).collect();
+    Ok(layout.finish(&frame, title, &curves, &marks))
 }
 
 /// Data ranges padded by `pad` and widened so that one unit has the same length on

@@ -5,7 +5,7 @@
 
 use plotters::style::RGBColor;
 
-use crate::lines::{Stroke, curve, key};
+use crate::lines::{Key, Stroke, curve};
 use crate::svgtext::{Frame, text};
 
 /// Height of the x tick labels and axis label, pixels.
@@ -22,8 +22,8 @@ pub type Curve = (Vec<(f64, f64)>, RGBColor, Stroke);
 
 /// The room of a chart in its drawing area, and its legend.
 pub struct Layout {
-    /// The legend's entries: name, colour, stroke.
-    pub items: Vec<(String, RGBColor, Stroke)>,
+    /// The legend.
+    pub key: Key,
     /// The legend beside the plotting area (else below it).
     pub beside: bool,
     /// The legend's size, pixels.
@@ -35,21 +35,21 @@ pub struct Layout {
 }
 
 impl Layout {
-    /// The layout of a chart with these legend entries in a drawing area of size
+    /// The layout of a chart with this legend in a drawing area of size
     /// `dim` at `base`.
-    pub fn new(items: Vec<(String, RGBColor, Stroke)>, dim: (u32, u32), base: (i32, i32)) -> Self {
-        let legend = match items.is_empty() {
+    pub fn new(key: Key, dim: (u32, u32), base: (i32, i32)) -> Self {
+        let legend = match key.is_empty() {
             true => (0.0, 0.0),
-            false => key(&items, 0.0, 0.0).1,
+            false => key.svg(0.0, 0.0).1,
         };
         let beside = legend.0 <= 0.3 * dim.0 as f64;
-        let reserve = match (items.is_empty(), beside) {
+        let reserve = match (key.is_empty(), beside) {
             (true, _) => (0, 0),
             (false, true) => (legend.0.ceil() as u32 + 12, 0),
             (false, false) => (0, legend.1.ceil() as u32 + 6),
         };
         Layout {
-            items,
+            key,
             beside,
             legend,
             reserve,
@@ -68,9 +68,9 @@ impl Layout {
         )
     }
 
-    /// The title, the curves (points in `frame`'s units), the frame and the legend,
-    /// as SVG to write over the document.
-    pub fn finish(&self, frame: &Frame, title: &str, curves: &[Curve]) -> String {
+    /// The title, the curves (points in `frame`'s units), the `marks` drawn over
+    /// them, the frame and the legend, as SVG to write over the document.
+    pub fn finish(&self, frame: &Frame, title: &str, curves: &[Curve], marks: &str) -> String {
         let ((dim, base), m) = (self.area, MARGIN as f64);
         let mut out = text(
             base.0 as f64 + dim.0 as f64 / 2.0,
@@ -82,9 +82,10 @@ impl Layout {
         for (pts, c, stroke) in curves {
             out += &curve(frame, pts, *c, *stroke);
         }
+        out += marks;
         out += &frame.outline();
         out.push('\n');
-        if !self.items.is_empty() {
+        if !self.key.is_empty() {
             let (x, y) = match self.beside {
                 true => (frame.px.1 + 12.0, frame.py.0),
                 false => (
@@ -92,7 +93,7 @@ impl Layout {
                     (base.1 + dim.1 as i32) as f64 - m - self.legend.1,
                 ),
             };
-            out += &key(&self.items, x, y).0;
+            out += &self.key.svg(x, y).0;
         }
         out
     }

@@ -4,10 +4,11 @@
 use cohesion_model::ModelKind;
 use cohesion_model::nalgebra::Vector3;
 use cohesion_studies::flow::{Plane, SampleFlow, SamplingRate, SingularityKind, Streamlines};
-use plotters::prelude::*;
+use plotters::style::{BLACK, RGBColor};
 
-use crate::chart::{Axes, Panel, Series, panels, svg};
-use crate::error::{Result, draw as err};
+use crate::chart::{Axes, Panel, Series, Stroke, panels};
+use crate::error::Result;
+use crate::glyphs::Glyph;
 
 const SOURCE: RGBColor = RGBColor(213, 60, 60);
 const SINK: RGBColor = RGBColor(0, 114, 178);
@@ -18,57 +19,75 @@ fn streamline_title(model: ModelKind, plane: Plane) -> String {
             "vortex ring: streamlines in a plane containing its axis".to_string()
         }
         (m, Plane::Side) => {
-            format!("{m} source–sink swimmer: streamlines in a plane containing it")
+            format!(
+                "{}: streamlines in a plane containing the swimmer",
+                crate::model_name(m)
+            )
         }
         (m, Plane::Cross { z }) => {
-            format!("{m} swimmer: in-plane streamlines of the cross-section z = {z}")
+            format!(
+                "{}: in-plane streamlines of the cross-section z = {} ℓ",
+                crate::model_name(m),
+                crate::ticks::number(z, 4)
+            )
         }
     }
 }
 
 /// The streamlines in their square window, with the singular points marked (source
-/// red, sink blue, ring cores black).
+/// vermillion, sink blue, ring cores black).
 pub fn streamlines(s: &Streamlines) -> Result<String> {
     let l = s.extent;
     let (xl, yl) = match s.plane {
         Plane::Side => ("x / ℓ", "z / ℓ (along the body)"),
         Plane::Cross { .. } => ("x / ℓ", "y / ℓ"),
     };
-    svg((680, 680), |root| {
-        let mut chart = ChartBuilder::on(root)
-            .caption(streamline_title(s.model, s.plane), ("sans-serif", 15))
-            .margin(15)
-            .x_label_area_size(40)
-            .y_label_area_size(50)
-            .build_cartesian_2d(-l..l, -l..l)
-            .map_err(err)?;
-        chart
-            .configure_mesh()
-            .disable_mesh()
-            .x_desc(xl)
-            .y_desc(yl)
-            .draw()
-            .map_err(err)?;
-        for line in &s.lines {
-            chart
-                .draw_series(LineSeries::new(
-                    line.iter().map(|p| (p[0], p[1])),
-                    RGBColor(0, 90, 160).stroke_width(1),
-                ))
-                .map_err(err)?;
+    let mut series: Vec<Series> = s
+        .lines
+        .iter()
+        .map(|line| Series {
+            name: String::new(),
+            points: line.iter().map(|p| (p[0], p[1])).collect(),
+            colour: RGBColor(0, 90, 160),
+            stroke: Stroke::Thin,
+        })
+        .collect();
+    let mut glyphs = Vec::new();
+    for kind in [
+        SingularityKind::Source,
+        SingularityKind::Sink,
+        SingularityKind::RingCore,
+    ] {
+        let (name, colour) = match kind {
+            SingularityKind::Source => ("source", SOURCE),
+            SingularityKind::Sink => ("sink", SINK),
+            SingularityKind::RingCore => ("vortex core", BLACK),
+        };
+        let at: Vec<_> = s.singularities.iter().filter(|q| q.kind == kind).collect();
+        if at.is_empty() {
+            continue;
         }
-        chart
-            .draw_series(s.singularities.iter().map(|q| {
-                let c = match q.kind {
-                    SingularityKind::Source => SOURCE,
-                    SingularityKind::Sink => SINK,
-                    SingularityKind::RingCore => BLACK,
-                };
-                Circle::new((q.point[0], q.point[1]), 5, c.filled())
-            }))
-            .map_err(err)?;
-        Ok(())
-    })
+        series.push(Series {
+            name: name.into(),
+            points: Vec::new(),
+            colour,
+            stroke: Stroke::Markers,
+        });
+        glyphs.extend(at.iter().map(|q| Glyph::Disc {
+            at: (q.point[0], q.point[1]),
+            r: 5.0,
+            colour,
+        }));
+    }
+    let panel = Panel {
+        title: String::new(),
+        labels: (xl.into(), yl.into()),
+        series,
+        glyphs,
+        ramp: None,
+        axes: Axes::Window((-l, l), (-l, l)),
+    };
+    panels(&streamline_title(s.model, s.plane), &[panel], (720, 700))
 }
 
 fn arrow(from: (f64, f64), v: (f64, f64), colour: RGBColor) -> Series {
@@ -79,8 +98,7 @@ fn arrow(from: (f64, f64), v: (f64, f64), colour: RGBColor) -> Series {
         name: String::new(),
         points: vec![from, to, head(0.4), to, head(-0.4)],
         colour,
-        dashed: false,
-        markers: false,
+        stroke: Stroke::Solid,
     }
 }
 
@@ -114,15 +132,13 @@ fn sampling_panel(flow: SampleFlow, w: f64, ring: bool) -> Panel {
             vec![(0.0, -0.5), (0.0, 0.5)]
         },
         colour: RGBColor(213, 94, 0),
-        dashed: false,
-        markers: false,
+        stroke: Stroke::Solid,
     });
     series.push(Series {
         name: "where the body samples the flow".into(),
         points: samples.clone(),
         colour: RGBColor(0, 0, 0),
-        dashed: false,
-        markers: true,
+        stroke: Stroke::Markers,
     });
     for (x, y) in samples {
         let v = u(x, y);
@@ -141,6 +157,8 @@ fn sampling_panel(flow: SampleFlow, w: f64, ring: bool) -> Panel {
         title: format!("{}: ω = {w:+.4} ({turning})", flow.label()),
         labels: ("x / ℓ".into(), "y / ℓ".into()),
         series,
+        glyphs: Vec::new(),
+        ramp: None,
         axes: Axes::Linear(true),
     }
 }

@@ -15,6 +15,7 @@ pub mod chartlayout;
 pub mod classes;
 mod error;
 pub mod flow;
+pub mod glyphs;
 pub mod legend;
 pub mod lines;
 pub mod orbit;
@@ -22,8 +23,19 @@ pub mod pair;
 pub mod phase;
 pub mod raster;
 pub mod school;
+pub mod stability;
 pub mod svgtext;
 pub mod ticks;
 pub mod trajectory;
 
 pub use error::{PlotError, Result};
+
+/// The model's name in a title: "3D source–sink model", "2D source–sink model",
+/// "vortex-ring model".
+pub fn model_name(model: cohesion_model::ModelKind) -> &'static str {
+    match model {
+        cohesion_model::ModelKind::ThreeD => "3D source–sink model",
+        cohesion_model::ModelKind::TwoD => "2D source–sink model",
+        cohesion_model::ModelKind::Ring => "vortex-ring model",
+    }
+}

@@ -7,7 +7,7 @@ use cohesion_studies::school::milling::{Milling, MillingTable};
 use plotters::style::RGBColor;
 
 use crate::Result;
-use crate::chart::{Axes, Panel, Series, panels};
+use crate::chart::{Axes, Panel, Series, Stroke, panels};
 use crate::trajectory::PALETTE;
 
 /// A line of `rows` against time.
@@ -16,8 +16,7 @@ fn line(rows: &[MetricsRow], name: &str, f: fn(&MetricsRow) -> f64, c: RGBColor)
         name: name.into(),
         points: rows.iter().map(|r| (r.t, f(r))).collect(),
         colour: c,
-        dashed: false,
-        markers: false,
+        stroke: Stroke::Solid,
     }
 }
 
@@ -45,6 +44,8 @@ pub fn metrics_chart(rows: &[MetricsRow]) -> Result<String> {
                         RGBColor(213, 60, 60),
                     ),
                 ],
+                glyphs: Vec::new(),
+                ramp: None,
                 axes: Axes::Linear(false),
             },
             Panel {
@@ -70,6 +71,8 @@ pub fn metrics_chart(rows: &[MetricsRow]) -> Result<String> {
                         RGBColor(0, 114, 178),
                     ),
                 ],
+                glyphs: Vec::new(),
+                ramp: None,
                 axes: Axes::Linear(false),
             },
         ],
@@ -103,8 +106,7 @@ pub fn snapshot_chart(
                     .map(|(_, c)| (c[pa], c[pb]))
                     .collect(),
                 colour: PALETTE[g],
-                dashed: false,
-                markers: true,
+                stroke: Stroke::Markers,
             })
             .collect()
     };
@@ -112,21 +114,39 @@ pub fn snapshot_chart(
         title: "x–y".into(),
         labels: ("x / ℓ".into(), "y / ℓ".into()),
         series: proj(0, 1),
+        glyphs: Vec::new(),
+        ramp: None,
         axes: Axes::Linear(true),
     }];
-    if dim == 3 {
+    // A school in a plane z = const has nothing to show in x–z (z is read in 3D only).
+    let z = x.chunks(2 * dim).map(|c| c[2]);
+    let planar =
+        dim != 3 || z.clone().fold(f64::INFINITY, f64::min) == z.fold(f64::NEG_INFINITY, f64::max);
+    if !planar {
         ps.push(Panel {
             title: "x–z".into(),
             labels: ("x / ℓ".into(), "z / ℓ".into()),
             series: proj(0, 2),
+            glyphs: Vec::new(),
+            ramp: None,
             axes: Axes::Linear(true),
         });
     }
     panels(
         "final positions by cohesive subgroup",
         &ps,
-        (if dim == 3 { 1300 } else { 700 }, 620),
+        (if planar { 700 } else { 1300 }, 620),
     )
+}
+
+/// The title of the rotation-rate panel, with the ring sizes N that it shows.
+fn ring_sizes(rows: &[Milling]) -> String {
+    let n = rows.iter().map(|m| m.n);
+    match (n.clone().min(), n.max()) {
+        (Some(a), Some(b)) if a < b => format!("rotation rate of rings of N = {a} to {b} swimmers"),
+        (Some(a), _) => format!("rotation rate of a ring of N = {a} swimmers"),
+        _ => "rotation rate against the ring's radius".into(),
+    }
 }
 
 /// The milling rings: the rotation rate against the radius and, with stability, the
@@ -140,13 +160,14 @@ pub fn milling_chart(table: &MillingTable) -> Result<String> {
             .filter_map(|m| f(m).map(|v| (m.radius, v)))
             .collect(),
         colour: c,
-        dashed: false,
-        markers: true,
+        stroke: Stroke::Markers,
     };
     let mut ps = vec![Panel {
-        title: "rotation rate against radius (N = lo..hi)".into(),
+        title: ring_sizes(rows),
         labels: ("R / ℓ".into(), "Ω / (U/ℓ)".into()),
         series: vec![series("Ω", &|m| Some(m.omega), RGBColor(0, 114, 178))],
+        glyphs: Vec::new(),
+        ramp: None,
         axes: Axes::Linear(false),
     }];
     if table.stability {
@@ -165,11 +186,13 @@ pub fn milling_chart(table: &MillingTable) -> Result<String> {
                     RGBColor(213, 60, 60),
                 ),
             ],
+            glyphs: Vec::new(),
+            ramp: None,
             axes: Axes::Linear(false),
         });
     }
     panels(
-        &format!("{} model: hydrodynamic milling", table.model),
+        &format!("{}: hydrodynamic milling", crate::model_name(table.model)),
         &ps,
         (1300, 560),
     )

@@ -100,12 +100,9 @@ impl Frame {
         }
         let mut s = String::new();
         for piece in pieces.iter().filter(|p| p.len() > 1) {
-            let pts: Vec<String> = piece
+            let pts: Vec<String> = thinned(piece.iter().map(|&p| self.pixel(p)))
                 .iter()
-                .map(|&p| {
-                    let q = self.pixel(p);
-                    format!("{:.2},{:.2}", q.0, q.1)
-                })
+                .map(|q| format!("{:.2},{:.2}", q.0, q.1))
                 .collect();
             s += &format!(
                 r#"<polyline class="curve" fill="none" stroke="{}" stroke-width="{width}" stroke-linejoin="round" stroke-linecap="round" points="{}"/>"#,
@@ -116,6 +113,53 @@ impl Frame {
         }
         s
     }
+}
+
+/// The tolerance, pixels, of [`thinned`].
+pub const THIN: f64 = 0.2;
+
+/// A polyline of pixel points simplified by the Ramer–Douglas–Peucker algorithm
+/// (U. Ramer, *Comput. Graph. Image Process.* 1, 244, 1972; D. Douglas & T. Peucker,
+/// *Cartographica* 10, 112, 1973): the points kept are such that every dropped
+/// point lies within [`THIN`] pixels of the kept segment that spans it, so the
+/// drawn curve moves by less than [`THIN`] pixels while smooth, finely sampled
+/// curves shrink to a few points per bend. The first and last points are kept.
+pub fn thinned(points: impl Iterator<Item = (f64, f64)>) -> Vec<(f64, f64)> {
+    let p: Vec<(f64, f64)> = points.collect();
+    if p.len() < 3 {
+        return p;
+    }
+    let mut keep = vec![false; p.len()];
+    let (first, last) = (0, p.len() - 1);
+    keep[first] = true;
+    keep[last] = true;
+    let mut stack = vec![(first, last)];
+    while let Some((i, j)) = stack.pop() {
+        let far = (i + 1..j)
+            .map(|k| (k, off_segment(p[k], p[i], p[j])))
+            .fold((i, 0.0), |m, x| if x.1 > m.1 { x } else { m });
+        if far.1 > THIN {
+            keep[far.0] = true;
+            stack.push((i, far.0));
+            stack.push((far.0, j));
+        }
+    }
+    p.into_iter()
+        .zip(keep)
+        .filter(|x| x.1)
+        .map(|x| x.0)
+        .collect()
+}
+
+/// The distance from `q` to the segment `a`–`b`.
+fn off_segment(q: (f64, f64), a: (f64, f64), b: (f64, f64)) -> f64 {
+    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+    let len2 = dx * dx + dy * dy;
+    let t = match len2 > 0.0 {
+        true => (((q.0 - a.0) * dx + (q.1 - a.1) * dy) / len2).clamp(0.0, 1.0),
+        false => 0.0,
+    };
+    (q.0 - a.0 - t * dx).hypot(q.1 - a.1 - t * dy)
 }
 
 /// `#rrggbb`.

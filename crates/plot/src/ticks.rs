@@ -82,6 +82,20 @@ pub fn linear(v: f64, range: (f64, f64), n: usize) -> String {
     trimmed(v, decimals.min(12))
 }
 
+/// `v` for a title or legend: rounded to `sig` significant digits, trailing zeros
+/// removed, a true minus sign (60 → `60`, 0.0221 → `0.0221`, π → `3.142` at 4).
+pub fn number(v: f64, sig: usize) -> String {
+    if !v.is_finite() || v == 0.0 {
+        return if v == 0.0 { "0".into() } else { v.to_string() };
+    }
+    let k = v.abs().log10().floor() as i64;
+    if !(-4..6).contains(&k) {
+        let m = v / 10f64.powi(k as i32);
+        return format!("{}×10{}", trimmed(m, sig.saturating_sub(1)), superscript(k));
+    }
+    trimmed(v, (sig as i64 - 1 - k).max(0) as usize)
+}
+
 /// The label of tick `v` on a logarithmic axis: `10ᵏ` at a power of ten, otherwise
 /// the plain number for moderate values (`0.02`, `300`) or `m×10ᵏ`.
 pub fn log(v: f64) -> String {
@@ -115,5 +129,9 @@ mod tests {
         assert_eq!(log(1e-3), "10⁻³");
         assert_eq!(log(100.0), "10²");
         assert_eq!(log(0.02), "0.02");
+        assert_eq!(number(60.0, 4), "60");
+        assert_eq!(number(0.022137, 3), "0.0221");
+        assert_eq!(number(-std::f64::consts::PI, 4), "−3.142");
+        assert_eq!(number(1.5e-7, 2), "1.5×10⁻⁷");
     }
 }

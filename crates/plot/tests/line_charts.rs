@@ -1,7 +1,7 @@
 //! The generic line charts, read back from their SVG text: sub-pixel curves, the
 //! legend beside the data, dashed series dashed, equal units per pixel.
 
-use cohesion_plot::chart::{Axes, Panel, Series, line_chart, panels};
+use cohesion_plot::chart::{Axes, Panel, Series, Stroke, line_chart, panels};
 use plotters::style::RGBColor;
 
 fn series(name: &str, points: Vec<(f64, f64)>, dashed: bool, markers: bool) -> Series {
@@ -9,8 +9,11 @@ fn series(name: &str, points: Vec<(f64, f64)>, dashed: bool, markers: bool) -> S
         name: name.into(),
         points,
         colour: RGBColor(0, 114, 178),
-        dashed,
-        markers,
+        stroke: match (dashed, markers) {
+            (_, true) => Stroke::Markers,
+            (true, false) => Stroke::Dashed,
+            _ => Stroke::Solid,
+        },
     }
 }
 
@@ -123,6 +126,8 @@ fn equal_axes_have_equal_units_per_pixel() {
             title: "equal".into(),
             labels: ("x".into(), "y".into()),
             series: s.to_vec(),
+            glyphs: Vec::new(),
+            ramp: None,
             axes: Axes::Linear(true),
         };
         for svg in [

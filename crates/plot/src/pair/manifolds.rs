@@ -6,7 +6,7 @@ use cohesion_model::ModelKind;
 use cohesion_studies::pair::{Boundary, Connection, ConnectionOutcome, StateSpace};
 use plotters::style::RGBColor;
 
-use crate::chart::{Axes, Panel, Series, panels};
+use crate::chart::{Axes, Panel, Series, Stroke, panels};
 use crate::error::Result;
 
 const RED: RGBColor = RGBColor(213, 60, 60);
@@ -18,8 +18,7 @@ fn curve(name: &str, points: Vec<(f64, f64)>, colour: RGBColor, dashed: bool) ->
         name: name.into(),
         points,
         colour,
-        dashed,
-        markers: false,
+        stroke: Stroke::dashed_if(dashed),
     }
 }
 
@@ -63,18 +62,25 @@ pub fn connections(model: ModelKind, branches: &[Connection], b: &Boundary) -> R
         xy.push(curve(name, pts, BLACK, true));
     }
     panels(
-        &format!("{model} model: unstable manifolds of a relative equilibrium of the locus"),
+        &format!(
+            "{}: unstable manifolds of a relative equilibrium of the locus",
+            crate::model_name(model)
+        ),
         &[
             Panel {
                 title: "projection on (Δx, Δy)".into(),
                 labels: ("Δx / ℓ".into(), "Δy / ℓ".into()),
                 series: xy,
+                glyphs: Vec::new(),
+                ramp: None,
                 axes: Axes::Linear(true),
             },
             Panel {
                 title: "projection on (Δx, Δθ)".into(),
                 labels: ("Δx / ℓ".into(), "Δθ / rad".into()),
                 series: xt,
+                glyphs: Vec::new(),
+                ramp: None,
                 axes: Axes::Linear(false),
             },
         ],
@@ -132,8 +138,7 @@ pub fn state_space(s: &StateSpace) -> Result<String> {
             name: name.into(),
             points,
             colour: RED,
-            dashed: false,
-            markers: true,
+            stroke: Stroke::Markers,
         };
         ob.push(mark(
             "connected equilibria",
@@ -143,20 +148,24 @@ pub fn state_space(s: &StateSpace) -> Result<String> {
     }
     panels(
         &format!(
-            "{} model: state space of the pair (paper Fig. 11b)",
-            s.model
+            "{}: state space of the pair (paper Fig. 11b)",
+            crate::model_name(s.model)
         ),
         &[
             Panel {
                 title: "oblique projection (Δx + 0.45 Δθ, Δy + 0.3 Δθ)".into(),
                 labels: ("Δx + 0.45 Δθ".into(), "Δy + 0.3 Δθ".into()),
                 series: ob,
+                glyphs: Vec::new(),
+                ramp: None,
                 axes: Axes::Linear(true),
             },
             Panel {
                 title: "projection on (Δx, Δθ)".into(),
                 labels: ("Δx / ℓ".into(), "Δθ / rad".into()),
                 series: xt,
+                glyphs: Vec::new(),
+                ramp: None,
                 axes: Axes::Linear(false),
             },
         ],

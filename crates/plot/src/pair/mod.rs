@@ -11,7 +11,7 @@ use cohesion_studies::pair::SpeedCurve;
 use cohesion_studies::pair::boundary::{Boundary, slope_source};
 use plotters::style::RGBColor;
 
-use crate::chart::{Axes, Panel, Series, line_chart, panels};
+use crate::chart::{Axes, Panel, Series, Stroke, line_chart, panels};
 use crate::error::Result;
 
 const GREY: RGBColor = RGBColor(90, 90, 90);
@@ -33,8 +33,7 @@ pub fn boundary(b: &Boundary) -> Result<String> {
             name: format!("branch {}", br.name),
             points: br.points.iter().map(|p| (p.dx, p.dy)).collect(),
             colour: c,
-            dashed: false,
-            markers: false,
+            stroke: Stroke::Solid,
         })
         .collect();
     let xmax = b
@@ -55,8 +54,7 @@ pub fn boundary(b: &Boundary) -> Result<String> {
             },
             points: vec![(0.0, 0.0), (sx * xmax, sy * b.paper_slope * xmax)],
             colour: GREY,
-            dashed: true,
-            markers: false,
+            stroke: Stroke::Dashed,
         });
     }
     let (seeds, seed_name) = if b.branch_points.is_empty() {
@@ -68,15 +66,14 @@ pub fn boundary(b: &Boundary) -> Result<String> {
         name: seed_name.into(),
         points: seeds.iter().map(|p| (p[0], p[1])).collect(),
         colour: RGBColor(0, 0, 0),
-        dashed: false,
-        markers: true,
+        stroke: Stroke::Markers,
     });
     let zoom = boundary_zoom(b.model, &series);
     let labels = ("Δx / ℓ".to_string(), "Δy / ℓ".to_string());
     panels(
         &format!(
-            "{} model: relative equilibria at Δθ = 0 (the cohesion boundary)",
-            b.model
+            "{}: relative equilibria at Δθ = 0 (the cohesion boundary)",
+            crate::model_name(b.model)
         ),
         &[
             Panel {
@@ -86,12 +83,16 @@ pub fn boundary(b: &Boundary) -> Result<String> {
                 ),
                 labels: labels.clone(),
                 series,
+                glyphs: Vec::new(),
+                ramp: None,
                 axes: Axes::Linear(false),
             },
             Panel {
                 title: format!("near the {seed_name} (equal scales)"),
                 labels,
                 series: zoom,
+                glyphs: Vec::new(),
+                ramp: None,
                 axes: Axes::Linear(true),
             },
         ],
@@ -104,7 +105,7 @@ pub fn boundary(b: &Boundary) -> Result<String> {
 fn boundary_zoom(model: ModelKind, series: &[Series]) -> Vec<Series> {
     let mut zoom: Vec<Series> = series
         .iter()
-        .filter(|s| !s.dashed)
+        .filter(|s| s.stroke != Stroke::Dashed)
         .map(|s| Series {
             points: s
                 .points
@@ -121,8 +122,7 @@ fn boundary_zoom(model: ModelKind, series: &[Series]) -> Vec<Series> {
             name: name.into(),
             points: vec![(0.0, sy * y0), (0.0, sy * 4.0)],
             colour: GREY,
-            dashed: true,
-            markers: false,
+            stroke: Stroke::Dashed,
         });
     }
     zoom
@@ -140,8 +140,7 @@ pub fn speed(c: &SpeedCurve) -> Result<String> {
         name: "model: v − 1".into(),
         points: s.iter().map(|q| (q.dy - 1.0, q.speed - 1.0)).collect(),
         colour: RGBColor(0, 114, 178),
-        dashed: false,
-        markers: false,
+        stroke: Stroke::Solid,
     }];
     // No near-contact asymptote for rings.
     if s.iter().all(|q| q.near.is_some()) {
@@ -153,8 +152,7 @@ pub fn speed(c: &SpeedCurve) -> Result<String> {
                 .filter_map(|q| q.near.map(|n| (q.dy - 1.0, n)))
                 .collect(),
             colour: RGBColor(213, 94, 0),
-            dashed: true,
-            markers: false,
+            stroke: Stroke::Dashed,
         });
     }
     series.push(Series {
@@ -165,13 +163,12 @@ pub fn speed(c: &SpeedCurve) -> Result<String> {
             .map(|q| (q.dy - 1.0, q.far))
             .collect(),
         colour: RGBColor(0, 158, 115),
-        dashed: true,
-        markers: false,
+        stroke: Stroke::Dashed,
     });
     line_chart(
         &format!(
-            "{} model: in-line speed of a co-linear pair (Δx = 0, Δθ = 0)",
-            c.model
+            "{}: in-line speed of a co-linear pair (Δx = 0, Δθ = 0)",
+            crate::model_name(c.model)
         ),
         (
             "gap between the bodies |Δy| − 1, in ℓ",

@@ -66,15 +66,6 @@ pub fn angle_label(theta: f64) -> String {
     format!("{:.3} rad", theta).replace('-', "−")
 }
 
-/// The model's name for a title.
-pub fn model_name(model: ModelKind) -> String {
-    match model.name() {
-        "3d" => "3D model".into(),
-        "2d" => "2D model".into(),
-        other => format!("{other} model"),
-    }
-}
-
 /// Small multiples of phase diagrams, one per Δθ, one colour per class; the branches
 /// of the Δθ = 0 locus of relative equilibria (`locus`, as (Δx, Δy) curves) drawn
 /// over the Δθ = 0 diagram.
@@ -118,7 +109,10 @@ pub fn plot_phase(
         ""
     };
     draw_maps(&MapFigure {
-        title: format!("Swimmer pair, {}: phase diagram{plural}", model_name(model)),
+        title: format!(
+            "Swimmer pair, {}: phase diagram{plural}",
+            crate::model_name(model)
+        ),
         labels: ("Δx / ℓ".into(), "Δy / ℓ".into()),
         equal: true,
         panels,
@@ -173,7 +167,7 @@ pub fn plot_volume(
     draw_maps(&MapFigure {
         title: format!(
             "Swimmer pair, {}: cohesive volume (fraction of Δθ cohesive at each Δx, Δy)",
-            model_name(model)
+            crate::model_name(model)
         ),
         labels: ("Δx / ℓ".into(), "Δy / ℓ".into()),
         equal: true,
