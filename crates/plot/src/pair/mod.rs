@@ -41,12 +41,17 @@ pub fn boundary(b: &Boundary) -> Result<String> {
         .iter()
         .flat_map(|br| br.points.iter().map(|p| p.dx.abs()))
         .fold(0.0, f64::max);
+    let ymax = b
+        .branches
+        .iter()
+        .flat_map(|br| br.points.iter().map(|p| p.dy.abs()))
+        .fold(0.0, f64::max);
     for (sx, sy) in [(1.0, 1.0), (-1.0, 1.0), (-1.0, -1.0), (1.0, -1.0)] {
         series.push(Series {
             name: if sx > 0.0 && sy > 0.0 {
                 format!(
-                    "|Δy| = {:.4} |Δx| ({})",
-                    b.paper_slope,
+                    "|Δy| = {} |Δx| ({})",
+                    crate::ticks::number(b.paper_slope, 4),
                     slope_source(b.model)
                 )
             } else {
@@ -78,7 +83,8 @@ pub fn boundary(b: &Boundary) -> Result<String> {
         &[
             Panel {
                 title: format!(
-                    "to |Δy| = max separation, with the asymptotes ({})",
+                    "to |Δy| = {} ℓ, with the asymptotes ({})",
+                    crate::ticks::number(ymax, 3),
                     slope_source(b.model)
                 ),
                 labels: labels.clone(),
@@ -93,34 +99,30 @@ pub fn boundary(b: &Boundary) -> Result<String> {
                 series: zoom,
                 glyphs: Vec::new(),
                 ramp: None,
-                axes: Axes::Linear(true),
+                axes: Axes::Window((-ZOOM, ZOOM), (-ZOOM, ZOOM)),
             },
         ],
         (1400, 620),
     )
 }
 
-/// The solid curves clipped to |Δx|, |Δy| ≤ 4, with the co-linear in-line equilibria
-/// (Δx = 0, |Δy| > 1; coaxial rings are in-line equilibria at every separation).
+/// The half-width of the zoom on the branch points, ℓ.
+const ZOOM: f64 = 4.0;
+
+/// The solid curves (drawn to the frame of the zoom |Δx|, |Δy| ≤ [`ZOOM`], widened
+/// to equal scales), with the co-linear in-line equilibria (Δx = 0, |Δy| > 1;
+/// coaxial rings are in-line equilibria at every separation).
 fn boundary_zoom(model: ModelKind, series: &[Series]) -> Vec<Series> {
     let mut zoom: Vec<Series> = series
         .iter()
         .filter(|s| s.stroke != Stroke::Dashed)
-        .map(|s| Series {
-            points: s
-                .points
-                .iter()
-                .copied()
-                .filter(|p| p.0.abs() <= 4.0 && p.1.abs() <= 4.0)
-                .collect(),
-            ..s.clone()
-        })
+        .cloned()
         .collect();
     let y0 = if model == ModelKind::Ring { 0.0 } else { 1.0 };
     for (sy, name) in [(1.0, "co-linear in-line equilibria"), (-1.0, "")] {
         zoom.push(Series {
             name: name.into(),
-            points: vec![(0.0, sy * y0), (0.0, sy * 4.0)],
+            points: vec![(0.0, sy * y0), (0.0, sy * 2.0 * ZOOM)],
             colour: GREY,
             stroke: Stroke::Dashed,
         });
