@@ -162,7 +162,8 @@ pub fn panels(title: &str, panels: &[Panel], size: (u32, u32)) -> Result<String>
 pub fn draw(area: &DrawingArea<SVGBackend<'_>, Shift>, p: &Panel) -> Result<String> {
     let (series, glyphs, axes, title) = (&p.series, &p.glyphs, p.axes, p.title.as_str());
     let labels = (p.labels.0.as_str(), p.labels.1.as_str());
-    let layout = Layout::new(key_of(p), area.dim_in_pixel(), area.get_base_pixel());
+    let mut layout = Layout::new(key_of(p), area.dim_in_pixel(), area.get_base_pixel());
+    layout.equal = matches!(axes, Axes::Linear(true) | Axes::Window(..));
     let mut builder = ChartBuilder::on(area);
     builder
         .margin(MARGIN)

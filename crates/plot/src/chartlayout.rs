@@ -26,6 +26,8 @@ pub struct Layout {
     pub key: Key,
     /// The legend beside the plotting area (else below it).
     pub beside: bool,
+    /// Equal scales on both axes (marked on the frame).
+    pub equal: bool,
     /// The legend's size, pixels.
     pub legend: (f64, f64),
     /// Room reserved to the right of and below the plotting area, pixels.
@@ -51,6 +53,7 @@ impl Layout {
         Layout {
             key,
             beside,
+            equal: false,
             legend,
             reserve,
             area: (dim, base),
@@ -83,7 +86,7 @@ impl Layout {
             out += &curve(frame, pts, *c, *stroke);
         }
         out += marks;
-        out += &frame.outline();
+        out += &frame.outline(self.equal);
         out.push('\n');
         if !self.key.is_empty() {
             let (x, y) = match self.beside {

@@ -40,11 +40,18 @@ impl Frame {
         )
     }
 
-    /// The frame of the plotting area: a black outline marked `class="plot-area"`.
-    pub fn outline(&self) -> String {
+    /// The frame of the plotting area: a black outline marked `class="plot-area"`,
+    /// with its data ranges (`data-x="x₀ x₁" data-y="y₀ y₁"`, so that a reader of the
+    /// SVG can map pixels back to data) and, for equal scales, `data-aspect="equal"`.
+    pub fn outline(&self, equal: bool) -> String {
         format!(
-            r##"<rect class="plot-area" {} fill="none" stroke="#000000" stroke-width="1"/>"##,
-            self.rect_attrs(self.x, self.y)
+            r##"<rect class="plot-area" {} data-x="{} {}" data-y="{} {}"{} fill="none" stroke="#000000" stroke-width="1"/>"##,
+            self.rect_attrs(self.x, self.y),
+            self.x.0,
+            self.x.1,
+            self.y.0,
+            self.y.1,
+            if equal { r#" data-aspect="equal""# } else { "" }
         )
     }
 
@@ -100,7 +107,11 @@ impl Frame {
         }
         let mut s = String::new();
         for piece in pieces.iter().filter(|p| p.len() > 1) {
-            let pts: Vec<String> = thinned(piece.iter().map(|&p| self.pixel(p)))
+            let px = thinned(piece.iter().map(|&p| self.pixel(p)));
+            if px.iter().all(|q| q == &px[0]) {
+                continue; // a piece of no length draws nothing
+            }
+            let pts: Vec<String> = px
                 .iter()
                 .map(|q| format!("{:.2},{:.2}", q.0, q.1))
                 .collect();

@@ -171,7 +171,7 @@ pub fn draw_maps(fig: &MapFigure) -> Result<String> {
                 "middle",
                 &p.title,
             );
-            above += &frame.outline();
+            above += &frame.outline(fig.equal);
             above.push('\n');
             for c in &p.curves {
                 above += &frame.polylines(c, BLACK, 2.0);
