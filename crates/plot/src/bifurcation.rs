@@ -26,6 +26,18 @@ pub fn code(kind: BifurcationKind) -> (&'static str, RGBColor) {
     }
 }
 
+/// A special point's kind in words.
+fn words(kind: BifurcationKind) -> &'static str {
+    match kind {
+        BifurcationKind::Fold => "fold",
+        BifurcationKind::BranchPoint => "branch point",
+        BifurcationKind::Hopf => "Hopf bifurcation",
+        BifurcationKind::CycleFold => "fold of cycles",
+        BifurcationKind::PeriodDoubling => "period doubling",
+        BifurcationKind::NeimarkSacker => "Neimark–Sacker bifurcation",
+    }
+}
+
 /// The measure plotted against the parameter: |d|, or the period of an orbit.
 fn measure(p: &BranchPoint) -> f64 {
     p.period.unwrap_or_else(|| p.x[0].hypot(p.x[1]))
@@ -51,7 +63,11 @@ fn specials(
             let n = count.entry(label).or_insert(0);
             *n += 1;
             Series {
-                name: format!("{label}{n}: {kind} at {symbol} = {:.6}", p.parameter),
+                name: format!(
+                    "{label}{n}: {} at {symbol} = {}",
+                    words(kind),
+                    crate::ticks::number(p.parameter, 7)
+                ),
                 points: vec![f(p)],
                 colour,
                 stroke: Stroke::Markers,

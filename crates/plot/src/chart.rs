@@ -177,8 +177,10 @@ pub fn draw(area: &DrawingArea<SVGBackend<'_>, Shift>, p: &Panel) -> Result<Stri
     let all = series.iter().map(|s| &s.points[..]);
     let (mut xr, mut yr) = bounds(all.chain(std::iter::once(&glyph_points[..])), log);
     (xr, yr) = (widen(xr, log), widen(yr, log));
-    if let Axes::Window(x, y) = axes {
-        (xr, yr) = (x, y);
+    match axes {
+        Axes::Window(x, y) => (xr, yr) = (x, y),
+        Axes::Linear(false) => (xr, yr) = clear_of_frame(series, xr, yr),
+        _ => {}
     }
     let frame = if log {
         let mut chart = builder
@@ -242,6 +244,29 @@ pub fn draw(area: &DrawingArea<SVGBackend<'_>, Shift>, p: &Panel) -> Result<Stri
         .collect();
     let marks: String = glyphs.iter().map(|g| g.svg(&frame)).collect();
     Ok(layout.finish(&frame, title, &curves, &marks))
+}
+
+/// Ranges padded by 4 % where the frame would hide data: on both axes when there
+/// are markers (half a disc would be cut off), on y when a curve runs along its
+/// lowest or highest value (a flat line on the frame). Curves that only reach the
+/// edges are left to meet the frame.
+fn clear_of_frame(series: &[Series], xr: (f64, f64), yr: (f64, f64)) -> ((f64, f64), (f64, f64)) {
+    let pad = |r: (f64, f64)| {
+        let d = 0.04 * (r.1 - r.0);
+        (r.0 - d, r.1 + d)
+    };
+    let markers = series
+        .iter()
+        .any(|s| matches!(s.stroke, Stroke::Markers | Stroke::Cross) && !s.points.is_empty());
+    let along = series.iter().any(|s| {
+        let on = |y: f64| s.points.iter().filter(|p| p.1 == y).count() >= 2;
+        !matches!(s.stroke, Stroke::Markers | Stroke::Cross) && (on(yr.0) || on(yr.1))
+    });
+    match (markers, along) {
+        (true, _) => (pad(xr), pad(yr)),
+        (false, true) => (xr, pad(yr)),
+        _ => (xr, yr),
+    }
 }
 
 /// Data ranges padded by `pad` and widened so that one unit has the same length on

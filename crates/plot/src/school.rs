@@ -97,7 +97,7 @@ pub fn snapshot_chart(
                 name: if g + 1 == PALETTE.len() && sizes.len() > PALETTE.len() {
                     "other subgroups".into()
                 } else {
-                    format!("subgroup {} ({})", g + 1, sizes[g])
+                    format!("subgroup {}: {} swimmers", g + 1, sizes[g])
                 },
                 points: x
                     .chunks(2 * dim)
