@@ -10,6 +10,18 @@
 //! Ordinary Differential Equations I*, 1993, §II.1) in arclength on the normalised
 //! in-plane velocity (step h = 0.01 of the window), and stop on leaving the window, at
 //! a stagnation point, or within 0.02 of a singularity.
+//!
+//! A line that closes is stopped after one turn: once it has gone at least
+//! [`MIN_CLOSING_STEPS`] steps and comes back within 0.75 h of its start, its start
+//! point is appended (the last point equals the first) and the trace ends. The
+//! nearest step to the start of a closed orbit lies within h/2 of it along the
+//! curve, and RK4's drift in one turn is far below h/4, so one turn is always caught;
+//! 0.75 h is too close for a line to come back there without being on the orbit (the
+//! in-plane streamlines of the ring's flow are level sets of its Stokes stream
+//! function, closed round each core). Without the test a closed line runs round to
+//! [`MAX_STEPS`] (40 window widths of arclength, drawn dozens of times over). When a
+//! seed's forward line closes, its backward line (the same loop the other way) is
+//! not traced.
 
 use cohesion_model::nalgebra::{Vector2, Vector3};
 use cohesion_model::{Kernel2d, Kernel3d, ModelKind, RingModel, Swimmer, flow_velocity};
@@ -182,6 +194,12 @@ pub fn singularities(model: ModelKind, plane: Plane) -> Vec<Singularity> {
 /// The most RK4 steps of one streamline.
 pub const MAX_STEPS: usize = 4000;
 
+/// The fewest RK4 steps before a line that comes back to its start counts as closed.
+pub const MIN_CLOSING_STEPS: usize = 8;
+
+/// How close (in steps h) a line must come back to its start to be closed.
+const CLOSING_DISTANCE: f64 = 0.75;
+
 impl StreamlineOptions {
     /// The most points the study can hold: two lines per seed of the
     /// `seeds × seeds` grid, each of at most [`MAX_STEPS`] + 1 points (saturating).
@@ -201,18 +219,19 @@ impl StreamlineOptions {
 }
 
 /// One streamline from (s0, t0), forwards (`sign` = 1) or backwards, by RK4 in
-/// arclength with step `h`, at most [`MAX_STEPS`] steps.
+/// arclength with step `h`, at most [`MAX_STEPS`] steps, and whether it closed
+/// (then its last point is its start: see the module doc).
 fn trace(
     field: &Field,
     start: (f64, f64),
     sign: f64,
     h: f64,
     stop: impl Fn(f64, f64) -> bool,
-) -> Vec<[f64; 2]> {
+) -> (Vec<[f64; 2]>, bool) {
     let step = |s: f64, t: f64| field.direction(s, t).map(|(u, v)| (sign * u, sign * v));
     let mut pts = vec![[start.0, start.1]];
     let (mut s, mut t) = start;
-    for _ in 0..MAX_STEPS {
+    for n in 1..=MAX_STEPS {
         let Some(k1) = step(s, t) else { break };
         let Some(k2) = step(s + 0.5 * h * k1.0, t + 0.5 * h * k1.1) else {
             break;
@@ -229,12 +248,17 @@ fn trace(
             break;
         }
         pts.push([s, t]);
+        if n >= MIN_CLOSING_STEPS && (s - start.0).hypot(t - start.1) < CLOSING_DISTANCE * h {
+            pts.push([start.0, start.1]);
+            return (pts, true);
+        }
     }
-    pts
+    (pts, false)
 }
 
 /// The streamlines of `model`'s flow: from each seed of the `seeds × seeds` grid (cell
-/// centres of the window), both ways; lines of fewer than 3 points are dropped.
+/// centres of the window), both ways (once for a line that closes); lines of fewer
+/// than 3 points are dropped.
 pub fn streamlines(model: ModelKind, options: &StreamlineOptions) -> Result<Streamlines> {
     options.validate(model)?;
     let field = Field::new(model, options.plane)?;
@@ -254,9 +278,12 @@ pub fn streamlines(model: ModelKind, options: &StreamlineOptions) -> Result<Stre
             let s0 = -l + 2.0 * l * (i as f64 + 0.5) / n as f64;
             let t0 = -l + 2.0 * l * (j as f64 + 0.5) / n as f64;
             for sign in [1.0, -1.0] {
-                let pts = trace(&field, (s0, t0), sign, h, stop);
+                let (pts, closed) = trace(&field, (s0, t0), sign, h, stop);
                 if pts.len() > 2 {
                     lines.push(pts);
+                }
+                if closed {
+                    break; // the backward line is the same loop
                 }
             }
         }
