@@ -7,7 +7,7 @@ use anyhow::{Result, bail};
 use cohesion_model::ModelKind;
 use cohesion_studies::ClassifyOptions;
 use cohesion_studies::classify::{classify_model, classify_nonplanar, paper_state};
-use cohesion_studies::simulate::{Initial, RunOptions, simulate};
+use cohesion_studies::simulate::{Initial, Outcome, RunOptions, simulate};
 
 use super::table::{FIGURES, Made};
 
@@ -72,12 +72,23 @@ pub fn make(id: &str, file: &dyn Fn(&str) -> PathBuf) -> Result<Made> {
     crate::plot::trajectory(&file("svg"), &out)?;
     Ok(Made {
         model: format!(
-            "{class} (classifier); the run ends by {} at t = {:.3}",
-            out.outcome(),
-            out.traj.t_final()
+            "{class} (classifier); {}",
+            ending(out.outcome(), out.traj.t_final())
         ),
         agrees: Some(class_agrees(id, &class)),
         settings: "DOP853 rtol 1e-10 to t = 60; class by `cohesion classify`".into(),
         data: vec!["csv".into()],
     })
+}
+
+/// How the run of a trajectory figure ended, in words: "runs to t = 60 ℓ/U without
+/// collision or divergence", "collision at t = 2.287 ℓ/U".
+fn ending(outcome: Outcome, t: f64) -> String {
+    match outcome {
+        Outcome::EndTime => format!(
+            "runs to t = {} ℓ/U without collision or divergence",
+            crate::num::fmt(t)
+        ),
+        o => format!("{} at t = {t:.3} ℓ/U", o.describe()),
+    }
 }

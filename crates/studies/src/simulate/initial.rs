@@ -64,7 +64,12 @@ impl Initial {
             x0,
             reduced: Some(q),
             species: None,
-            label: format!("{model}: Δx = {}, Δy = {}, Δθ = {:.6}", q[0], q[1], q[2]),
+            label: format!(
+                "{model}: Δx = {}, Δy = {}, Δθ = {}",
+                q[0],
+                q[1],
+                six_digits(q[2])
+            ),
         })
     }
 
@@ -210,4 +215,32 @@ pub(crate) fn swimmer_values(i: usize, c: &[f64], n: &[f64]) -> Result<Vec<f64>>
             SVector::from_column_slice(n),
         )?]),
     })
+}
+
+/// `x` rounded to 6 significant digits, in the shortest decimal form of the rounded
+/// value (0 → `0`, π/4 → `0.785398`, 1.5 → `1.5`): an angle of a label.
+fn six_digits(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() {
+        return format!("{}", if x == 0.0 { 0.0 } else { x });
+    }
+    let rounded: f64 = format!("{x:.5e}").parse().unwrap_or(x);
+    format!("{rounded}")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn angles_of_labels_have_six_significant_digits_at_most() {
+        assert_eq!(six_digits(0.0), "0");
+        assert_eq!(six_digits(-0.0), "0");
+        assert_eq!(six_digits(std::f64::consts::FRAC_PI_4), "0.785398");
+        assert_eq!(six_digits(-std::f64::consts::FRAC_PI_3), "-1.0472");
+        assert_eq!(six_digits(1.5), "1.5");
+        assert_eq!(six_digits(1e-7), "0.0000001");
+        let q = [0.5, 0.0, 0.0];
+        let label = Initial::planar(ModelKind::ThreeD, q).unwrap().label;
+        assert_eq!(label, "3d: Δx = 0.5, Δy = 0, Δθ = 0");
+    }
 }

@@ -93,6 +93,17 @@ impl Outcome {
             Outcome::Divergence => "divergence",
         }
     }
+
+    /// In words, for notes and captions ([`Outcome::as_str`] is the token of data
+    /// files): "no collision or divergence by the end time", "collision",
+    /// "divergence".
+    pub fn describe(self) -> &'static str {
+        match self {
+            Outcome::EndTime => "no collision or divergence by the end time",
+            Outcome::Collision => "collision",
+            Outcome::Divergence => "divergence",
+        }
+    }
 }
 
 impl std::fmt::Display for Outcome {
