@@ -145,7 +145,7 @@ pub fn volume(quick: bool, file: &dyn Fn(&str) -> PathBuf) -> Result<Made> {
         model: format!("cohesive volume fraction {:.4}", cohesive(&outcome)),
         agrees: None,
         settings: format!("{n} × {n} × {m} voxels on [−3, 3]² × [−π/2, π/2]"),
-        data: vec!["csv".into()],
+        data: vec!["csv".into(), "csv.json".into()],
     })
 }
 
