@@ -307,7 +307,11 @@ fn demo_writes_plots_and_data() {
     for case in [
         "fig8a", "fig8c", "fig10a", "fig15b", "fig9", "fig14", "fig4",
     ] {
-        assert!(dir.join(format!("{case}.csv")).is_file(), "{case}.csv");
+        // The demo's data are gzipped (crates/cli/tests/demo_files.rs).
+        assert!(
+            dir.join(format!("{case}.csv.gz")).is_file(),
+            "{case}.csv.gz"
+        );
         assert!(dir.join(format!("{case}.svg")).is_file(), "{case}.svg");
     }
     for f in [
