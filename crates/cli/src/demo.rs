@@ -1,6 +1,8 @@
 //! `cohesion demo`: a meaningful subset of the toolkit in about a minute on 2 cores.
 //! Every figure of the paper (`cohesion figure all`, full resolution, except the
-//! vortex-ring diagram Fig. 14 on its coarse grid): `fig*.svg` with `fig*.csv.gz`, and
+//! vortex-ring diagram Fig. 14 on its coarse grid and the cohesive volume Fig. 11a on
+//! 41 × 41 × 13 voxels instead of 61 × 61 × 25, which keeps the whole output under
+//! 15 MB): `fig*.svg` with `fig*.csv.gz`, and
 //! `index.md`/`index.json` saying what the paper shows, what the model gives and
 //! whether they agree; then the cohesion boundary of each model (`boundary_*.csv.gz/.svg`)
 //! and its relative equilibria (`equilibria_*.json`), the refined Fig. 8c braid,
@@ -13,8 +15,8 @@
 //!
 //! The data are compressed: at the end every CSV the demo wrote is replaced by
 //! `NAME.csv.gz` (gzip, written through a temporary and renamed, then the `.csv`
-//! removed): the folder is about 16 MB instead of 69 MB (10.6 MB of it the phase
-//! sweeps' full-precision data, 2.7 MB the SVGs). The gzip stream is reproducible: no
+//! removed): with Fig. 11a on the demo's grid the folder is about 13 MB instead of
+//! 69 MB (most of it the phase sweeps' full-precision data). The gzip stream is reproducible: no
 //! file name, modification time 0, so the same data give the same bytes. pandas
 //! reads them as they are (`pd.read_csv("demo-output/fig9.csv.gz")`), `zcat` prints
 //! them, and `gunzip` gives back the bytes `cohesion figure` writes. A sweep's sidecar
@@ -78,13 +80,17 @@ pub fn run(args: &DemoArgs) -> Result<()> {
     Ok(())
 }
 
-/// Every figure of the paper (`cohesion figure all`; Fig. 14 on its coarse grid),
+/// Every figure of the paper (`cohesion figure all`; Fig. 14 on its coarse grid,
+/// Fig. 11a on the demo's, [`crate::figure::Resolution::Demo`]),
 /// their notes (the index is written once their CSVs are compressed).
 fn figures(out: &Path, quick: bool) -> Result<Vec<FigureNote>> {
     let mut notes = Vec::new();
     for (id, _, _) in crate::figure::FIGURES {
-        let n = crate::figure::make(id, out, quick || id == "14")
-            .with_context(|| format!("figure {id}"))?;
+        let res = match quick || id == "14" {
+            true => crate::figure::Resolution::Quick,
+            false => crate::figure::Resolution::Demo,
+        };
+        let n = crate::figure::make(id, out, res).with_context(|| format!("figure {id}"))?;
         crate::figure::report(&n);
         notes.push(n);
     }

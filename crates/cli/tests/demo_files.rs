@@ -3,7 +3,7 @@
 //! writes for the same figure; the index and the summary name the files that exist;
 //! the folder stays small. The checks run on `demo --quick` (about 3 s; its figures
 //! are those of `figure all --quick`); the 15 MB bound is about the full demo
-//! (about 16 s), checked by the ignored test at the end.
+//! (about 15 s), checked by the test at the end.
 
 mod common;
 
@@ -121,12 +121,10 @@ fn demo_data_are_reproducible_gzip_of_the_figure_csvs() {
     }
 }
 
-/// The goal of issue 22 for the full demo. It fails today: the demo writes about
-/// 16.2 MB, of which 10.6 MB are the seven sweeps' gzipped CSVs (fig11a, 17, 16, 9, 13,
-/// 14 and the non-planar slice, at full precision), 2.8 MB the other CSVs (1.8 MB the
-/// streamlines of Figs. 1a–c, 2) and 2.7 MB the SVGs.
+/// The bound of issue 22 for the full demo: its whole output under 15 MB (about
+/// 13.3 MB: the sweeps' gzipped CSVs at full precision, the other CSVs gzipped, the
+/// SVGs).
 #[test]
-#[ignore = "the full demo writes about 16.2 MB, over the 15 MB goal (issue 22)"]
 fn full_demo_is_under_15_mb() {
     let d = dir("demo", "full");
     run(&["demo", "--out", d.to_str().unwrap()]);

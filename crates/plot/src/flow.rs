@@ -87,7 +87,8 @@ pub fn streamlines(s: &Streamlines) -> Result<String> {
         ramp: None,
         axes: Axes::Window((-l, l), (-l, l)),
     };
-    panels(&streamline_title(s.model, s.plane), &[panel], (720, 700))
+    // Wide enough that the plotting area beside the legend is about square.
+    panels(&streamline_title(s.model, s.plane), &[panel], (810, 700))
 }
 
 fn arrow(from: (f64, f64), v: (f64, f64), colour: RGBColor) -> Series {
@@ -154,7 +155,12 @@ fn sampling_panel(flow: SampleFlow, w: f64, ring: bool) -> Panel {
         "clockwise"
     };
     Panel {
-        title: format!("{}: ω = {w:+.4} ({turning})", flow.label()),
+        title: format!(
+            "{}: ω = {}{} ({turning})",
+            flow.label(),
+            if w > 1e-12 { "+" } else { "" },
+            crate::ticks::number(if w.abs() < 1e-12 { 0.0 } else { w }, 4)
+        ),
         labels: ("x / ℓ".into(), "y / ℓ".into()),
         series,
         glyphs: Vec::new(),

@@ -147,9 +147,13 @@ impl View<'_> {
 /// Plots a simulated trajectory: one panel for planar motion, three projections for
 /// motion in space. Returns the SVG document.
 pub fn trajectory(out: &SimOutput) -> Result<String> {
+    // The configuration's label starts with the model's token ("3d: Δx = …").
+    let model = out.initial.model;
+    let label = &out.initial.label;
+    let what = label.strip_prefix(&format!("{model}: ")).unwrap_or(label);
     let title = format!(
-        "{}: {}",
-        out.initial.label,
+        "{}, {what}: {}",
+        crate::model_name(model),
         ending(out.outcome(), out.traj.t_final())
     );
     let view = |axes, labels| View { out, axes, labels };

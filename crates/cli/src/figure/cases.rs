@@ -126,9 +126,25 @@ pub fn phase(id: &str, quick: bool, file: &dyn Fn(&str) -> PathBuf) -> Result<Ma
     })
 }
 
+/// The grids a figure is computed on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Resolution {
+    /// Coarse grids, each figure in seconds (`--quick`).
+    Quick,
+    /// The demo's: full resolution, except the cohesive volume (Fig. 11a) on
+    /// 41 × 41 × 13 voxels, so that the demo's whole output stays under 15 MB.
+    Demo,
+    /// The full set.
+    Full,
+}
+
 /// Fig. 11a: the cohesive volume over (Δx, Δy, Δθ).
-pub fn volume(quick: bool, file: &dyn Fn(&str) -> PathBuf) -> Result<Made> {
-    let (n, m) = if quick { (21, 7) } else { (61, 25) };
+pub fn volume(res: Resolution, file: &dyn Fn(&str) -> PathBuf) -> Result<Made> {
+    let (n, m) = match res {
+        Resolution::Quick => (21, 7),
+        Resolution::Demo => (41, 13),
+        Resolution::Full => (61, 25),
+    };
     let axis = format!("-3:3:{n}");
     let dtheta = DthetaDescription::Axis(AxisLabel {
         spec: format!("-pi/2:pi/2:{m}"),

@@ -14,6 +14,7 @@ pub mod index;
 mod table;
 mod trajectory;
 
+pub use cases::Resolution;
 pub use index::FigureNote;
 pub use table::{FIGURES, Made};
 
@@ -59,7 +60,12 @@ pub fn run(a: &FigureArgs) -> Result<()> {
         crate::files::create_dir_all(&a.out)?;
         let mut notes = Vec::new();
         for id in ids {
-            let n = make(id, &a.out, a.quick).with_context(|| format!("figure {id}"))?;
+            let res = if a.quick {
+                Resolution::Quick
+            } else {
+                Resolution::Full
+            };
+            let n = make(id, &a.out, res).with_context(|| format!("figure {id}"))?;
             report(&n);
             notes.push(n);
         }
@@ -89,8 +95,8 @@ pub fn report(n: &FigureNote) {
 /// Regenerates figure `id` in `dir`: `<stem>.svg` and its data. A figure whose
 /// computation exceeds the memory budget says so in the figure's terms (its grids
 /// are not flags of `figure`).
-pub fn make(id: &str, dir: &Path, quick: bool) -> Result<FigureNote> {
-    made(id, dir, quick).map_err(|e| {
+pub fn make(id: &str, dir: &Path, res: Resolution) -> Result<FigureNote> {
+    made(id, dir, res).map_err(|e| {
         let too_large = e.chain().find_map(|c| match c.downcast_ref() {
             Some(cohesion_studies::StudyError::TooLarge {
                 requested,
@@ -110,7 +116,8 @@ pub fn make(id: &str, dir: &Path, quick: bool) -> Result<FigureNote> {
     })
 }
 
-fn made(id: &str, dir: &Path, quick: bool) -> Result<FigureNote> {
+fn made(id: &str, dir: &Path, res: Resolution) -> Result<FigureNote> {
+    let quick = res == Resolution::Quick;
     let (_, title, paper) = *FIGURES
         .iter()
         .find(|f| f.0 == id)
@@ -126,7 +133,7 @@ fn made(id: &str, dir: &Path, quick: bool) -> Result<FigureNote> {
             trajectory::make(id, &file)?
         }
         "9" | "13" | "14" | "16" | "17" => cases::phase(id, quick, &file)?,
-        "11a" => cases::volume(quick, &file)?,
+        "11a" => cases::volume(res, &file)?,
         "11b" => cases::state_space(quick, &file)?,
         other => bail!("unknown figure {other}"),
     };
