@@ -51,7 +51,8 @@ fn the_in_line_branch_is_written_with_its_branch_point() {
     assert_eq!(bp.len(), 1, "{rows:?}");
     assert!((bp[0][0].parse::<f64>().unwrap() - 1.0).abs() < 1e-8);
     let plot = std::fs::read_to_string(&svg).unwrap();
-    assert!(plot.contains("BP1: branch_point at u = 1.000000"));
+    // The legend names the point in words, its parameter to 7 significant digits.
+    assert!(plot.contains("BP1: branch point at u = 1</text>"));
 }
 
 #[test]
