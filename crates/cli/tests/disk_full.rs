@@ -93,6 +93,9 @@ fn fails_with(args: &[&str], file: &str, reason: &str, check: &str) {
 
 const BIG_GRID: [&str; 5] = ["phase", "--dx", "-5:5:60", "--dy", "-5:5:60"];
 const LONG_RUN: [&str; 7] = ["simulate", "--dx", "1", "--dy", "1", "--t-end", "400"];
+/// A run whose plot (about 93 KB: the curves are simplified to 0.2 px, so the SVG
+/// grows slowly with the run) is larger than the 64 KiB file system.
+const LONG_PLOT: [&str; 7] = ["simulate", "--dx", "1", "--dy", "1", "--t-end", "2000"];
 
 #[test]
 fn phase_stops_at_its_partial_file() {
@@ -129,7 +132,7 @@ fn simulate_csv_and_plot() {
     fails(&[&LONG_RUN[..], &["--out", &out]].concat(), &out);
     assert!(t.names().is_empty(), "{:?}", t.names());
     let plot = t.path("s.svg");
-    fails(&[&LONG_RUN[..], &["--plot", &plot]].concat(), &plot);
+    fails(&[&LONG_PLOT[..], &["--plot", &plot]].concat(), &plot);
     assert!(t.names().is_empty(), "{:?}", t.names());
     // A file already there is left as it was.
     std::fs::write(&out, "old\n").unwrap();
