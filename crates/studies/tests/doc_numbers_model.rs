@@ -10,7 +10,8 @@
 //!   Fig. 8c and the in-line tilt spectrum;
 //! * "Short, fat swimmers": the ring equilibria (antiparallel pair, in-line saddle
 //!   family), the ring locus's axis crossing, its slope at |Δy| = 50, its centres' ω,
-//!   and the oscillatory ring orbit's period;
+//!   the oscillatory ring orbit's period, the closed-form speed against Kelvin's and
+//!   the number of fitting points;
 //! * "Schools and milling": milling radii, Ω R, the growth at N = 3, the neutral rings
 //!   N = 18, 37, 87, and no 2D ring for N = 3…6;
 //! * "Events": the head-on collision time; "What the model gives for the paper's
@@ -447,4 +448,26 @@ fn head_on_collision_time() {
     )
     .unwrap();
     assert_eq!(out.outcome(), Outcome::Divergence);
+}
+
+#[test]
+fn ring_speed_and_fit_points() {
+    use cohesion_model::ring::{CoreModel, RingModel, kelvin_speed};
+    // The closed-form speed (calibrated to U = 1) against Kelvin's asymptote with the
+    // same circulation, per core size δ.
+    for (delta, pct) in [
+        (0.1, "0.15"),
+        (0.2, "0.59"),
+        (0.05, "0.038"),
+        (0.025, "0.0097"),
+    ] {
+        let m = RingModel::new(16, delta, CoreModel::Uniform).unwrap();
+        let k = kelvin_speed(m.circulation, m.radius, m.core, m.core_model);
+        let d = 100.0 * (m.self_speed() - k).abs() / m.self_speed();
+        shown(&format!("δ = {delta}: speed against Kelvin, %"), d, pct);
+    }
+    let m = RingModel::standard();
+    assert_eq!(m.fit_points(20.0), 16);
+    assert_eq!(m.fit_points(1.6), 52);
+    assert_eq!(m.fit_points(2.0 * m.radius), 424);
 }
