@@ -34,7 +34,7 @@ use cohesion_studies::pair::BoundaryOptions;
 use cohesion_studies::pair::boundary::boundary;
 use cohesion_studies::pair::equilibria::{find, find_pair};
 use cohesion_studies::ring_pair;
-use cohesion_studies::school::milling::{solve, stability_of};
+use cohesion_studies::school::milling::solve;
 use cohesion_studies::simulate::{Initial, Outcome, RunOptions, simulate};
 
 /// `x` rounded to the decimals of `shown` is `shown` (the digits the doc prints).
@@ -298,63 +298,98 @@ fn ring_equilibria_locus_and_orbit() {
 
 #[test]
 fn milling_rings() {
+    use cohesion_studies::school::milling::{MillingOptions, milling};
+    // The table `cohesion milling --model 3d --n 3:100 --stability` prints.
+    let t = milling(
+        &MillingOptions {
+            model: ModelKind::ThreeD,
+            n_min: 3,
+            n_max: 100,
+            stability: true,
+        },
+        &cohesion_studies::Silent,
+    )
+    .unwrap();
+    assert!(
+        t.failed.is_empty(),
+        "a relative equilibrium for every N: {:?}",
+        t.failed
+    );
+    assert_eq!(t.rows.len(), 98);
+    let row = |n: usize| t.rows.iter().find(|m| m.n == n).unwrap();
     for (n, r, omega_r) in [
         (3, "0.605", Some("3.05")),
         (6, "1.425", None),
         (10, "2.448", None),
         (93, "23.14", Some("4.24")),
     ] {
-        let m = solve::<Kernel3d>(n).unwrap();
+        let m = row(n);
         shown(&format!("N = {n}: R"), m.radius, r);
-        assert!(
-            m.tilt.abs() < 1e-12,
-            "tilt 0 by the ring's reflection symmetry: {}",
-            m.tilt
-        );
         if let Some(w) = omega_r {
             shown(&format!("N = {n}: Ω R"), m.omega.abs() * m.radius, w);
         }
     }
-    let mut m = solve::<Kernel3d>(3).unwrap();
-    stability_of::<Kernel3d>(&mut m).unwrap();
-    let g = m
-        .growth_asymmetric
-        .unwrap()
-        .max(m.growth_symmetric.unwrap_or(f64::MIN));
-    shown("N = 3: max Re λ", g, "4.03");
-    // Every eigenvalue on the imaginary axis at N = 18, 37, 87: max Re λ "≤ 2.3e-9"
-    // (the largest of the three, as shown).
-    let mut worst = 0.0f64;
-    for n in [18, 37, 87] {
-        let mut m = solve::<Kernel3d>(n).unwrap();
-        stability_of::<Kernel3d>(&mut m).unwrap();
-        let g = m
-            .growth_asymmetric
-            .unwrap()
-            .max(m.growth_symmetric.unwrap_or(f64::MIN));
-        worst = worst.max(g.abs());
+    for m in &t.rows {
+        assert!(
+            m.tilt.abs() < 1e-12,
+            "tilt 0 by the ring's reflection symmetry: {m:?}"
+        );
+        // The ring-symmetric modes are neutral (finite-difference level).
+        assert!(m.growth_symmetric.unwrap().abs() <= 3e-5, "{m:?}");
+        // The fastest Bloch index m ≈ 0.4 N (from N = 6 on; 1 of 3 at N = 3): within
+        // 0.3 N to N/2.
+        if m.n >= 6 {
+            let f = m.fastest_mode.unwrap() as f64 / m.n as f64;
+            assert!((0.3..=0.5).contains(&f), "{m:?}");
+        }
     }
-    assert_eq!(format!("{worst:.1e}"), "2.3e-9", "{worst:e}");
-    // The small growth rates at N = 56, 68, 99 lie in 0.018–0.039, and the
-    // ring-symmetric modes are neutral to |Re λ| ≤ 3e-5.
-    let (mut lo, mut hi) = (f64::MAX, 0.0f64);
-    for n in [56, 68, 99] {
-        let mut m = solve::<Kernel3d>(n).unwrap();
-        stability_of::<Kernel3d>(&mut m).unwrap();
-        let g = m.growth_asymmetric.unwrap();
-        assert!(m.growth_symmetric.unwrap().abs() <= 3e-5, "N = {n}: {m:?}");
-        lo = lo.min(g);
-        hi = hi.max(g);
-    }
-    shown("small growth, least", lo, "0.018");
-    shown("small growth, largest", hi, "0.039");
-    // R grows like 0.249 N, arc spacing 2πR/N ≈ 1.565 (at N = 93).
-    let m = solve::<Kernel3d>(93).unwrap();
+    // R grows like 0.249 N, arc spacing 2πR/N ≈ 1.563 (at N = 93).
+    let m = row(93);
     shown("R/N at 93", m.radius / 93.0, "0.249");
     shown(
         "arc spacing at 93",
         2.0 * std::f64::consts::PI * m.radius / 93.0,
         "1.563",
+    );
+    let growth = |n: usize| row(n).growth_asymmetric.unwrap();
+    shown("N = 3: max Re λ", growth(3), "4.03");
+    // Linearly neutral rings: every eigenvalue within 2.3e-9 of the imaginary axis.
+    let neutral: Vec<usize> = t
+        .rows
+        .iter()
+        .filter(|m| growth(m.n) < 1e-8)
+        .map(|m| m.n)
+        .collect();
+    assert_eq!(neutral, [18, 37, 87]);
+    let worst = neutral.iter().map(|&n| growth(n).abs()).fold(0.0, f64::max);
+    assert_eq!(format!("{worst:.1e}"), "2.3e-9", "{worst:e}");
+    assert_eq!(t.rows.len() - neutral.len(), 95, "unstable ring sizes");
+    // Small growth at N = 56, 68, 99: 0.018–0.039; the others of N = 60–95 in
+    // 0.066–0.249.
+    let small = [56, 68, 99].map(growth);
+    shown(
+        "small growth, least",
+        small.iter().cloned().fold(f64::MAX, f64::min),
+        "0.018",
+    );
+    shown(
+        "small growth, largest",
+        small.iter().cloned().fold(0.0, f64::max),
+        "0.039",
+    );
+    let mid: Vec<f64> = (60..=95)
+        .filter(|n| ![68, 87].contains(n))
+        .map(growth)
+        .collect();
+    shown(
+        "N = 60–95, least",
+        mid.iter().cloned().fold(f64::MAX, f64::min),
+        "0.066",
+    );
+    shown(
+        "N = 60–95, largest",
+        mid.iter().cloned().fold(0.0, f64::max),
+        "0.249",
     );
     for n in 3..=6 {
         assert!(solve::<Kernel2d>(n).is_err(), "2D milling ring for N = {n}");
