@@ -506,3 +506,32 @@ fn ring_speed_and_fit_points() {
     assert_eq!(m.fit_points(1.6), 52);
     assert_eq!(m.fit_points(2.0 * m.radius), 424);
 }
+
+#[test]
+fn tilt_along_the_braid_family() {
+    // `cohesion orbit-family --model 3d --from 1,1,0 --points 100 --transverse` (the
+    // default family options, as `cohesion demo` runs it).
+    use cohesion_studies::orbit::{
+        FamilyOptions, family_model, transverse_family, transverse_summary,
+    };
+    let o = FamilyOptions::default();
+    let f = family_model(ModelKind::ThreeD, [1.0, 1.0, 0.0], &o).unwrap();
+    let t = transverse_family(&f.members, o.rtol).unwrap();
+    let s = transverse_summary(&t);
+    assert_eq!(f.members.len(), 77);
+    assert!(t.iter().all(|o| o.verdict == "neutral"), "{s:?}");
+    // μ⊥ = 1 to 3.5e-11 (reversibility forces μ⊥ = ±1: the digits are the error).
+    assert_eq!(format!("{:.1e}", s.worst), "3.5e-11", "{s:?}");
+    shown("least precession", s.precession[0], "-3.79");
+    shown("largest precession", s.precession[1], "14.42");
+    // The sign change of s along the family, by linear interpolation in u.
+    let pts: Vec<(f64, f64)> = f
+        .members
+        .iter()
+        .zip(&t)
+        .map(|(m, o)| (m.u, o.precession.unwrap()))
+        .collect();
+    let w = pts.windows(2).find(|w| w[0].1 * w[1].1 <= 0.0).unwrap();
+    let u0 = w[0].0 - w[0].1 * (w[1].0 - w[0].0) / (w[1].1 - w[0].1);
+    shown("s changes sign at u", u0, "-0.55");
+}
