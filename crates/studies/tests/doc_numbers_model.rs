@@ -535,3 +535,46 @@ fn tilt_along_the_braid_family() {
     let u0 = w[0].0 - w[0].1 * (w[1].0 - w[0].0) / (w[1].1 - w[0].1);
     shown("s changes sign at u", u0, "-0.55");
 }
+
+#[test]
+fn nonplanar_slice_fractions() {
+    // `cohesion phase --nonplanar --dx=-3:3:101 --dy=-3:3:101 --dalpha=-15 --dbeta=-15`.
+    use cohesion_studies::sweep::{
+        Axis, Discard, NonPlanarSlice, SliceParameter, SweepOptions, sweep_nonplanar,
+    };
+    let slice = NonPlanarSlice {
+        dx: SliceParameter::Grid(Axis::new(-3.0, 3.0, 101)),
+        dy: SliceParameter::Grid(Axis::new(-3.0, 3.0, 101)),
+        dz: 0.0,
+        dalpha_deg: SliceParameter::Value(-15.0),
+        dbeta_deg: SliceParameter::Value(-15.0),
+    };
+    let p = slice.points().unwrap();
+    let r = sweep_nonplanar(
+        &p,
+        &ClassifyOptions::default(),
+        &SweepOptions::default(),
+        &cohesion_studies::Silent,
+        &Discard,
+    )
+    .unwrap();
+    let mut counts = std::collections::BTreeMap::new();
+    for it in &r.items {
+        let c = it.result.as_ref().unwrap().class.as_str().to_string();
+        *counts.entry(c).or_insert(0usize) += 1;
+    }
+    let frac = |c: &str| *counts.get(c).unwrap_or(&0) as f64 / p.len() as f64;
+    for (c, w) in [
+        ("divergence", "0.489"),
+        ("relative-periodic", "0.365"),
+        ("collision", "0.112"),
+        ("complex-relative-periodic", "0.025"),
+        ("braid", "0.006"),
+        ("complex-braid", "0.001"),
+        ("overlap", "0.002"),
+        ("bounded", "0.0002"),
+    ] {
+        shown(&format!("slice fraction {c}"), frac(c), w);
+    }
+    assert_eq!(counts.len(), 8, "{counts:?}");
+}
