@@ -578,3 +578,51 @@ fn nonplanar_slice_fractions() {
     }
     assert_eq!(counts.len(), 8, "{counts:?}");
 }
+
+#[test]
+fn ring_diagram_fractions() {
+    // `cohesion phase --model ring|3d --dtheta 0 --dx=-3:3:41 --dy=-3:3:41`.
+    use cohesion_studies::sweep::{Axis, Discard, PlanarGrid, SweepOptions, sweep_planar};
+    let p = PlanarGrid {
+        dx: Axis::new(-3.0, 3.0, 41),
+        dy: Axis::new(-3.0, 3.0, 41),
+        dtheta: vec![0.0],
+    }
+    .points()
+    .unwrap();
+    let fractions = |model| {
+        let r = sweep_planar(
+            model,
+            &p,
+            &ClassifyOptions::default(),
+            &SweepOptions::default(),
+            &cohesion_studies::Silent,
+            &Discard,
+        )
+        .unwrap();
+        let mut counts = std::collections::BTreeMap::new();
+        for it in &r.items {
+            let c = it.result.as_ref().unwrap().class.as_str().to_string();
+            *counts.entry(c).or_insert(0usize) += 1;
+        }
+        let n = p.len() as f64;
+        move |c: &str| *counts.get(c).unwrap_or(&0) as f64 / n
+    };
+    let ring = fractions(ModelKind::Ring);
+    for (c, w) in [
+        ("divergence", "0.659"),
+        ("oscillatory", "0.245"),
+        ("collision", "0.064"),
+        ("following", "0.024"),
+        ("overlap", "0.008"),
+    ] {
+        shown(&format!("ring fraction {c}"), ring(c), w);
+    }
+    let swimmers = fractions(ModelKind::ThreeD);
+    shown(
+        "3d braid + complex braid",
+        swimmers("braid") + swimmers("complex-braid"),
+        "0.640",
+    );
+    shown("3d collision", swimmers("collision"), "0.104");
+}

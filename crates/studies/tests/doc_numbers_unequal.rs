@@ -3,6 +3,8 @@
 //! * "Which equilibria persist": the table of persistent points (coordinates, counts
 //!   per branch, type at 1 ± 0.01), the in-line balance D = 1.683771565 and √2, the
 //!   zero-Hopf eigenvalues ±i√5 of the 2D in-line equilibrium at u = 1;
+//! * "What happens to the cohesive set": the 21 × 21 diagram fractions at u = 0.9, 1,
+//!   1.1 (`cohesion report --quick`);
 //! * "Limit cycles, far from identical": the Hopf points λ_H with their equilibria and
 //!   ω, and the table of refined cycles (point, period, multipliers, type, smallest
 //!   gap), and the period of the `cohesion orbit` console example.
@@ -304,4 +306,57 @@ fn the_cycles_table() {
     .unwrap();
     assert_eq!(c.stability, CycleStability::Attracting);
     shown("console example period", c.period, "1.487906199286");
+}
+
+#[test]
+fn quick_report_diagrams() {
+    // Section 6 of `cohesion report --quick --model 3d|2d`: the Δθ = 0 diagrams on
+    // 21 × 21 points of [−3, 3]² at u = 0.9, 1, 1.1.
+    use cohesion_studies::MotionClass as C;
+    use cohesion_studies::report_unequal::unequal_section;
+    let want: [(ModelKind, [[&str; 3]; 5]); 2] = [
+        (
+            ModelKind::ThreeD,
+            [
+                ["0", "0.626", "0"],
+                ["0.810", "0.227", "0.805"],
+                ["0.159", "0.100", "0.163"],
+                ["0.016", "0.032", "0.016"],
+                ["0.016", "0.016", "0.016"],
+            ],
+        ),
+        (
+            ModelKind::TwoD,
+            [
+                ["0", "0.590", "0"],
+                ["0.871", "0.295", "0.871"],
+                ["0.098", "0.068", "0.098"],
+                ["0.016", "0.032", "0.016"],
+                ["0.016", "0.016", "0.016"],
+            ],
+        ),
+    ];
+    for (model, rows) in want {
+        let s = unequal_section(model, true).unwrap();
+        assert_eq!(s.diagrams.len(), 3);
+        for (k, d) in s.diagrams.iter().enumerate() {
+            let c = &d.counts;
+            assert_eq!((d.grid, c.total, c.failed), (21, 441, 0));
+            let f = |n: usize| n as f64 / c.total as f64;
+            let got = [
+                f(c.count(C::Braid) + c.count(C::ComplexBraid)),
+                f(c.count(C::Divergence)),
+                f(c.count(C::Collision)),
+                f(c.count(C::Following)),
+                f(c.count(C::Overlap)),
+            ];
+            for (g, row) in got.iter().zip(&rows) {
+                if row[k] == "0" {
+                    assert_eq!(*g, 0.0, "{model} {:?}", d.pair);
+                } else {
+                    shown(&format!("{model} {:?}", d.pair), *g, row[k]);
+                }
+            }
+        }
+    }
 }
