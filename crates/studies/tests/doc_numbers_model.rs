@@ -6,14 +6,17 @@
 //! * "The reduced planar pair … Unequal swimmers": the in-line balance D = 1.68377;
 //!   "In-line pair": Δ* at U = ℓ = 0.7 (3D and 2D);
 //! * "What the 4D reduced space gives": Fig. 15a's planar braid period, Fig. 15b's and
-//!   Fig. 15c's periods, screws, pitches and the three scales, the tilt precession s of
-//!   Fig. 8c and the in-line tilt spectrum;
+//!   Fig. 15c's periods, screws, pitches and the three scales, the (Δx, Δy) slice's
+//!   class fractions, the tilt precession s of Fig. 8c, the tilt along its family
+//!   (members, μ⊥, the range of s and its sign change) and the in-line tilt spectrum;
 //! * "Short, fat swimmers": the ring equilibria (antiparallel pair, in-line saddle
-//!   family), the ring locus's axis crossing, its slope at |Δy| = 50, its centres' ω,
+//!   family), the 41 × 41 diagram fractions (rings and 3D swimmers), the ring locus's
+//!   axis crossing, its slope at |Δy| = 50, its centres' ω,
 //!   the oscillatory ring orbit's period, the closed-form speed against Kelvin's and
 //!   the number of fitting points;
-//! * "Schools and milling": milling radii, Ω R, the growth at N = 3, the neutral rings
-//!   N = 18, 37, 87, and no 2D ring for N = 3…6;
+//! * "Schools and milling": the `cohesion milling --n 3:100 --stability` table (radii,
+//!   Ω R, tilt, neutral symmetric modes, growth rates, the neutral rings N = 18, 37,
+//!   87, the fastest Bloch index), and no 2D ring for N = 3…6;
 //! * "Events": the head-on collision time; "What the model gives for the paper's
 //!   figure captions": the caption runs (t = 60, as `cohesion demo` draws them).
 //!

@@ -2,7 +2,8 @@
 //! to the digits shown there. Sections covered:
 //! * "Which equilibria persist": the table of persistent points (coordinates, counts
 //!   per branch, type at 1 ± 0.01), the in-line balance D = 1.683771565 and √2, the
-//!   zero-Hopf eigenvalues ±i√5 of the 2D in-line equilibrium at u = 1;
+//!   zero-Hopf eigenvalues ±i√5 of the 2D in-line equilibrium at u = 1, and its
+//!   unstable eigenvalues for u > 1 (one) and u < 1 (two);
 //! * "What happens to the cohesive set": the 21 × 21 diagram fractions at u = 0.9, 1,
 //!   1.1 (`cohesion report --quick`);
 //! * "Limit cycles, far from identical": the Hopf points λ_H with their equilibria and
@@ -358,5 +359,30 @@ fn quick_report_diagrams() {
                 }
             }
         }
+    }
+}
+
+#[test]
+fn in_line_balance_across_the_speed_ratio() {
+    // The 2D in-line equilibrium stays at D = √2 for every u (A(√2) = 2, a closed
+    // form), with one unstable eigenvalue (real) for u > 1 and two (a complex pair;
+    // the real one is stable) for u < 1.
+    let d = 2f64.sqrt();
+    for (u, unstable, complex) in [
+        (1.1, 1, false),
+        (1.01, 1, false),
+        (0.99, 2, true),
+        (0.9, 2, true),
+    ] {
+        let pair = PlanarPair::<Kernel2d>::with_parameters(PairParameters::new(u, 1.0).unwrap());
+        let f = pair.field(&[0.0, d, 0.0]);
+        assert!(f.iter().all(|v| v.abs() < 1e-12), "u = {u}: {f:?}");
+        let mut j = [0.0; 9];
+        pair.jacobian(0.0, &[0.0, d, 0.0], &mut j);
+        let ev = cohesion_model::nalgebra::Matrix3::from_column_slice(&j).complex_eigenvalues();
+        let n = ev.iter().filter(|z| z.re > 1e-9).count();
+        assert_eq!(n, unstable, "u = {u}: {ev:?}");
+        let unstable_complex = ev.iter().any(|z| z.re > 1e-9 && z.im.abs() > 1e-9);
+        assert_eq!(unstable_complex, complex, "u = {u}: {ev:?}");
     }
 }
