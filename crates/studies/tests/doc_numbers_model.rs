@@ -185,7 +185,8 @@ fn nonplanar_orbits_of_fig15() {
     let o = RefineOptions::with_rtol(1e-12);
     let b = refine_nonplanar([1.5, 1.0, 0.0, -15.0, -15.0].into(), &o).unwrap();
     shown("15b period", b.period, "5.0269711202");
-    assert!(b.residual < 1e-11, "Newton residual {:e}", b.residual);
+    // The Newton residual, at the round-off level of the integration.
+    assert_eq!(format!("{:.1e}", b.residual), "1.7e-12", "{:e}", b.residual);
     shown("15b screw", b.screw.angle_deg, "135.284");
     for (a, w) in b.screw.axis.iter().zip(["0.499", "-0.865", "-0.063"]) {
         shown("15b axis", *a, w);
@@ -450,6 +451,15 @@ fn caption_runs() {
     );
     let c = classify::<Kernel3d>([0.5, 1.0, 0.0], &ClassifyOptions::default()).unwrap();
     shown("8d return", c.crossings[1] - c.crossings[0], "2.0678");
+    // ... at (∓0.5, 1): the first return of the start (0.5, 1, 0) is at (−0.5, 1, 0).
+    let x = common::flow(
+        &PlanarPair::<Kernel3d>::new(),
+        &[0.5, 1.0, 0.0],
+        c.crossings[1] - c.crossings[0],
+    );
+    shown("8d return Δx", x[0], "-0.5");
+    shown("8d return Δy", x[1], "1.0");
+    assert!(x[2].abs() < 1e-6, "{x:?}");
     let e = planar([0.5, 1.0, std::f64::consts::PI / 3.0]);
     assert_eq!(e.outcome(), Outcome::Collision);
     shown("10b collision", e.traj.t_final(), "2.287");
