@@ -185,8 +185,9 @@ fn nonplanar_orbits_of_fig15() {
     let o = RefineOptions::with_rtol(1e-12);
     let b = refine_nonplanar([1.5, 1.0, 0.0, -15.0, -15.0].into(), &o).unwrap();
     shown("15b period", b.period, "5.0269711202");
-    // The Newton residual, at the round-off level of the integration.
-    assert_eq!(format!("{:.1e}", b.residual), "1.7e-12", "{:e}", b.residual);
+    // The Newton residual is at the round-off level of the integration: a bound,
+    // not its digits (those are noise and vary with the platform).
+    assert!(b.residual < 1e-11, "{:e}", b.residual);
     shown("15b screw", b.screw.angle_deg, "135.284");
     for (a, w) in b.screw.axis.iter().zip(["0.499", "-0.865", "-0.063"]) {
         shown("15b axis", *a, w);
@@ -357,7 +358,8 @@ fn milling_rings() {
     );
     let growth = |n: usize| row(n).growth_asymmetric.unwrap();
     shown("N = 3: max Re λ", growth(3), "4.03");
-    // Linearly neutral rings: every eigenvalue within 2.3e-9 of the imaginary axis.
+    // Linearly neutral rings: every eigenvalue within 1e-8 of the imaginary axis
+    // (the eigensolver's error on the O(1) spectrum; the digits below are noise).
     let neutral: Vec<usize> = t
         .rows
         .iter()
@@ -366,7 +368,7 @@ fn milling_rings() {
         .collect();
     assert_eq!(neutral, [18, 37, 87]);
     let worst = neutral.iter().map(|&n| growth(n).abs()).fold(0.0, f64::max);
-    assert_eq!(format!("{worst:.1e}"), "2.3e-9", "{worst:e}");
+    assert!(worst < 1e-8, "{worst:e}");
     assert_eq!(t.rows.len() - neutral.len(), 95, "unstable ring sizes");
     // Small growth at N = 56, 68, 99: 0.018–0.039; the others of N = 60–95 in
     // 0.066–0.249.
@@ -533,8 +535,9 @@ fn tilt_along_the_braid_family() {
     let s = transverse_summary(&t);
     assert_eq!(f.members.len(), 77);
     assert!(t.iter().all(|o| o.verdict == "neutral"), "{s:?}");
-    // μ⊥ = 1 to 3.5e-11 (reversibility forces μ⊥ = ±1: the digits are the error).
-    assert_eq!(format!("{:.1e}", s.worst), "3.5e-11", "{s:?}");
+    // μ⊥ = 1 to 1e-10 (reversibility forces μ⊥ = ±1: the deviation is the
+    // integration's error, bounded, not pinned to its digits).
+    assert!(s.worst < 1e-10, "{s:?}");
     shown("least precession", s.precession[0], "-3.79");
     shown("largest precession", s.precession[1], "14.42");
     // The sign change of s along the family, by linear interpolation in u.
