@@ -159,10 +159,7 @@ pub fn run_state_space(a: &StateSpaceArgs) -> Result<()> {
         s.locus.len(),
         s.connection
             .as_ref()
-            .map_or("no connection".to_string(), |c| format!(
-                "connection {}",
-                c.describe()
-            ))
+            .map_or("no connection".to_string(), |c| c.describe())
     );
     Ok(())
 }

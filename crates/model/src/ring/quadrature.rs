@@ -11,7 +11,7 @@
 //! (D² + μ²)/(2a(a + D)) (so σ = ln(1 + D/a) for μ = 0). With D bounded below by the
 //! centre distance less the two radii, M = 40/σ points (even, at least the model's
 //! minimum, at most [`MAX_FIT_POINTS`]) keep the error near e^{−40} ≈ 4·10⁻¹⁸ of the
-//! velocity's peak: from 16 points for distant rings to about 430 at contact, where a
+//! velocity's peak: from 16 points for distant rings to about 420 at contact, where a
 //! fixed M = 64 erred by 10⁻³.
 
 use std::borrow::Cow;
@@ -19,7 +19,7 @@ use std::sync::OnceLock;
 
 use super::model::RingModel;
 
-/// The most fitting points a ring uses (at contact with the default core: ~430).
+/// The most fitting points a ring uses (at contact with the default core: 424).
 pub const MAX_FIT_POINTS: usize = 4096;
 
 /// σM for the trapezoidal rule: e^{−40} ≈ 4·10⁻¹⁸.
