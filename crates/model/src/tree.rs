@@ -16,8 +16,12 @@
 //!
 //! otherwise its children are opened (leaves are summed directly). A swimmer's own
 //! charges are excluded exactly: a cell that contains the partner charge of the
-//! target is always opened. The error falls like θ³ (the first neglected term is the
-//! octupole); `crates/model/tests/school.rs` measures it against the direct sum.
+//! target is always opened. The error of an accepted cell is O(θ³) of its field (the
+//! first neglected term is the octupole). Summed over a random school, where a
+//! cell's mean neglected moment vanishes and only the fluctuations add up, the RMS
+//! error falls faster, like θ^3.5 (about θ⁴ measured between θ = 0.8 and 0.4, and
+//! faster below, where few cells are accepted); `crates/model/tests/school.rs`
+//! (`tree_sum_converges_to_the_direct_sum`) measures it against the direct sum.
 //!
 //! The moments are linear in the charges, so unequal swimmers
 //! ([`crate::species`]) need nothing but their charges ±sᵢ at ±(ℓᵢ/2) **n**ᵢ

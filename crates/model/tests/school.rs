@@ -80,8 +80,20 @@ fn arrangements_have_the_stated_sizes() {
     assert!(triangle::<3>(0, 1.0).is_err());
 }
 
-/// Barnes–Hut against the direct sum: the error of the field falls with the opening
-/// angle like θ³ or faster (quadrupole truncation), and is small at θ = 0.3.
+/// Barnes–Hut against the direct sum: the order of the error in the opening angle.
+///
+/// Theory (the expansion of `tree.rs`, truncated after the quadrupole, p = 2): the
+/// first neglected term of a cell of side ℓ seen at distance r is the octupole, of
+/// relative size (ℓ/r)^{p+1} ≤ θ³ (J. K. Salmon, PhD thesis, Caltech 1991, ch. 3).
+/// In a statistically homogeneous school the mean neglected moment of a cell vanishes
+/// (a cube's second moment is isotropic), so only the fluctuations of its contents
+/// are left, and they add incoherently over the ~θ⁻³ cells accepted per level: the
+/// RMS error falls like θ^{p+1+1/2} = θ^3.5, a factor 2^3.5 ≈ 11.3 per halving of θ
+/// (dipole cells, p = 1, would give 2^2.5 ≈ 5.7). The assertion is that bound at two
+/// halvings, 0.8 → 0.4 → 0.2 (θ = 0.1 opens every cell of this school: no error).
+/// It fails for dipole cells: with the quadrupole terms removed from
+/// `Tree::velocity` the ratios are 9.1 and 15.7 (measured once, not an expectation),
+/// against 16.8 and 35.9 with them.
 #[test]
 fn tree_sum_converges_to_the_direct_sum() {
     use cohesion_model::tree::TreeSwimmers;
@@ -121,11 +133,13 @@ fn tree_sum_converges_to_the_direct_sum() {
             / scale;
         errs.push(e);
     }
-    eprintln!("relative errors at θ = 0.8, 0.4, 0.2: {errs:?}");
+    let ratios = [errs[0] / errs[1], errs[1] / errs[2]];
+    eprintln!("relative errors at θ = 0.8, 0.4, 0.2: {errs:?}; ratios per halving {ratios:?}");
     assert!(errs[2] < 1e-3, "{errs:?}");
+    let per_halving = 2f64.powf(3.5);
     assert!(
-        errs[1] < errs[0] / 4.0 && errs[2] < errs[1] / 4.0,
-        "{errs:?}"
+        ratios.iter().all(|&r| r > per_halving),
+        "ratios per halving {ratios:?}, theory > {per_halving:.1} (θ^3.5)"
     );
 }
 
