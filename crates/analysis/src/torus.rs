@@ -19,6 +19,14 @@
 //! This test does not see circles that do not wind around their centroid in the
 //! principal plane (e.g. figure-eights), which it reports as rough.
 
+/// Roughness below which section points count as an invariant circle (the
+/// classifiers' threshold: `cohesion_studies`' non-planar and unequal-pair section
+/// methods). A smooth circle has roughness O(1); points scattered about a circle
+/// with relative radial noise ε (uniform in [−ε, ε], independent from point to
+/// point) have roughness ≈ (2/3) ε N, since E|u − v| = 2/3 for independent u, v
+/// uniform in [−1, 1]: at N = 400 points the threshold is ε ≈ 0.23.
+pub const CIRCLE_ROUGHNESS: f64 = 60.0;
+
 /// The verdict on a set of section points.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
 pub struct CircleFit {
@@ -122,22 +130,60 @@ mod tests {
             .collect();
         let f = circle_fit(&pts).unwrap();
         assert!((f.rotation_number - rho).abs() < 5e-3, "{f:?} vs {rho}");
-        assert!(f.roughness < 20.0, "{f:?}");
+        assert!(f.roughness < CIRCLE_ROUGHNESS / 3.0, "{f:?}");
     }
 
-    /// Scattered points (a deterministic pseudo-random cloud) are rough: roughness of
-    /// order N.
-    #[test]
-    fn scatter_is_rough() {
-        let mut s: u64 = 12345;
-        let mut next = || {
+    /// A deterministic pseudo-random sequence, uniform in [0, 1).
+    fn uniform(seed: u64) -> impl FnMut() -> f64 {
+        let mut s = seed;
+        move || {
             s = s
                 .wrapping_mul(6364136223846793005)
                 .wrapping_add(1442695040888963407);
             (s >> 11) as f64 / (1u64 << 53) as f64
-        };
+        }
+    }
+
+    /// Scattered points (a deterministic pseudo-random cloud) are rough: roughness of
+    /// order N, above the classifiers' threshold.
+    #[test]
+    fn scatter_is_rough() {
+        let mut next = uniform(12345);
         let pts: Vec<Vec<f64>> = (0..400).map(|_| vec![next(), next(), next()]).collect();
         let f = circle_fit(&pts).unwrap();
-        assert!(f.roughness > 50.0, "{f:?}");
+        assert!(f.roughness > CIRCLE_ROUGHNESS, "{f:?}");
+    }
+
+    /// The threshold from both sides: N = 400 points of a circle (visited by an
+    /// irrational rotation) with relative radial noise ε have roughness (2/3) ε N
+    /// ([`CIRCLE_ROUGHNESS`]'s doc), so ε* = (3/2) CIRCLE_ROUGHNESS / N separates
+    /// accepted from rejected. At ε*/2 the section is accepted as a circle, at 2ε*
+    /// (a circle-like section: the points still wind once around their centre) it is
+    /// rejected, and both roughnesses are the estimate to 15 %.
+    #[test]
+    fn circle_threshold_from_both_sides() {
+        let n = 400;
+        let rho = (5f64.sqrt() - 1.0) / 2.0;
+        let eps_star = 1.5 * CIRCLE_ROUGHNESS / n as f64;
+        for (eps, accepted) in [(0.5 * eps_star, true), (2.0 * eps_star, false)] {
+            let mut next = uniform(777);
+            let pts: Vec<Vec<f64>> = (0..n)
+                .map(|k| {
+                    let t = std::f64::consts::TAU * rho * k as f64;
+                    let r = 1.0 + eps * (2.0 * next() - 1.0);
+                    vec![r * t.cos(), r * t.sin(), 0.01 * t.cos()]
+                })
+                .collect();
+            let f = circle_fit(&pts).unwrap();
+            let estimate = 2.0 / 3.0 * eps * n as f64;
+            assert!(
+                (f.roughness - estimate).abs() < 0.15 * estimate,
+                "ε = {eps}: {f:?} vs {estimate}"
+            );
+            assert_eq!(f.roughness < CIRCLE_ROUGHNESS, accepted, "ε = {eps}: {f:?}");
+            // Still a circle winding once: the rotation number survives the noise.
+            let r = rho.rem_euclid(1.0);
+            assert!((f.rotation_number - r.min(1.0 - r)).abs() < 5e-3, "{f:?}");
+        }
     }
 }

@@ -56,8 +56,9 @@ impl NonPlanarClassification {
     }
 }
 
-/// Roughness below which section points count as an invariant circle.
-pub const CIRCLE_ROUGHNESS: f64 = 60.0;
+/// Roughness below which section points count as an invariant circle (the threshold
+/// of `cohesion_analysis::torus`, tested from both sides there).
+pub const CIRCLE_ROUGHNESS: f64 = cohesion_analysis::torus::CIRCLE_ROUGHNESS;
 /// The section point repeats to this (relative to 1 + the largest separation): periodic.
 pub const PERIODIC_TOL: f64 = 1e-6;
 /// Turns the section points must make around their circle to count as a torus.

@@ -12,8 +12,9 @@ pub const CONFIRM: usize = 3;
 /// A repeat is |P_i − P_{i+k}| below this times (1 + max |d|) (the non-planar
 /// classifier's `PERIODIC_TOL`).
 pub const PERIODIC_TOL: f64 = 1e-6;
-/// The largest roughness of an invariant circle (the non-planar `CIRCLE_ROUGHNESS`).
-const CIRCLE_ROUGHNESS: f64 = 60.0;
+/// The largest roughness of an invariant circle (`cohesion_analysis::torus`'s, as
+/// for the non-planar classifier).
+const CIRCLE_ROUGHNESS: f64 = torus::CIRCLE_ROUGHNESS;
 /// The fewest turns around an invariant circle (the non-planar `TORUS_TURNS`).
 const TORUS_TURNS: f64 = 2.0;
 
