@@ -119,7 +119,8 @@ fn collision_time(charge: f64, body: f64) -> f64 {
 }
 
 /// Below the earlier close approach (next test) the collision time converges to the
-/// singular time t* of the lab run like δ³: it increases as δ decreases, the local
+/// singular time t* of the lab run like δ³ (charge contact δ, body contact 10⁻⁹, so
+/// that the charge contact decides): it increases as δ decreases, the local
 /// exponent log₂[(t* − t(2δ))/(t* − t(δ))] is 3 (to 0.15), and the constant
 /// (t* − t(δ))/δ³ at δ = 0.05 is 1/(3k) from the geometry of the approach in the
 /// lab run (the angles φᵢ where the sinks are 0.05 to 0.1 apart), to 5 %.
@@ -127,7 +128,7 @@ fn collision_time(charge: f64, body: f64) -> f64 {
 fn the_collision_time_converges_like_the_cube_of_the_contact_distance() {
     let (samples, t_star) = lab_run("cube");
     let deltas = [0.1, 0.05, 0.025, 0.0125];
-    let times: Vec<f64> = deltas.iter().map(|&d| collision_time(d, d)).collect();
+    let times: Vec<f64> = deltas.iter().map(|&d| collision_time(d, 1e-9)).collect();
     eprintln!("t* = {t_star}, t(δ) for δ = {deltas:?}: {times:?}");
     for w in times.windows(2) {
         assert!(w[0] < w[1] && w[1] < t_star, "{times:?}, t* = {t_star}");
