@@ -8,7 +8,8 @@
 //! * The continua, which Newton's method cannot isolate (their Jacobian is singular):
 //!   the co-linear in-line family (Δx = 0, Δθ = 0, |Δy| > 1) and the boundary locus
 //!   at Δθ = 0 (see [`crate::pair::boundary`]), reported by representatives, with the
-//!   branch points of the locus (which lie where the bodies overlap).
+//!   branch points of the locus (which lie where the bodies overlap). Each
+//!   representative is listed only if |F| vanishes there and ∂F/∂q is singular.
 
 use cohesion_analysis::{Equilibria, NewtonOptions, NewtonStop, newton_report, stability};
 use cohesion_model::pair::wrap_angle;
@@ -128,10 +129,30 @@ pub fn equilibria(model: ModelKind) -> Result<Vec<Equilibrium>> {
     crate::with_pair!(model, pair => find_pair(model, pair))
 }
 
-/// Every relative equilibrium found for a pair model: the isolated ones, two members
-/// of the in-line family, and representatives of the Δθ = 0 locus (its branch
+/// |F| at most this at a listed member of a continuum ([`member`]).
+pub const MEMBER_RESIDUAL: f64 = 1e-9;
+
+/// A candidate member of a continuum of equilibria, described ([`describe`]) and
+/// listed only if it is one: |F| ≤ [`MEMBER_RESIDUAL`] and ∂F/∂q has a zero
+/// eigenvalue (the family's tangent). `None` otherwise.
+pub fn member<P: PairModel + Jacobian>(
+    pair: &P,
+    kind: EquilibriumKind,
+    q: [f64; 3],
+    note: &str,
+) -> Result<Option<Equilibrium>> {
+    let e = describe(pair, kind, q, false, note)?;
+    Ok((e.residual <= MEMBER_RESIDUAL && e.zero_eigenvalues >= 1).then_some(e))
+}
+
+/// Every relative equilibrium found for a pair model: the isolated ones, two
+/// candidate members of the co-linear in-line family (0, ±2, 0) (paper §III.B: the
+/// co-linear, aligned swimmers with |Δy| > 1 "move at equal steady speeds", a locus
+/// of relative equilibria), and representatives of the Δθ = 0 locus (its branch
 /// points, axis crossings and one member per branch at |Δy| ≥ 2, from
-/// [`crate::pair::boundary`] up to |Δy| = 5).
+/// [`crate::pair::boundary`] up to |Δy| = 5). The members of continua are listed only
+/// where the field vanishes and its Jacobian is singular there ([`member`]): a
+/// model whose in-line states are not equilibria lists none.
 pub fn find_pair<P: PairModel + Jacobian>(model: ModelKind, pair: P) -> Result<Vec<Equilibrium>> {
     use EquilibriumKind as K;
     let mut out = Vec::new();
@@ -152,12 +173,11 @@ pub fn find_pair<P: PairModel + Jacobian>(model: ModelKind, pair: P) -> Result<V
         )?);
     }
     for dy in [2.0, -2.0] {
-        out.push(describe(
+        out.extend(member(
             &pair,
             K::Inline,
             [0.0, dy, 0.0],
-            false,
-            "member of the co-linear family Δx = 0, Δθ = 0, |Δy| > 1",
+            "member of the co-linear family Δx = 0, Δθ = 0, |Δy| > 1 (|F| and ∂F/∂q checked)",
         )?);
     }
     let b = compute(
@@ -168,30 +188,27 @@ pub fn find_pair<P: PairModel + Jacobian>(model: ModelKind, pair: P) -> Result<V
         },
     )?;
     for bp in &b.branch_points {
-        out.push(describe(
+        out.extend(member(
             &pair,
             K::BoundaryBranchPoint,
             [bp[0], bp[1], 0.0],
-            false,
             "where the Δθ = 0 locus crosses the co-linear line",
         )?);
     }
     for c in &b.axis_crossings {
-        out.push(describe(
+        out.extend(member(
             &pair,
             K::BoundaryAxisCrossing,
             [c[0], c[1], 0.0],
-            false,
             "where the Δθ = 0 locus crosses the side-by-side axis Δy = 0",
         )?);
     }
     for br in &b.branches {
         if let Some(p) = br.points.iter().find(|p| p.dy.abs() >= 2.0) {
-            out.push(describe(
+            out.extend(member(
                 &pair,
                 K::Boundary,
                 [p.dx, p.dy, 0.0],
-                false,
                 &format!("member of the Δθ = 0 locus, branch {}", br.name),
             )?);
         }

@@ -50,7 +50,7 @@ pub mod types;
 
 pub use field::{PairField, SearchField};
 pub use kinds::{Equilibrium, EquilibriumKind};
-pub use legacy::{equilibria, find, find_pair, isolated};
+pub use legacy::{MEMBER_RESIDUAL, equilibria, find, find_pair, isolated, member};
 pub use options::SearchOptions;
 pub use search::{search, search_model, search_pair};
 pub use types::{
