@@ -47,6 +47,19 @@ pub struct BoundaryArgs {
     pub classify: crate::args::ClassifyFlags,
 }
 
+/// Where the expected far-field slope `Boundary::paper_slope` (a constant,
+/// [`asymptotic_slope`], never computed) comes from, in words for labels: quoted from
+/// the paper for the source–sink models (§III.B, after eq. 13: "|Δy| ≈ ½|Δx|";
+/// §III.C, after eq. 14: "|Δy| ≈ |Δx|/√3"), from the dipole far field for the rings
+/// (the paper gives none). The computed slopes are the branches' `end_slope`.
+pub fn slope_quote(model: ModelKind) -> &'static str {
+    match model {
+        ModelKind::ThreeD => "quoted from the paper, §III.B after eq. 13: |Δy| ≈ ½|Δx|",
+        ModelKind::TwoD => "quoted from the paper, §III.C after eq. 14: |Δy| ≈ |Δx|/√3",
+        ModelKind::Ring => "expected from the dipole far field; the paper gives none for rings",
+    }
+}
+
 /// The locus for a run-time model choice up to |Δy| = `max_separation`.
 pub fn boundary(model: ModelKind, max_separation: f64) -> Result<Boundary> {
     let options = BoundaryOptions { max_separation };
@@ -82,7 +95,10 @@ pub fn plot(path: &Path, b: &Boundary) -> Result<()> {
     crate::files::write_svg(path, cohesion_plot::pair::boundary(b))
 }
 
-/// `cohesion boundary`.
+/// `cohesion boundary`. With `--json` the [`Boundary`] is printed as is: its
+/// branches' `end_slope` are the computed far-field slopes, its `paper_slope` the
+/// expected value [`asymptotic_slope`] (the paper's quoted 1/2 in 3D and 1/√3 in 2D;
+/// see [`slope_quote`]), a constant that is not computed.
 pub fn run(a: &BoundaryArgs) -> Result<()> {
     crate::files::one_stdout(&[a.out.as_deref()], a.json)?;
     let o = crate::sweep::classify_options(&a.classify, &a.pair, a.model)?;
@@ -114,15 +130,15 @@ pub fn run(a: &BoundaryArgs) -> Result<()> {
             other => format!(" [stopped early: {other}]"),
         };
         eprintln!(
-            "branch {:<3} from ({:.12}, {:.12}): {} points, |Δy|/|Δx| = {:.6} at separation {:.2} ({} {:.6}){why}",
+            "branch {:<3} from ({:.12}, {:.12}): {} points, computed |Δy|/|Δx| = {:.6} at separation {:.2} (expected far away: {:.6}, {}){why}",
             br.name,
             br.start[0],
             br.start[1],
             br.points.len(),
             br.end_slope,
             br.end_separation,
-            slope_source(b.model),
-            b.paper_slope
+            b.paper_slope,
+            slope_quote(b.model)
         );
     }
     Ok(())

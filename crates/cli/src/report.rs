@@ -134,13 +134,24 @@ fn locus(md: &mut String, r: &StabilityReport) -> Result<()> {
         md,
         "\n## 2. The Δθ = 0 locus of relative equilibria (cohesion boundary)\n"
     )?;
+    let computed: Vec<String> = b
+        .branches
+        .iter()
+        .map(|br| {
+            format!(
+                "{:.6} (branch {}, separation {:.1})",
+                br.end_slope, br.name, br.end_separation
+            )
+        })
+        .collect();
     writeln!(
         md,
-        "Branch points on Δx = 0: {:?}; crossings of Δy = 0: {:?}. Far-field slope |Δy|/|Δx| → {:.6} ({}).\n",
+        "Branch points on Δx = 0: {:?}; crossings of Δy = 0: {:?}. Far-field slope |Δy|/|Δx|: computed at the branches' ends {}; expected {:.6} ({}).\n",
         b.branch_points,
         b.axis_crossings,
+        computed.join(", "),
         b.paper_slope,
-        crate::boundary::slope_source(r.settings.model)
+        crate::boundary::slope_quote(r.settings.model)
     )?;
     writeln!(
         md,

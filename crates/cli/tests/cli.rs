@@ -395,9 +395,20 @@ fn figure_and_report_commands() {
         .unwrap()
         .clone();
     assert!((facing["state"][1].as_f64().unwrap() - 2f64.sqrt()).abs() < 1e-12);
-    // The locus tends to the paper's 1/√3.
+    // The locus tends to the paper's 1/√3 ("|Δy| ≈ |Δx|/√3", §III.C after eq. 14).
     let slope = v["locus"]["branches"][0]["end_slope"].as_f64().unwrap();
     assert!((slope - 1.0 / 3f64.sqrt()).abs() < 1e-3);
+    // The report prints the computed slope beside the quoted one, labelled as quoted.
+    let line = text
+        .lines()
+        .find(|l| l.contains("Far-field slope"))
+        .expect("the far-field slope line");
+    assert!(
+        line.contains(&format!(
+            "computed at the branches' ends {slope:.6} (branch"
+        )) && line.contains("expected 0.577350 (quoted from the paper, §III.C"),
+        "{line}"
+    );
 }
 
 #[test]
@@ -419,7 +430,17 @@ fn equilibria_command_lists_states_and_eigenvalues() {
         2,
         "[re, im]"
     );
-    assert!(list.iter().any(|e| e["kind"] == "inline"));
+    // The in-line members are listed because they were checked: |F| = 0 there and
+    // ∂F/∂q has the family's zero eigenvalue (crates/cli/tests/inline_equilibria.rs
+    // checks them against finite differences).
+    let inline: Vec<&Value> = list.iter().filter(|e| e["kind"] == "inline").collect();
+    assert_eq!(inline.len(), 2);
+    for e in inline {
+        assert!(e["residual"].as_f64().unwrap() < 1e-12, "{e}");
+        assert!(e["zero_eigenvalues"].as_u64().unwrap() >= 1, "{e}");
+        assert_eq!(e["state"][0], 0.0);
+        assert_eq!(e["state"][2], 0.0);
+    }
     assert!(list.iter().any(|e| e["kind"] == "boundary_branch_point"));
 }
 
@@ -439,7 +460,20 @@ fn boundary_command_writes_csv_svg_and_json() {
         "--json",
     ]);
     assert_eq!(v["branches"].as_array().unwrap().len(), 4);
-    assert_eq!(v["paper_slope"], 0.5);
+    // The computed far-field slope against the paper's: "At large separations, the
+    // boundary is given by |Δy| ≈ ½|Δx|" (Mabrouk & Floryan §III.B, after eq. 13).
+    // Eq. 13's correction is O(Δy⁻²), ≈ 0.075/Δy²: 1.9e-4 above ½ at |Δy| = 20, so a
+    // 5e-4 band fails for any other asymptote (1/√3 in 2D, say). `paper_slope` is the
+    // quoted value the code carries (not computed), not compared with itself.
+    for br in v["branches"].as_array().unwrap() {
+        let slope = br["end_slope"].as_f64().unwrap();
+        assert!(
+            (slope - 0.5).abs() < 5e-4,
+            "branch {}: computed slope {slope}",
+            br["name"]
+        );
+        assert!(br["end_separation"].as_f64().unwrap() > 20.0);
+    }
     let text = std::fs::read_to_string(&csv).unwrap();
     let mut lines = text.lines();
     assert_eq!(
