@@ -12,7 +12,7 @@
 mod cases;
 pub mod index;
 mod table;
-mod trajectory;
+pub mod trajectory;
 
 pub use cases::Resolution;
 pub use index::FigureNote;

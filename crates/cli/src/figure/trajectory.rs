@@ -11,24 +11,50 @@ use cohesion_studies::simulate::{Initial, Outcome, RunOptions, simulate};
 
 use super::table::{FIGURES, Made};
 
-/// The initial condition of a trajectory figure and the classifier's class for it.
-pub fn trajectory_case(id: &str) -> Result<(Initial, String)> {
+/// The classifier's verdict on the start of a trajectory figure.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Verdict {
+    /// The class, as the classifier names it (`divergence`, `braid`, …).
+    pub class: String,
+    /// Whether the non-planar classifier found the configuration planar (and the
+    /// planar classifier decided).
+    pub planar: bool,
+}
+
+impl Verdict {
+    /// The class in words for the index: "divergence", or "divergence (a planar
+    /// configuration)" where the non-planar start turned out planar. For display
+    /// only: [`agrees`] compares the bare class.
+    pub fn describe(&self) -> String {
+        if self.planar {
+            format!("{} (a planar configuration)", self.class)
+        } else {
+            self.class.clone()
+        }
+    }
+}
+
+/// The initial condition of a trajectory figure and the classifier's verdict on it.
+pub fn trajectory_case(id: &str) -> Result<(Initial, Verdict)> {
     use std::f64::consts::PI;
     let o = ClassifyOptions::default();
-    let planar = |q: [f64; 3]| -> Result<(Initial, String)> {
+    let planar = |q: [f64; 3]| -> Result<(Initial, Verdict)> {
         let c = classify_model(ModelKind::ThreeD, q, &o)?;
-        Ok((Initial::planar(ModelKind::ThreeD, q)?, c.class.to_string()))
+        let v = Verdict {
+            class: c.class.to_string(),
+            planar: false,
+        };
+        Ok((Initial::planar(ModelKind::ThreeD, q)?, v))
     };
-    let nonplanar = |p: [f64; 5]| -> Result<(Initial, String)> {
+    let nonplanar = |p: [f64; 5]| -> Result<(Initial, Verdict)> {
         let c = classify_nonplanar(paper_state(p)?, &o)?;
-        let class = if c.planar {
-            format!("{} (a planar configuration)", c.class)
-        } else {
-            c.class.to_string()
+        let v = Verdict {
+            class: c.class.to_string(),
+            planar: c.planar,
         };
         Ok((
             Initial::nonplanar(ModelKind::ThreeD, [p[0], p[1], p[2]], p[3], p[4])?,
-            class,
+            v,
         ))
     };
     match id {
@@ -45,11 +71,20 @@ pub fn trajectory_case(id: &str) -> Result<(Initial, String)> {
     }
 }
 
+/// Whether the classifier's verdict matches the paper's caption for trajectory
+/// figure `id` (the bare class is compared, never its decorated description).
+pub fn agrees(id: &str, verdict: &Verdict) -> bool {
+    class_agrees(id, &verdict.class)
+}
+
 /// Whether the model's class matches the paper's caption for a trajectory figure.
 /// The non-planar "three-scale braids" are bounded non-planar motions (relative
-/// periodic or quasi-periodic); "complex" ones close after several returns.
-fn class_agrees(id: &str, class: &str) -> bool {
-    let paper = FIGURES.iter().find(|f| f.0 == id).map_or("", |f| f.2);
+/// periodic or quasi-periodic); "complex" ones close after several returns. An id
+/// that is not a trajectory figure agrees with nothing.
+pub fn class_agrees(id: &str, class: &str) -> bool {
+    let Some(paper) = FIGURES.iter().find(|f| f.0 == id).map(|f| f.2) else {
+        return false;
+    };
     match id {
         "15b" => matches!(class, "relative-periodic" | "quasi-periodic"),
         "15c" => matches!(class, "complex-relative-periodic" | "quasi-periodic"),
@@ -60,7 +95,7 @@ fn class_agrees(id: &str, class: &str) -> bool {
 /// Draws trajectory figure `id`: DOP853 at rtol 1e-10 to t = 60, stopping at contact
 /// or at the default divergence radius.
 pub fn make(id: &str, file: &dyn Fn(&str) -> PathBuf) -> Result<Made> {
-    let (init, class) = trajectory_case(id)?;
+    let (init, verdict) = trajectory_case(id)?;
     let run = RunOptions {
         t_end: 60.0,
         no_divergence: false,
@@ -72,10 +107,11 @@ pub fn make(id: &str, file: &dyn Fn(&str) -> PathBuf) -> Result<Made> {
     crate::plot::trajectory(&file("svg"), &out)?;
     Ok(Made {
         model: format!(
-            "{class} (classifier); {}",
+            "{} (classifier); {}",
+            verdict.describe(),
             ending(out.outcome(), out.traj.t_final())
         ),
-        agrees: Some(class_agrees(id, &class)),
+        agrees: Some(agrees(id, &verdict)),
         settings: "DOP853 rtol 1e-10 to t = 60; class by `cohesion classify`".into(),
         data: vec!["csv".into()],
     })
