@@ -1,7 +1,7 @@
 //! The vortex-ring swimmer through the classifier, against the paper's §III.E
 //! (Fig. 14): (i) the cohesive set is much smaller than for source–sink swimmers,
 //! (ii) cohesive configurations have small vertical separations, (iii) rings collide
-//! only when Δy ≈ 0, and their bounded motion is "oscillatory" (braid-like, but the
+//! only when Δy = 0 (every collision of the grid on its row Δy = 0), and their bounded motion is "oscillatory" (braid-like, but the
 //! paths do not cross). Also the convergence in M of the ring-pair field that
 //! justifies M = 64.
 
@@ -50,11 +50,59 @@ fn ring_phase_diagram_has_the_papers_features() {
         mean(&ring_cohesive),
         mean(&ss_cohesive)
     );
-    for q in &collisions {
-        assert!(
-            q[1].abs() < 0.7 || q[0].abs() < 0.7,
-            "a ring collision away from Δy ≈ 0: {q:?}"
-        );
+    // "the vortex rings collide only when Δy = 0" (§III.E): on this grid (step 0.6
+    // in Δy) every collision lies on the row Δy = 0, and there are some.
+    eprintln!("ring collisions at {collisions:?}");
+    assert!(!collisions.is_empty(), "no ring collision on the grid");
+    let off_axis: Vec<&[f64; 3]> = collisions.iter().filter(|q| !only_at_dy_zero(q)).collect();
+    assert!(
+        off_axis.is_empty(),
+        "ring collisions away from Δy = 0: {off_axis:?}"
+    );
+}
+
+/// Whether a collision at `q` is on the row Δy = 0 of a grid with step 0.6 in Δy
+/// (within half a step: |Δy| < 0.3, whatever Δx).
+fn only_at_dy_zero(q: &[f64; 3]) -> bool {
+    q[1].abs() < 0.3
+}
+
+#[test]
+fn rings_collide_in_a_narrow_band_about_dy_zero_and_never_above_it() {
+    // The paper's claim at a finer Δy than the grid above: collisions on Δy = 0 at
+    // every Δx sampled, none at |Δy| ≥ 0.48 for any Δx ∈ [0, 2.4] (Δx → −Δx is a
+    // mirror symmetry at Δθ = 0, Δy → −Δy too). The model's band is not exactly
+    // Δy = 0: on a 0.12 grid its collisions reach |Δy| = 0.36, under the 0.48 here
+    // (and under the rings' radius 1/2).
+    let o = ClassifyOptions::default();
+    let ring = ring_pair();
+    let class = |q: [f64; 3]| classify_pair(&ring, q, &o).unwrap().class.as_str();
+    for x in [1.2, 1.8, 2.4] {
+        assert_eq!(class([x, 0.0, 0.0]), "collision", "Δx = {x}, Δy = 0");
+    }
+    let mut above = Vec::new();
+    for k in 0..=10 {
+        let x = 0.24 * k as f64;
+        for y in [0.48, 0.6, 0.84, 1.2, 1.8, 2.4] {
+            if class([x, y, 0.0]) == "collision" {
+                above.push([x, y]);
+            }
+        }
+    }
+    assert!(
+        above.is_empty(),
+        "ring collisions at |Δy| ≥ 0.48: {above:?}"
+    );
+}
+
+#[test]
+fn the_collision_band_is_a_band_in_dy() {
+    // The band of the test above rejects a collision at large |Δy| at any Δx,
+    // including Δx ≈ 0 (the old check let any |Δx| < 0.7 through).
+    assert!(only_at_dy_zero(&[2.4, 0.0, 0.0]));
+    assert!(only_at_dy_zero(&[-0.6, 0.0, 0.0]));
+    for q in [[0.0, 1.8, 0.0], [0.6, -2.4, 0.0], [0.0, 0.6, 0.0]] {
+        assert!(!only_at_dy_zero(&q), "{q:?}");
     }
 }
 
