@@ -1,7 +1,9 @@
 //! The vortex-ring swimmer against independent results:
 //! * Kelvin's formula U = Γ/(4πa)(ln(8a/δ) − Δ) for a thin ring (Saffman, *Vortex
 //!   Dynamics*, §11.2): the discretised ring's speed converges as M grows;
-//! * the calibrated isolated ring moves at exactly U = 1 along its normal;
+//! * the calibrated isolated ring moves at U = 1 along its normal: by a direct
+//!   Simpson quadrature of the cut-off Biot–Savart integral (not the closed form
+//!   Γ was calibrated on) to 1e-10, and by Kelvin's formula to the thin-core error;
 //! * a least-squares rigid fit is exact for velocity fields that are rigid;
 //! * the far field of a ring is that of a dipole of moment m = Γπa² n,
 //!   u = (3(m·r̂)r̂ − m)/(4πr³) (Batchelor §2.10, §7.2);
@@ -55,23 +57,87 @@ fn discrete_ring_speed_converges_to_the_closed_form() {
     assert!(errs[5].1 < 1e-12, "M = 512: {errs:?}");
 }
 
+/// The speed along n that a continuous cut-off ring (radius a, cut-off μ,
+/// circulation Γ) induces on itself, by composite Simpson quadrature of the
+/// Rosenhead–Moore Biot–Savart integral at the point φ = 0 of the ring (Saffman
+/// §11.1), independent of the model's closed form (elliptic integrals) and of its
+/// M-point sum (the trapezoidal rule). With y − x = a(cos φ − 1, sin φ, 0) and
+/// dy = a(−sin φ, cos φ, 0) dφ, u·n = Γa²/(4π) ∫₀^{2π} (1 − cos φ) dφ /
+/// (2a²(1 − cos φ) + μ²)^{3/2}; with ψ = φ/2 and the symmetry about φ = π,
+/// u·n = Γa²/π ∫₀^{π/2} 2 sin²ψ dψ / (4a² sin²ψ + μ²)^{3/2}.
+fn quadrature_self_speed(gamma: f64, a: f64, mu: f64) -> f64 {
+    let g = |psi: f64| {
+        let s2 = psi.sin().powi(2);
+        2.0 * s2 / (4.0 * a * a * s2 + mu * mu).powf(1.5)
+    };
+    let n = 200_000; // even; h = 7.9e-6 against the peak width μ/(2a) ≈ 0.047
+    let h = std::f64::consts::FRAC_PI_2 / n as f64;
+    let mut sum = g(0.0) + g(std::f64::consts::FRAC_PI_2);
+    for k in 1..n {
+        sum += if k % 2 == 1 { 4.0 } else { 2.0 } * g(k as f64 * h);
+    }
+    gamma * a * a / std::f64::consts::PI * sum * h / 3.0
+}
+
 #[test]
-fn isolated_calibrated_ring_moves_at_unit_speed() {
+fn calibrated_ring_moves_at_unit_speed_by_direct_quadrature() {
+    // The model's claim (crates/model/src/ring/mod.rs): Γ is chosen so that the
+    // continuous isolated ring moves at exactly U = 1. Checked by a quadrature of the
+    // Biot–Savart integral that shares nothing with the calibration but (Γ, a, μ).
+    for (core, model) in [
+        (0.1, CoreModel::Uniform),
+        (0.05, CoreModel::Uniform),
+        (0.2, CoreModel::Hollow),
+    ] {
+        let r = RingModel::new(16, core, model).unwrap();
+        let u = quadrature_self_speed(r.circulation, r.radius, r.cutoff);
+        assert!((u - 1.0).abs() < 1e-10, "δ = {core} {model:?}: U = {u}");
+        // The quadrature resolves a 1e-9 change of Γ: the check is not loose.
+        let off = quadrature_self_speed(r.circulation * (1.0 + 1e-9), r.radius, r.cutoff);
+        assert!((off - 1.0).abs() > 5e-10, "{off}");
+    }
+}
+
+#[test]
+fn calibrated_circulation_agrees_with_kelvins_formula() {
+    // Kelvin's thin-ring speed U = Γ/(4πa)(ln(8a/δ) − 1/4) (uniform core; Saffman
+    // §11.2), written out here, at the model's calibrated Γ: 1 up to the thin-core
+    // error O((δ/a)² ln(a/δ)) of the asymptote, which falls with the core size.
+    let mut errs = Vec::new();
+    for core in [0.1, 0.05, 0.025] {
+        let r = RingModel::new(16, core, CoreModel::Uniform).unwrap();
+        let a = r.radius;
+        let u = r.circulation / (4.0 * std::f64::consts::PI * a) * ((8.0 * a / core).ln() - 0.25);
+        errs.push((u - 1.0).abs());
+    }
+    eprintln!("|Kelvin's U − 1| at the calibrated Γ, δ = 0.1, 0.05, 0.025: {errs:?}");
+    assert!(errs[0] < 5e-3, "{errs:?}");
+    assert!(
+        errs[1] < 0.5 * errs[0] && errs[2] < 0.5 * errs[1],
+        "{errs:?}"
+    );
+}
+
+#[test]
+fn isolated_ring_field_is_axisymmetric_and_the_ring_does_not_drive_itself() {
     let r = RingModel::standard();
-    // The self-induced velocity at every point of the ring is exactly n (symmetry),
-    // which the N-ring field relies on.
+    // Every point of the ring gets the self-induced velocity of the point φ = 0 (the
+    // quadrature above: U n with U = 1), by the rotational symmetry of the ring.
+    let u0 = quadrature_self_speed(r.circulation, r.radius, r.cutoff);
     let pts = r.points(&Vector3::zeros(), &Vector3::z());
     for (y, _) in &pts {
         let u = r.velocity(&Vector3::zeros(), &Vector3::z(), y);
-        assert!((u - Vector3::z()).norm() < 1e-12, "{u:?}");
+        assert!((u - Vector3::z() * u0).norm() < 1e-10, "{u:?}");
     }
+    // The N-ring field of one ring: it moves along its normal at U = 1 (its own
+    // induced velocity is the unit speed, not added again) and does not turn.
     let f = Rings { model: r, count: 1 };
     let n = Vector3::new(0.3, -0.8, 0.2).normalize();
     let x = [1.0, 2.0, 3.0, n.x, n.y, n.z];
     let mut d = [0.0; 6];
     f.eval(0.0, &x, &mut d);
     for k in 0..3 {
-        assert!((d[k] - n[k]).abs() < 1e-12, "{d:?}");
+        assert!((d[k] - u0 * n[k]).abs() < 1e-10, "{d:?}");
         assert!(d[3 + k].abs() < 1e-12, "{d:?}");
     }
 }
