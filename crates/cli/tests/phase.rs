@@ -84,8 +84,11 @@ fn resume_and_shards_give_the_same_file_as_one_run() {
     );
     assert!(!partial.exists());
     assert!(String::from_utf8_lossy(&o.stderr).contains("100 resumed"));
-    // A real kill at an arbitrary moment, then resume: the same bytes again.
+    // A real kill in mid-run, then resume: the same bytes again. The kill comes only
+    // once the partial file holds rows and the run has not finished (polled), so it
+    // certainly interrupts; the resumed run must say it resumed rows.
     let killed = tmp("killed.csv");
+    let killed_partial = tmp("killed.csv.partial");
     let big = [
         "--dx=-3:3:41",
         "--dy=-3:3:41",
@@ -98,18 +101,45 @@ fn resume_and_shards_give_the_same_file_as_one_run() {
         .arg("phase")
         .args(big)
         .args(["--threads", "1", "--out", killed.to_str().unwrap()])
+        .stderr(std::process::Stdio::null())
         .spawn()
         .unwrap();
-    std::thread::sleep(std::time::Duration::from_millis(60));
-    let _ = child.kill();
+    let rows = |p: &Path| std::fs::read_to_string(p).map_or(0, |t| t.lines().count());
+    let t0 = std::time::Instant::now();
+    while rows(&killed_partial) < 20 {
+        assert!(
+            child.try_wait().unwrap().is_none(),
+            "the run ended before 20 rows were written"
+        );
+        assert!(t0.elapsed().as_secs() < 120, "no rows after 120 s");
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    assert!(
+        child.try_wait().unwrap().is_none(),
+        "the run finished before the kill"
+    );
+    child.kill().unwrap();
     let _ = child.wait();
+    assert!(!killed.exists(), "a killed run left a final file");
+    let kept = rows(&killed_partial);
+    assert!(
+        kept >= 20 && kept < 41 * 41,
+        "{kept} rows in the partial file"
+    );
     let o = bin()
         .arg("phase")
         .args(big)
-        .args(["--resume", "--out", killed.to_str().unwrap()])
+        .args(["--resume", "--json", "--out", killed.to_str().unwrap()])
         .output()
         .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let summary: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let resumed = summary["resumed"].as_u64().unwrap() as usize;
+    // Every complete row of the partial file is resumed (the last may be torn).
+    assert!(
+        resumed + 1 >= kept && resumed <= kept,
+        "resumed {resumed} of {kept} rows: {summary}"
+    );
     let whole = tmp("whole.csv");
     assert!(phase(&big, &whole).status.success());
     assert_eq!(
