@@ -65,7 +65,10 @@ fn invariants_of(eigs: &[[f64; 2]]) -> [f64; 3] {
     [s1, s2, s3]
 }
 
-fn field_of(model: ModelKind) -> Box<dyn Fn(&[f64; 3]) -> [f64; 3]> {
+/// The reduced field F(Δx, Δy, Δθ) of a model.
+type Field = Box<dyn Fn(&[f64; 3]) -> [f64; 3]>;
+
+fn field_of(model: ModelKind) -> Field {
     match model {
         ModelKind::ThreeD => Box::new(|q| PlanarPair::<Kernel3d>::new().field(q)),
         ModelKind::TwoD => Box::new(|q| PlanarPair::<Kernel2d>::new().field(q)),

@@ -123,7 +123,7 @@ fn resume_and_shards_give_the_same_file_as_one_run() {
     assert!(!killed.exists(), "a killed run left a final file");
     let kept = rows(&killed_partial);
     assert!(
-        kept >= 20 && kept < 41 * 41,
+        (20..41 * 41).contains(&kept),
         "{kept} rows in the partial file"
     );
     let o = bin()
@@ -137,7 +137,7 @@ fn resume_and_shards_give_the_same_file_as_one_run() {
     let resumed = summary["resumed"].as_u64().unwrap() as usize;
     // Every complete row of the partial file is resumed (the last may be torn).
     assert!(
-        resumed + 1 >= kept && resumed <= kept,
+        (kept.saturating_sub(1)..=kept).contains(&resumed),
         "resumed {resumed} of {kept} rows: {summary}"
     );
     let whole = tmp("whole.csv");
