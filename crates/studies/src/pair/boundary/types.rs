@@ -92,8 +92,10 @@ pub struct Boundary {
     pub axis_crossings: Vec<[f64; 2]>,
     /// The branches, by the quadrant they end in.
     pub branches: Vec<Branch>,
-    /// The far-field slope |Δy|/|Δx| ([`asymptotic_slope`]: the paper's 1/2 in 3D and
-    /// 1/√3 in 2D; 1/2 for rings).
+    /// The expected far-field slope |Δy|/|Δx| ([`asymptotic_slope`]), a constant, not
+    /// computed: quoted from the paper, 1/2 in 3D (§III.B, after eq. 13) and 1/√3 in
+    /// 2D (§III.C, after eq. 14); 1/2 for rings, from the dipole far field. The
+    /// computed slopes are the branches' `end_slope`.
     pub paper_slope: f64,
 }
 
