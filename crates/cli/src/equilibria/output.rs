@@ -113,12 +113,15 @@ pub fn summary(s: &Search) -> String {
         out.push_str(&family_line(f));
     }
     for x in &s.crossings {
+        let with = match (x.other_family, x.root) {
+            (Some(f), _) => format!("family {f}"),
+            (None, Some(r)) => format!("root {r}"),
+            (None, None) => "itself".to_string(),
+        };
         let _ = writeln!(
             out,
-            "crossing: family {} with {:?}/{:?} at {}",
+            "crossing: family {} with {with} at {}",
             x.family,
-            x.other_family,
-            x.root,
             state(&x.state)
         );
     }
