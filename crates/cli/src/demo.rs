@@ -1,4 +1,4 @@
-//! `cohesion demo`: a meaningful subset of the toolkit in about a minute on 2 cores.
+//! `cohesion demo`: a meaningful subset of the toolkit in about 13 s on 2 cores.
 //! Every figure of the paper (`cohesion figure all`, full resolution, except the
 //! vortex-ring diagram Fig. 14 on its coarse grid and the cohesive volume Fig. 11a on
 //! 41 × 41 × 13 voxels instead of 61 × 61 × 25, which keeps the whole output under

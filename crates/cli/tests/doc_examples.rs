@@ -1,4 +1,5 @@
-//! The command examples of `README.md` and `docs/cli.md`, run and compared with their shown output.
+//! The command examples of `README.md`, `docs/cli.md` and `docs/unequal.md`, run and compared
+//! with their shown output.
 //!
 //! Every ```` ```console ```` block of the two files is a [`trycmd`] case: each `$ cohesion …` line
 //! (continued by `> ` lines) is run and its output (stdout and stderr together) compared with the
@@ -22,7 +23,11 @@ use std::path::{Path, PathBuf};
 use std::time::Duration;
 
 /// The documents whose examples are run, as (path from the workspace root, stem of the copy).
-const DOCUMENTS: [(&str, &str); 2] = [("README.md", "README"), ("docs/cli.md", "cli")];
+const DOCUMENTS: [(&str, &str); 3] = [
+    ("README.md", "README"),
+    ("docs/cli.md", "cli"),
+    ("docs/unequal.md", "unequal"),
+];
 
 fn copy_dir(from: &Path, to: &Path) {
     std::fs::create_dir_all(to).unwrap();
