@@ -216,19 +216,22 @@ fn nontrivial(c: &CycleReport) -> Vec<[f64; 2]> {
     m
 }
 
+/// A row of the cycles table: model 3d?, u, λ, point, period, multipliers [re, im]
+/// as shown, type, gap.
+type CycleRow = (
+    bool,
+    f64,
+    f64,
+    [&'static str; 3],
+    &'static str,
+    [[&'static str; 2]; 2],
+    CycleStability,
+    &'static str,
+);
+
 #[test]
 fn the_cycles_table() {
-    // (model 3d?, u, λ, point, period, multipliers [re, im] as shown, type, gap)
-    let rows: [(
-        bool,
-        f64,
-        f64,
-        [&str; 3],
-        &str,
-        [[&str; 2]; 2],
-        CycleStability,
-        &str,
-    ); 4] = [
+    let rows: [CycleRow; 4] = [
         (
             false,
             0.5,
