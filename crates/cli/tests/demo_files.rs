@@ -11,16 +11,11 @@ use std::collections::BTreeSet;
 use std::io::Read;
 use std::path::Path;
 
-use common::{cohesion, dir};
+use common::dir;
 use serde_json::Value;
 
 fn run(args: &[&str]) {
-    let out = cohesion(args);
-    assert!(
-        out.status.success(),
-        "cohesion {args:?} failed: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    common::run_ok(args);
 }
 
 fn read_json(path: &Path) -> Value {

@@ -8,16 +8,10 @@ mod common;
 
 use std::path::{Path, PathBuf};
 
-use common::{cohesion, dir};
+use common::dir;
 
-/// Runs `cohesion args` and asserts success.
 fn run(args: &[&str]) {
-    let out = cohesion(args);
-    assert!(
-        out.status.success(),
-        "cohesion {args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    common::run_ok(args);
 }
 
 /// The value of attribute `name` of element text `el`.

@@ -18,6 +18,8 @@
 //! symmetry), each expected value is the value docs/classifier.md states: a
 //! regression value, computed by this code.
 
+mod common;
+
 use cohesion_model::{Kernel3d, ModelKind, PairParameters};
 use cohesion_studies::Silent;
 use cohesion_studies::classify::{
@@ -25,23 +27,9 @@ use cohesion_studies::classify::{
 };
 use cohesion_studies::sweep::{Axis, Discard, PlanarGrid, SweepOptions, sweep_planar};
 
-/// `x` rounded to the decimals of `shown` is `shown` (the digits the doc prints).
+/// `x` rounded to the decimals of `shown` is `shown` (the digits docs/classifier.md prints).
 fn shown(what: &str, x: f64, shown: &str) {
-    let decimals = shown.split('.').nth(1).map_or(0, str::len);
-    let got = format!("{x:.decimals$}");
-    let got = if got
-        .trim_start_matches('-')
-        .chars()
-        .all(|c| c == '0' || c == '.')
-    {
-        got.trim_start_matches('-').to_string()
-    } else {
-        got
-    };
-    assert_eq!(
-        got, shown,
-        "{what}: computed {x:e}, docs/classifier.md shows {shown}"
-    );
+    common::shown_in("docs/classifier.md", what, x, shown);
 }
 
 fn faster_2() -> ClassifyOptions {

@@ -40,23 +40,9 @@ use cohesion_studies::ring_pair;
 use cohesion_studies::school::milling::solve;
 use cohesion_studies::simulate::{Initial, Outcome, RunOptions, simulate};
 
-/// `x` rounded to the decimals of `shown` is `shown` (the digits the doc prints).
+/// `x` rounded to the decimals of `shown` is `shown` (the digits docs/model.md prints).
 fn shown(what: &str, x: f64, shown: &str) {
-    let decimals = shown.split('.').nth(1).map_or(0, str::len);
-    let got = format!("{x:.decimals$}");
-    let got = if got
-        .trim_start_matches('-')
-        .chars()
-        .all(|c| c == '0' || c == '.')
-    {
-        got.trim_start_matches('-').to_string()
-    } else {
-        got
-    };
-    assert_eq!(
-        got, shown,
-        "{what}: computed {x:e}, docs/model.md shows {shown}"
-    );
+    common::shown_in("docs/model.md", what, x, shown);
 }
 
 /// Eigenvalues of a 3 × 3 Jacobian (column-major) with a zero eigenvalue and zero

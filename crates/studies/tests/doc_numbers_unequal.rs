@@ -23,23 +23,9 @@ use cohesion_studies::orbit::{CycleReport, CycleStability, RefineOptions, refine
 use cohesion_studies::pair::persistence::persistence;
 use cohesion_studies::pair::{PairParameter, PersistenceOptions};
 
-/// `x` rounded to the decimals of `shown` is `shown` (the digits the doc prints).
+/// `x` rounded to the decimals of `shown` is `shown` (the digits docs/unequal.md prints).
 fn shown(what: &str, x: f64, shown: &str) {
-    let decimals = shown.split('.').nth(1).map_or(0, str::len);
-    let got = format!("{x:.decimals$}");
-    let got = if got
-        .trim_start_matches('-')
-        .chars()
-        .all(|c| c == '0' || c == '.')
-    {
-        got.trim_start_matches('-').to_string()
-    } else {
-        got
-    };
-    assert_eq!(
-        got, shown,
-        "{what}: computed {x:e}, docs/unequal.md shows {shown}"
-    );
+    common::shown_in("docs/unequal.md", what, x, shown);
 }
 
 #[test]

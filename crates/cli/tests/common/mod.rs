@@ -33,6 +33,16 @@ pub fn cohesion(args: &[&str]) -> std::process::Output {
         .unwrap()
 }
 
+/// Runs `cohesion args` and asserts success (the error on stderr in the message).
+pub fn run_ok(args: &[&str]) {
+    let out = cohesion(args);
+    assert!(
+        out.status.success(),
+        "cohesion {args:?} failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
 /// Runs `cohesion args`, asserts success, and returns the one JSON document it
 /// printed on stdout.
 pub fn json(args: &[&str]) -> Value {

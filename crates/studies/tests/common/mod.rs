@@ -38,3 +38,20 @@ pub fn bisect(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
     }
     0.5 * (a + b)
 }
+
+/// `x` rounded to the decimals of `shown` is `shown`, the digits that `doc` prints
+/// (a negative zero reads as 0).
+pub fn shown_in(doc: &str, what: &str, x: f64, shown: &str) {
+    let decimals = shown.split('.').nth(1).map_or(0, str::len);
+    let got = format!("{x:.decimals$}");
+    let zero = got
+        .trim_start_matches('-')
+        .chars()
+        .all(|c| c == '0' || c == '.');
+    let got = if zero {
+        got.trim_start_matches('-').to_string()
+    } else {
+        got
+    };
+    assert_eq!(got, shown, "{what}: computed {x:e}, {doc} shows {shown}");
+}
