@@ -3,7 +3,7 @@
 //! writes for the same figure; the index and the summary name the files that exist;
 //! the folder stays small. The checks run on `demo --quick` (about 3 s; its figures
 //! are those of `figure all --quick`); the 15 MB bound is about the full demo
-//! (about 15 s), checked by the test at the end.
+//! (about 13 s), checked by the test at the end.
 
 mod common;
 

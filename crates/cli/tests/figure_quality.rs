@@ -163,7 +163,37 @@ fn every_figure_is_drawn_as_a_journal_would_print_it() {
         }
     }
     assert!(report.is_empty(), "{}", report.join("\n"));
+    // The phase diagrams (planar and by Δθ slices) name every class they contain.
+    for id in ["9", "13", "14", "16", "17"] {
+        let (csv, svg) = (
+            d.join(format!("fig{id}.csv")),
+            d.join(format!("fig{id}.svg")),
+        );
+        assert!(classes_in_legend(&csv, &svg) >= 2, "fig{id}");
+    }
     let _ = std::fs::remove_dir_all(&d);
+}
+
+/// Every class in the `class` column of `csv` is named, in words, in the legend of
+/// `svg`; the number of classes.
+fn classes_in_legend(csv: &Path, svg: &Path) -> usize {
+    let svg = std::fs::read_to_string(svg).unwrap();
+    let csv = std::fs::read_to_string(csv).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = header.iter().position(|h| *h == "class").unwrap();
+    let classes: std::collections::BTreeSet<&str> =
+        lines.map(|l| l.split(',').nth(col).unwrap()).collect();
+    let legend = &svg[svg.find("class=\"legend\"").expect("a legend")..];
+    let legend = &legend[..legend.find("</g>").unwrap()];
+    for c in &classes {
+        // The legend names a class in words: `complex-braid` as "complex braid".
+        assert!(
+            legend.contains(&c.replace('-', " ")),
+            "class {c} not in the legend"
+        );
+    }
+    classes.len()
 }
 
 #[test]
@@ -172,22 +202,7 @@ fn a_full_resolution_phase_diagram_is_small_and_names_its_classes() {
     run(&["figure", "9", "--out", d.to_str().unwrap()]);
     let svg = std::fs::read_to_string(d.join("fig9.svg")).unwrap();
     assert!(svg.len() < 300_000, "fig9.svg is {} bytes", svg.len());
-    let csv = std::fs::read_to_string(d.join("fig9.csv")).unwrap();
-    let mut lines = csv.lines();
-    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
-    let col = header.iter().position(|h| *h == "class").unwrap();
-    let classes: std::collections::BTreeSet<&str> =
-        lines.map(|l| l.split(',').nth(col).unwrap()).collect();
-    assert!(classes.len() >= 4, "{classes:?}");
-    let legend = &svg[svg.find("class=\"legend\"").expect("a legend")..];
-    let legend = &legend[..legend.find("</g>").unwrap()];
-    for c in classes {
-        // The legend names a class in words: `complex-braid` as "complex braid".
-        assert!(
-            legend.contains(&c.replace('-', " ")),
-            "class {c} not in the legend"
-        );
-    }
+    assert!(classes_in_legend(&d.join("fig9.csv"), &d.join("fig9.svg")) >= 4);
     assert!(problems(&d.join("fig9.svg")).is_empty());
     let _ = std::fs::remove_dir_all(&d);
 }

@@ -176,7 +176,12 @@ fn the_collision_jumps_to_an_earlier_pass_above_its_distance() {
     while start > 0 && d[start - 1] > d[start] {
         start -= 1;
     }
-    let i = (1..start).min_by(|&p, &q| d[p].total_cmp(&d[q])).unwrap();
+    // The first close pass: the first local minimum of the distance. (By the M∘R
+    // symmetry a second pass at t ≈ 1.80 reaches the same distance; which of their
+    // samples is lower is chance, and the classifier meets the first one.)
+    let i = (1..start)
+        .find(|&k| d[k] < d[k - 1] && d[k] <= d[k + 1])
+        .expect("a close pass before the final approach");
     let (y0, y1, y2) = (d[i - 1], d[i], d[i + 1]);
     let h = samples[i + 1].t - samples[i].t;
     let curv = y0 - 2.0 * y1 + y2;

@@ -87,13 +87,15 @@ fn arrangements_have_the_stated_sizes() {
 /// relative size (ℓ/r)^{p+1} ≤ θ³ (J. K. Salmon, PhD thesis, Caltech 1991, ch. 3).
 /// In a statistically homogeneous school the mean neglected moment of a cell vanishes
 /// (a cube's second moment is isotropic), so only the fluctuations of its contents
-/// are left, and they add incoherently over the ~θ⁻³ cells accepted per level: the
-/// RMS error falls like θ^{p+1+1/2} = θ^3.5, a factor 2^3.5 ≈ 11.3 per halving of θ
+/// are left, and they add incoherently over the ~θ⁻³ cells accepted per level: by
+/// this heuristic argument (ours, not Salmon's result) the RMS error falls like
+/// θ^{p+1+1/2} = θ^3.5, a factor 2^3.5 ≈ 11.3 per halving of θ
 /// (dipole cells, p = 1, would give 2^2.5 ≈ 5.7). The assertion is that bound at two
 /// halvings, 0.8 → 0.4 → 0.2 (θ = 0.1 opens every cell of this school: no error).
-/// It fails for dipole cells: with the quadrupole terms removed from
-/// `Tree::velocity` the ratios are 9.1 and 15.7 (measured once, not an expectation),
-/// against 16.8 and 35.9 with them.
+/// It fails for dipole cells, but only by the first ratio: with the quadrupole terms
+/// removed from `Tree::velocity` the ratios are 9.1 and 15.7 (measured once, not an
+/// expectation), against 16.8 and 35.9 with them; the bound is a heuristic
+/// separation of the two, not a sharp one.
 #[test]
 fn tree_sum_converges_to_the_direct_sum() {
     use cohesion_model::tree::TreeSwimmers;

@@ -178,7 +178,11 @@ pub fn draw(area: &DrawingArea<SVGBackend<'_>, Shift>, p: &Panel) -> Result<Stri
     let (mut xr, mut yr) = bounds(all.chain(std::iter::once(&glyph_points[..])), log);
     (xr, yr) = (widen(xr, log), widen(yr, log));
     match axes {
-        Axes::Window(x, y) => (xr, yr) = (x, y),
+        // A window in either order; a degenerate or non-finite one is widened.
+        Axes::Window(x, y) => {
+            let sorted = |r: (f64, f64)| (r.0.min(r.1), r.0.max(r.1));
+            (xr, yr) = (widen(sorted(x), false), widen(sorted(y), false));
+        }
         Axes::Linear(false) => (xr, yr) = clear_of_frame(series, xr, yr),
         _ => {}
     }

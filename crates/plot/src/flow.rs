@@ -35,7 +35,7 @@ fn streamline_title(model: ModelKind, plane: Plane) -> String {
 }
 
 /// The streamlines in their square window, with the singular points marked (source
-/// vermillion, sink blue, ring cores black).
+/// red, sink blue, ring cores black).
 pub fn streamlines(s: &Streamlines) -> Result<String> {
     let l = s.extent;
     let (xl, yl) = match s.plane {

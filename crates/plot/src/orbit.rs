@@ -54,7 +54,8 @@ pub fn family(model: ModelKind, family: &Family, orbits: &[SampledOrbit]) -> Res
     };
     let (mut xy, mut xt) = (Vec::new(), Vec::new());
     for o in orbits {
-        let colour = ramp_colour(along(members[o.index.min(members.len() - 1)].u));
+        let u = members.get(o.index).map_or(u0, |m| m.u);
+        let colour = ramp_colour(along(u));
         let line = |f: &dyn Fn(&[f64; 3]) -> (f64, f64)| Series {
             name: String::new(),
             points: o.points.iter().map(f).collect(),

@@ -34,7 +34,9 @@ pub fn by_stability(
 ) -> Vec<Series> {
     let (mut named_stable, mut named_unstable) = (false, false);
     let mut out = Vec::new();
-    for (s, run) in runs(stable) {
+    // Points without a stability (a shorter `stable`) are left out.
+    let n = points.len().min(stable.len());
+    for (s, run) in runs(&stable[..n]) {
         let named = if s {
             &mut named_stable
         } else {

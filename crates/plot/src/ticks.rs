@@ -88,9 +88,13 @@ pub fn number(v: f64, sig: usize) -> String {
     if !v.is_finite() || v == 0.0 {
         return if v == 0.0 { "0".into() } else { v.to_string() };
     }
-    let k = v.abs().log10().floor() as i64;
+    // The exponent of v once rounded to `sig` digits (9.99 → 10 at 2 digits).
+    let rounded: f64 = format!("{:.*e}", sig.saturating_sub(1), v)
+        .parse()
+        .unwrap_or(v);
+    let k = rounded.abs().log10().floor() as i64;
     if !(-4..6).contains(&k) {
-        let m = v / 10f64.powi(k as i32);
+        let m = rounded / 10f64.powi(k as i32);
         return format!("{}×10{}", trimmed(m, sig.saturating_sub(1)), superscript(k));
     }
     trimmed(v, (sig as i64 - 1 - k).max(0) as usize)
@@ -133,5 +137,6 @@ mod tests {
         assert_eq!(number(0.022137, 3), "0.0221");
         assert_eq!(number(-std::f64::consts::PI, 4), "−3.142");
         assert_eq!(number(1.5e-7, 2), "1.5×10⁻⁷");
+        assert_eq!(number(9.996e6, 3), "1×10⁷");
     }
 }

@@ -160,3 +160,19 @@ fn tick_labels_have_no_pointless_decimals() {
     assert!(texts.iter().any(|t| *t == "1" || *t == "2"), "{texts:?}");
     assert!(!texts.iter().any(|t| t.ends_with(".0")), "{texts:?}");
 }
+
+#[test]
+fn a_degenerate_or_reversed_window_draws_finite_coordinates() {
+    let s = [series("c", curve(20, |x| x.cos()), false, false)];
+    for w in [
+        ((1.0, 1.0), (0.0, 0.0)),
+        ((1.0, -1.0), (2.0, -2.0)),
+        ((f64::NAN, 1.0), (0.0, 1.0)),
+    ] {
+        let svg = line_chart("w", ("x", "y"), &s, Axes::Window(w.0, w.1), (600, 500)).unwrap();
+        assert!(!svg.contains("NaN") && !svg.contains("inf"), "{w:?}");
+        let area = elements(&svg, "rect", "class=\"plot-area\"");
+        assert_eq!(area.len(), 1, "{w:?}");
+        assert!(attr(area[0], "width") > 0.0 && attr(area[0], "height") > 0.0);
+    }
+}

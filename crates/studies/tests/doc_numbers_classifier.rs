@@ -11,8 +11,9 @@
 //! `the_mirror_and_the_time_reversal_survive_the_exchange_does_not`), the Hopf normal form's period 2π and closure to
 //! 1e-6 (`unequal_classifier.rs`, `a_limit_cycle_is_found_and_closes`), the drift
 //! map's 1e-8 (`classify/planar/evidence.rs`,
-//! `the_drift_maps_the_first_period_onto_the_second`), and the section "Outcomes that
-//! depend on a threshold" (`crates/cli/tests/threshold.rs`).
+//! `the_drift_maps_the_first_period_onto_the_second`), and the laws of the section
+//! "Outcomes that depend on a threshold" (`crates/cli/tests/threshold.rs`; its digits
+//! are labelled there as measurements).
 //!
 //! Unless a comment names an independent source (the paper, a closed form, a
 //! symmetry), each expected value is the value docs/classifier.md states: a

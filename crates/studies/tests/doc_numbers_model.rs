@@ -123,7 +123,9 @@ fn locus_branch_point_and_slopes() {
             },
         )
         .unwrap();
+        assert_eq!(b.branches.len(), 4, "{model}: four branches");
         if let Some(y) = y_star {
+            assert_eq!(b.branch_points.len(), 2, "{model}: two branch points");
             for bp in &b.branch_points {
                 shown("branch point y*", bp[1].abs(), y);
             }
@@ -243,6 +245,12 @@ fn ring_equilibria_locus_and_orbit() {
         },
     )
     .unwrap();
+    assert_eq!(
+        b.axis_crossings.len(),
+        2,
+        "the ring locus crosses Δy = 0 twice"
+    );
+    assert_eq!(b.branches.len(), 4, "four ring branches");
     for c in &b.axis_crossings {
         shown("ring axis crossing", c[0].abs(), "0.974940");
         let m2 = mu_squared(&jac(&ring, [c[0], 0.0, 0.0]));
@@ -281,7 +289,8 @@ fn ring_equilibria_locus_and_orbit() {
         &RefineOptions::default(),
     )
     .unwrap();
-    shown("ring orbit period", r.period, "13.182645762");
+    // Seven decimals: the refinement's accuracy is about 10⁻⁹.
+    shown("ring orbit period", r.period, "13.1826458");
     for z in &r.multipliers {
         assert!((z[0] - 1.0).hypot(z[1]) < 4e-6, "{:?}", r.multipliers);
     }
@@ -355,7 +364,8 @@ fn milling_rings() {
     assert_eq!(neutral, [18, 37, 87]);
     let worst = neutral.iter().map(|&n| growth(n).abs()).fold(0.0, f64::max);
     assert!(worst < 1e-8, "{worst:e}");
-    assert_eq!(t.rows.len() - neutral.len(), 95, "unstable ring sizes");
+    let unstable = t.rows.iter().filter(|m| growth(m.n) > 1e-8).count();
+    assert_eq!(unstable, 95, "unstable ring sizes");
     // Small growth at N = 56, 68, 99: 0.018–0.039; the others of N = 60–95 in
     // 0.066–0.249.
     let small = [56, 68, 99].map(growth);
@@ -445,8 +455,12 @@ fn caption_runs() {
         &[0.5, 1.0, 0.0],
         c.crossings[1] - c.crossings[0],
     );
-    shown("8d return Δx", x[0], "-0.5");
-    shown("8d return Δy", x[1], "1.0");
+    // The reversor maps the start to (−0.5, 1, 0) exactly: to the accuracy of the
+    // return time, not only to the digit the doc shows.
+    assert!(
+        (x[0] + 0.5).abs() < 1e-6 && (x[1] - 1.0).abs() < 1e-6,
+        "{x:?}"
+    );
     assert!(x[2].abs() < 1e-6, "{x:?}");
     let e = planar([0.5, 1.0, std::f64::consts::PI / 3.0]);
     assert_eq!(e.outcome(), Outcome::Collision);

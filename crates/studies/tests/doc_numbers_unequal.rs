@@ -60,23 +60,33 @@ fn persistent_points() {
         let r = persistence(model, parameter, &PersistenceOptions::default()).unwrap();
         let what = format!("{model} {parameter:?}");
         assert_eq!(r.points.len(), count, "{what}: {:?}", r.points);
+        // A table entry "0" is an in-line point: Δx = 0 to round-off (by symmetry).
+        let matches = |w: &[&str; 2], x: f64, y: f64| {
+            let d = w[1].split('.').nth(1).map_or(0, str::len);
+            let fx = match w[0] == "0" {
+                true => x < 1e-9,
+                false => format!("{x:.d$}") == w[0],
+            };
+            fx && format!("{y:.d$}") == w[1]
+        };
+        let mut hits = vec![false; want.len()];
         for p in &r.points {
             assert!(p.state[2].abs() < 1e-12, "{what}: Δθ = 0");
             let (x, y) = (p.state[0].abs(), p.state[1].abs());
-            let hit = want.iter().any(|w| {
-                let d = w[1].split('.').nth(1).map_or(0, str::len);
-                let fx = if w[0] == "0" {
-                    format!("{:.0}", x)
-                } else {
-                    format!("{x:.d$}")
-                };
-                fx == w[0] && format!("{y:.d$}") == w[1]
-            });
-            assert!(hit, "{what}: ({x}, {y}) is not in the table {want:?}");
+            let k = want.iter().position(|w| matches(w, x, y));
+            assert!(
+                k.is_some(),
+                "{what}: ({x}, {y}) is not in the table {want:?}"
+            );
+            hits[k.unwrap_or(0)] = true;
             for e in &p.perturbed {
                 assert_eq!(e.stability, "saddle", "{what}: {e:?}");
             }
         }
+        assert!(
+            hits.iter().all(|h| *h),
+            "{what}: a row of the table is not found"
+        );
     }
     // √2 in 2D is the closed form of A(D) = 2 (the doc's hand balance).
     let d = common::bisect(|d| 1.0 / (d - 1.0) - 1.0 / (d + 1.0) - 2.0, 1.01, 3.0);
@@ -295,7 +305,8 @@ fn the_cycles_table() {
     )
     .unwrap();
     assert_eq!(c.stability, CycleStability::Attracting);
-    shown("console example period", c.period, "1.487906199286");
+    // Ten decimals: the refined period moves by a few 10⁻¹¹ with the start.
+    shown("console example period", c.period, "1.4879061993");
 }
 
 #[test]
