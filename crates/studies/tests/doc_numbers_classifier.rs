@@ -78,24 +78,9 @@ fn the_braid_of_fig8c_crosses_its_partner_ten_times() {
     assert_eq!(c.mutual_crossings, Some(10), "{c:?}");
 }
 
-/// The boundary Δx(Δy) of identical swimmers from the paper's equation (13), solved by
-/// bisection (as `phase_classes.rs` does).
-fn paper_boundary_dx(dy: f64) -> f64 {
-    let h = |dx: f64| {
-        let p = |a: f64| (dx * dx + a * a).powf(1.5);
-        2.0 / p(dy) - 1.0 / p(dy - 1.0) - 1.0 / p(dy + 1.0)
-    };
-    let (mut a, mut b) = (1e-3, 10.0 * dy);
-    for _ in 0..200 {
-        let m = 0.5 * (a + b);
-        if h(m) < 0.0 { a = m } else { b = m }
-    }
-    a
-}
-
 #[test]
 fn the_period_ten_percent_inside_the_boundary_at_dy_8() {
-    let q = [0.9 * paper_boundary_dx(8.0), 8.0, 0.0];
+    let q = [0.9 * common::paper_boundary_dx(8.0), 8.0, 0.0];
     // The default t-max does not reach the second return (`phase_classes.rs`).
     let long = ClassifyOptions {
         t_max: 20_000.0,

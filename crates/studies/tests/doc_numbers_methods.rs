@@ -59,17 +59,6 @@ fn in_line_type_changes() {
     shown("2D in-line branch point", y2, "1.272019649514");
 }
 
-/// The in-line balance v₂ = v₁ of swimmer 2 (speed u, length l, kernel r/|r|^p)
-/// directly ahead at separation d: dΔ/dt = u − 1 + ½[w₁(f₂) + w₁(b₂)] − ½[w₂(f₁) +
-/// w₂(b₁)] (docs/model.md, "In-line pair").
-fn inline_rate(p: i32, u: f64, l: f64, d: f64) -> f64 {
-    let k = |r: f64| r.signum() / r.abs().powi(p - 1);
-    let s = u * l.powi(p - 1);
-    let w1 = |x: f64| k(x - 0.5) - k(x + 0.5);
-    let w2 = |x: f64| s * (k(x - d - l / 2.0) - k(x - d + l / 2.0));
-    u - 1.0 + 0.5 * (w1(d + l / 2.0) + w1(d - l / 2.0)) - 0.5 * (w2(0.5) + w2(-0.5))
-}
-
 fn field_norm<K: Kernel>(p: PairParameters, q: [f64; 3]) -> f64 {
     PlanarPair::<K>::with_parameters(p)
         .field(&q)
@@ -82,7 +71,7 @@ fn field_norm<K: Kernel>(p: PairParameters, q: [f64; 3]) -> f64 {
 fn unequal_in_line_and_facing_pairs() {
     let p = PairParameters::new(1.1, 1.3).unwrap();
     // The hand balance (an independent formula) and the field vanish together.
-    let d = common::bisect(|d| inline_rate(3, 1.1, 1.3, d), 1.3, 6.0);
+    let d = common::bisect(|d| common::inline_rate(3, 1.1, 1.3, d), 1.3, 6.0);
     shown("u = 1.1, λ = 1.3: in-line", d, "3.252834062767");
     assert!(field_norm::<Kernel3d>(p, [0.0, d, 0.0]) < 1e-12);
     // The facing pair: on the co-linear line with Δθ = π only F_y can be non-zero.

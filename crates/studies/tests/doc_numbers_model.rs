@@ -136,18 +136,6 @@ fn locus_branch_point_and_slopes() {
     }
 }
 
-/// The in-line balance of swimmer 2 (speed u, length l) ahead of swimmer 1 at
-/// separation D: the derivation of `crates/model/tests/unequal_pair.rs`, written
-/// from the doc's formula dΔ/dt = U − 1 + ½[w₁(f₂) + w₁(b₂)] − ½[w₂(f₁) + w₂(b₁)].
-fn inline_rate(p: i32, u: f64, l: f64, d: f64) -> f64 {
-    let k = |r: f64| r.signum() / r.abs().powi(p - 1);
-    let s = u * l.powi(p - 1);
-    // Swimmer 1: source at +1/2, sink at −1/2; swimmer 2 centred at d.
-    let w1 = |x: f64| k(x - 0.5) - k(x + 0.5);
-    let w2 = |x: f64| s * (k(x - d - l / 2.0) - k(x - d + l / 2.0));
-    u - 1.0 + 0.5 * (w1(d + l / 2.0) + w1(d - l / 2.0)) - 0.5 * (w2(0.5) + w2(-0.5))
-}
-
 #[test]
 fn in_line_balances_of_unequal_swimmers() {
     // ℓ = 1, any U: the root of (D² − 1)² = 2D (3D); the model's field vanishes there.
@@ -155,7 +143,7 @@ fn in_line_balances_of_unequal_swimmers() {
     shown("3D in-line D", d3, "1.68377");
     shown("3D in-line D (full)", d3, "1.683771564566");
     for (p, want) in [(3, "1.922924876532"), (2, "1.648972093303")] {
-        let d = common::bisect(|d| inline_rate(p, 0.7, 0.7, d), 1.0, 5.0);
+        let d = common::bisect(|d| common::inline_rate(p, 0.7, 0.7, d), 1.0, 5.0);
         shown(&format!("p = {p}: Δ* at U = ℓ = 0.7"), d, want);
         // The field of the unequal pair vanishes there too.
         let pp = cohesion_model::PairParameters::new(0.7, 0.7).unwrap();

@@ -7,6 +7,8 @@
 //! reflects across Δy = 0, and orbits from Δθ = 0 are R-symmetric so forward and
 //! backward classes agree); the boundary equation (13), solved by bisection here.
 
+mod common;
+
 use cohesion_model::Kernel3d;
 use cohesion_studies::classify::{ClassifyOptions, classify};
 
@@ -80,19 +82,6 @@ fn colinear_configurations_follow() {
     }
 }
 
-fn paper_boundary_dx(dy: f64) -> f64 {
-    let h = |dx: f64| {
-        let p = |a: f64| (dx * dx + a * a).powf(1.5);
-        2.0 / p(dy) - 1.0 / p(dy - 1.0) - 1.0 / p(dy + 1.0)
-    };
-    let (mut a, mut b) = (1e-3, 10.0 * dy);
-    for _ in 0..200 {
-        let m = 0.5 * (a + b);
-        if h(m) < 0.0 { a = m } else { b = m }
-    }
-    a
-}
-
 #[test]
 fn just_inside_the_boundary_is_cohesive_and_just_outside_diverges() {
     // Near the boundary the period grows without bound (the orbits pass near the
@@ -103,11 +92,11 @@ fn just_inside_the_boundary_is_cohesive_and_just_outside_diverges() {
         ..ClassifyOptions::default()
     };
     assert_eq!(
-        class([0.9 * paper_boundary_dx(8.0), 8.0, 0.0]),
+        class([0.9 * common::paper_boundary_dx(8.0), 8.0, 0.0]),
         "undetermined"
     );
     for dy in [4.0, 8.0] {
-        let dx = paper_boundary_dx(dy);
+        let dx = common::paper_boundary_dx(dy);
         let inside = classify::<Kernel3d>([0.9 * dx, dy, 0.0], &long)
             .unwrap()
             .class;

@@ -55,3 +55,26 @@ pub fn shown_in(doc: &str, what: &str, x: f64, shown: &str) {
     };
     assert_eq!(got, shown, "{what}: computed {x:e}, {doc} shows {shown}");
 }
+
+/// The boundary Δx(Δy) of identical swimmers from the paper's equation (13),
+/// 2/|(Δx, Δy)|³ = 1/|(Δx, Δy − 1)|³ + 1/|(Δx, Δy + 1)|³, solved by bisection.
+pub fn paper_boundary_dx(dy: f64) -> f64 {
+    let h = |dx: f64| {
+        let p = |a: f64| (dx * dx + a * a).powf(1.5);
+        2.0 / p(dy) - 1.0 / p(dy - 1.0) - 1.0 / p(dy + 1.0)
+    };
+    bisect(h, 1e-3, 10.0 * dy)
+}
+
+/// The in-line balance v₂ − v₁ of swimmer 2 (speed u, length l, kernel r/|r|^p)
+/// directly ahead of swimmer 1 at separation d: dΔ/dt = u − 1 + ½[w₁(f₂) + w₁(b₂)] −
+/// ½[w₂(f₁) + w₂(b₁)] (docs/model.md, "In-line pair"; the derivation of
+/// `crates/model/tests/unequal_pair.rs`).
+pub fn inline_rate(p: i32, u: f64, l: f64, d: f64) -> f64 {
+    let k = |r: f64| r.signum() / r.abs().powi(p - 1);
+    let s = u * l.powi(p - 1);
+    // Swimmer 1: source at +1/2, sink at −1/2; swimmer 2 centred at d.
+    let w1 = |x: f64| k(x - 0.5) - k(x + 0.5);
+    let w2 = |x: f64| s * (k(x - d - l / 2.0) - k(x - d + l / 2.0));
+    u - 1.0 + 0.5 * (w1(d + l / 2.0) + w1(d - l / 2.0)) - 0.5 * (w2(0.5) + w2(-0.5))
+}
