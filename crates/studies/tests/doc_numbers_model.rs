@@ -39,6 +39,7 @@ use cohesion_studies::pair::equilibria::{find, find_pair};
 use cohesion_studies::ring_pair;
 use cohesion_studies::school::milling::solve;
 use cohesion_studies::simulate::{Initial, Outcome, RunOptions, simulate};
+use cohesion_studies::sweep::ClassCounts;
 
 /// `x` rounded to the decimals of `shown` is `shown` (the digits docs/model.md prints).
 fn shown(what: &str, x: f64, shown: &str) {
@@ -562,12 +563,8 @@ fn nonplanar_slice_fractions() {
         &Discard,
     )
     .unwrap();
-    let mut counts = std::collections::BTreeMap::new();
-    for it in &r.items {
-        let c = it.result.as_ref().unwrap().class.as_str().to_string();
-        *counts.entry(c).or_insert(0usize) += 1;
-    }
-    let frac = |c: &str| *counts.get(c).unwrap_or(&0) as f64 / p.len() as f64;
+    let counts = classified(&r.items);
+    let frac = |c: &str| fraction(&counts, c);
     for (c, w) in [
         ("divergence", "0.489"),
         ("relative-periodic", "0.365"),
@@ -580,7 +577,27 @@ fn nonplanar_slice_fractions() {
     ] {
         shown(&format!("slice fraction {c}"), frac(c), w);
     }
-    assert_eq!(counts.len(), 8, "{counts:?}");
+    assert_eq!(counts.classes.len(), 8, "{counts:?}");
+}
+
+/// The class counts of a sweep ([`ClassCounts::of`]), every point classified.
+fn classified<P, R: cohesion_studies::sweep::Classified>(
+    items: &[cohesion_studies::sweep::SweepItem<P, R>],
+) -> ClassCounts {
+    let counts = ClassCounts::of(items);
+    assert_eq!(counts.failed, 0, "{counts:?}");
+    counts
+}
+
+/// The fraction of the points in the class named `name` (its CSV token).
+fn fraction(counts: &ClassCounts, name: &str) -> f64 {
+    let n: usize = counts
+        .classes
+        .iter()
+        .filter(|(c, _)| c.as_str() == name)
+        .map(|(_, n)| n)
+        .sum();
+    n as f64 / counts.total as f64
 }
 
 #[test]
@@ -604,13 +621,8 @@ fn ring_diagram_fractions() {
             &Discard,
         )
         .unwrap();
-        let mut counts = std::collections::BTreeMap::new();
-        for it in &r.items {
-            let c = it.result.as_ref().unwrap().class.as_str().to_string();
-            *counts.entry(c).or_insert(0usize) += 1;
-        }
-        let n = p.len() as f64;
-        move |c: &str| *counts.get(c).unwrap_or(&0) as f64 / n
+        let counts = classified(&r.items);
+        move |c: &str| fraction(&counts, c)
     };
     let ring = fractions(ModelKind::Ring);
     for (c, w) in [
