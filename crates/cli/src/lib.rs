@@ -22,6 +22,7 @@ pub mod figure;
 pub mod files;
 pub mod flags;
 pub mod heteroclinic;
+pub mod interrupt;
 pub mod json;
 pub mod limits;
 pub mod milling;

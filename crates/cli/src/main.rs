@@ -136,6 +136,9 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
+            let interrupted = e
+                .chain()
+                .any(|c| c.is::<cohesion_cli::interrupt::Interrupted>());
             // A study names the option at fault by its field name: say the flag, and
             // keep the context the command added ("figure 9: …").
             // A model error (a bad `dx`) is named as a study's would be.
@@ -157,7 +160,11 @@ fn main() -> ExitCode {
                 None => e,
             };
             eprintln!("error: {}", format!("{e:#}").replace('\n', " "));
-            ExitCode::from(2)
+            ExitCode::from(if interrupted {
+                cohesion_cli::interrupt::EXIT_CODE
+            } else {
+                2
+            })
         }
     }
 }
