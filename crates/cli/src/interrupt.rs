@@ -2,9 +2,11 @@
 //! school runs, ensembles): the first signal sets a flag that their progress
 //! observers report as cancelled (`cohesion_studies::Progress::cancelled`), so the
 //! run stops between items (a sweep) or chunks (a school), keeps what it finished
-//! for `--resume` and exits with code [`EXIT_CODE`]; a second signal ends the process
-//! at once. Slurm sends SIGTERM at a job's time limit, on `scancel` and on
-//! `scontrol requeue` (docs/cli.md, "Running on a Slurm cluster").
+//! for `--resume` and exits with code [`EXIT_CODE`]. A second SIGINT (Ctrl-C twice)
+//! ends the process at once; a second SIGTERM does not, since a job script may pass
+//! on the SIGTERM that Slurm has already sent to every process of the job (at the
+//! time limit, on `scancel`, on `scontrol requeue`), and Slurm follows it with
+//! SIGKILL if the process has not ended (docs/cli.md, "Running on a Slurm cluster").
 //!
 //! Commands that do not call [`install`] keep the default action of the signals.
 
@@ -27,18 +29,18 @@ pub fn requested() -> bool {
     FLAG.get().is_some_and(|f| f.load(Ordering::Relaxed))
 }
 
-/// Installs the handlers (idempotent): the first SIGTERM or SIGINT sets [`flag`],
-/// the second terminates the process (exit code 1).
+/// Installs the handlers (idempotent): SIGTERM and the first SIGINT set [`flag`],
+/// a second SIGINT terminates the process (exit code 1).
 pub fn install() {
     static ONCE: OnceLock<()> = OnceLock::new();
     ONCE.get_or_init(|| {
         let f = flag();
-        for sig in [signal_hook::consts::SIGTERM, signal_hook::consts::SIGINT] {
-            // The order matters: the shutdown condition is checked before the flag is
-            // set, so the first signal only sets it and the second exits.
-            let _ = signal_hook::flag::register_conditional_shutdown(sig, 1, f.clone());
-            let _ = signal_hook::flag::register(sig, f.clone());
-        }
+        use signal_hook::consts::{SIGINT, SIGTERM};
+        // The order matters: the shutdown condition is checked before the flag is set,
+        // so the first SIGINT only sets it and the second exits.
+        let _ = signal_hook::flag::register_conditional_shutdown(SIGINT, 1, f.clone());
+        let _ = signal_hook::flag::register(SIGINT, f.clone());
+        let _ = signal_hook::flag::register(SIGTERM, f);
     });
 }
 

@@ -41,6 +41,7 @@ pub mod sampling;
 pub mod school;
 pub mod schoolbench;
 pub mod simulate;
+pub mod slurm;
 pub mod speed;
 pub mod streamlines;
 pub mod sweep;

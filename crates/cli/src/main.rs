@@ -9,7 +9,7 @@ use clap::{Parser, Subcommand};
 
 use cohesion_cli::{
     bench, boundary, classify, continuation, demo, ensemble, equilibria, figure, heteroclinic,
-    milling, orbit, phase, report, school, simulate, speed, streamlines,
+    milling, orbit, phase, report, school, simulate, slurm, speed, streamlines,
 };
 
 /// Dynamics of hydrodynamically interacting inertial swimmers (Mabrouk & Floryan's
@@ -89,12 +89,15 @@ enum Command {
     Ensemble(Box<ensemble::EnsembleArgs>),
     /// Join the shard directories of an ensemble into one CSV with statistics.
     EnsembleMerge(ensemble::EnsembleMergeArgs),
+    /// Write (and with --submit, submit) a Slurm job array of a sweep or an ensemble
+    /// and the merge job after it.
+    Slurm(slurm::SlurmArgs),
     /// Run the demonstration: the paper's figures as SVG plots and CSV data.
     Demo(demo::DemoArgs),
 }
 
 fn main() -> ExitCode {
-    use clap::CommandFactory;
+    use clap::{CommandFactory, FromArgMatches};
     let known = |name: &str| -> Vec<String> {
         Cli::command()
             .find_subcommand(name)
@@ -116,8 +119,11 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
-    let cli = match Cli::try_parse_from(args) {
-        Ok(cli) => cli,
+    let parsed = Cli::command()
+        .try_get_matches_from(args)
+        .and_then(|m| Cli::from_arg_matches(&m).map(|cli| (cli, m)));
+    let (cli, matches) = match parsed {
+        Ok(parsed) => parsed,
         Err(e) if !e.use_stderr() => e.exit(), // --help, --version
         Err(e) => {
             eprintln!("{}", one_line(&e.render().to_string()));
@@ -131,6 +137,12 @@ fn main() -> ExitCode {
     // a school run or an ensemble keeps its files for --resume.
     let result = match &cli.command {
         Command::School(_) | Command::Ensemble(_) => dispatch(&cli.command),
+        Command::Slurm(a) => {
+            let sub = matches
+                .subcommand_matches("slurm")
+                .expect("the slurm command");
+            slurm::run(a, sub, cli.max_memory)
+        }
         other => cohesion_cli::files::transaction(|| dispatch(other)),
     };
     match result {
@@ -194,6 +206,7 @@ fn dispatch(command: &Command) -> anyhow::Result<()> {
         Command::Demo(a) => demo::run(a),
         Command::School(a) => school::run(a),
         Command::Ensemble(a) => ensemble::run(a),
+        Command::Slurm(_) => anyhow::bail!("cohesion slurm runs with its matches (main)"),
     }
 }
 

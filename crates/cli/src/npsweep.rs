@@ -107,3 +107,31 @@ pub fn run(
     }
     s.summary(&description, &outcome, plot)
 }
+
+/// The number of points of the slice `spec` of `model` with the sweep options `s`,
+/// after every check [`run`] makes before it computes (for `cohesion slurm`).
+pub fn plan(model: ModelKind, dtheta: f64, spec: &SliceSpec, s: &SweepArgs) -> Result<usize> {
+    if model != ModelKind::ThreeD {
+        bail!("--nonplanar needs --model 3d, got --model {model}");
+    }
+    if dtheta != 0.0 {
+        bail!("--dtheta is planar; a non-planar slice takes --dalpha and --dbeta (degrees)");
+    }
+    crate::pairflags::identical_only(&s.pair, "non-planar pairs (--nonplanar)")?;
+    s.options.options()?.validate()?;
+    cohesion_model::finite("dz", spec.dz)?;
+    let slice = NonPlanarSlice {
+        dx: parse_parameter("dx", spec.dx)?.1,
+        dy: parse_parameter("dy", spec.dy)?.1,
+        dz: spec.dz,
+        dalpha_deg: parse_parameter("dalpha_deg", spec.dalpha)?.1,
+        dbeta_deg: parse_parameter("dbeta_deg", spec.dbeta)?.1,
+    };
+    let varied = slice.varied_within(&crate::limits::budget())?;
+    let params = slice.parameters();
+    let count = |k: usize| match params[k] {
+        cohesion_studies::sweep::SliceParameter::Grid(axis) => axis.count,
+        cohesion_studies::sweep::SliceParameter::Value(_) => 1,
+    };
+    Ok(count(varied[0]) * count(varied[1]))
+}

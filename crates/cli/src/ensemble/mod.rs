@@ -131,3 +131,11 @@ pub fn run(a: &EnsembleArgs) -> Result<()> {
     }
     Ok(())
 }
+
+/// The number of members of the ensemble `a`, after the checks [`run`] makes
+/// before its first member (for `cohesion slurm`).
+pub fn plan(a: &EnsembleArgs) -> Result<usize> {
+    let list = list(a)?;
+    check_sizes(a, &list)?;
+    Ok(list.len())
+}
