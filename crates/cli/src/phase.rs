@@ -191,6 +191,7 @@ pub fn plot_diagram_with(
 
 /// `cohesion phase`.
 pub fn run_phase(a: &PhaseArgs) -> Result<()> {
+    crate::interrupt::install();
     if let Some(p) = &a.plot {
         crate::files::parent_exists("--plot", p)?;
     }
@@ -242,6 +243,7 @@ pub fn run_phase(a: &PhaseArgs) -> Result<()> {
 
 /// `cohesion volume`.
 pub fn run_volume(a: &VolumeArgs) -> Result<()> {
+    crate::interrupt::install();
     if let Some(p) = &a.plot {
         crate::files::parent_exists("--plot", p)?;
     }

@@ -3,7 +3,7 @@
 //! `COHESION_PROGRESS_SECONDS` seconds (default 60; 0 turns the lines off):
 //!
 //! ```text
-//! progress: 4100/10201 configurations (40.2 %), 1m 12s elapsed, about 1m 47s left
+//! progress: 4100/10201 configurations (40.2 %), 57.0/s, 1m 12s elapsed, about 1m 47s left
 //! ```
 
 use std::io::IsTerminal;
@@ -65,6 +65,7 @@ fn line(bar: &ProgressBar, what: &str, elapsed: Duration) -> String {
     if len > 0 {
         let share = (pos as f64 / len as f64).min(1.0);
         text += &format!(" ({:.1} %)", 100.0 * share);
+        text += &rate(pos, elapsed);
         text += &format!(", {} elapsed", clock(elapsed));
         if pos > 0 {
             let left = elapsed.as_secs_f64() * (1.0 - share) / share;
@@ -73,6 +74,7 @@ fn line(bar: &ProgressBar, what: &str, elapsed: Duration) -> String {
             }
         }
     } else {
+        text += &rate(pos, elapsed);
         text += &format!(", {} elapsed", clock(elapsed));
     }
     let message = bar.message();
@@ -80,6 +82,22 @@ fn line(bar: &ProgressBar, what: &str, elapsed: Duration) -> String {
         text += &format!(" [{message}]");
     }
     text
+}
+
+/// `, 57.0/s` (or `/min`, `/h` for slow runs: at least 0.1 of the unit), or nothing
+/// before any time has passed.
+fn rate(pos: u64, elapsed: Duration) -> String {
+    let seconds = elapsed.as_secs_f64();
+    if seconds <= 0.0 {
+        return String::new();
+    }
+    let per_second = pos as f64 / seconds;
+    let (value, unit) = [(1.0, "s"), (60.0, "min"), (3600.0, "h")]
+        .into_iter()
+        .map(|(k, unit)| (per_second * k, unit))
+        .find(|(v, _)| *v >= 0.1 || *v == 0.0)
+        .unwrap_or((per_second * 3600.0, "h"));
+    format!(", {value:.1}/{unit}")
 }
 
 /// `1h 02m 03s`, `2m 03s` or `3s`.
@@ -102,10 +120,11 @@ mod tests {
         bar.set_length(200);
         bar.set_position(50);
         let l = line(&bar, "points", Duration::from_secs(30));
-        // A quarter done in 30 s: three quarters left at the same rate take 90 s.
+        // A quarter done in 30 s (50 / 30 = 1.67 per second): three quarters left at
+        // the same rate take 90 s.
         assert_eq!(
             l,
-            "progress: 50/200 points (25.0 %), 30s elapsed, about 1m 30s left"
+            "progress: 50/200 points (25.0 %), 1.7/s, 30s elapsed, about 1m 30s left"
         );
         assert_eq!(clock(Duration::from_secs(3723)), "1h 02m 03s");
         // A position past the length (a last row beyond the estimate) is done.
@@ -113,7 +132,14 @@ mod tests {
         let l = line(&bar, "points", Duration::from_secs(30));
         assert_eq!(
             l,
-            "progress: 250/200 points (100.0 %), 30s elapsed, about 0s left"
+            "progress: 250/200 points (100.0 %), 8.3/s, 30s elapsed, about 0s left"
         );
+        // Slow runs count per minute, slower ones per hour: 3 in 1 h is 0.05/min.
+        bar.set_position(3);
+        let l = line(&bar, "rows", Duration::from_secs(3600));
+        assert!(l.contains(", 3.0/h, 1h 00m 00s elapsed"), "{l}");
+        bar.set_position(12);
+        let l = line(&bar, "rows", Duration::from_secs(600));
+        assert!(l.contains(", 1.2/min, 10m 00s elapsed"), "{l}");
     }
 }

@@ -68,8 +68,50 @@ fn check_sizes(a: &EnsembleArgs, list: &[Member]) -> Result<()> {
     Ok(())
 }
 
+/// Runs the members `mine` of an ensemble of `count` (the finished ones skipped):
+/// how many ran and how many were already done. A member stopped by a signal stops
+/// the ensemble with [`crate::interrupt::Interrupted`].
+fn run_members(a: &EnsembleArgs, mine: &[&Member], count: usize) -> Result<(usize, usize)> {
+    let root = &a.school.out;
+    let (mut done, mut ran) = (0, 0);
+    for m in mine {
+        let dir = member_dir(root, m.index);
+        if dir.join("summary.json").exists() && !a.school.force {
+            done += 1;
+            continue;
+        }
+        let mut s = member(a, m);
+        s.resume = dir.exists() && !a.school.force;
+        s.json = false;
+        eprintln!(
+            "ensemble: member {} of {count} (N = {}, seed {}){}",
+            m.index,
+            m.n,
+            m.seed,
+            if s.resume { ", resumed" } else { "" }
+        );
+        let r = crate::school::run(&s);
+        if let Err(e) = &r
+            && e.chain().any(|c| c.is::<crate::interrupt::Interrupted>())
+        {
+            let kept = format!(
+                "{} of {} member(s) of this shard finished, member {} kept up to its last checkpoint in {}",
+                done + ran,
+                mine.len(),
+                m.index,
+                dir.display()
+            );
+            return Err(crate::interrupt::Interrupted { kept }.into());
+        }
+        r.with_context(|| format!("member {} (N = {}, seed {})", m.index, m.n, m.seed))?;
+        ran += 1;
+    }
+    Ok((ran, done))
+}
+
 /// `cohesion ensemble`.
 pub fn run(a: &EnsembleArgs) -> Result<()> {
+    crate::interrupt::install();
     let list = list(a)?;
     check_sizes(a, &list)?;
     let root = &a.school.out;
@@ -91,34 +133,20 @@ pub fn run(a: &EnsembleArgs) -> Result<()> {
         crate::files::write_text(&spec_path, &(serde_json::to_string_pretty(&spec)? + "\n"))?;
     }
     let mine: Vec<&Member> = list.iter().filter(|m| in_shard(m.index, a.shard)).collect();
-    let (mut done, mut ran) = (0, 0);
-    for m in &mine {
-        let dir = member_dir(root, m.index);
-        if dir.join("summary.json").exists() && !a.school.force {
-            done += 1;
-            continue;
-        }
-        let mut s = member(a, m);
-        s.resume = dir.exists() && !a.school.force;
-        s.json = false;
+    let (ran, done) = run_members(a, &mine, list.len())?;
+    if ran == 0 && !a.school.force {
         eprintln!(
-            "ensemble: member {} of {} (N = {}, seed {}){}",
-            m.index,
-            list.len(),
-            m.n,
-            m.seed,
-            if s.resume { ", resumed" } else { "" }
+            "ensemble: all {} member(s) of this shard are already finished: nothing to do",
+            mine.len()
         );
-        crate::school::run(&s)
-            .with_context(|| format!("member {} (N = {}, seed {})", m.index, m.n, m.seed))?;
-        ran += 1;
+    } else {
+        eprintln!(
+            "ensemble: {} member(s) in this shard, {ran} run now, {done} already done; {} in all (wrote {})",
+            mine.len(),
+            list.len(),
+            root.display()
+        );
     }
-    eprintln!(
-        "ensemble: {} member(s) in this shard, {ran} run now, {done} already done; {} in all (wrote {})",
-        mine.len(),
-        list.len(),
-        root.display()
-    );
     if a.school.json {
         crate::json::print_json(&json!({
             "out": root,

@@ -74,4 +74,11 @@ impl Progress for Bar {
     fn finish(&self) {
         self.0.finish_and_clear();
     }
+    /// A stop asked by SIGTERM or SIGINT ([`crate::interrupt`]).
+    fn cancelled(&self) -> bool {
+        crate::interrupt::requested()
+    }
+    fn cancel_flag(&self) -> Option<std::sync::Arc<std::sync::atomic::AtomicBool>> {
+        Some(crate::interrupt::flag())
+    }
 }

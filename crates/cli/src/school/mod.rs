@@ -41,6 +41,7 @@ pub use files::{SummaryFile, peak_memory_kib};
 
 /// `cohesion school`.
 pub fn run(a: &SchoolArgs) -> Result<()> {
+    crate::interrupt::install();
     let options = a.options()?;
     let summary = run::run(a, &options)?;
     let file = SummaryFile {

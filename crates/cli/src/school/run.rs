@@ -134,11 +134,25 @@ pub(super) fn run(a: &SchoolArgs, options: &SchoolOptions) -> Result<SchoolSumma
         stop_at: a.stop_at,
         abort_at: a.abort_at,
         bar: &bar,
+        checkpoint_t: None,
     };
-    let end =
-        run_school(start, options, &mut sink, &Bar(bar.clone())).map_err(crate::flags::to_cli)?;
+    let end = match run_school(start, options, &mut sink, &Bar(bar.clone())) {
+        Err(StudyError::Cancelled { .. }) => return Err(interrupted(&a.out, sink.checkpoint_t)),
+        r => r.map_err(crate::flags::to_cli)?,
+    };
     plot(&a.out, &end.state, &end.subgroups, &end.summary, dim)?;
     Ok(end.summary)
+}
+
+/// The error of a run stopped by a signal, its last checkpoint at `t` (`None`: the
+/// one it resumed from, or none written).
+fn interrupted(out: &Path, t: Option<f64>) -> anyhow::Error {
+    let t = t.or_else(|| checkpoint::read(out).ok().flatten().map(|c| c.state.t));
+    let kept = match t {
+        Some(t) => format!("the run up to t = {t} in {}", out.display()),
+        None => format!("no checkpoint in {}", out.display()),
+    };
+    crate::interrupt::Interrupted { kept }.into()
 }
 
 /// The rows of `metrics.csv` (of this process and of the runs it resumed), read a

@@ -60,6 +60,8 @@ pub(super) struct Files<'a> {
     /// `--abort-at`: stop after the first row or collision at or beyond this time.
     pub(super) abort_at: Option<f64>,
     pub(super) bar: &'a indicatif::ProgressBar,
+    /// The time of the last checkpoint written by this process.
+    pub(super) checkpoint_t: Option<f64>,
 }
 
 impl Files<'_> {
@@ -106,6 +108,7 @@ impl SchoolSink for Files<'_> {
         };
         let text = serde_json::to_string(&c).map_err(|e| StudyError::Sink(e.to_string()))?;
         crate::files::write_text(&self.out.join("checkpoint.json"), &text).map_err(err)?;
+        self.checkpoint_t = Some(s.t);
         if self.stop_at.is_some_and(|t| s.t >= t - 1e-12) && s.t < self.t_end - 1e-12 {
             return Err(StudyError::Sink(format!(
                 "stopped at t = {} as asked (--stop-at); continue with --resume",

@@ -46,6 +46,8 @@ pub struct Outcome<P> {
     pub resumed: usize,
     /// Wall time of the computation, seconds.
     pub seconds: f64,
+    /// The output was already complete (`--resume`): nothing was computed or written.
+    pub already_complete: bool,
 }
 
 /// `<out>` + `ext`.

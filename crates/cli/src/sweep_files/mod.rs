@@ -15,9 +15,11 @@
 //!   merge` ([`merge()`]) joins the parts into the file a single run gives.
 
 mod bar;
+mod complete;
 mod files;
 mod merge;
 mod partial;
+mod parts;
 mod report;
 mod rows;
 
@@ -43,7 +45,9 @@ use cohesion_studies::{MotionClass, Progress, StudyError};
 /// CSV (rows by `row`, under `header`) and its sidecar. `compute` is the study's
 /// sweep, called with the options, the observer and the sink. The output must be a
 /// regular file's name (not `-`, a stream or a device); if the run fails, the files it created are removed (a fresh
-/// run's partial files too, except after `--stop-after`).
+/// run's partial files too, except after `--stop-after` or a signal, which fails
+/// with [`crate::interrupt::Interrupted`]). With `--resume`, an output that is
+/// already complete is returned as read, untouched.
 pub fn run<P, R, F>(
     spec: &SweepDescription,
     header: &str,
@@ -74,6 +78,11 @@ where
     };
     options.validate()?;
     cohesion_studies::at_least("points", points.len(), 1)?;
+    if r.resume
+        && let Some(done) = complete::already_complete(&r.out, header, spec, points, shard)
+    {
+        return Ok(done);
+    }
     let (partial, partial_spec) = (beside(&r.out, ".partial"), beside(&r.out, ".partial.json"));
     let spec_text = serde_json::to_string_pretty(&PartialSpec { spec, shard })?;
     let (mut rows, file) = partial::prepare(&r.out, r.resume, &spec_text, header)?;
@@ -84,6 +93,18 @@ where
     let result = compute(&options, &Bar::new("configurations"), &sink);
     let seconds = start.elapsed().as_secs_f64();
     drop(sink);
+    if let Err(StudyError::Cancelled { .. }) = &result {
+        // Stopped by a signal: the partial files are what --resume continues from.
+        crate::files::keep(&partial);
+        crate::files::keep(&partial_spec);
+        let done = partial::read_partial(&partial, header)
+            .keys()
+            .filter(|&&i| i < points.len() && shard.is_none_or(|s| s.contains(i)))
+            .count();
+        let total = complete::shard_size(points.len(), shard);
+        let kept = complete::kept(done, total, shard, &partial);
+        return Err(crate::interrupt::Interrupted { kept }.into());
+    }
     let result = result?;
     if result.remaining > 0 {
         // The partial files are what --resume continues from: they stay.
@@ -122,5 +143,6 @@ where
         classified: result.computed,
         resumed: result.skipped,
         seconds,
+        already_complete: false,
     })
 }

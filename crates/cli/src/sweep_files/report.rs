@@ -97,7 +97,11 @@ pub fn fractions_line(counts: &ClassCounts) -> String {
 }
 
 /// Prints where a sweep went, its speed and its class fractions (stderr).
+/// Nothing for an output that was already complete (said when found).
 pub fn report<P>(o: &Outcome<P>, out: &Path) {
+    if o.already_complete {
+        return;
+    }
     eprintln!(
         "wrote {}: {} points ({} computed, {} classified, in {:.2} s, {:.0} per second; {} resumed); fractions: {}",
         out.display(),

@@ -25,7 +25,9 @@ use crate::simulate::{ContactKind, Scheme};
 
 /// Runs a school from `start` to `options.t_end`, handing the metrics, collisions
 /// and snapshots to `sink` and one step of `progress` per `metrics_dt`. The progress
-/// observer may cancel between chunks (`StudyError::Cancelled`).
+/// observer may cancel between chunks (`StudyError::Cancelled`): the state at that
+/// chunk end is then a checkpoint (a snapshot with `checkpoint`, unless the last
+/// one was already there), so a resumed run goes on from it.
 pub fn run_school(
     start: Start,
     options: &SchoolOptions,
@@ -63,8 +65,14 @@ fn go<K: Kernel, const D: usize>(
     let every = a.rows_per_snapshot();
     let mut k = 0u64;
     let mut stop: Option<Collision> = None;
+    // The time of the last checkpoint: the start's (t = 0, or the resumed one's).
+    let mut checkpoint = s.t;
     while s.t < a.t_end - 1e-12 {
         if progress.cancelled() {
+            if checkpoint != s.t {
+                let m = metrics::<D>(&s.state, a.cohesion_distance);
+                sink.snapshot(&s, &m.labels, true)?;
+            }
             return Err(StudyError::Cancelled {
                 done: k as usize,
                 total: chunks as usize,
@@ -96,6 +104,7 @@ fn go<K: Kernel, const D: usize>(
         let row = (s.t / a.metrics_dt).round() as u64;
         if (a.on_metrics_grid(s.t) && row.is_multiple_of(every)) || s.t >= a.t_end - 1e-12 {
             sink.snapshot(&s, &m.labels, true)?;
+            checkpoint = s.t;
         }
     }
     let m = metrics::<D>(&s.state, a.cohesion_distance);
