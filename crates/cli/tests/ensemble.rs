@@ -92,7 +92,13 @@ fn shards_merge_into_the_single_run() {
     // Rerunning a finished ensemble runs nothing; other options are refused.
     let o = ensemble(&one, &[]);
     ok(&o);
-    assert!(String::from_utf8_lossy(&o.stderr).contains("0 run now"));
+    assert!(
+        String::from_utf8_lossy(&o.stderr).contains(
+            "ensemble: all 6 member(s) of this shard are already finished: nothing to do"
+        ),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     let o = ensemble(&one, &["--dt", "0.02"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("different ensemble"));

@@ -2,16 +2,14 @@
 //! CSV row per member (`cohesion_studies::school::ensemble::MemberRow`) and the
 //! statistics of each column.
 
-use std::collections::BTreeMap;
 use std::path::PathBuf;
 
 use anyhow::{Context, Result, bail};
 use cohesion_studies::school::ensemble::{Member, MemberRow, statistics};
 use serde_json::{Value, json};
 
-use super::layout::member_dir;
+use super::found::Found;
 use crate::num::N;
-use crate::school::SummaryFile;
 
 /// Arguments of `cohesion ensemble-merge`.
 #[derive(Clone, Debug, clap::Args)]
@@ -25,12 +23,17 @@ pub struct EnsembleMergeArgs {
     /// Print the statistics and the rows as JSON on stdout.
     #[arg(long)]
     pub json: bool,
+    /// The number of shards the ensemble was run in (`--shard K/N`): names the
+    /// shards to run again when members are missing.
+    #[arg(long)]
+    pub shards: Option<usize>,
 }
 
-/// The spec and the finished members' summaries of the directories `dirs`.
-fn read(dirs: &[PathBuf]) -> Result<(Value, BTreeMap<usize, SummaryFile>)> {
+/// The spec and the members found in the directories `dirs`.
+fn read(dirs: &[PathBuf]) -> Result<(Value, Found)> {
     let mut spec: Option<Value> = None;
-    let mut found = BTreeMap::new();
+    let mut found = Found::default();
+    let mut seen = Vec::new();
     for d in dirs {
         let p = d.join("ensemble.json");
         let s: Value = serde_json::from_str(
@@ -47,14 +50,7 @@ fn read(dirs: &[PathBuf]) -> Result<(Value, BTreeMap<usize, SummaryFile>)> {
             _ => {}
         }
         let count = s["members"].as_array().map_or(0, Vec::len);
-        for i in 0..count {
-            let sp = member_dir(d, i).join("summary.json");
-            if let Ok(text) = std::fs::read_to_string(&sp) {
-                let v: SummaryFile = serde_json::from_str(&text)
-                    .with_context(|| format!("malformed {}", sp.display()))?;
-                found.insert(i, v);
-            }
-        }
+        found.add(d, count, &mut seen)?;
     }
     Ok((
         spec.expect("at least one directory (clap requires it)"),
@@ -69,20 +65,16 @@ pub fn merge(a: &EnsembleMergeArgs) -> Result<()> {
         &a.out,
         "ensemble-merge writes a sidecar beside its output",
     )?;
+    if a.shards == Some(0) {
+        bail!("--shards: the number of shards must be at least 1");
+    }
     let (spec, found) = read(&a.dirs)?;
     let members: Vec<Member> = serde_json::from_value(spec["members"].clone())
         .context("malformed ensemble.json: members")?;
-    let missing: Vec<usize> = (0..members.len())
-        .filter(|i| !found.contains_key(i))
-        .collect();
-    if !missing.is_empty() {
-        bail!(
-            "{} of {} members are finished; missing e.g. member {} (run its shard, or rerun to resume it)",
-            found.len(),
-            members.len(),
-            missing[0]
-        );
+    if let Some(problems) = found.problems(members.len(), a.shards) {
+        bail!("{problems}");
     }
+    let found = found.done;
     let rows: Vec<MemberRow> = members
         .iter()
         .map(|m| MemberRow::new(m, &found[&m.index].summary))

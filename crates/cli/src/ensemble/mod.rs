@@ -23,6 +23,7 @@ use serde_json::{Value, json};
 use crate::school::SchoolArgs;
 
 mod args;
+mod found;
 mod layout;
 mod list;
 mod merge;
