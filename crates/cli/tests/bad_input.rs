@@ -14,6 +14,8 @@ mod pairs;
 mod ratios;
 #[path = "bad_input/run.rs"]
 mod run;
+#[path = "bad_input/slurm.rs"]
+mod slurm;
 #[path = "bad_input/sweeps.rs"]
 mod sweeps;
 
@@ -33,6 +35,7 @@ fn every_bad_input_is_refused_cleanly() {
         ratios::CASES,
         groups::CASES,
         files::CASES,
+        slurm::CASES,
     ]
     .into_iter()
     .flatten()

@@ -102,10 +102,12 @@ fn phase_with_interruptions(cluster: &Cluster, root: &Path) {
     let (array, merge) = submit(cluster, &[&["phase"][..], &PHASE].concat(), &dir, &[]);
     let part = |k: usize| dir.join(format!("parts/part-{k}.csv"));
     let task = |k: usize| format!("{array}_{k}");
-    // Task 1 requeued mid-run, released at once (a requeued job waits two minutes).
+    // Task 1 requeued mid-run, then released (a requeued job waits two minutes).
     wait_rows(&part(1), 2000);
     cluster.run("scontrol", &["requeue", &task(1)]);
     cluster.wait_for(&task(1), |s| s == "PENDING");
+    // A start in the second of the requeue would meet its revoked credential.
+    std::thread::sleep(std::time::Duration::from_secs(2));
     cluster.run(
         "scontrol",
         &["update", &format!("JobId={}", task(1)), "StartTime=now"],
@@ -144,6 +146,10 @@ fn phase_with_interruptions(cluster: &Cluster, root: &Path) {
         .filter_map(|s| s.parse::<usize>().ok())
         .max();
     assert!(resumed.is_some_and(|r| r >= 2000), "{log}");
+    // The requeue and the cancellation stopped the runs cleanly (SIGTERM), the kill not.
+    assert!(log.contains("stopped by a signal"), "{log}");
+    let log2 = std::fs::read_to_string(dir.join("logs/task-2.log")).unwrap();
+    assert!(log2.contains("stopped by a signal"), "{log2}");
     assert!(
         log.contains("progress: "),
         "no progress line in the log:\n{log}"

@@ -210,22 +210,35 @@ echo "logs in $dir/logs; the result will be {result}"
         }
     }
 
+    /// Refuses a job directory that holds another job (other command, options or
+    /// task count: its `job.json` differs); resources may differ.
+    pub fn check_directory(&self) -> Result<()> {
+        let record = self.dir.join("job.json");
+        match std::fs::read_to_string(&record) {
+            Ok(text) => {
+                let old: Option<Identity> = serde_json::from_str(&text).ok();
+                if old.as_ref() == Some(&self.identity()) {
+                    Ok(())
+                } else {
+                    Err(SlurmError::OtherJob {
+                        dir: self.dir.display().to_string(),
+                        what: "its command, options or task count".into(),
+                    })
+                }
+            }
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(()),
+            Err(e) => Err(SlurmError::io("read", &record, e)),
+        }
+    }
+
     /// Writes the scripts, `job.json` and `logs/` into the job directory; refuses a
     /// directory that holds another job (other command, options or task count).
     pub fn write(&self) -> Result<()> {
         let dir = &self.dir;
+        self.check_directory()?;
         std::fs::create_dir_all(dir.join("logs"))
             .map_err(|e| SlurmError::io("create", &dir.join("logs"), e))?;
         let record = dir.join("job.json");
-        if let Ok(text) = std::fs::read_to_string(&record) {
-            let old: Option<Identity> = serde_json::from_str(&text).ok();
-            if old.as_ref() != Some(&self.identity()) {
-                return Err(SlurmError::OtherJob {
-                    dir: dir.display().to_string(),
-                    what: "its command, options or task count".into(),
-                });
-            }
-        }
         let json = serde_json::to_string_pretty(&self.identity())
             .map_err(|e| SlurmError::io("write", &record, e))?;
         write(&record, &(json + "\n"))?;

@@ -183,6 +183,14 @@ pub fn run(a: &SlurmArgs, matches: &ArgMatches, max_memory: Option<u128>) -> Res
         }
         None => TaskSet::all(job.tasks),
     };
+    if job.submit && !cohesion_slurm::on_path("sbatch") {
+        anyhow::bail!(
+            "--submit: sbatch is not on the PATH; write the scripts without --submit and run submit.sh on the cluster"
+        );
+    }
+    array
+        .check_directory()
+        .map_err(|e| anyhow::anyhow!(flag_error(e)))?;
     prepare(&array, name)?;
     array.write().map_err(|e| anyhow::anyhow!(flag_error(e)))?;
     report(&array, work, unit, &only, job.submit);
