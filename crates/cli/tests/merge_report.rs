@@ -160,7 +160,9 @@ fn ensemble_merge_names_missing_and_unfinished_members() {
     );
     let (_, e) = ensemble_merge(&d, &[&s1, &s3], &["--shards", "3"]);
     assert!(
-        e.ends_with("resumes them); run shards 2-3 of 3 again"),
+        e.ends_with(
+            "resumes them); shards 2-3 of 3: run them again (cohesion slurm ... --only 2-3)"
+        ),
         "{e}"
     );
     let (_, e) = ensemble_merge(&d, &[&s1, &s1], &[]);
@@ -187,4 +189,32 @@ fn ensemble_merge_names_missing_and_unfinished_members() {
     let (code, e) = ensemble_merge(&d, &[&all], &["--shards", "3"]);
     assert_eq!(code, Some(0), "{e}");
     let _ = std::fs::remove_dir_all(d);
+}
+
+#[test]
+fn a_part_with_a_row_of_another_shard_or_a_broken_shard_is_refused() {
+    let d = dir("foreign");
+    let (p1, p2) = (d.join("p1.csv"), d.join("p2.csv"));
+    assert!(phase(&p1, &["--shard", "1/2"]).status.success());
+    assert!(phase(&p2, &["--shard", "2/2"]).status.success());
+    // Point 1 belongs to shard 2/2 (odd indices): copied into part 1, it is refused.
+    let two = std::fs::read_to_string(&p2).unwrap();
+    let row1 = two.lines().find(|l| l.starts_with("1,")).unwrap();
+    let mut one = std::fs::read_to_string(&p1).unwrap();
+    one.push_str(row1);
+    one.push('\n');
+    std::fs::write(&p1, one).unwrap();
+    let (code, e) = merge(&d, &[&p1, &p2]);
+    assert_eq!(code, Some(2));
+    assert!(
+        e.contains("point 1 is not one of its sweep's 81 points in shard 1/2"),
+        "{e}"
+    );
+    // A sidecar whose shard is 0/2 is malformed (not a panic).
+    let side = d.join("p2.csv.json");
+    let text = std::fs::read_to_string(&side).unwrap();
+    std::fs::write(&side, text.replacen("\"k\": 2", "\"k\": 0", 1)).unwrap();
+    let (code, e) = merge(&d, &[&p2]);
+    assert_eq!(code, Some(2));
+    assert!(e.contains("malformed") && e.contains("shard"), "{e}");
 }

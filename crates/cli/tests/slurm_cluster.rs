@@ -2,9 +2,10 @@
 //! (`.ci/slurm-cluster`, Debian's slurm-wlm and munge, as root), on which job arrays
 //! of a 3D phase diagram, a non-planar slice and an ensemble must merge into files
 //! byte-identical to one-shot runs, also when a running task is requeued
-//! (`scontrol requeue`), another cancelled (`scancel --signal=KILL`) and a third
-//! killed outright (SIGKILL to its process), the last two submitted again with
-//! `--only`. `.ci/run` runs it with `COHESION_SLURM_TEST=1`; without that variable,
+//! (`scontrol requeue`), another cancelled (`scancel --signal=KILL`), a third
+//! killed outright (SIGKILL to its process) and a fourth sent the time-limit signal
+//! (SIGUSR1, on which it requeues itself); the cancelled and the killed ones are
+//! submitted again with `--only`. `.ci/run` runs it with `COHESION_SLURM_TEST=1`; without that variable,
 //! or where Slurm cannot be installed, it says so and passes.
 
 mod slurm_support;
@@ -112,12 +113,24 @@ fn phase_with_interruptions(cluster: &Cluster, root: &Path) {
         "scontrol",
         &["update", &format!("JobId={}", task(1)), "StartTime=now"],
     );
-    // Task 2 cancelled mid-run, task 3 killed outright (no chance to stop cleanly).
+    // Task 2 cancelled mid-run (with --signal=KILL on a job without steps, Slurm
+    // cancels it: SIGTERM, then SIGKILL after KillWait), task 3 killed outright (no
+    // chance to stop cleanly).
     wait_rows(&part(2), 2000);
     cluster.run("scancel", &["--signal=KILL", &task(2)]);
     wait_rows(&part(3), 2000);
     let pattern = format!("--out={}", part(3).display());
     cluster.run("pkill", &["-KILL", "-f", "--", &pattern]);
+    // Task 4 told that its time limit is near (the signal of --signal=B:USR1@…): it
+    // stops and requeues itself.
+    wait_rows(&part(4), 2000);
+    cluster.run("scancel", &["--batch", "--signal=USR1", &task(4)]);
+    cluster.wait_for(&task(4), |s| s == "PENDING");
+    std::thread::sleep(std::time::Duration::from_secs(2));
+    cluster.run(
+        "scontrol",
+        &["update", &format!("JobId={}", task(4)), "StartTime=now"],
+    );
     // The first merge can never run: Slurm cancels it (--kill-on-invalid-dep).
     assert_eq!(cluster.wait_for(&merge, |s| s != "PENDING"), "CANCELLED");
     let (_, merge) = submit(
@@ -150,6 +163,9 @@ fn phase_with_interruptions(cluster: &Cluster, root: &Path) {
     assert!(log.contains("stopped by a signal"), "{log}");
     let log2 = std::fs::read_to_string(dir.join("logs/task-2.log")).unwrap();
     assert!(log2.contains("stopped by a signal"), "{log2}");
+    let log4 = std::fs::read_to_string(dir.join("logs/task-4.log")).unwrap();
+    assert!(log4.contains("task 4: requeueing"), "{log4}");
+    assert_eq!(log4.matches("task 4 of 4: job").count(), 2, "{log4}");
     assert!(
         log.contains("progress: "),
         "no progress line in the log:\n{log}"

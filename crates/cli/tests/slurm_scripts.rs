@@ -209,3 +209,118 @@ fn submit_without_sbatch_is_refused_before_anything_is_written() {
     assert!(!d.join("job").exists());
     let _ = std::fs::remove_dir_all(&d);
 }
+
+/// A 3D diagram at Δθ = 0.3: 40 401 configurations, some seconds per task on one thread.
+const SLOW: [&str; 6] = [
+    "--dx=-2:2:201",
+    "--dy=-2:2:201",
+    "--dtheta",
+    "0.3",
+    "--model",
+    "3d",
+];
+
+/// Starts task `k` of the array in `job` with bash in the background, `scontrol`
+/// replaced by a stub in `bin` that records its arguments.
+fn spawn_task(job: &Path, k: usize, bin: &Path) -> std::process::Child {
+    Command::new("bash")
+        .arg(job.join("array.sh"))
+        .env("SLURM_ARRAY_TASK_ID", k.to_string())
+        .env("SLURM_JOB_ID", "4242")
+        .env("SLURM_ARRAY_JOB_ID", "4240")
+        .env("COHESION_PROGRESS_SECONDS", "0")
+        .env(
+            "PATH",
+            format!("{}:{}", bin.display(), std::env::var("PATH").unwrap()),
+        )
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap()
+}
+
+/// Waits until the partial file of `part` holds `rows` rows (and the task is still going).
+fn wait_rows(part: &Path, rows: usize) {
+    let partial = std::path::PathBuf::from(format!("{}.partial", part.display()));
+    let start = std::time::Instant::now();
+    loop {
+        let n = std::fs::read_to_string(&partial).map_or(0, |t| t.lines().count());
+        if n >= rows {
+            return;
+        }
+        assert!(
+            !part.exists(),
+            "{} finished before the signal",
+            part.display()
+        );
+        assert!(
+            start.elapsed().as_secs() < 120,
+            "{} never started",
+            part.display()
+        );
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+}
+
+fn signal(child: &std::process::Child, sig: &str) {
+    let status = Command::new("kill")
+        .args([sig, &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(status.success());
+}
+
+#[test]
+fn sigterm_and_the_time_limit_signal_stop_a_task_that_then_resumes() {
+    let d = fresh("signals");
+    let bin = d.join("bin");
+    std::fs::create_dir_all(&bin).unwrap();
+    // The stub scontrol: records what the script asks of Slurm.
+    let calls = d.join("scontrol.calls");
+    let stub = format!("#!/bin/sh\necho \"$@\" >> '{}'\n", calls.display());
+    std::fs::write(bin.join("scontrol"), stub).unwrap();
+    Command::new("chmod")
+        .arg("+x")
+        .arg(bin.join("scontrol"))
+        .status()
+        .unwrap();
+    let mut args = vec!["slurm", "phase"];
+    args.extend(SLOW);
+    args.extend(["--tasks", "2", "--out", "job"]);
+    ok(cohesion_in(&d, &args));
+    let job = d.join("job");
+    let part = job.join("parts/part-1.csv");
+    // SIGTERM (a requeue or a cancellation): the run stops, its rows kept, status 143.
+    let mut task = spawn_task(&job, 1, &bin);
+    wait_rows(&part, 1000);
+    signal(&task, "-TERM");
+    assert_eq!(task.wait().unwrap().code(), Some(143));
+    assert!(!calls.exists(), "SIGTERM must not requeue");
+    let kept = std::fs::read_to_string(format!("{}.partial", part.display())).unwrap();
+    assert!(
+        kept.lines().count() >= 1000,
+        "the stopped run lost its rows"
+    );
+    // SIGUSR1 (the time limit near): the run stops and the task requeues itself.
+    let mut task = spawn_task(&job, 1, &bin);
+    wait_rows(&part, 3000);
+    signal(&task, "-USR1");
+    assert_eq!(task.wait().unwrap().code(), Some(0));
+    assert_eq!(std::fs::read_to_string(&calls).unwrap(), "requeue 4240_1\n");
+    // The requeued task and the other one finish; the merge is the one-shot file.
+    for k in [1, 2] {
+        let mut t = spawn_task(&job, k, &bin);
+        assert_eq!(t.wait().unwrap().code(), Some(0));
+    }
+    ok(bash(&job.join("merge.sh"), None));
+    let mut one = vec!["phase"];
+    one.extend(SLOW);
+    one.extend(["--out", "one.csv"]);
+    ok(cohesion_in(&d, &one));
+    assert_eq!(
+        std::fs::read(job.join("phase.csv")).unwrap(),
+        std::fs::read(d.join("one.csv")).unwrap()
+    );
+    assert_eq!(std::fs::read_to_string(&calls).unwrap(), "requeue 4240_1\n");
+    let _ = std::fs::remove_dir_all(&d);
+}

@@ -20,11 +20,15 @@
 mod error;
 mod job;
 mod resources;
+mod script;
 mod shell;
 mod tasks;
 
 pub use error::{Result, SlurmError};
-pub use job::{JobArray, MergeCommand, on_path};
-pub use resources::{MAX_CPUS, MIN_SECONDS, Resources, SIGNAL_SECONDS, time_seconds};
+pub use job::{JobArray, MAX_MERGE_ARGS, MergeCommand, on_path};
+pub use resources::{
+    MAX_CPUS, MIN_SECONDS, MIN_SIGNAL_SECONDS, Resources, SIGNAL_SECONDS, time_seconds,
+};
 pub use shell::{TASK, quote};
+pub use tasks::ranges;
 pub use tasks::{DEFAULT_MAX_ARRAY, MAX_TASKS, TaskSet, check_tasks};

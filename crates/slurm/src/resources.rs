@@ -5,23 +5,27 @@
 //! Time limits take Slurm's forms: `M`, `M:S`, `H:M:S`, `D-H`, `D-H:M` and `D-H:M:S`;
 //! memory is a whole number with an optional unit `K`, `M`, `G` or `T` (Slurm's
 //! default unit is megabytes). The tasks are told to stop and requeue themselves
-//! [`SIGNAL_SECONDS`] before their limit, so a limit must leave room for work:
-//! at least [`MIN_SECONDS`].
+//! `checkpoint_before` seconds before their limit (default [`SIGNAL_SECONDS`]): a
+//! margin longer than one unit of work takes to finish (a configuration, a school
+//! chunk), since a run stops between units; the limit must be at least twice the
+//! margin and at least [`MIN_SECONDS`].
 
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Result, SlurmError};
 
-/// Seconds before its time limit at which a task is sent SIGUSR1 to checkpoint and
-/// requeue itself (`#SBATCH --signal=B:USR1@120`).
+/// The default seconds before its time limit at which a task is sent SIGUSR1 to
+/// checkpoint and requeue itself (`#SBATCH --signal=B:USR1@120`).
 pub const SIGNAL_SECONDS: u64 = 120;
+/// The shortest margin accepted: Slurm sends the signal up to a minute early or late.
+pub const MIN_SIGNAL_SECONDS: u64 = 60;
 /// The shortest time limit accepted, seconds.
 pub const MIN_SECONDS: u64 = 300;
 /// The most CPUs per task accepted.
 pub const MAX_CPUS: usize = 4096;
 
 /// The resources of each task of the array (and of the merge job).
-#[derive(Clone, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Resources {
     /// `--partition` (a name or a comma-separated list); `None`: the site's default.
     pub partition: Option<String>,
@@ -31,6 +35,20 @@ pub struct Resources {
     pub cpus_per_task: usize,
     /// `--mem` per node; `None`: the site's default.
     pub mem: Option<String>,
+    /// Seconds before the time limit at which a task checkpoints and requeues itself.
+    pub checkpoint_before: u64,
+}
+
+impl Default for Resources {
+    fn default() -> Self {
+        Resources {
+            partition: None,
+            time: None,
+            cpus_per_task: 1,
+            mem: None,
+            checkpoint_before: SIGNAL_SECONDS,
+        }
+    }
 }
 
 impl Resources {
@@ -58,17 +76,24 @@ impl Resources {
                     "a Slurm time limit: M, M:S, H:M:S, D-H, D-H:M or D-H:M:S",
                 )
             })?;
-            if seconds < MIN_SECONDS {
+            let least = MIN_SECONDS.max(2 * self.checkpoint_before);
+            if seconds < least {
                 return Err(SlurmError::invalid(
                     "time",
                     t,
                     format!(
-                        "at least {} minutes (each task checkpoints {} s before its limit)",
-                        MIN_SECONDS / 60,
-                        SIGNAL_SECONDS
+                        "at least {least} s (twice the {} s before the limit at which each task checkpoints, and 5 minutes)",
+                        self.checkpoint_before
                     ),
                 ));
             }
+        }
+        if self.checkpoint_before < MIN_SIGNAL_SECONDS || self.checkpoint_before > 65_535 {
+            return Err(SlurmError::invalid(
+                "checkpoint_before",
+                self.checkpoint_before,
+                format!("between {MIN_SIGNAL_SECONDS} and 65535 seconds (Slurm's --signal)"),
+            ));
         }
         if self.cpus_per_task == 0 || self.cpus_per_task > MAX_CPUS {
             return Err(SlurmError::invalid(
@@ -161,6 +186,7 @@ mod tests {
             time: Some("01:00:00".into()),
             cpus_per_task: 4,
             mem: Some("4G".into()),
+            checkpoint_before: 600,
         };
         assert_eq!(ok.validate(), Ok(()));
         let bad = |r: Resources, option: &str| match r.validate() {
@@ -170,9 +196,25 @@ mod tests {
         bad(
             Resources {
                 time: Some("00:04:59".into()),
+                checkpoint_before: 60,
                 ..ok.clone()
             },
             "time",
+        );
+        // Twice the margin: 1200 s.
+        bad(
+            Resources {
+                time: Some("00:19:59".into()),
+                ..ok.clone()
+            },
+            "time",
+        );
+        bad(
+            Resources {
+                checkpoint_before: 59,
+                ..ok.clone()
+            },
+            "checkpoint_before",
         );
         bad(
             Resources {

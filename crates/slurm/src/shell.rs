@@ -32,7 +32,13 @@ pub fn word(s: &str) -> String {
         .join("\"$k\"")
 }
 
-/// The arguments as a command line of bash words.
+/// The arguments as a command line of bash words, each as given (a `{task}` in
+/// them stays).
+pub fn literal(args: &[String]) -> String {
+    args.iter().map(|a| quote(a)).collect::<Vec<_>>().join(" ")
+}
+
+/// The arguments as a command line of bash words, [`TASK`] standing for `"$k"`.
 pub fn line(args: &[String]) -> String {
     args.iter().map(|a| word(a)).collect::<Vec<_>>().join(" ")
 }

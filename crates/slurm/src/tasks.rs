@@ -80,24 +80,30 @@ impl TaskSet {
 
     /// The set as `sbatch --array` takes it: runs of consecutive tasks as ranges.
     pub fn array_spec(&self) -> String {
-        let mut runs: Vec<(usize, usize)> = Vec::new();
-        for k in self.iter() {
-            match runs.last_mut() {
-                Some((_, end)) if *end + 1 == k => *end = k,
-                _ => runs.push((k, k)),
-            }
-        }
-        runs.iter()
-            .map(|&(a, b)| {
-                if a == b {
-                    a.to_string()
-                } else {
-                    format!("{a}-{b}")
-                }
-            })
-            .collect::<Vec<_>>()
-            .join(",")
+        ranges(self.iter())
     }
+}
+
+/// Increasing numbers written compactly: runs of consecutive numbers as ranges
+/// `A-B`, comma-separated (`1,3-5,9`), as `sbatch --array` and `--only` take them.
+pub fn ranges(numbers: impl IntoIterator<Item = usize>) -> String {
+    let mut runs: Vec<(usize, usize)> = Vec::new();
+    for k in numbers {
+        match runs.last_mut() {
+            Some((_, end)) if *end + 1 == k => *end = k,
+            _ => runs.push((k, k)),
+        }
+    }
+    runs.iter()
+        .map(|&(a, b)| {
+            if a == b {
+                a.to_string()
+            } else {
+                format!("{a}-{b}")
+            }
+        })
+        .collect::<Vec<_>>()
+        .join(",")
 }
 
 /// Checks a task count: at least 1, at most [`MAX_TASKS`] and at most the `work`

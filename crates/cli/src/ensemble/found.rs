@@ -3,6 +3,7 @@
 //! it), and what is wrong with the set, every problem in one line: a directory
 //! given twice, a member finished in two directories, the members missing (as
 //! ranges, `3-7, 12`) and unfinished, and with `--shards N` the shards to run again
+//! (as `cohesion slurm … --only` takes them)
 //! (member i is in shard (i mod N) + 1).
 
 use std::collections::{BTreeMap, BTreeSet};
@@ -87,7 +88,7 @@ impl Found {
 }
 
 /// `D of T members are finished: members 3-7, 12 missing, member 8 started but not
-/// finished (...); run shards 1, 3 of 4 again`.
+/// finished (...); shards 1, 3 of 4: run them again (cohesion slurm ... --only 1,3)`.
 fn lacking(
     done: usize,
     count: usize,
@@ -112,7 +113,11 @@ fn lacking(
             let ks: BTreeSet<usize> = missing.iter().chain(started).map(|i| i % n + 1).collect();
             let ks: Vec<usize> = ks.into_iter().collect();
             let word = if ks.len() == 1 { "shard" } else { "shards" };
-            format!("run {word} {} of {n} again", ranges(&ks))
+            let only = cohesion_slurm::ranges(ks.iter().copied());
+            format!(
+                "{word} {} of {n}: run them again (cohesion slurm ... --only {only})",
+                ranges(&ks)
+            )
         }
         None => "run their shards again (--shards N names them)".to_string(),
     };
@@ -122,22 +127,9 @@ fn lacking(
     )
 }
 
-/// Sorted numbers as ranges: `3-7, 12`.
-pub(super) fn ranges(v: &[usize]) -> String {
-    let mut out: Vec<String> = Vec::new();
-    let mut k = 0;
-    while k < v.len() {
-        let mut j = k;
-        while j + 1 < v.len() && v[j + 1] == v[j] + 1 {
-            j += 1;
-        }
-        out.push(match j > k {
-            true => format!("{}-{}", v[k], v[j]),
-            false => v[k].to_string(),
-        });
-        k = j + 1;
-    }
-    out.join(", ")
+/// Member numbers as ranges, `3-7, 12`.
+fn ranges(v: &[usize]) -> String {
+    cohesion_slurm::ranges(v.iter().copied()).replace(',', ", ")
 }
 
 #[cfg(test)]

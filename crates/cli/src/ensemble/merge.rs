@@ -69,16 +69,29 @@ pub fn merge(a: &EnsembleMergeArgs) -> Result<()> {
         bail!("--shards: the number of shards must be at least 1");
     }
     let (spec, found) = read(&a.dirs)?;
+    let spec_file = a.dirs[0].join("ensemble.json");
     let members: Vec<Member> = serde_json::from_value(spec["members"].clone())
-        .context("malformed ensemble.json: members")?;
+        .with_context(|| format!("malformed {}: members", spec_file.display()))?;
+    if let Some((i, m)) = members.iter().enumerate().find(|(i, m)| m.index != *i) {
+        bail!(
+            "malformed {}: member {i} has index {}",
+            spec_file.display(),
+            m.index
+        );
+    }
     if let Some(problems) = found.problems(members.len(), a.shards) {
         bail!("{problems}");
     }
     let found = found.done;
     let rows: Vec<MemberRow> = members
         .iter()
-        .map(|m| MemberRow::new(m, &found[&m.index].summary))
-        .collect();
+        .map(|m| {
+            let done = found
+                .get(&m.index)
+                .context("a finished member (checked above)")?;
+            Ok(MemberRow::new(m, &done.summary))
+        })
+        .collect::<Result<_>>()?;
     let mut csv = String::from(
         "member,n,seed,alive,t_final,stopped,subgroups,largest,diverged_fraction,polarisation,milling\n",
     );

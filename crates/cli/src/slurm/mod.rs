@@ -8,119 +8,29 @@
 //! nothing and repeat nothing. The command's options are checked and its work counted
 //! before anything is written; `--tasks` above the work is refused.
 
+mod args;
 mod argv;
 mod work;
 
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
-use clap::{ArgMatches, Args, Subcommand};
+use clap::{ArgMatches, Subcommand};
 use cohesion_slurm::{
     DEFAULT_MAX_ARRAY, JobArray, MergeCommand, Resources, TASK, TaskSet, check_tasks,
 };
 
-use crate::ensemble::EnsembleArgs;
-use crate::phase::{PhaseArgs, VolumeArgs};
-
-/// Arguments of `cohesion slurm`.
-#[derive(Debug, Args)]
-pub struct SlurmArgs {
-    /// The command to run as a job array.
-    #[command(subcommand)]
-    pub command: SlurmCommand,
-}
-
-const OUT_HELP: &str =
-    "The job directory: scripts, logs/, the tasks' outputs and the merged result";
-
-/// The commands `cohesion slurm` runs as job arrays.
-#[derive(Debug, Subcommand)]
-pub enum SlurmCommand {
-    /// `cohesion phase` (a planar grid, a points file or a non-planar slice).
-    #[command(allow_negative_numbers = true, mut_arg("out", |a| a.help(OUT_HELP)))]
-    Phase(Box<SlurmPhase>),
-    /// `cohesion volume`.
-    #[command(allow_negative_numbers = true, mut_arg("out", |a| a.help(OUT_HELP)))]
-    Volume(Box<SlurmVolume>),
-    /// `cohesion ensemble`.
-    #[command(
-        args_override_self = true,
-        allow_negative_numbers = true,
-        mut_arg("out", |a| a.help(OUT_HELP).required(true))
-    )]
-    Ensemble(Box<SlurmEnsemble>),
-}
-
-/// `cohesion slurm phase`.
-#[derive(Debug, Args)]
-pub struct SlurmPhase {
-    /// The options of `cohesion phase`.
-    #[command(flatten)]
-    pub command: PhaseArgs,
-    /// The job array.
-    #[command(flatten)]
-    pub job: JobFlags,
-}
-
-/// `cohesion slurm volume`.
-#[derive(Debug, Args)]
-pub struct SlurmVolume {
-    /// The options of `cohesion volume`.
-    #[command(flatten)]
-    pub command: VolumeArgs,
-    /// The job array.
-    #[command(flatten)]
-    pub job: JobFlags,
-}
-
-/// `cohesion slurm ensemble`.
-#[derive(Debug, Args)]
-pub struct SlurmEnsemble {
-    /// The options of `cohesion ensemble`.
-    #[command(flatten)]
-    pub command: EnsembleArgs,
-    /// The job array.
-    #[command(flatten)]
-    pub job: JobFlags,
-}
-
-/// The options of the job array.
-#[derive(Clone, Debug, Args)]
-pub struct JobFlags {
-    /// Number of array tasks N: task K computes shard K/N (at most the work).
-    #[arg(long)]
-    pub tasks: usize,
-    /// Partition (queue) of the tasks and of the merge job; default: the site's.
-    #[arg(long)]
-    pub partition: Option<String>,
-    /// Time limit of each task, in Slurm's forms (e.g. 02:00:00, 1-12:00:00); at
-    /// least 5 minutes. Default: the partition's.
-    #[arg(long)]
-    pub time: Option<String>,
-    /// CPUs of each task (also its thread count).
-    #[arg(long, default_value_t = 1)]
-    pub cpus_per_task: usize,
-    /// Memory of each task (e.g. 4G); default: the site's.
-    #[arg(long)]
-    pub mem: Option<String>,
-    /// Submit the array and the merge job now (needs sbatch on the PATH) and print
-    /// their job ids.
-    #[arg(long)]
-    pub submit: bool,
-    /// Only these tasks (e.g. 3,17 or 20-25), to run again those that failed or
-    /// were cancelled: with --submit they are submitted, with a new merge job.
-    #[arg(long)]
-    pub only: Option<String>,
-}
+pub use args::{JobFlags, SlurmArgs, SlurmCommand, SlurmEnsemble, SlurmPhase, SlurmVolume};
 
 /// The ids of the job options (not passed on to the tasks; `out` neither: each
 /// task has its own).
-const JOB_IDS: [&str; 7] = [
+const JOB_IDS: [&str; 8] = [
     "tasks",
     "partition",
     "time",
     "cpus_per_task",
     "mem",
+    "checkpoint_before",
     "submit",
     "only",
 ];
@@ -175,12 +85,10 @@ pub fn run(a: &SlurmArgs, matches: &ArgMatches, max_memory: Option<u128>) -> Res
             &e.command.school.out,
         ),
     };
-    check_tasks(job.tasks, work, unit).map_err(|e| anyhow::anyhow!(flag_error(e)))?;
+    check_tasks(job.tasks, work, unit).map_err(flag_error)?;
     let array = job_array(name, job, out, options)?;
     let only = match &job.only {
-        Some(text) => {
-            TaskSet::parse(text, job.tasks).map_err(|e| anyhow::anyhow!(flag_error(e)))?
-        }
+        Some(text) => TaskSet::parse(text, job.tasks).map_err(flag_error)?,
         None => TaskSet::all(job.tasks),
     };
     if job.submit && !cohesion_slurm::on_path("sbatch") {
@@ -188,16 +96,16 @@ pub fn run(a: &SlurmArgs, matches: &ArgMatches, max_memory: Option<u128>) -> Res
             "--submit: sbatch is not on the PATH; write the scripts without --submit and run submit.sh on the cluster"
         );
     }
-    array
-        .check_directory()
-        .map_err(|e| anyhow::anyhow!(flag_error(e)))?;
+    if array.dir.exists() && !array.dir.is_dir() {
+        anyhow::bail!("--out {}: is not a directory", array.dir.display());
+    }
+    array.validate().map_err(flag_error)?;
+    array.check_directory().map_err(flag_error)?;
     prepare(&array, name)?;
-    array.write().map_err(|e| anyhow::anyhow!(flag_error(e)))?;
+    array.write().map_err(flag_error)?;
     report(&array, work, unit, &only, job.submit);
     if job.submit {
-        let (array_id, merge_id) = array
-            .submit(&only)
-            .map_err(|e| anyhow::anyhow!(flag_error(e)))?;
+        let (array_id, merge_id) = array.submit(&only).map_err(flag_error)?;
         println!(
             "submitted: array job {array_id} (tasks {} of {}), merge job {merge_id}; the result will be {}",
             only.array_spec(),
@@ -215,10 +123,8 @@ fn job_array(name: &str, job: &JobFlags, out: &Path, options: Vec<String>) -> Re
         time: job.time.clone(),
         cpus_per_task: job.cpus_per_task,
         mem: job.mem.clone(),
+        checkpoint_before: job.checkpoint_before,
     };
-    resources
-        .validate()
-        .map_err(|e| anyhow::anyhow!(flag_error(e)))?;
     let dir = std::path::absolute(out).with_context(|| format!("--out {}", out.display()))?;
     let exe = std::env::current_exe()
         .and_then(|p| p.canonicalize())
@@ -227,13 +133,10 @@ fn job_array(name: &str, job: &JobFlags, out: &Path, options: Vec<String>) -> Re
         .to_string();
     let n = job.tasks;
     let at = |p: &str| dir.join(p).display().to_string();
-    let mut task = vec![exe.clone(), name.to_string()];
-    task.extend(options);
-    let (merge, result) = if name == "ensemble" {
-        task.extend([
-            format!("--shard={TASK}/{n}"),
-            format!("--out={}", at("ensemble")),
-        ]);
+    let mut command = vec![exe.clone(), name.to_string()];
+    command.extend(options);
+    let shard = format!("--shard={TASK}/{n}");
+    let (task_args, merge, result) = if name == "ensemble" {
         let merge = MergeCommand {
             head: vec![exe, "ensemble-merge".into(), at("ensemble")],
             per_task: None,
@@ -242,27 +145,25 @@ fn job_array(name: &str, job: &JobFlags, out: &Path, options: Vec<String>) -> Re
                 format!("--out={}", at("ensemble.csv")),
             ],
         };
-        (merge, dir.join("ensemble.csv"))
+        let args = vec![shard, format!("--out={}", at("ensemble"))];
+        (args, merge, dir.join("ensemble.csv"))
     } else {
         let part = at(&format!("parts/part-{TASK}.csv"));
-        task.extend([
-            format!("--shard={TASK}/{n}"),
-            "--resume".into(),
-            format!("--out={part}"),
-        ]);
         let result = dir.join(format!("{name}.csv"));
         let merge = MergeCommand {
             head: vec![exe, "merge".into()],
-            per_task: Some(part),
+            per_task: Some(part.clone()),
             tail: vec![format!("--out={}", result.display())],
         };
-        (merge, result)
+        let args = vec![shard, "--resume".into(), format!("--out={part}")];
+        (args, merge, result)
     };
     Ok(JobArray {
         name: name.to_string(),
         dir,
         tasks: n,
-        task,
+        command,
+        task_args,
         merge,
         result,
         workdir: std::env::current_dir().context("cannot read the current directory")?,
@@ -270,11 +171,8 @@ fn job_array(name: &str, job: &JobFlags, out: &Path, options: Vec<String>) -> Re
     })
 }
 
-/// Creates the job directory and the tasks' output directory.
+/// Creates the tasks' output directory (and the job directory).
 fn prepare(array: &JobArray, name: &str) -> Result<()> {
-    if array.dir.is_file() {
-        anyhow::bail!("--out {}: is a file, not a directory", array.dir.display());
-    }
     let outputs: PathBuf = array.dir.join(if name == "ensemble" {
         "ensemble"
     } else {
@@ -303,18 +201,22 @@ fn report(array: &JobArray, work: usize, unit: &str, only: &TaskSet, submit: boo
         } else {
             format!(" {}", only.array_spec())
         };
-        eprintln!("slurm: submit with: bash {d}/submit.sh{which}");
+        let script = array.dir.join("submit.sh").display().to_string();
+        eprintln!(
+            "slurm: submit with: bash {}{which}",
+            cohesion_slurm::quote(&script)
+        );
     }
 }
 
 /// A job-array error with its option named as the flag.
-fn flag_error(e: cohesion_slurm::SlurmError) -> String {
+fn flag_error(e: cohesion_slurm::SlurmError) -> anyhow::Error {
     let text = e.to_string();
-    match &e {
+    anyhow::anyhow!(match &e {
         cohesion_slurm::SlurmError::Invalid { option, .. } => {
             text.replacen(option, &format!("--{}", option.replace('_', "-")), 1)
         }
         cohesion_slurm::SlurmError::TooManyTasks { .. } => text.replacen("tasks", "--tasks", 1),
         _ => text,
-    }
+    })
 }

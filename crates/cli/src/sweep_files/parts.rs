@@ -40,7 +40,18 @@ pub(super) enum Found {
 fn read_identity(path: &Path) -> Result<Identity> {
     let text =
         std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
-    serde_json::from_str(&text).with_context(|| format!("malformed {}", path.display()))
+    let id: Identity =
+        serde_json::from_str(&text).with_context(|| format!("malformed {}", path.display()))?;
+    checked(id, path)
+}
+
+/// `id` if its shard is one (1 ≤ K ≤ N).
+fn checked(id: Identity, path: &Path) -> Result<Identity> {
+    if let Some(s) = id.shard {
+        s.validate()
+            .map_err(|e| anyhow::anyhow!("malformed {}: {e}", path.display()))?;
+    }
+    Ok(id)
 }
 
 /// The header of the files of `spec`'s sweep.
@@ -74,6 +85,7 @@ pub(super) fn find(p: &Path) -> Result<Found> {
     })?;
     let id: Identity = serde_json::from_str(&text)
         .with_context(|| format!("malformed sidecar {}", side.display()))?;
+    let id = checked(id, &side)?;
     let text =
         std::fs::read_to_string(p).with_context(|| format!("cannot read {}", p.display()))?;
     let mut lines = text.lines();
@@ -95,6 +107,16 @@ pub(super) fn find(p: &Path) -> Result<Found> {
         }
         if class_of(l, column).is_none() {
             bail!("{} line {}: no class", p.display(), k + 2);
+        }
+        if i >= id.spec.count || id.shard.is_some_and(|s| !s.contains(i)) {
+            bail!(
+                "{} line {}: point {i} is not one of its sweep's {} points{}",
+                p.display(),
+                k + 2,
+                id.spec.count,
+                id.shard
+                    .map_or(String::new(), |s| format!(" in shard {}/{}", s.k, s.n))
+            );
         }
         if rows.insert(i, canonical(l)).is_some() {
             bail!("{} line {}: point {i} appears twice", p.display(), k + 2);

@@ -135,4 +135,36 @@ pub const CASES: &[Case] = &[
         &["--force"],
     ),
     bad(&["slurm", "ensemble", "--tasks", "2"], &["--out"]),
+    bad(
+        &[
+            "slurm",
+            "phase",
+            "--tasks",
+            "4",
+            "--checkpoint-before",
+            "30",
+            "--out",
+            "j",
+        ],
+        &["--checkpoint-before", "30"],
+    ),
+    bad(
+        &[
+            "slurm",
+            "phase",
+            "--tasks",
+            "4",
+            "--time",
+            "00:10:00",
+            "--checkpoint-before",
+            "600",
+            "--out",
+            "j",
+        ],
+        &["--time", "00:10:00", "1200 s"],
+    ),
+    bad(
+        &["slurm", "phase", "--tasks", "4", "--out", "j%a"],
+        &["--out", "j%a"],
+    ),
 ];

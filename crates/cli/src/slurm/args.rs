@@ -1,0 +1,101 @@
+//! The arguments of `cohesion slurm`: the command's own (flattened) and the job's.
+
+use clap::{Args, Subcommand};
+
+use crate::ensemble::EnsembleArgs;
+use crate::phase::{PhaseArgs, VolumeArgs};
+
+/// Arguments of `cohesion slurm`.
+#[derive(Debug, Args)]
+pub struct SlurmArgs {
+    /// The command to run as a job array.
+    #[command(subcommand)]
+    pub command: SlurmCommand,
+}
+
+const OUT_HELP: &str =
+    "The job directory: scripts, logs/, the tasks' outputs and the merged result";
+
+/// The commands `cohesion slurm` runs as job arrays.
+#[derive(Debug, Subcommand)]
+pub enum SlurmCommand {
+    /// `cohesion phase` (a planar grid, a points file or a non-planar slice).
+    #[command(allow_negative_numbers = true, mut_arg("out", |a| a.help(OUT_HELP)))]
+    Phase(Box<SlurmPhase>),
+    /// `cohesion volume`.
+    #[command(allow_negative_numbers = true, mut_arg("out", |a| a.help(OUT_HELP)))]
+    Volume(Box<SlurmVolume>),
+    /// `cohesion ensemble`.
+    #[command(
+        args_override_self = true,
+        allow_negative_numbers = true,
+        mut_arg("out", |a| a.help(OUT_HELP).required(true))
+    )]
+    Ensemble(Box<SlurmEnsemble>),
+}
+
+/// `cohesion slurm phase`.
+#[derive(Debug, Args)]
+pub struct SlurmPhase {
+    /// The options of `cohesion phase`.
+    #[command(flatten)]
+    pub command: PhaseArgs,
+    /// The job array.
+    #[command(flatten)]
+    pub job: JobFlags,
+}
+
+/// `cohesion slurm volume`.
+#[derive(Debug, Args)]
+pub struct SlurmVolume {
+    /// The options of `cohesion volume`.
+    #[command(flatten)]
+    pub command: VolumeArgs,
+    /// The job array.
+    #[command(flatten)]
+    pub job: JobFlags,
+}
+
+/// `cohesion slurm ensemble`.
+#[derive(Debug, Args)]
+pub struct SlurmEnsemble {
+    /// The options of `cohesion ensemble`.
+    #[command(flatten)]
+    pub command: EnsembleArgs,
+    /// The job array.
+    #[command(flatten)]
+    pub job: JobFlags,
+}
+
+/// The options of the job array.
+#[derive(Clone, Debug, Args)]
+pub struct JobFlags {
+    /// Number of array tasks N: task K computes shard K/N (at most the work).
+    #[arg(long)]
+    pub tasks: usize,
+    /// Partition (queue) of the tasks and of the merge job; default: the site's.
+    #[arg(long)]
+    pub partition: Option<String>,
+    /// Time limit of each task, in Slurm's forms (e.g. 02:00:00, 1-12:00:00); at
+    /// least 5 minutes. Default: the partition's.
+    #[arg(long)]
+    pub time: Option<String>,
+    /// CPUs of each task (also its thread count).
+    #[arg(long, default_value_t = 1)]
+    pub cpus_per_task: usize,
+    /// Memory of each task (e.g. 4G); default: the site's.
+    #[arg(long)]
+    pub mem: Option<String>,
+    /// Seconds before the time limit at which a task stops, keeping its work, and
+    /// requeues itself: more than one configuration (or school chunk) takes.
+    #[arg(long, value_name = "SECONDS", default_value_t = cohesion_slurm::SIGNAL_SECONDS)]
+    pub checkpoint_before: u64,
+    /// Submit the array and the merge job now (needs sbatch on the PATH) and print
+    /// their job ids.
+    #[arg(long)]
+    pub submit: bool,
+    /// Only these tasks (e.g. 3,17 or 20-25), to run again those that failed or
+    /// were cancelled: with --submit they are submitted, with a new merge job.
+    #[arg(long)]
+    pub only: Option<String>,
+}
