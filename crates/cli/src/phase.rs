@@ -61,6 +61,19 @@ pub struct PhaseArgs {
     pub sweep: SweepArgs,
 }
 
+impl PhaseArgs {
+    /// The non-planar slice of these arguments (`--nonplanar`).
+    pub fn slice_spec(&self) -> crate::npsweep::SliceSpec<'_> {
+        crate::npsweep::SliceSpec {
+            dx: &self.dx,
+            dy: &self.dy,
+            dalpha: &self.dalpha,
+            dbeta: &self.dbeta,
+            dz: self.dz,
+        }
+    }
+}
+
 /// Arguments of `cohesion volume`.
 #[derive(Clone, Debug, clap::Args)]
 pub struct VolumeArgs {
@@ -196,13 +209,7 @@ pub fn run_phase(a: &PhaseArgs) -> Result<()> {
         crate::files::parent_exists("--plot", p)?;
     }
     if a.nonplanar {
-        let spec = crate::npsweep::SliceSpec {
-            dx: &a.dx,
-            dy: &a.dy,
-            dalpha: &a.dalpha,
-            dbeta: &a.dbeta,
-            dz: a.dz,
-        };
+        let spec = a.slice_spec();
         return crate::npsweep::run(a.model, a.dtheta, &spec, &a.sweep, a.plot.as_ref());
     }
     let o = a.sweep.classify_options(a.model)?;

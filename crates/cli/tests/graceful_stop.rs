@@ -128,30 +128,6 @@ const SCHOOL: [&str; 15] = [
     "10",
 ];
 
-/// Every file under `d` (relative path → bytes), `summary.json` without its peak
-/// memory.
-fn files(d: &Path) -> Vec<(String, Vec<u8>)> {
-    let mut out = Vec::new();
-    for sub in ["", "snapshots"] {
-        for e in std::fs::read_dir(d.join(sub)).unwrap() {
-            let p = e.unwrap().path();
-            if p.is_dir() {
-                continue;
-            }
-            let name = format!("{sub}/{}", p.file_name().unwrap().to_str().unwrap());
-            let mut bytes = std::fs::read(&p).unwrap();
-            if name == "/summary.json" {
-                let mut v: serde_json::Value = serde_json::from_slice(&bytes).unwrap();
-                v.as_object_mut().unwrap().remove("peak_memory_kib");
-                bytes = v.to_string().into_bytes();
-            }
-            out.push((name, bytes));
-        }
-    }
-    out.sort();
-    out
-}
-
 #[test]
 fn a_school_stopped_by_sigterm_resumes_into_the_straight_run() {
     let (stopped, whole) = (dir("school-stopped"), dir("school-whole"));
@@ -174,7 +150,7 @@ fn a_school_stopped_by_sigterm_resumes_into_the_straight_run() {
     let o = common::cohesion(&[&args[..], &["--resume"]].concat());
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     common::run_ok(&[&SCHOOL[..], &["--out", whole.to_str().unwrap()]].concat());
-    let (a, b) = (files(&stopped), files(&whole));
+    let (a, b) = (common::run_files(&stopped), common::run_files(&whole));
     let names = |v: &[(String, Vec<u8>)]| v.iter().map(|f| f.0.clone()).collect::<Vec<_>>();
     assert_eq!(names(&a), names(&b));
     for ((name, x), (_, y)) in a.iter().zip(&b) {

@@ -42,32 +42,8 @@ fn ok(o: &Output) -> String {
     e
 }
 
-/// Every file under `d` (relative path → bytes), `summary.json` without its peak
-/// memory.
-fn files(d: &Path) -> Vec<(String, Vec<u8>)> {
-    let mut out = Vec::new();
-    for sub in ["", "snapshots"] {
-        for e in std::fs::read_dir(d.join(sub)).unwrap() {
-            let p = e.unwrap().path();
-            if p.is_dir() {
-                continue;
-            }
-            let name = format!("{sub}/{}", p.file_name().unwrap().to_str().unwrap());
-            let mut bytes = std::fs::read(&p).unwrap();
-            if name == "/summary.json" {
-                let mut v: serde_json::Value = serde_json::from_slice(&bytes).unwrap();
-                v.as_object_mut().unwrap().remove("peak_memory_kib");
-                bytes = v.to_string().into_bytes();
-            }
-            out.push((name, bytes));
-        }
-    }
-    out.sort();
-    out
-}
-
 fn same(a: &Path, b: &Path) {
-    let (x, y) = (files(a), files(b));
+    let (x, y) = (common::run_files(a), common::run_files(b));
     let names = |v: &[(String, Vec<u8>)]| v.iter().map(|f| f.0.clone()).collect::<Vec<_>>();
     assert_eq!(names(&x), names(&y), "the same files");
     for (f, g) in x.iter().zip(&y) {
@@ -187,7 +163,7 @@ fn out_may_be_spelled_differently_and_other_options_are_named() {
     let d = dir("spelled");
     let o = school(&d, &BURST, &["--t-end", "12", "--abort-at", "7"]);
     assert_eq!(o.status.code(), Some(2));
-    let before = files(&d);
+    let before = common::run_files(&d);
     // Another option: refused, naming it, the files untouched.
     let o = school(
         &d,
@@ -200,7 +176,7 @@ fn out_may_be_spelled_differently_and_other_options_are_named() {
         e.contains("--spacing is 2.5 here, 2 in the run") && e.lines().count() == 1,
         "{e}"
     );
-    assert_eq!(files(&d), before);
+    assert_eq!(common::run_files(&d), before);
     // `DIR/` and a relative `./name` from the parent are the same run.
     let slash = format!("{}/", d.display());
     let o = school(

@@ -12,13 +12,7 @@ use crate::sweep::{parse_axis, read_points};
 /// The configurations of `cohesion phase` with `a`.
 pub fn phase(a: &PhaseArgs) -> Result<usize> {
     if a.nonplanar {
-        let spec = crate::npsweep::SliceSpec {
-            dx: &a.dx,
-            dy: &a.dy,
-            dalpha: &a.dalpha,
-            dbeta: &a.dbeta,
-            dz: a.dz,
-        };
+        let spec = a.slice_spec();
         return crate::npsweep::plan(a.model, a.dtheta, &spec, &a.sweep);
     }
     a.sweep.classify_options(a.model)?.validate()?;

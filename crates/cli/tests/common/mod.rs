@@ -173,3 +173,27 @@ fn check_key(
         out.push(format!("{p}: a planar state is [dx, dy, dtheta]"));
     }
 }
+
+/// Every file under `d` (relative path → bytes), `summary.json` without its peak
+/// memory.
+pub fn run_files(d: &std::path::Path) -> Vec<(String, Vec<u8>)> {
+    let mut out = Vec::new();
+    for sub in ["", "snapshots"] {
+        for e in std::fs::read_dir(d.join(sub)).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                continue;
+            }
+            let name = format!("{sub}/{}", p.file_name().unwrap().to_str().unwrap());
+            let mut bytes = std::fs::read(&p).unwrap();
+            if name == "/summary.json" {
+                let mut v: serde_json::Value = serde_json::from_slice(&bytes).unwrap();
+                v.as_object_mut().unwrap().remove("peak_memory_kib");
+                bytes = v.to_string().into_bytes();
+            }
+            out.push((name, bytes));
+        }
+    }
+    out.sort();
+    out
+}
