@@ -9,6 +9,7 @@
 use std::io::IsTerminal;
 use std::time::{Duration, Instant};
 
+use cohesion_studies::Progress;
 use indicatif::{ProgressBar, ProgressStyle};
 
 /// The seconds between two progress lines off a terminal, by default.
@@ -25,6 +26,40 @@ pub fn bar(template: &str, what: &str) -> ProgressBar {
         log_lines(&bar, what.to_string(), every);
     }
     bar
+}
+
+/// A bar as the studies' [`Progress`] observer (a sweep's points, a school's metrics
+/// rows), which also reports a stop asked by SIGTERM or SIGINT ([`crate::interrupt`]).
+pub struct Bar(pub ProgressBar);
+
+impl Bar {
+    /// A bar counting `what` (e.g. `configurations`), with rate and time left.
+    pub fn counting(what: &str) -> Bar {
+        Bar(bar(
+            &format!("{{bar:40}} {{pos}}/{{len}} {what}, {{per_sec}}, {{eta}} left"),
+            what,
+        ))
+    }
+}
+
+impl Progress for Bar {
+    /// The bar counts the items still to do.
+    fn start(&self, total: usize, done: usize) {
+        self.0.set_length(total.saturating_sub(done) as u64);
+        self.0.reset();
+    }
+    fn advance(&self, n: usize) {
+        self.0.inc(n as u64);
+    }
+    fn finish(&self) {
+        self.0.finish_and_clear();
+    }
+    fn cancelled(&self) -> bool {
+        crate::interrupt::requested()
+    }
+    fn cancel_flag(&self) -> Option<std::sync::Arc<std::sync::atomic::AtomicBool>> {
+        Some(crate::interrupt::flag())
+    }
 }
 
 fn interval() -> Option<Duration> {

@@ -1,7 +1,6 @@
 //! The rows of a school run's files (`metrics.csv`, `collisions.csv`), the progress
 //! bar and `summary.json`.
 
-use cohesion_studies::Progress;
 use cohesion_studies::school::{Collision, MetricsRow, SchoolSummary};
 
 use crate::num::N;
@@ -59,26 +58,4 @@ pub(super) fn collision_row(c: &Collision) -> String {
         c.contact,
         N(c.distance)
     )
-}
-
-/// The progress bar of a run (one step per metrics row).
-pub(super) struct Bar(pub(super) indicatif::ProgressBar);
-
-impl Progress for Bar {
-    fn start(&self, total: usize, _done: usize) {
-        self.0.set_length(total as u64);
-    }
-    fn advance(&self, n: usize) {
-        self.0.inc(n as u64);
-    }
-    fn finish(&self) {
-        self.0.finish_and_clear();
-    }
-    /// A stop asked by SIGTERM or SIGINT ([`crate::interrupt`]).
-    fn cancelled(&self) -> bool {
-        crate::interrupt::requested()
-    }
-    fn cancel_flag(&self) -> Option<std::sync::Arc<std::sync::atomic::AtomicBool>> {
-        Some(crate::interrupt::flag())
-    }
 }

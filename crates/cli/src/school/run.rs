@@ -15,7 +15,7 @@ use serde_json::Value;
 
 use super::args::SchoolArgs;
 use super::checkpoint::{self, Mark, difference, run_key};
-use super::files::{Bar, COLLISIONS_HEADER, HEADER};
+use super::files::{COLLISIONS_HEADER, HEADER};
 use super::outdir::{beyond_start, output, remove_output, rewind};
 use super::sink::{Csv, Files};
 
@@ -136,7 +136,12 @@ pub(super) fn run(a: &SchoolArgs, options: &SchoolOptions) -> Result<SchoolSumma
         bar: &bar,
         checkpoint_t: None,
     };
-    let end = match run_school(start, options, &mut sink, &Bar(bar.clone())) {
+    let end = match run_school(
+        start,
+        options,
+        &mut sink,
+        &crate::progress::Bar(bar.clone()),
+    ) {
         Err(StudyError::Cancelled { .. }) => return Err(interrupted(&a.out, sink.checkpoint_t)),
         r => r.map_err(crate::flags::to_cli)?,
     };

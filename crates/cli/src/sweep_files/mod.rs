@@ -14,7 +14,6 @@
 //! * `--shard K/N` computes the points whose index is K − 1 modulo N; `cohesion
 //!   merge` ([`merge()`]) joins the parts into the file a single run gives.
 
-mod bar;
 mod complete;
 mod files;
 mod merge;
@@ -23,7 +22,6 @@ mod parts;
 mod report;
 mod rows;
 
-pub use bar::Bar;
 pub use files::{Outcome, RunSweep, beside, remove_partials, write_final};
 pub use merge::{Merged, merge};
 pub use report::{Summary, fractions_line, report};
@@ -90,20 +88,15 @@ where
     let sink = FileSink::new(file, &partial, &row);
     options.skip = rows.keys().copied().collect();
     let start = std::time::Instant::now();
-    let result = compute(&options, &Bar::new("configurations"), &sink);
+    let result = compute(
+        &options,
+        &crate::progress::Bar::counting("configurations"),
+        &sink,
+    );
     let seconds = start.elapsed().as_secs_f64();
     drop(sink);
     if let Err(StudyError::Cancelled { .. }) = &result {
-        // Stopped by a signal: the partial files are what --resume continues from.
-        crate::files::keep(&partial);
-        crate::files::keep(&partial_spec);
-        let done = partial::read_partial(&partial, header)
-            .keys()
-            .filter(|&&i| i < points.len() && shard.is_none_or(|s| s.contains(i)))
-            .count();
-        let total = complete::shard_size(points.len(), shard);
-        let kept = complete::kept(done, total, shard, &partial);
-        return Err(crate::interrupt::Interrupted { kept }.into());
+        return Err(interrupted(&r.out, header, points.len(), shard));
     }
     let result = result?;
     if result.remaining > 0 {
@@ -145,4 +138,25 @@ where
         seconds,
         already_complete: false,
     })
+}
+
+/// The error of a sweep writing `out` stopped by a signal, its partial files kept
+/// (they are what `--resume` continues from): how many of the shard's points of a
+/// sweep of `count` they hold.
+fn interrupted(
+    out: &std::path::Path,
+    header: &str,
+    count: usize,
+    shard: Option<Shard>,
+) -> anyhow::Error {
+    let partial = beside(out, ".partial");
+    crate::files::keep(&partial);
+    crate::files::keep(&beside(out, ".partial.json"));
+    let done = partial::read_partial(&partial, header)
+        .keys()
+        .filter(|&&i| i < count && shard.is_none_or(|s| s.contains(i)))
+        .count();
+    let total = complete::shard_size(count, shard);
+    let kept = complete::kept(done, total, shard, &partial);
+    crate::interrupt::Interrupted { kept }.into()
 }
