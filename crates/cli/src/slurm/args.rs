@@ -13,6 +13,12 @@ pub struct SlurmArgs {
     pub command: SlurmCommand,
 }
 
+/// The command's options that the job sets itself or refuses (`REFUSED` in the
+/// parent module) are left out of the help; given anyway, they are refused by name.
+fn hidden(a: clap::Arg) -> clap::Arg {
+    a.hide(true)
+}
+
 const OUT_HELP: &str =
     "The job directory: scripts, logs/, the tasks' outputs and the merged result";
 
@@ -20,16 +26,34 @@ const OUT_HELP: &str =
 #[derive(Debug, Subcommand)]
 pub enum SlurmCommand {
     /// `cohesion phase` (a planar grid, a points file or a non-planar slice).
-    #[command(allow_negative_numbers = true, mut_arg("out", |a| a.help(OUT_HELP)))]
+    #[command(
+        allow_negative_numbers = true,
+        mut_arg("out", |a| a.help(OUT_HELP)),
+        mut_arg("shard", hidden),
+        mut_arg("resume", hidden),
+        mut_arg("plot", hidden),
+        mut_arg("json", hidden)
+    )]
     Phase(Box<SlurmPhase>),
     /// `cohesion volume`.
-    #[command(allow_negative_numbers = true, mut_arg("out", |a| a.help(OUT_HELP)))]
+    #[command(
+        allow_negative_numbers = true,
+        mut_arg("out", |a| a.help(OUT_HELP)),
+        mut_arg("shard", hidden),
+        mut_arg("resume", hidden),
+        mut_arg("plot", hidden),
+        mut_arg("json", hidden)
+    )]
     Volume(Box<SlurmVolume>),
     /// `cohesion ensemble`.
     #[command(
         args_override_self = true,
         allow_negative_numbers = true,
-        mut_arg("out", |a| a.help(OUT_HELP).required(true))
+        mut_arg("out", |a| a.help(OUT_HELP).required(true)),
+        mut_arg("shard", hidden),
+        mut_arg("resume", hidden),
+        mut_arg("force", hidden),
+        mut_arg("json", hidden)
     )]
     Ensemble(Box<SlurmEnsemble>),
 }
@@ -77,7 +101,7 @@ pub struct JobFlags {
     #[arg(long)]
     pub partition: Option<String>,
     /// Time limit of each task, in Slurm's forms (e.g. 02:00:00, 1-12:00:00); at
-    /// least 5 minutes. Default: the partition's.
+    /// least 5 minutes and twice --checkpoint-before. Default: the partition's.
     #[arg(long)]
     pub time: Option<String>,
     /// CPUs of each task (also its thread count).
