@@ -13,10 +13,30 @@ pub struct SlurmArgs {
     pub command: SlurmCommand,
 }
 
-/// The command's options that the job sets itself or refuses (`REFUSED` in the
-/// parent module) are left out of the help; given anyway, they are refused by name.
-fn hidden(a: clap::Arg) -> clap::Arg {
-    a.hide(true)
+/// The command's options that a job array sets itself or cannot use, and why: refused
+/// by name, and left out of the help.
+pub(super) const REFUSED: [(&str, &str); 8] = [
+    ("shard", "task K of --tasks N is shard K/N"),
+    ("resume", "every task resumes"),
+    (
+        "force",
+        "a requeued task would start its members again; delete the directory instead",
+    ),
+    ("plot", "the tasks compute shards; plot the merged file"),
+    ("json", "the tasks write logs (DIR/logs)"),
+    ("stop_after", "it is for testing --resume"),
+    ("stop_at", "it is for testing --resume"),
+    ("abort_at", "it is for testing --resume"),
+];
+
+/// An argument of the command as `cohesion slurm` shows it: `--out` is the job
+/// directory, the options in [`REFUSED`] are hidden.
+fn job_view(a: clap::Arg) -> clap::Arg {
+    match a.get_id().as_str() {
+        "out" => a.help(OUT_HELP),
+        id if REFUSED.iter().any(|(r, _)| *r == id) => a.hide(true),
+        _ => a,
+    }
 }
 
 const OUT_HELP: &str =
@@ -26,34 +46,17 @@ const OUT_HELP: &str =
 #[derive(Debug, Subcommand)]
 pub enum SlurmCommand {
     /// `cohesion phase` (a planar grid, a points file or a non-planar slice).
-    #[command(
-        allow_negative_numbers = true,
-        mut_arg("out", |a| a.help(OUT_HELP)),
-        mut_arg("shard", hidden),
-        mut_arg("resume", hidden),
-        mut_arg("plot", hidden),
-        mut_arg("json", hidden)
-    )]
+    #[command(allow_negative_numbers = true, mut_args(job_view))]
     Phase(Box<SlurmPhase>),
     /// `cohesion volume`.
-    #[command(
-        allow_negative_numbers = true,
-        mut_arg("out", |a| a.help(OUT_HELP)),
-        mut_arg("shard", hidden),
-        mut_arg("resume", hidden),
-        mut_arg("plot", hidden),
-        mut_arg("json", hidden)
-    )]
+    #[command(allow_negative_numbers = true, mut_args(job_view))]
     Volume(Box<SlurmVolume>),
     /// `cohesion ensemble`.
     #[command(
         args_override_self = true,
         allow_negative_numbers = true,
-        mut_arg("out", |a| a.help(OUT_HELP).required(true)),
-        mut_arg("shard", hidden),
-        mut_arg("resume", hidden),
-        mut_arg("force", hidden),
-        mut_arg("json", hidden)
+        mut_args(job_view),
+        mut_arg("out", |a| a.required(true))
     )]
     Ensemble(Box<SlurmEnsemble>),
 }

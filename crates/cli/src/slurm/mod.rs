@@ -20,6 +20,7 @@ use cohesion_slurm::{
     DEFAULT_MAX_ARRAY, JobArray, MergeCommand, Resources, TASK, TaskSet, check_tasks,
 };
 
+use args::REFUSED;
 pub use args::{JobFlags, SlurmArgs, SlurmCommand, SlurmEnsemble, SlurmPhase, SlurmVolume};
 
 /// The ids of the job options (not passed on to the tasks; `out` neither: each
@@ -33,21 +34,6 @@ const JOB_IDS: [&str; 8] = [
     "checkpoint_before",
     "submit",
     "only",
-];
-
-/// The command's options that a job array sets itself or cannot use, and why.
-const REFUSED: [(&str, &str); 8] = [
-    ("shard", "task K of --tasks N is shard K/N"),
-    ("resume", "every task resumes"),
-    (
-        "force",
-        "a requeued task would start its members again; delete the directory instead",
-    ),
-    ("plot", "the tasks compute shards; plot the merged file"),
-    ("json", "the tasks write logs (DIR/logs)"),
-    ("stop_after", "it is for testing --resume"),
-    ("stop_at", "it is for testing --resume"),
-    ("abort_at", "it is for testing --resume"),
 ];
 
 /// `cohesion slurm`: `matches` are those of `slurm`, `max_memory` the global
