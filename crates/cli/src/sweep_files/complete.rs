@@ -10,6 +10,7 @@ use std::path::Path;
 use cohesion_studies::sweep::{ClassCounts, Shard, SweepDescription};
 
 use super::files::{Outcome, beside};
+use super::finished::read_finished;
 use super::rows::class_of;
 
 /// The indices of the points of `shard` among `count`.
@@ -48,21 +49,8 @@ fn finished_rows(
     shard: Option<Shard>,
 ) -> Option<BTreeMap<usize, String>> {
     let text = std::fs::read_to_string(out).ok()?;
-    let mut lines = text.lines();
-    if lines.next()? != header {
-        return None;
-    }
-    let (fields, column) = (header.split(',').count(), super::rows::class_column(header));
-    let mut rows = BTreeMap::new();
-    for l in lines {
-        let i: usize = l.split(',').next()?.parse().ok()?;
-        let ok = l.split(',').count() == fields && class_of(l, column).is_some();
-        let mine = i < count && shard.is_none_or(|s| s.contains(i));
-        if !ok || !mine || rows.insert(i, l.to_string()).is_some() {
-            return None;
-        }
-    }
-    (rows.len() == shard_size(count, shard)).then_some(rows)
+    let (found, rows) = read_finished(out, &text, count, shard).ok()?;
+    (found == header && rows.len() == shard_size(count, shard)).then_some(rows)
 }
 
 /// The outcome of the finished sweep in `out`, if it is this one (see the module

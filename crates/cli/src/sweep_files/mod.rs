@@ -16,6 +16,7 @@
 
 mod complete;
 mod files;
+mod finished;
 mod merge;
 mod partial;
 mod parts;

@@ -6,13 +6,14 @@
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
 
-use anyhow::{Context, Result, bail};
+use anyhow::{Context, Result};
 use cohesion_studies::sweep::{PointsDescription, Shard, SweepDescription};
 
 use super::complete::shard_size;
 use super::files::beside;
+use super::finished::read_finished;
 use super::partial::read_partial;
-use super::rows::{HEADER, NONPLANAR_HEADER, canonical, class_column, class_of};
+use super::rows::{HEADER, NONPLANAR_HEADER};
 
 /// What identifies a sweep's file: the sweep and the shard (a sidecar, or the
 /// description of a partial file).
@@ -88,40 +89,7 @@ pub(super) fn find(p: &Path) -> Result<Found> {
     let id = checked(id, &side)?;
     let text =
         std::fs::read_to_string(p).with_context(|| format!("cannot read {}", p.display()))?;
-    let mut lines = text.lines();
-    let header = lines.next().unwrap_or("").to_string();
-    if header != HEADER && header != NONPLANAR_HEADER {
-        bail!("{} is not a sweep file (wrong header)", p.display());
-    }
-    let (fields, column) = (header.split(',').count(), class_column(&header));
-    let mut rows = BTreeMap::new();
-    for (k, l) in lines.enumerate() {
-        let i: usize = l
-            .split(',')
-            .next()
-            .unwrap_or("")
-            .parse()
-            .with_context(|| format!("{} line {}: bad index", p.display(), k + 2))?;
-        if l.split(',').count() != fields {
-            bail!("{} line {}: wrong number of fields", p.display(), k + 2);
-        }
-        if class_of(l, column).is_none() {
-            bail!("{} line {}: no class", p.display(), k + 2);
-        }
-        if i >= id.spec.count || id.shard.is_some_and(|s| !s.contains(i)) {
-            bail!(
-                "{} line {}: point {i} is not one of its sweep's {} points{}",
-                p.display(),
-                k + 2,
-                id.spec.count,
-                id.shard
-                    .map_or(String::new(), |s| format!(" in shard {}/{}", s.k, s.n))
-            );
-        }
-        if rows.insert(i, canonical(l)).is_some() {
-            bail!("{} line {}: point {i} appears twice", p.display(), k + 2);
-        }
-    }
+    let (header, rows) = read_finished(p, &text, id.spec.count, id.shard)?;
     Ok(Found::Done { id, header, rows })
 }
 
