@@ -50,6 +50,7 @@ pub mod relative;
 pub mod rk4;
 pub mod solver;
 pub mod stability;
+pub mod state;
 pub mod stepper;
 pub mod torus;
 pub mod variational;
@@ -78,5 +79,6 @@ pub use periodic::{
 pub use relative::{RelativePeriodicOrbit, shoot_relative};
 pub use rk4::Rk4;
 pub use stability::{Stability, stability};
+pub use state::StateStorage;
 pub use stepper::{Stats, Stepper};
 pub use variational::Variational;

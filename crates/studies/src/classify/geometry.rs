@@ -3,11 +3,11 @@
 //!
 //! Two segments cross when each one's end points lie strictly on opposite sides of
 //! the other's line (orientation tests). Segments that cross have overlapping
-//! bounding boxes, so only the pairs of overlapping boxes are tested, found by a
-//! bounding-box tree over each path ([`super::boxtree`]); the count is that of a test
-//! of every pair.
+//! bounding boxes, so only the pairs of overlapping boxes are tested, found from the
+//! paths' monotone chains ([`super::chains`]); the count is that of a test of every
+//! pair.
 
-use super::boxtree::{BoxTree, overlapping_pairs, overlapping_self_pairs};
+use super::chains::overlapping_pairs;
 
 /// Whether the segments [a, b] and [c, d] cross at a point interior to both
 /// (orientation tests; touching and collinear overlaps do not count, so a crossing
@@ -23,52 +23,34 @@ fn cross(a: (f64, f64), b: (f64, f64), c: (f64, f64), d: (f64, f64)) -> bool {
 }
 
 /// Number of crossings between non-adjacent segments of the polyline `p` (the
-/// candidate pairs from a box tree, [`super::boxtree`]: about O(n) for a sampled
-/// path).
+/// candidate pairs from its monotone chains, [`super::chains`]: about O(n) for a
+/// sampled path).
 pub fn self_intersections(p: &[(f64, f64)]) -> usize {
-    if p.len() < 4 {
-        return 0;
-    }
-    let mut count = 0;
-    overlapping_self_pairs(&BoxTree::new(p), |i, j| {
-        if cross(p[i], p[i + 1], p[j], p[j + 1]) {
-            count += 1;
-        }
-    });
-    count
+    path_crossings(p, &[]).0[0]
 }
 
 /// Number of crossings between the polylines `a` and `b` (candidates as in
 /// [`self_intersections`]).
 pub fn crossings_between(a: &[(f64, f64)], b: &[(f64, f64)]) -> usize {
-    let mut count = 0;
-    overlapping_pairs(&BoxTree::new(a), &BoxTree::new(b), |i, j| {
-        if cross(a[i], a[i + 1], b[j], b[j + 1]) {
-            count += 1;
-        }
-    });
-    count
+    path_crossings(a, b).1
 }
 
 /// The self-intersections of the polylines `a` and `b` and their crossings with each
-/// other: [`self_intersections`] of each and [`crossings_between`], one box tree per
-/// path.
+/// other, from one sweep over the chains of both.
 pub fn path_crossings(a: &[(f64, f64)], b: &[(f64, f64)]) -> ([usize; 2], usize) {
-    let (ta, tb) = (BoxTree::new(a), BoxTree::new(b));
-    let own = |p: &[(f64, f64)], t: &BoxTree| {
-        let mut count = 0;
-        if p.len() >= 4 {
-            overlapping_self_pairs(t, |i, j| {
-                count += usize::from(cross(p[i], p[i + 1], p[j], p[j + 1]));
-            });
+    let paths = [a, b];
+    let (mut own, mut mutual) = ([0, 0], 0);
+    overlapping_pairs(&paths, |pi, i, pj, j| {
+        let (p, q) = (paths[pi], paths[pj]);
+        if cross(p[i], p[i + 1], q[j], q[j + 1]) {
+            if pi == pj {
+                own[pi] += 1;
+            } else {
+                mutual += 1;
+            }
         }
-        count
-    };
-    let mut mutual = 0;
-    overlapping_pairs(&ta, &tb, |i, j| {
-        mutual += usize::from(cross(a[i], a[i + 1], b[j], b[j + 1]));
     });
-    ([own(a, &ta), own(b, &tb)], mutual)
+    (own, mutual)
 }
 
 #[cfg(test)]
@@ -82,6 +64,25 @@ mod tests {
         for i in 0..n {
             for j in i + 2..n {
                 c += usize::from(cross(p[i], p[i + 1], p[j], p[j + 1]));
+            }
+        }
+        c
+    }
+
+    /// Every pair of non-adjacent segments whose closed boxes overlap, tested.
+    fn brute_self_boxed(p: &[(f64, f64)]) -> usize {
+        let boxes = |a: (f64, f64), b: (f64, f64), c: (f64, f64), d: (f64, f64)| {
+            a.0.min(b.0) <= c.0.max(d.0)
+                && c.0.min(d.0) <= a.0.max(b.0)
+                && a.1.min(b.1) <= c.1.max(d.1)
+                && c.1.min(d.1) <= a.1.max(b.1)
+        };
+        let n = p.len().saturating_sub(1);
+        let mut c = 0;
+        for i in 0..n {
+            for j in i + 2..n {
+                let (a, b, e, f) = (p[i], p[i + 1], p[j], p[j + 1]);
+                c += usize::from(boxes(a, b, e, f) && cross(a, b, e, f));
             }
         }
         c
@@ -126,7 +127,7 @@ mod tests {
     }
 
     #[test]
-    fn the_box_tree_counts_as_every_pair_does_on_random_polylines() {
+    fn the_chains_count_as_every_pair_does_on_random_polylines() {
         let mut total = 0;
         for seed in 0..40u64 {
             for (n, step) in [
@@ -154,6 +155,67 @@ mod tests {
         assert!(total > 1000, "{total}");
     }
 
+    /// Sampled smooth curves, the classifier's kind of path: long monotone chains
+    /// that cross themselves and each other many times (loops drifting sideways,
+    /// like braids and rotating orbits), with axis-parallel runs and repeated points.
+    #[test]
+    fn the_chains_count_as_every_pair_does_on_smooth_curves() {
+        let curve = |n: usize, r: f64, w: f64, drift: f64, phase: f64| -> Vec<(f64, f64)> {
+            (0..n)
+                .map(|k| {
+                    let t = phase + std::f64::consts::TAU * 2.0 * k as f64 / n as f64;
+                    (drift * t + r * (w * t).cos(), 0.3 * t + r * (w * t).sin())
+                })
+                .collect()
+        };
+        let mut total = 0;
+        for (n, r, w, drift) in [
+            (513, 1.0, 3.0, 0.2),
+            (257, 0.5, 1.0, 0.05),
+            (400, 2.0, 5.0, 1.0),
+        ] {
+            for phase in [0.0, 0.37, 1.1] {
+                let (a, b) = (
+                    curve(n, r, w, drift, phase),
+                    curve(n + 3, r * 0.8, w, drift, phase + 0.5),
+                );
+                let (sa, sb, m) = (brute_self(&a), brute_self(&b), brute_between(&a, &b));
+                assert_eq!(
+                    path_crossings(&a, &b),
+                    ([sa, sb], m),
+                    "n {n}, phase {phase}"
+                );
+                total += sa + m;
+            }
+        }
+        assert!(total > 100, "{total}");
+        // Axis-parallel runs and repeated points: a staircase walked back over itself,
+        // and a square spiral.
+        let mut stairs: Vec<(f64, f64)> = (0..40)
+            .map(|k| ((k / 2) as f64, ((k + 1) / 2) as f64))
+            .collect();
+        // Back down, half a step off: each of its runs crosses one of the way up.
+        stairs.extend((0..40).map(|k| (19.5 - ((k + 1) / 2) as f64, 19.5 - (k / 2) as f64)));
+        stairs.insert(10, stairs[10]);
+        let mut spiral = vec![(0.0, 0.0)];
+        for k in 1..30 {
+            let (x, y) = spiral[spiral.len() - 1];
+            let l = k as f64 * 0.5;
+            spiral.push(match k % 4 {
+                0 => (x + l, y),
+                1 => (x, y + l),
+                2 => (x - l, y),
+                _ => (x, y - l),
+            });
+        }
+        spiral.push((0.2, 0.1));
+        for p in [&stairs, &spiral] {
+            assert_eq!(self_intersections(p), brute_self(p));
+            assert_eq!(crossings_between(p, &stairs), brute_between(p, &stairs));
+        }
+        assert!(brute_self(&stairs) > 5 && brute_self(&spiral) > 0);
+    }
+
     #[test]
     fn degenerate_polylines() {
         let vertical: Vec<(f64, f64)> = (0..50).map(|k| (1.0, k as f64)).collect();
@@ -173,9 +235,13 @@ mod tests {
             brute_between(&p, &vertical)
         );
         assert_eq!(crossings_between(&[], &p), 0);
-        // An infinite point: no panic.
+        // Infinite points: the orientation tests of ∞ are not those of the real line
+        // (∞ − ∞ is NaN), and the count is that of every pair whose closed boxes
+        // overlap (the candidates), tested.
         p[70] = (f64::INFINITY, 0.5);
-        let _ = (self_intersections(&p), crossings_between(&p, &vertical));
+        p[71] = (3.0, f64::NEG_INFINITY);
+        assert_eq!(self_intersections(&p), brute_self_boxed(&p));
+        let _ = crossings_between(&p, &vertical);
     }
 
     #[test]

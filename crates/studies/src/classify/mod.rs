@@ -6,7 +6,7 @@
 //! classification carries its evidence (event times, period, windings, crossings of
 //! the reversors' fixed sets) so that a caller can check the verdict.
 
-mod boxtree;
+mod chains;
 mod class;
 pub mod geometry;
 pub mod nonplanar;

@@ -86,10 +86,17 @@ impl Classification {
     }
 }
 
-/// The integrator of every classification: DOP853 at `rtol` (absolute 1e-2 of it).
-pub(super) fn solver(o: &ClassifyOptions) -> Result<cohesion_analysis::Dop853> {
-    Ok(cohesion_analysis::Dop853::with_tolerances(
-        o.rtol,
-        o.rtol * 1e-2,
+/// The integrator of every classification: DOP853 at `rtol` (absolute 1e-2 of it),
+/// for a system of dimension `N` (its state in arrays: the solution of the run-time
+/// sized DOP853 bit for bit, at less cost per step).
+pub(super) fn solver<const N: usize>(
+    o: &ClassifyOptions,
+) -> Result<cohesion_analysis::Dop853<[f64; N]>> {
+    Ok(cohesion_analysis::Dop853::fixed(
+        cohesion_analysis::Dop853Options {
+            rtol: o.rtol,
+            atol: o.rtol * 1e-2,
+            ..Default::default()
+        },
     )?)
 }

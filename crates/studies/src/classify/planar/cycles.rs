@@ -76,7 +76,7 @@ pub(super) fn classify<P: PairModel>(
         max_steps: 2_000_000,
         sampling: Sampling::Ends,
     };
-    let mut stepper = solver(o)?;
+    let mut stepper = solver::<3>(o)?;
     let (mut t, mut q, mut chunk) = (0.0, q0.to_vec(), 100.0f64);
     let mut sections: Vec<EventRecord> = Vec::new();
     let mut evaluations = 0;

@@ -61,7 +61,7 @@ pub(super) fn evidence<P: PairModel>(
 ) -> Result<Classification> {
     let ext = ReconstructedPair::new(model);
     let n = o.samples_per_period;
-    let mut s = solver(o)?;
+    let mut s = solver::<6>(o)?;
     let tr = integrate(
         &ext,
         &mut s,

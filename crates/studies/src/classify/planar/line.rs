@@ -25,7 +25,7 @@ pub(super) fn classify<P: PairModel>(
     let div = LineDivergence(radius);
     let tr = integrate(
         &line,
-        &mut solver(o)?,
+        &mut solver::<1>(o)?,
         0.0,
         &[y],
         o.t_max,

@@ -50,7 +50,7 @@ pub(super) fn two_returns<P: PairModel>(
     let (mut t, mut q) = (0.0, q0);
     // One integrator for every chunk: each chunk starts it afresh (a new starting
     // step), on the buffers of the last.
-    let mut stepper = solver(o)?;
+    let mut stepper = solver::<3>(o)?;
     let (mut evaluations, mut chunk) = (0, 10.0);
     let decided = |class, t_event, reason: String, hits: &[Vec<f64>; 2], evaluations| {
         Outcome::Decided(Box::new(Classification {
