@@ -30,22 +30,24 @@ fn heading_reversals<P: PairModel>(model: P, tr: &Trajectory, last: usize) -> [u
     reversals
 }
 
-/// The extended state `x` of the first period moved by the drift over one period:
-/// the state `end` reached at T, with swimmer 1 at heading θ₁(T) and position
-/// **X**₁(T) (both zero at t = 0). On a relative periodic orbit, x(T + t) is this
-/// image of x(t): the reduced state repeats, θ₁ gains θ₁(T), **X**₁ is rotated by it
-/// and moved by **X**₁(T) (the group action of SE(2); module doc of
-/// [`cohesion_model::reconstruction`]).
-fn drifted(end: &[f64], x: &[f64]) -> [f64; 6] {
+/// The map of the extended states of the first period onto the second: x ↦ the
+/// state x moved by the drift over one period, given the state `end` reached at T,
+/// with swimmer 1 at heading θ₁(T) and position **X**₁(T) (both zero at t = 0). On a
+/// relative periodic orbit, x(T + t) is this image of x(t): the reduced state
+/// repeats, θ₁ gains θ₁(T), **X**₁ is rotated by it and moved by **X**₁(T) (the group
+/// action of SE(2); module doc of [`cohesion_model::reconstruction`]).
+fn drift(end: &[f64]) -> impl Fn(&[f64]) -> [f64; 6] + '_ {
     let (s, c) = end[3].sin_cos();
-    [
-        x[0],
-        x[1],
-        x[2],
-        end[3] + x[3],
-        end[4] + c * x[4] - s * x[5],
-        end[5] + s * x[4] + c * x[5],
-    ]
+    move |x| {
+        [
+            x[0],
+            x[1],
+            x[2],
+            end[3] + x[3],
+            end[4] + c * x[4] - s * x[5],
+            end[5] + s * x[4] + c * x[5],
+        ]
+    }
 }
 
 /// Lab-frame evidence over two periods and the final class of a periodic orbit: the
@@ -87,8 +89,8 @@ pub(super) fn evidence<P: PairModel>(
     let reversals = heading_reversals(model, &tr, at_period);
     // The swimmers' paths over two periods: the second is the first moved by the
     // drift over one period.
-    let drift = tr.final_state();
-    let second = (1..tr.len()).map(|k| lab(&drifted(drift, tr.state(k))));
+    let moved = drift(tr.final_state());
+    let second = (1..tr.len()).map(|k| lab(&moved(tr.state(k))));
     let mut paths: [Vec<(f64, f64)>; 2] =
         std::array::from_fn(|_| Vec::with_capacity(2 * first.len()));
     for l in first.iter().copied().chain(second) {
@@ -136,7 +138,7 @@ pub(super) fn evidence<P: PairModel>(
 
 #[cfg(test)]
 mod tests {
-    use super::drifted;
+    use super::drift;
     use crate::ClassifyOptions;
     use cohesion_analysis::{Dop853, IntegrateOptions, Sampling, integrate};
     use cohesion_model::reconstruction::lab;
@@ -170,7 +172,7 @@ mod tests {
             let end = tr.state(n);
             let scale = 1.0 + end[4].hypot(end[5]);
             for k in 0..=n {
-                let (mapped, integrated) = (lab(&drifted(end, tr.state(k))), lab(tr.state(n + k)));
+                let (mapped, integrated) = (lab(&drift(end)(tr.state(k))), lab(tr.state(n + k)));
                 for (a, b) in mapped.iter().zip(integrated) {
                     assert!((a - b).abs() < 1e-8 * scale, "{q0:?} k = {k}: {a} vs {b}");
                 }
