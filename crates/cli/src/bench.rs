@@ -123,7 +123,10 @@ fn orbit(a: &BenchArgs, t_eval: f64) -> Result<()> {
 
 /// `cohesion bench nonplanar`: the (Δx, Δy) ∈ [−3, 3]² slice at Δz = 0,
 /// Δα = Δβ = −15° (the Fig. 15b angles), classified in memory on all cores; the
-/// baseline is one evaluation of the non-planar field in this process.
+/// baselines, measured in this process, are one evaluation of the non-planar field
+/// (independent: its throughput) and one of the extended field that the classifier
+/// integrates, chained as inside the integrator ([`crate::fieldcost`]): the field's
+/// share is costed with the second, as for `phase`.
 fn nonplanar(a: &BenchArgs, t_planar: f64) -> Result<()> {
     check_points(a.n, a.m, 1, 5)?;
     let reps = 2_000_000;
@@ -137,6 +140,8 @@ fn nonplanar(a: &BenchArgs, t_planar: f64) -> Result<()> {
     }
     black_box(acc);
     let t_eval = start.elapsed().as_secs_f64() / reps as f64;
+    let t_chained =
+        crate::fieldcost::chained_nonplanar(cohesion_studies::classify::nonplanar::extended(x));
     let axis: Vec<f64> = (0..a.n)
         .map(|k| -3.0 + 6.0 * k as f64 / (a.n - 1) as f64)
         .collect();
@@ -169,10 +174,12 @@ fn nonplanar(a: &BenchArgs, t_planar: f64) -> Result<()> {
         "nonplanar_field_evaluation_ns": t_eval * 1e9,
         "planar_field_evaluation_ns": t_planar * 1e9,
         "nonplanar_over_planar_field": t_eval / t_planar,
+        "reconstruction_chained_ns": t_chained * 1e9,
         "field_evaluations": evals,
-        "field_share_of_cpu_time": evals as f64 * t_eval / (wall * threads as f64),
+        "field_share_of_cpu_time": evals as f64 * t_chained / (wall * threads as f64),
         "cpu_seconds": cpu,
-        "field_share_of_process_cpu_time": evals as f64 * t_eval / cpu,
+        "field_share_of_process_cpu_time": evals as f64 * t_chained / cpu,
+        "field_share_of_process_cpu_time_throughput_bound": evals as f64 * t_eval / cpu,
         "seconds_per_configuration_over_field_evaluation": (wall * threads as f64 / points.len() as f64) / t_eval,
     });
     println!("{}", serde_json::to_string_pretty(&out)?);

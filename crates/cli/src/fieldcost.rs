@@ -111,6 +111,30 @@ fn independent(field: &impl Fn(&[f64; 3]) -> [f64; 3], reps: usize) -> f64 {
 fn chained<const N: usize>(field: &impl Fn(&[f64; N]) -> [f64; N], reps: usize) -> f64 {
     let mut x = [0.0; N];
     x[..3].copy_from_slice(&Q0);
+    chained_from(field, x, reps)
+}
+
+/// The chained cost of the extended non-planar field (the reduced state, swimmer 1's
+/// orientation and position: what the non-planar classifier integrates) from the
+/// extended state `x0`: the least of five rounds.
+pub fn chained_nonplanar(x0: [f64; 18]) -> f64 {
+    let ext = cohesion_model::ReconstructedNonPlanar::IDENTICAL;
+    let field = |x: &[f64; 18]| {
+        let mut f = [0.0; 18];
+        ext.eval(0.0, x, &mut f);
+        f
+    };
+    (0..5)
+        .map(|_| chained_from(&field, x0, 200_000))
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// [`chained`] from the state `x`.
+fn chained_from<const N: usize>(
+    field: &impl Fn(&[f64; N]) -> [f64; N],
+    mut x: [f64; N],
+    reps: usize,
+) -> f64 {
     let start = Instant::now();
     for _ in 0..reps {
         let f = field(black_box(&x));

@@ -39,3 +39,29 @@ fn counted_model_calls_agree_with_the_integrators_evaluations() {
         .unwrap();
     assert!(bound > 0.0 && share > 0.0, "{share}, {bound}");
 }
+
+/// `cohesion bench nonplanar` costs its evaluations by the chained cost of the
+/// extended field that its classifier integrates, and still reports the throughput
+/// bound of the reduced field.
+#[test]
+fn the_nonplanar_bench_reports_both_costs() {
+    let out = cohesion(&["bench", "nonplanar", "--n", "5"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["configurations"].as_u64(), Some(25));
+    assert!(v["field_evaluations"].as_u64().unwrap() > 0);
+    for k in ["reconstruction_chained_ns", "nonplanar_field_evaluation_ns"] {
+        let ns = v[k].as_f64().unwrap();
+        assert!(ns > 0.0 && ns < 1e5, "{k} = {ns}");
+    }
+    for k in [
+        "field_share_of_process_cpu_time",
+        "field_share_of_process_cpu_time_throughput_bound",
+    ] {
+        assert!(v[k].as_f64().unwrap() > 0.0, "{k}");
+    }
+}

@@ -14,9 +14,10 @@ import pytest
 
 import cohesion
 
-# A sweep of several seconds on one thread (the 3d model, 10 201 points, every one
-# classified: with the symmetry, a quarter of them, it takes about a second).
-LONG = "cohesion.phase(cohesion.axis(-5, 5, 101), cohesion.axis(-5, 5, 101), threads=1, symmetry=False, progress=seen.append_pair)"
+# A sweep of several seconds on one thread (the 3d model, 40 401 points, every one
+# classified: about 4 s on one core; the signal comes a second into it).
+N_LONG = 201
+LONG = f"cohesion.phase(cohesion.axis(-5, 5, {N_LONG}), cohesion.axis(-5, 5, {N_LONG}), threads=1, symmetry=False, progress=seen.append_pair)"
 
 CHILD = r"""
 import sys, time
@@ -89,7 +90,7 @@ def test_ctrl_c_stops_a_sweep_promptly():
     # Promptly: within a few seconds of the signal, not after the whole grid.
     assert waited < 3.0, waited
     done, total = eval(lines["SEEN"])
-    assert total == 101 * 101 and done < total, (done, total)
+    assert total == N_LONG * N_LONG and done < total, (done, total)
     assert lines["AFTER"].strip() == "braid"
 
 
@@ -158,7 +159,7 @@ def test_gil_is_released_during_a_sweep():
         return counter[0], elapsed
 
     # Every configuration classified (no symmetry fill), about a second of work.
-    g = cohesion.axis(-3, 3, 71)
+    g = cohesion.axis(-3, 3, 101)
     during, elapsed = count_during(lambda: cohesion.phase(g, g, threads=1, symmetry=False))
     assert elapsed > 0.3, "the sweep is too short to tell"
     idle, _ = count_during(lambda: time.sleep(elapsed))  # the GIL free the whole time
