@@ -14,9 +14,10 @@ use std::path::{Path, PathBuf};
 
 use slurm_support::{Cluster, job_ids, wait_rows};
 
-/// A 3D diagram at Δθ = 0.3 (no symmetry images there): 90 601 configurations,
-/// a few seconds per task.
-const PHASE: [&str; 6] = ["--dx", "-2:2:301", "--dy", "-2:2:301", "--dtheta", "0.3"];
+/// A 3D diagram at Δθ = 0.3 (no symmetry images there): 160 801 configurations,
+/// about four seconds per task on one core (the interruptions below must land while
+/// the tasks run).
+const PHASE: [&str; 6] = ["--dx", "-2:2:401", "--dy", "-2:2:401", "--dtheta", "0.3"];
 /// A non-planar slice (Δx, Δα) at Δy = 1.
 const SLICE: [&str; 7] = [
     "--nonplanar",
@@ -103,9 +104,13 @@ fn phase_with_interruptions(cluster: &Cluster, root: &Path) {
     let (array, merge) = submit(cluster, &[&["phase"][..], &PHASE].concat(), &dir, &[]);
     let part = |k: usize| dir.join(format!("parts/part-{k}.csv"));
     let task = |k: usize| format!("{array}_{k}");
-    // Task 1 requeued mid-run, then released (a requeued job waits two minutes).
+    // Task 1 requeued mid-run, then released (a requeued job waits two minutes);
+    // task 2, which runs beside it, cancelled mid-run first (with --signal=KILL on a
+    // job without steps, Slurm cancels it: SIGTERM, then SIGKILL after KillWait).
     wait_rows(&part(1), 2000);
     cluster.run("scontrol", &["requeue", &task(1)]);
+    wait_rows(&part(2), 2000);
+    cluster.run("scancel", &["--signal=KILL", &task(2)]);
     cluster.wait_for(&task(1), |s| s == "PENDING");
     // A start in the second of the requeue would meet its revoked credential.
     std::thread::sleep(std::time::Duration::from_secs(2));
@@ -113,11 +118,7 @@ fn phase_with_interruptions(cluster: &Cluster, root: &Path) {
         "scontrol",
         &["update", &format!("JobId={}", task(1)), "StartTime=now"],
     );
-    // Task 2 cancelled mid-run (with --signal=KILL on a job without steps, Slurm
-    // cancels it: SIGTERM, then SIGKILL after KillWait), task 3 killed outright (no
-    // chance to stop cleanly).
-    wait_rows(&part(2), 2000);
-    cluster.run("scancel", &["--signal=KILL", &task(2)]);
+    // Task 3 killed outright (no chance to stop cleanly).
     wait_rows(&part(3), 2000);
     let pattern = format!("--out={}", part(3).display());
     cluster.run("pkill", &["-KILL", "-f", "--", &pattern]);
