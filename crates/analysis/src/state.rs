@@ -4,8 +4,9 @@
 //! The arithmetic of a step is the same code for both, component by component in
 //! the same order, so the two give bit-identical solutions. With an array every
 //! loop over the components has a constant trip count: the compiler unrolls it and
-//! drops the bounds checks, which for the small systems of the classifier (n = 3 for
-//! the reduced pair, 6 with the lab frame) is most of the integrator's own cost.
+//! drops the bounds checks, which for the small systems of the classifiers (n = 1 on
+//! the invariant line, 3 for the reduced pair, 6 with the lab frame, 18 for the
+//! non-planar pair with its frame) is much of the integrator's own cost.
 
 /// The storage of one state vector (see the module documentation).
 pub trait StateStorage: AsRef<[f64]> + AsMut<[f64]> + Clone + std::fmt::Debug {
@@ -15,8 +16,9 @@ pub trait StateStorage: AsRef<[f64]> + AsMut<[f64]> + Clone + std::fmt::Debug {
     /// A buffer before any dimension is set (empty, or N zeros).
     fn empty() -> Self;
 
-    /// Sets the buffer to `n` zeros. For a fixed size `n` must be that size (the
-    /// integrators check [`FIXED`](Self::FIXED) first).
+    /// Sets the buffer to `n` zeros. For a fixed size `n` must be that size: the
+    /// integrators check [`FIXED`](Self::FIXED) against the field's dimension before
+    /// they call it (an error, not a call with another size).
     fn zeros(&mut self, n: usize);
 
     /// Sets the buffer to a copy of `v` (of a length [`zeros`](Self::zeros) accepts).

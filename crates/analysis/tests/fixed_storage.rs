@@ -135,6 +135,59 @@ fn the_array_integrator_is_the_vec_integrator_bit_for_bit() {
     assert!(compared > 5000, "{compared}");
 }
 
+/// x' = x², x(0) = 1: the solution 1/(1 − t) blows up at t = 1.
+struct BlowUp;
+
+impl VectorField for BlowUp {
+    fn dim(&self) -> usize {
+        1
+    }
+    fn eval(&self, _t: f64, x: &[f64], dxdt: &mut [f64]) {
+        dxdt[0] = x[0] * x[0];
+    }
+}
+
+/// Through a singularity both fail alike: the same error (a step-size underflow at
+/// the same t and h, after the same rejected steps with non-finite stages), and the
+/// same fixed-step overflow.
+#[test]
+fn both_integrators_fail_alike_at_a_singularity() {
+    for opts in [
+        Dop853Options::default(),
+        Dop853Options {
+            h_init: Some(0.5),
+            ..Dop853Options::default()
+        },
+    ] {
+        let run = |s: &mut dyn FnMut() -> Result<Trajectory, AnalysisError>| format!("{:?}", s());
+        let iopts = IntegrateOptions::default();
+        let want = run(&mut || {
+            integrate(
+                &BlowUp,
+                &mut Dop853::new(opts)?,
+                0.0,
+                &[1.0],
+                2.0,
+                &[],
+                iopts,
+            )
+        });
+        let got = run(&mut || {
+            integrate(
+                &BlowUp,
+                &mut Dop853::<[f64; 1]>::fixed(opts)?,
+                0.0,
+                &[1.0],
+                2.0,
+                &[],
+                iopts,
+            )
+        });
+        assert!(want.contains("StepSizeUnderflow"), "{want}");
+        assert_eq!(got, want);
+    }
+}
+
 #[test]
 fn a_restarted_array_integrator_is_a_fresh_one() {
     let osc = HarmonicOscillator { omega: 1.3 };

@@ -76,7 +76,7 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         "school" => crate::schoolbench::run(a.min_swimmers, a.max_swimmers, a.accuracy),
         "fmm" => crate::schoolbench::calibrate(a.theta),
         "orbit" => orbit(a, FieldCost::measure(a.model).independent),
-        "nonplanar" => nonplanar(a, FieldCost::measure(a.model).independent),
+        "nonplanar" => nonplanar(a, FieldCost::measure(ModelKind::ThreeD)),
         "phase" | "volume" => crate::benchgrid::grid(
             &crate::benchgrid::Grid {
                 what: &a.what,
@@ -122,12 +122,14 @@ fn orbit(a: &BenchArgs, t_eval: f64) -> Result<()> {
 }
 
 /// `cohesion bench nonplanar`: the (Δx, Δy) ∈ [−3, 3]² slice at Δz = 0,
-/// Δα = Δβ = −15° (the Fig. 15b angles), classified in memory on all cores; the
+/// Δα = Δβ = −15° (the Fig. 15b angles), classified in memory on all cores. The
 /// baselines, measured in this process, are one evaluation of the non-planar field
 /// (independent: its throughput) and one of the extended field that the classifier
-/// integrates, chained as inside the integrator ([`crate::fieldcost`]): the field's
-/// share is costed with the second, as for `phase`.
-fn nonplanar(a: &BenchArgs, t_planar: f64) -> Result<()> {
+/// integrates, chained as inside the integrator ([`crate::fieldcost`]); the field's
+/// share is costed with the second, as for `phase`. The configurations of the grid
+/// that lie in a plane (Δx = 0, on an odd grid) go to the planar classifier, and
+/// their evaluations are costed as the planar field's (`planar`).
+fn nonplanar(a: &BenchArgs, planar: FieldCost) -> Result<()> {
     check_points(a.n, a.m, 1, 5)?;
     let reps = 2_000_000;
     let x = cohesion_studies::classify::nonplanar::paper_state([1.5, 1.0, 0.0, -15.0, -15.0])?;
@@ -149,39 +151,51 @@ fn nonplanar(a: &BenchArgs, t_planar: f64) -> Result<()> {
         .iter()
         .flat_map(|&px| axis.iter().map(move |&py| [px, py, 0.0, -15.0, -15.0]))
         .collect();
-    let opts = ClassifyOptions::default();
     let (start, cpu_start) = (Instant::now(), crate::benchgrid::process_cpu_seconds());
-    let evals: usize = points
-        .par_iter()
-        .map(|&p| {
-            cohesion_studies::classify::nonplanar::paper_state(p)
-                .and_then(|x| {
-                    cohesion_studies::classify::nonplanar::classify_nonplanar(x, &opts)
-                        .map(|c| c.evaluations)
-                })
-                .map_or(0, |e| e)
-        })
-        .sum();
+    let [spatial, in_plane, planar_points] = nonplanar_evaluations(&points);
     let wall = start.elapsed().as_secs_f64();
     let cpu = crate::benchgrid::process_cpu_seconds() - cpu_start;
     let threads = rayon::current_num_threads();
+    let costed = spatial as f64 * t_chained + in_plane as f64 * planar.chained;
+    let bound = spatial as f64 * t_eval + in_plane as f64 * planar.independent;
     let out = json!({
         "benchmark": "nonplanar",
         "configurations": points.len(),
+        "planar_configurations": planar_points,
         "threads": threads,
         "wall_seconds": wall,
         "configurations_per_second": points.len() as f64 / wall,
         "nonplanar_field_evaluation_ns": t_eval * 1e9,
-        "planar_field_evaluation_ns": t_planar * 1e9,
-        "nonplanar_over_planar_field": t_eval / t_planar,
+        "planar_field_evaluation_ns": planar.independent * 1e9,
+        "nonplanar_over_planar_field": t_eval / planar.independent,
         "reconstruction_chained_ns": t_chained * 1e9,
-        "field_evaluations": evals,
-        "field_share_of_cpu_time": evals as f64 * t_chained / (wall * threads as f64),
+        "field_evaluations": spatial + in_plane,
+        "planar_field_evaluations": in_plane,
+        "field_share_of_cpu_time": costed / (wall * threads as f64),
         "cpu_seconds": cpu,
-        "field_share_of_process_cpu_time": evals as f64 * t_chained / cpu,
-        "field_share_of_process_cpu_time_throughput_bound": evals as f64 * t_eval / cpu,
+        "field_share_of_process_cpu_time": costed / cpu,
+        "field_share_of_process_cpu_time_throughput_bound": bound / cpu,
         "seconds_per_configuration_over_field_evaluation": (wall * threads as f64 / points.len() as f64) / t_eval,
     });
     println!("{}", serde_json::to_string_pretty(&out)?);
     Ok(())
+}
+
+/// Classifies the non-planar `points` on all cores: the field evaluations of the
+/// non-planar classifications, those of the configurations that lie in a plane
+/// (classified as planar), and the number of the latter.
+fn nonplanar_evaluations(points: &[[f64; 5]]) -> [usize; 3] {
+    let opts = ClassifyOptions::default();
+    points
+        .par_iter()
+        .map(|&p| {
+            let c = cohesion_studies::classify::nonplanar::paper_state(p)
+                .and_then(|x| cohesion_studies::classify::nonplanar::classify_nonplanar(x, &opts));
+            match c {
+                Ok(c) if c.planar => [0, c.evaluations, 1],
+                Ok(c) => [c.evaluations, 0, 0],
+                Err(_) => [0; 3],
+            }
+        })
+        .reduce(|| [0; 3], |a, b| [a[0] + b[0], a[1] + b[1], a[2] + b[2]])
 }

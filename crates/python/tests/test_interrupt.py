@@ -14,9 +14,10 @@ import pytest
 
 import cohesion
 
-# A sweep of several seconds on one thread (the 3d model, 40 401 points, every one
-# classified: about 4 s on one core; the signal comes a second into it).
-N_LONG = 201
+# A sweep of many seconds on one thread (the 3d model, 160 801 points, every one
+# classified: about 16 s on one core; the signal comes a second into it, so only a
+# failure to stop costs the time).
+N_LONG = 401
 LONG = f"cohesion.phase(cohesion.axis(-5, 5, {N_LONG}), cohesion.axis(-5, 5, {N_LONG}), threads=1, symmetry=False, progress=seen.append_pair)"
 
 CHILD = r"""

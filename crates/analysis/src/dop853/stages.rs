@@ -8,11 +8,11 @@ use super::Dop853;
 use crate::dop853_tableau::*;
 use crate::state::StateStorage;
 
-/// `dop_stage!(@ f, t, h, x, k, tmp; dst, c, [(a, j), …])`: stage `dst` of a step of
+/// `dop_stage!(f, t, h, x, k, tmp; dst, c, [(a, j), …])`: stage `dst` of a step of
 /// size h from (t, x), k_dst = f(t + c h, x + h Σ a k_j), the sum in the order given
 /// (`tmp` holds the argument).
 macro_rules! dop_stage {
-    (@ $f:ident, $t:ident, $h:ident, $x:ident, $k:ident, $tmp:ident;
+    ($f:ident, $t:ident, $h:ident, $x:ident, $k:ident, $tmp:ident;
      $dst:expr, $c:expr, [$(($a:expr, $j:expr)),*]) => {{
         for i in 0..$x.len() {
             $tmp[i] = $x[i] + $h * (0.0 $(+ $a * $k[$j].as_ref()[i])*);
@@ -81,7 +81,7 @@ impl<S: StateStorage> Dop853<S> {
         let k = &mut self.k;
         let tmp = self.tmp.as_mut();
         macro_rules! stage {
-            ($($stage:tt)*) => { dop_stage!(@ f, t, h, x, k, tmp; $($stage)*) };
+            ($($stage:tt)*) => { dop_stage!(f, t, h, x, k, tmp; $($stage)*) };
         }
         stage!(1, C2, [(A21, 0)]);
         stage!(2, C3, [(A31, 0), (A32, 1)]);
@@ -184,7 +184,7 @@ impl<S: StateStorage> Dop853<S> {
         let k = &mut self.k;
         let tmp = self.tmp.as_mut();
         macro_rules! stage {
-            ($($stage:tt)*) => { dop_stage!(@ f, t, h, x, k, tmp; $($stage)*) };
+            ($($stage:tt)*) => { dop_stage!(f, t, h, x, k, tmp; $($stage)*) };
         }
         stage!(
             13,

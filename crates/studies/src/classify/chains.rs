@@ -12,16 +12,17 @@
 //!   j ≥ i + 2, every point of segment i is ≤ p_{i+1} ≤ p_j ≤ every point of segment j
 //!   in the chain's order of both coordinates, so their closed boxes meet only when
 //!   p_{i+1} = … = p_j, at that point, which is an end point of segment i lying on
-//!   segment j: the orientation test of [`super::geometry`] is then exactly 0 (the
-//!   products of orient(a, b, b) are the same two floating-point products), not a
-//!   crossing.
+//!   segment j: the orientation test of [`super::geometry`] is then exactly 0, or NaN
+//!   where a product overflows or holds ∞ (the products of orient(a, b, b) are the
+//!   same two floating-point products), and neither is a crossing.
 //!
 //! The chains of all paths are sorted by the low x of their boxes and swept
 //! (sort and sweep: C. Ericson, *Real-Time Collision Detection*, 2005, §7.5.1), so
-//! only chains whose boxes overlap are compared. Two chains are compared as JTS's
-//! `MonotoneChain.computeOverlaps` does: by the first property the box of any run of
-//! a chain's segments costs two points, so the two runs' boxes are compared and,
-//! while they overlap, the longer run is halved, down to pairs of single segments.
+//! only chains whose boxes overlap are compared. Two chains are compared by a variant
+//! of JTS's `MonotoneChain.computeOverlaps` (which halves both runs at once): by the
+//! first property the box of any run of a chain's segments costs two points, so the
+//! two runs' boxes are compared and, while they overlap, the longer run is halved,
+//! down to pairs of single segments, whose boxes are compared too.
 //! On a sampled smooth path the chains are long and few and meet in few places, and
 //! the work is about proportional to the number of segments plus a logarithm per
 //! meeting. (On the classifier's paths, 2 × 513 points, about 3× faster than the
@@ -30,7 +31,9 @@
 //! Every pair of segments from two different chains whose closed boxes overlap is
 //! reported exactly once, and no pair within one chain (they never cross, above).
 //! Adjacent segments of one path (which always touch) are left out. A segment with
-//! a NaN end point is in no chain: the orientation test of a NaN is never a crossing.
+//! a NaN end point, or whose Δx or Δy is NaN (∞ − ∞), is in no chain: its
+//! orientation tests hold that NaN (a NaN point, or the factor b − a of
+//! orient(a, b, ·)), and a NaN is never a crossing.
 
 use std::ops::Range;
 
@@ -67,13 +70,13 @@ fn fits(run: i8, d: i8) -> bool {
 fn chains_of(path: usize, p: &[(f64, f64)], out: &mut Vec<Chain>) {
     let close = |start: usize, end: usize, out: &mut Vec<Chain>| {
         if end > start {
-            let (a, b) = (p[start], p[end]);
+            let (lo, hi) = envelope(p, &(start..end));
             out.push(Chain {
                 path,
                 start,
                 end,
-                lo: (a.0.min(b.0), a.1.min(b.1)),
-                hi: (a.0.max(b.0), a.1.max(b.1)),
+                lo,
+                hi,
             });
         }
     };
@@ -139,7 +142,7 @@ fn envelope(p: &[(f64, f64)], r: &Range<usize>) -> ((f64, f64), (f64, f64)) {
 
 /// The pairs of segments `ra` of path `a` and `rb` of path `b`, each a run within one
 /// monotone chain, whose boxes overlap: the runs' envelopes are compared and the
-/// longer run halved while they overlap (the overlap search of JTS's
+/// longer run halved while they overlap (a variant of the overlap search of JTS's
 /// `MonotoneChain.computeOverlaps`), down to single segments.
 fn overlaps(
     (a, pa, ra): (usize, &[(f64, f64)], Range<usize>),

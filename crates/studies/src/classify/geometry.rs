@@ -4,8 +4,10 @@
 //! Two segments cross when each one's end points lie strictly on opposite sides of
 //! the other's line (orientation tests). Segments that cross have overlapping
 //! bounding boxes, so only the pairs of overlapping boxes are tested, found from the
-//! paths' monotone chains ([`super::chains`]); the count is that of a test of every
-//! pair.
+//! paths' monotone chains ([`super::chains`]). For finite points whose orientation
+//! products do not overflow, the count is that of a test of every pair; otherwise
+//! (a product of ±∞, where the test can claim a crossing of disjoint segments) it is
+//! that of the pairs whose boxes overlap.
 
 use super::chains::overlapping_pairs;
 
@@ -69,20 +71,34 @@ mod tests {
         c
     }
 
+    /// Whether the closed boxes of the segments [a, b] and [c, d] overlap.
+    fn boxes(a: (f64, f64), b: (f64, f64), c: (f64, f64), d: (f64, f64)) -> bool {
+        a.0.min(b.0) <= c.0.max(d.0)
+            && c.0.min(d.0) <= a.0.max(b.0)
+            && a.1.min(b.1) <= c.1.max(d.1)
+            && c.1.min(d.1) <= a.1.max(b.1)
+    }
+
     /// Every pair of non-adjacent segments whose closed boxes overlap, tested.
     fn brute_self_boxed(p: &[(f64, f64)]) -> usize {
-        let boxes = |a: (f64, f64), b: (f64, f64), c: (f64, f64), d: (f64, f64)| {
-            a.0.min(b.0) <= c.0.max(d.0)
-                && c.0.min(d.0) <= a.0.max(b.0)
-                && a.1.min(b.1) <= c.1.max(d.1)
-                && c.1.min(d.1) <= a.1.max(b.1)
-        };
         let n = p.len().saturating_sub(1);
         let mut c = 0;
         for i in 0..n {
             for j in i + 2..n {
                 let (a, b, e, f) = (p[i], p[i + 1], p[j], p[j + 1]);
                 c += usize::from(boxes(a, b, e, f) && cross(a, b, e, f));
+            }
+        }
+        c
+    }
+
+    /// Every pair of segments of `a` and `b` whose closed boxes overlap, tested.
+    fn brute_between_boxed(a: &[(f64, f64)], b: &[(f64, f64)]) -> usize {
+        let mut c = 0;
+        for i in 0..a.len().saturating_sub(1) {
+            for j in 0..b.len().saturating_sub(1) {
+                let (p, q, r, s) = (a[i], a[i + 1], b[j], b[j + 1]);
+                c += usize::from(boxes(p, q, r, s) && cross(p, q, r, s));
             }
         }
         c
@@ -241,7 +257,14 @@ mod tests {
         p[70] = (f64::INFINITY, 0.5);
         p[71] = (3.0, f64::NEG_INFINITY);
         assert_eq!(self_intersections(&p), brute_self_boxed(&p));
-        let _ = crossings_between(&p, &vertical);
+        assert_eq!(
+            crossings_between(&p, &vertical),
+            brute_between_boxed(&p, &vertical)
+        );
+        // Overflowing products: the test alone claims a crossing of segments whose
+        // boxes are disjoint (in y); it is not counted.
+        let (a, b) = ([(1e308, 1.0), (3.0, 0.5)], [(-1e308, -0.0), (1.0, 5e-324)]);
+        assert_eq!((brute_between(&a, &b), crossings_between(&a, &b)), (1, 0));
     }
 
     #[test]
