@@ -135,6 +135,28 @@ impl VectorField for Logistic {
     }
 }
 
+/// Finite-time blow-up `x' = x²`, exact `x(t) = x₀ / (1 − x₀ t)`: from x₀ > 0 the
+/// solution is singular at `t = 1/x₀`, a reference for integrators that must stop
+/// there with an error rather than crawl (or pass through it).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct BlowUp;
+
+impl BlowUp {
+    /// Exact solution from `x0` at time 0 (for t < 1/x₀).
+    pub fn exact(x0: f64, t: f64) -> f64 {
+        x0 / (1.0 - x0 * t)
+    }
+}
+
+impl VectorField for BlowUp {
+    fn dim(&self) -> usize {
+        1
+    }
+    fn eval(&self, _t: f64, x: &[f64], dxdt: &mut [f64]) {
+        dxdt[0] = x[0] * x[0];
+    }
+}
+
 /// The circle x² + y² = r², as a curve G(x, y) = 0 for continuation. Its folds with
 /// respect to x are at (±r, 0), where the tangent (−y, x) has a vanishing x component.
 #[derive(Clone, Copy, Debug)]

@@ -4,7 +4,9 @@
 //! have the same bits, forwards and backwards, with events, dense sampling, a step
 //! bound and a fixed step, and after a restart on another field.
 
-use cohesion_analysis::problems::{HarmonicOscillator, HopfNormalForm, Logistic, TwoOscillators};
+use cohesion_analysis::problems::{
+    BlowUp, HarmonicOscillator, HopfNormalForm, Logistic, TwoOscillators,
+};
 use cohesion_analysis::{
     AnalysisError, Dop853, Dop853Options, IntegrateOptions, Sampling, Stepper, Trajectory,
     integrate,
@@ -135,19 +137,7 @@ fn the_array_integrator_is_the_vec_integrator_bit_for_bit() {
     assert!(compared > 5000, "{compared}");
 }
 
-/// x' = x², x(0) = 1: the solution 1/(1 − t) blows up at t = 1.
-struct BlowUp;
-
-impl VectorField for BlowUp {
-    fn dim(&self) -> usize {
-        1
-    }
-    fn eval(&self, _t: f64, x: &[f64], dxdt: &mut [f64]) {
-        dxdt[0] = x[0] * x[0];
-    }
-}
-
-/// Through a singularity both fail alike: the same error (a step-size underflow at
+/// Through the singularity of x' = x² at t = 1 both fail alike: the same error (a step-size underflow at
 /// the same t and h, after the same rejected steps with non-finite stages), and the
 /// same fixed-step overflow.
 #[test]

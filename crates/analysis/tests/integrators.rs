@@ -10,12 +10,12 @@
 //!   exp(−4πμ/ω).
 //! * Backward integration returns to the start.
 
-use cohesion_analysis::problems::{HarmonicOscillator, HopfNormalForm, Logistic};
+use cohesion_analysis::problems::{BlowUp, HarmonicOscillator, HopfNormalForm, Logistic};
 use cohesion_analysis::{
     Dop853, Dop853Options, IntegrateOptions, Rk4, Sampling, Stepper, Termination, Variational,
     integrate,
 };
-use cohesion_model::{Direction, EventFunction, VectorField};
+use cohesion_model::{Direction, EventFunction};
 
 fn final_error<S: Stepper>(stepper: &mut S, t_end: f64) -> f64 {
     let f = HarmonicOscillator { omega: 1.3 };
@@ -345,22 +345,24 @@ fn hopf_monodromy_has_the_known_multipliers() {
     );
 }
 
-struct Blowup;
-impl VectorField for Blowup {
-    fn dim(&self) -> usize {
-        1
-    }
-    fn eval(&self, _t: f64, x: &[f64], dxdt: &mut [f64]) {
-        dxdt[0] = x[0] * x[0];
-    }
-}
-
 #[test]
 fn finite_time_blowup_is_an_error_not_a_crawl() {
-    // x' = x², x(0) = 1 blows up at t = 1.
+    // x' = x², x(0) = 1 blows up at t = 1; up to t = 0.9 the exact solution holds.
     let mut s = Dop853::default_for_tests();
+    let before = integrate(
+        &BlowUp,
+        &mut s,
+        0.0,
+        &[1.0],
+        0.9,
+        &[],
+        IntegrateOptions::default(),
+    )
+    .unwrap();
+    let x = before.final_state()[0];
+    assert!((x / BlowUp::exact(1.0, 0.9) - 1.0).abs() < 1e-9, "{x}");
     let r = integrate(
-        &Blowup,
+        &BlowUp,
         &mut s,
         0.0,
         &[1.0],
