@@ -100,6 +100,15 @@ fn list(x: &[f64]) -> String {
     parts.join(", ")
 }
 
+/// Checks that a length `got` is the dimension `expected`.
+pub(crate) fn same_dimension(got: usize, expected: usize) -> Result<(), AnalysisError> {
+    if got == expected {
+        Ok(())
+    } else {
+        Err(AnalysisError::DimensionMismatch { got, expected })
+    }
+}
+
 /// Checks that every component of `v` is finite.
 pub(crate) fn check_finite(t: f64, v: &[f64]) -> Result<(), AnalysisError> {
     match v.iter().position(|x| !x.is_finite()) {

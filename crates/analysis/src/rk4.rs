@@ -71,12 +71,7 @@ impl Stepper for Rk4 {
         _t_end: f64,
     ) -> Result<(), AnalysisError> {
         let n = f.dim();
-        if x0.len() != n {
-            return Err(AnalysisError::DimensionMismatch {
-                got: x0.len(),
-                expected: n,
-            });
-        }
+        crate::error::same_dimension(x0.len(), n)?;
         self.t0 = t0;
         self.steps = 0;
         self.t = t0;

@@ -4,7 +4,7 @@
 use cohesion_model::VectorField;
 
 use super::{Dop853, EXPO1, FAC1, FAC2, SAFE};
-use crate::error::{AnalysisError, check_finite};
+use crate::error::{AnalysisError, check_finite, same_dimension};
 use crate::state::StateStorage;
 use crate::stepper::{Stats, Stepper};
 
@@ -21,20 +21,9 @@ impl<S: StateStorage> Stepper for Dop853<S> {
         t_end: f64,
     ) -> Result<(), AnalysisError> {
         let n = f.dim();
-        if x0.len() != n {
-            return Err(AnalysisError::DimensionMismatch {
-                got: x0.len(),
-                expected: n,
-            });
-        }
-        if let Some(fixed) = S::FIXED
-            && fixed != n
-        {
-            return Err(AnalysisError::DimensionMismatch {
-                got: n,
-                expected: fixed,
-            });
-        }
+        same_dimension(x0.len(), n)?;
+        // The field's dimension against that of the storage, when it is fixed.
+        same_dimension(n, S::FIXED.unwrap_or(n))?;
         self.t = t0;
         self.t_prev = t0;
         // The buffers of a previous integration are reused (a new start of the same
