@@ -1,5 +1,6 @@
 //! The classifier's thresholds.
 
+use cohesion_analysis::{Dop853, Dop853Options};
 use cohesion_model::{Contact, ModelKind, PairParameters};
 
 use crate::error::{Result, StudyError, positive};
@@ -110,4 +111,15 @@ pub fn check_pair_model(model: ModelKind, p: PairParameters) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// The integrator of every classification, planar and non-planar: DOP853 at `rtol`
+/// (absolute 1e-2 of it), for a system of dimension `N`, its state in arrays (the
+/// solution of the run-time sized DOP853 bit for bit, at less cost per step).
+pub(crate) fn solver<const N: usize>(rtol: f64) -> Result<Dop853<[f64; N]>> {
+    Ok(Dop853::fixed(Dop853Options {
+        rtol,
+        atol: rtol * 1e-2,
+        ..Dop853Options::default()
+    })?)
 }

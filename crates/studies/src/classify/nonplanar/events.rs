@@ -1,10 +1,11 @@
 //! Events and frames of the non-planar pair: contact, the section Σ of maxima of the
 //! separation, the pair's lab frame and the extended (body + frame) state.
 
-use cohesion_analysis::{Dop853, Dop853Options, IntegrateOptions, Sampling, integrate};
+use cohesion_analysis::{IntegrateOptions, Sampling, integrate};
 use cohesion_model::nalgebra::{Matrix3, Vector3};
 use cohesion_model::{Contact, Direction, EventFunction, NonPlanarPair, ReconstructedNonPlanar};
 
+use crate::classify::options::solver;
 use crate::error::Result;
 
 /// The contact function of the body-frame state: positive apart, zero at contact.
@@ -70,17 +71,6 @@ pub fn extended(x0: [f64; 6]) -> [f64; 18] {
     ext
 }
 
-/// The integrator of the extended non-planar system (18 components): DOP853 at
-/// `rtol` (absolute 1e-2 of it), its state in arrays (the run-time sized solution
-/// bit for bit, at less cost per step).
-pub(super) fn stepper(rtol: f64) -> Result<Dop853<[f64; 18]>> {
-    Ok(Dop853::fixed(Dop853Options {
-        rtol,
-        atol: rtol * 1e-2,
-        ..Dop853Options::default()
-    })?)
-}
-
 /// The lab-frame motion of a body-frame state: the extended trajectory sampled every
 /// `dt` to `t_end`, stopping at contact (default contact distances).
 pub fn lab_trajectory(
@@ -90,7 +80,7 @@ pub fn lab_trajectory(
     rtol: f64,
 ) -> Result<cohesion_analysis::Trajectory> {
     let ev_col = CollisionEv(Contact::default());
-    let mut s = stepper(rtol)?;
+    let mut s = solver::<18>(rtol)?;
     Ok(integrate(
         &ReconstructedNonPlanar::IDENTICAL,
         &mut s,

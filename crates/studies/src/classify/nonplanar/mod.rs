@@ -106,7 +106,7 @@ fn integrate_sections(
     let mut evaluations = 0;
     let mut out = loop {
         let t_end = (t + chunk).min(o.t_max);
-        let mut s = events::stepper(o.rtol)?;
+        let mut s = crate::classify::options::solver::<18>(o.rtol)?;
         // A contact closer than the integrator resolves is the collision (event 0).
         let tr = integrate_to_singularity(
             &ReconstructedNonPlanar::IDENTICAL,

@@ -1,8 +1,6 @@
-//! A planar classification with its evidence, and the integrator every step of the
-//! classifier uses.
+//! A planar classification with its evidence.
 
-use crate::error::Result;
-use crate::{ClassifyOptions, MotionClass};
+use crate::MotionClass;
 
 /// A classification with its evidence.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -84,19 +82,4 @@ impl Classification {
             cycle: None,
         }
     }
-}
-
-/// The integrator of every classification: DOP853 at `rtol` (absolute 1e-2 of it),
-/// for a system of dimension `N` (its state in arrays: the solution of the run-time
-/// sized DOP853 bit for bit, at less cost per step).
-pub(super) fn solver<const N: usize>(
-    o: &ClassifyOptions,
-) -> Result<cohesion_analysis::Dop853<[f64; N]>> {
-    Ok(cohesion_analysis::Dop853::fixed(
-        cohesion_analysis::Dop853Options {
-            rtol: o.rtol,
-            atol: o.rtol * 1e-2,
-            ..Default::default()
-        },
-    )?)
 }

@@ -30,9 +30,10 @@ use cohesion_analysis::{
 };
 use cohesion_model::{Contact, Direction, EventFunction, PairModel};
 
-use super::classification::{Classification, Cycle, solver};
+use super::classification::{Classification, Cycle};
 use super::events::{CollisionEv, DivergenceEv};
 use super::sections::{PERIODIC_TOL, at_t_max, embed, periodic};
+use crate::classify::options::solver;
 use crate::error::Result;
 use crate::{ClassifyOptions, MotionClass};
 
@@ -76,7 +77,7 @@ pub(super) fn classify<P: PairModel>(
         max_steps: 2_000_000,
         sampling: Sampling::Ends,
     };
-    let mut stepper = solver::<3>(o)?;
+    let mut stepper = solver::<3>(o.rtol)?;
     let (mut t, mut q, mut chunk) = (0.0, q0.to_vec(), 100.0f64);
     let mut sections: Vec<EventRecord> = Vec::new();
     let mut evaluations = 0;

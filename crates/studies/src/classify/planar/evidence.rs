@@ -6,7 +6,8 @@ use cohesion_model::pair::wrap_angle;
 use cohesion_model::reconstruction::lab;
 use cohesion_model::{PairModel, ReconstructedPair};
 
-use super::classification::{Classification, solver};
+use super::classification::Classification;
+use crate::classify::options::solver;
 use crate::error::Result;
 use crate::{ClassifyOptions, MotionClass};
 
@@ -63,7 +64,7 @@ pub(super) fn evidence<P: PairModel>(
 ) -> Result<Classification> {
     let ext = ReconstructedPair::new(model);
     let n = o.samples_per_period;
-    let mut s = solver::<6>(o)?;
+    let mut s = solver::<6>(o.rtol)?;
     let tr = integrate(
         &ext,
         &mut s,
@@ -171,8 +172,9 @@ mod tests {
             assert!(tr.len() > 2 * n);
             let end = tr.state(n);
             let scale = 1.0 + end[4].hypot(end[5]);
+            let moved = drift(end);
             for k in 0..=n {
-                let (mapped, integrated) = (lab(&drift(end)(tr.state(k))), lab(tr.state(n + k)));
+                let (mapped, integrated) = (lab(&moved(tr.state(k))), lab(tr.state(n + k)));
                 for (a, b) in mapped.iter().zip(integrated) {
                     assert!((a - b).abs() < 1e-8 * scale, "{q0:?} k = {k}: {a} vs {b}");
                 }

@@ -5,8 +5,9 @@
 use cohesion_analysis::{IntegrateOptions, Sampling, Termination, integrate};
 use cohesion_model::{Contact, PairModel};
 
-use super::classification::{Classification, solver};
+use super::classification::Classification;
 use super::events::{ColinearOpposed, Converged, LineCollision, LineDivergence};
+use crate::classify::options::solver;
 use crate::error::Result;
 use crate::{ClassifyOptions, MotionClass};
 
@@ -25,7 +26,7 @@ pub(super) fn classify<P: PairModel>(
     let div = LineDivergence(radius);
     let tr = integrate(
         &line,
-        &mut solver::<1>(o)?,
+        &mut solver::<1>(o.rtol)?,
         0.0,
         &[y],
         o.t_max,

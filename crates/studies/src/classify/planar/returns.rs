@@ -7,8 +7,9 @@ use cohesion_analysis::{IntegrateOptions, Sampling, Termination, integrate_to_si
 use cohesion_model::symmetry::FixedSet;
 use cohesion_model::{Contact, EventFunction, PairModel};
 
-use super::classification::{Classification, solver};
+use super::classification::Classification;
 use super::events::{CollisionEv, DivergenceEv, Section};
+use crate::classify::options::solver;
 use crate::error::Result;
 use crate::{ClassifyOptions, MotionClass};
 
@@ -50,7 +51,7 @@ pub(super) fn two_returns<P: PairModel>(
     let (mut t, mut q) = (0.0, q0);
     // One integrator for every chunk: each chunk starts it afresh (a new starting
     // step), on the buffers of the last.
-    let mut stepper = solver::<3>(o)?;
+    let mut stepper = solver::<3>(o.rtol)?;
     let (mut evaluations, mut chunk) = (0, 10.0);
     let decided = |class, t_event, reason: String, hits: &[Vec<f64>; 2], evaluations| {
         Outcome::Decided(Box::new(Classification {
